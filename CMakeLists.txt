@@ -1,0 +1,131 @@
+cmake_minimum_required(VERSION 3.25)
+project(mfswarm VERSION 0.1.0 LANGUAGES C CXX)  # C: FindHDF5 probes the C API
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+
+option(MFSWARM_WERROR "Treat compiler warnings as errors (CI turns this on)" OFF)
+option(MFSWARM_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+option(MFSWARM_BENCHMARKS "Build the Google Benchmark targets" ON)
+
+# --- dependencies: each failure names the Debian package that provides it ---------------------
+find_package(PkgConfig REQUIRED)
+macro(mfswarm_require found what package)
+  if(NOT ${found})
+    message(FATAL_ERROR "mfswarm needs ${what}: install the Debian package '${package}' "
+                        "(or run scripts/setup.sh, which installs everything)")
+  endif()
+endmacro()
+
+find_package(Eigen3 3.3 NO_MODULE QUIET)
+mfswarm_require(Eigen3_FOUND "Eigen3" libeigen3-dev)
+find_package(fcl QUIET)
+mfswarm_require(fcl_FOUND "FCL (Flexible Collision Library)" libfcl-dev)
+pkg_check_modules(CCD QUIET IMPORTED_TARGET ccd)
+mfswarm_require(CCD_FOUND "libccd" libccd-dev)
+find_package(HDF5 QUIET COMPONENTS C HL)
+mfswarm_require(HDF5_FOUND "HDF5 (C API with the high-level library)" libhdf5-dev)
+find_package(CLI11 CONFIG QUIET)
+mfswarm_require(CLI11_FOUND "CLI11" libcli11-dev)
+find_package(yaml-cpp QUIET)
+mfswarm_require(yaml-cpp_FOUND "yaml-cpp" libyaml-cpp-dev)
+pkg_check_modules(FFTW3 QUIET IMPORTED_TARGET fftw3)
+mfswarm_require(FFTW3_FOUND "FFTW3" libfftw3-dev)
+find_path(RANDOM123_INCLUDE_DIR Random123/philox.h)
+if(RANDOM123_INCLUDE_DIR)
+  set(RANDOM123_FOUND TRUE)
+endif()
+mfswarm_require(RANDOM123_FOUND "Random123 (header-only)" librandom123-dev)
+find_package(Threads REQUIRED)
+find_package(GTest QUIET)
+mfswarm_require(GTest_FOUND "GoogleTest" libgtest-dev)
+if(MFSWARM_BENCHMARKS)
+  find_package(benchmark QUIET)
+  mfswarm_require(benchmark_FOUND "Google Benchmark" libbenchmark-dev)
+endif()
+
+# --- compile flags ---------------------------------------------------------------------------
+add_library(mfswarm_flags INTERFACE)
+target_compile_options(mfswarm_flags INTERFACE -Wall -Wextra -Wpedantic)
+if(MFSWARM_WERROR)
+  target_compile_options(mfswarm_flags INTERFACE -Werror)
+endif()
+if(MFSWARM_SANITIZE)
+  target_compile_options(mfswarm_flags INTERFACE -fsanitize=address,undefined
+                         -fno-sanitize-recover=all -fno-omit-frame-pointer)
+  target_link_options(mfswarm_flags INTERFACE -fsanitize=address,undefined -fno-sanitize-recover=all)
+endif()
+
+# --- the library, one static library per layer (ARCHITECTURE.md) ---------------------------
+# A layer links only the layers below it, so an include that runs back up fails to link.
+function(mfswarm_layer name)
+  cmake_parse_arguments(L "" "" "DEPS" ${ARGN})
+  file(GLOB_RECURSE sources CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/src/${name}/*.cpp)
+  add_library(mfswarm_${name} STATIC ${sources})
+  target_include_directories(mfswarm_${name} PUBLIC ${PROJECT_SOURCE_DIR}/include
+                             ${PROJECT_BINARY_DIR}/include)
+  target_link_libraries(mfswarm_${name} PUBLIC mfswarm_flags ${L_DEPS})
+endfunction()
+
+configure_file(include/mfswarm/core/version.hpp.in include/mfswarm/core/version.hpp @ONLY)
+
+mfswarm_layer(core DEPS Eigen3::Eigen Threads::Threads)
+target_include_directories(mfswarm_core SYSTEM PUBLIC ${RANDOM123_INCLUDE_DIR})
+mfswarm_layer(config DEPS mfswarm_core yaml-cpp)
+mfswarm_layer(channel DEPS mfswarm_core mfswarm_config)
+mfswarm_layer(policy DEPS mfswarm_core)
+mfswarm_layer(mfg DEPS mfswarm_core mfswarm_config mfswarm_channel mfswarm_policy PkgConfig::FFTW3)
+mfswarm_layer(sim DEPS mfswarm_core mfswarm_config mfswarm_channel mfswarm_policy fcl PkgConfig::CCD)
+mfswarm_layer(io DEPS mfswarm_core mfswarm_config mfswarm_policy mfswarm_sim ${HDF5_C_LIBRARIES}
+              ${HDF5_HL_LIBRARIES})
+target_include_directories(mfswarm_io SYSTEM PUBLIC ${HDF5_INCLUDE_DIRS})
+target_compile_definitions(mfswarm_io PUBLIC ${HDF5_DEFINITIONS})
+
+# All of mfswarm except main(): what the executable, the tests and the benchmarks link.
+mfswarm_layer(cli DEPS mfswarm_core mfswarm_config mfswarm_channel mfswarm_policy mfswarm_mfg
+              mfswarm_sim mfswarm_io CLI11::CLI11)
+get_target_property(cli_sources mfswarm_cli SOURCES)
+list(FILTER cli_sources EXCLUDE REGEX ".*/main\\.cpp$")
+set_property(TARGET mfswarm_cli PROPERTY SOURCES ${cli_sources})
+target_include_directories(mfswarm_cli PUBLIC ${PROJECT_SOURCE_DIR}/src)
+add_library(mfswarm_lib INTERFACE)
+target_link_libraries(mfswarm_lib INTERFACE mfswarm_cli)
+
+add_executable(mfswarm src/cli/main.cpp)
+target_link_libraries(mfswarm PRIVATE mfswarm_lib)
+
+# --- tests: one gtest executable per layer, tests/<layer>_*.cpp ----------------------------
+enable_testing()
+include(GoogleTest)
+foreach(layer core config channel policy mfg sim io cli)
+  file(GLOB layer_tests CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/tests/${layer}_*.cpp)
+  if(layer_tests)
+    add_executable(test_${layer} ${layer_tests} tests/support/test_support.cpp)
+    target_include_directories(test_${layer} PRIVATE ${PROJECT_SOURCE_DIR}/tests)
+    target_link_libraries(test_${layer} PRIVATE mfswarm_${layer} GTest::gtest_main)
+    target_compile_definitions(test_${layer} PRIVATE
+      MFSWARM_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+      MFSWARM_BINARY="$<TARGET_FILE:mfswarm>")
+    if(layer STREQUAL "cli")
+      add_dependencies(test_${layer} mfswarm)  # the CLI tests run the executable
+    endif()
+    gtest_discover_tests(test_${layer} DISCOVERY_TIMEOUT 60 PROPERTIES LABELS ${layer})
+  endif()
+endforeach()
+
+# --- benchmarks: bench/bench_<layer>_*.cpp, one executable each, linking that layer ----------
+if(MFSWARM_BENCHMARKS)
+  file(GLOB bench_sources CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/bench/bench_*.cpp)
+  foreach(src ${bench_sources})
+    get_filename_component(name ${src} NAME_WE)
+    string(REGEX REPLACE "^bench_([a-z]+)_.*$" "\\1" layer ${name})
+    add_executable(${name} ${src})
+    target_link_libraries(${name} PRIVATE mfswarm_${layer} benchmark::benchmark)
+    target_compile_definitions(${name} PRIVATE MFSWARM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+  endforeach()
+endif()

@@ -1,0 +1,34 @@
+#pragma once
+// Loading a Scenario from YAML, `--set key=value` overrides, and the canonical YAML dump.
+// Keys are the member paths of scenario.hpp (`mfg.gamma`; `time.horizon` for Scenario::horizon).
+// A key missing from the file keeps its paper default (paper_defaults()). Every problem — unknown
+// key, duplicate key, wrong type, value out of range, inconsistent combination — is collected and
+// thrown together as one InputError; each Problem names the key path, the value, what is allowed,
+// and file:line:column.
+#include <string>
+#include <vector>
+
+#include "mfswarm/config/scenario.hpp"
+#include "mfswarm/core/error.hpp"
+
+namespace mfswarm {
+
+// Reads `path`, applies `overrides` ("a.b=value", later ones win), validates. Throws InputError.
+Scenario load_scenario_file(const std::string& path, const std::vector<std::string>& overrides = {});
+
+// The same from YAML text; `source` names it in messages (e.g. a file name).
+Scenario load_scenario_string(const std::string& yaml, const std::string& source,
+                              const std::vector<std::string>& overrides = {});
+
+// Applies overrides to `base` and validates. Throws InputError.
+Scenario apply_overrides(Scenario base, const std::vector<std::string>& overrides);
+
+// Every field, in a fixed order, with its units as a comment. load_scenario_string(dump_yaml(s))
+// gives back s exactly (doubles are printed with 17 significant digits).
+std::string dump_yaml(const Scenario& s);
+
+// Range and consistency checks of a whole scenario. `where` gives the location to report for a key
+// (the YAML position it came from); it may return an empty location.
+std::vector<Problem> validate(const Scenario& s);
+
+}  // namespace mfswarm

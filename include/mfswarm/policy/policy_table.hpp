@@ -1,0 +1,61 @@
+#pragma once
+// The policy table: what the mean-field solver hands to the agent simulator (and to policy.h5).
+// mfg and sim never include each other; they meet only here.
+//
+// Layout: fields are row-major over (t, x[, y]); a vector field stores `dims` components innermost.
+// With nt time levels and nx [x ny] cells, a scalar field has nt*nx[*ny] values and a vector field
+// nt*nx[*ny]*dims values.
+#include <array>
+#include <string>
+#include <vector>
+
+#include "mfswarm/core/axis.hpp"
+#include "mfswarm/core/profile.hpp"
+
+namespace mfswarm {
+
+enum class SolveStatus { converged, not_converged, diverged };
+const char* to_string(SolveStatus s);
+
+// How the fixed point went.
+struct SolveReport {
+  SolveStatus status = SolveStatus::not_converged;
+  int iterations = 0;
+  std::vector<double> residual_density;   // relative change of m per iteration [-]
+  std::vector<double> residual_velocity;  // relative change of v per iteration [-]
+  std::string initial_guess;              // how the iteration started (uniqueness is not known)
+  Profile profile;                        // time per phase: hjb, fpk, control, convolution, ...
+  double seconds = 0.0;                   // wall time of the whole solve [s]
+};
+
+struct PolicyTable {
+  int dims = 1;                              // 1 (line) or 2 (plane)
+  UniformAxis time;                          // time levels 0 .. T [s] (nt)
+  std::array<UniformAxis, 2> space;          // cell centres [m]: x (nx), y (ny, plane only)
+
+  std::vector<double> velocity;              // v*(t,z) [m/s] (nt x nx [x ny] x dims)
+  std::vector<double> grad_psi;              // grad psi(t,z) [cost/m] (nt x nx [x ny] x dims)
+  std::vector<double> flock_q;               // 2 w_f Q(t,z) [cost*s/m] (nt x nx [x ny] x dims)
+  std::vector<double> flock_s;               // 2 w_f S(t,z) [cost*s^2/m^2] (nt x nx [x ny])
+  std::vector<double> density;               // m(t,z), integrates to 1 [1/m^dims] (nt x nx [x ny])
+  std::vector<double> value;                 // psi(t,z) [cost*s] (nt x nx [x ny])
+  std::vector<double> expected_rate;         // R-bar(z) over users, LOS, shadowing, fading [bit/s]
+                                             // (nx [x ny])
+  std::vector<double> collision_fraction;    // MF prediction: int int m m 1(|z-y| < d_s) [-] (nt)
+
+  // Constants that turn the stored terms into Proposition 1 with a UAV's own rate R [bit/s]:
+  //   v = (flock_q - grad_psi) / (a_m * w_e * rate_unit / R + flock_s)
+  double a_m = 1.0;        // [kg]
+  double w_e = 1.0;        // [-]
+  double rate_unit = 1e6;  // [bit/s]
+
+  SolveReport report;
+  std::string config_yaml;  // effective config that produced the table (provenance)
+
+  int cells() const { return space[0].size * (dims == 2 ? space[1].size : 1); }
+};
+
+// Shape and finiteness checks; returns a list of what is wrong (empty when the table is valid).
+std::vector<std::string> check(const PolicyTable& table);
+
+}  // namespace mfswarm

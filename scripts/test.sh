@@ -1,0 +1,21 @@
+#!/usr/bin/env bash
+# Sets up everything and runs the whole test suite (the README's test command; .ci/run calls it).
+#  1. installs the Debian packages (scripts/setup.sh; nothing when all are present);
+#  2. builds with warnings as errors and runs every ctest test;
+#  3. builds the ASan + UBSan variant and runs the unit tests under it.
+set -euo pipefail
+cd "$(dirname "$0")/.."
+bash scripts/setup.sh
+jobs=$(nproc)
+
+echo "== build (warnings as errors)"
+bash scripts/build.sh build/ci -DMFSWARM_WERROR=ON
+echo "== ctest: all tests"
+ctest --test-dir build/ci --output-on-failure -j "$jobs" --timeout 600
+
+echo "== build (AddressSanitizer + UndefinedBehaviorSanitizer)"
+bash scripts/build.sh build/asan -DMFSWARM_SANITIZE=ON -DMFSWARM_WERROR=ON -DMFSWARM_BENCHMARKS=OFF \
+  -DCMAKE_BUILD_TYPE=RelWithDebInfo
+echo "== ctest: unit tests under the sanitizers"
+ASAN_OPTIONS=detect_leaks=1:abort_on_error=1 UBSAN_OPTIONS=print_stacktrace=1 \
+  ctest --test-dir build/asan --output-on-failure -j "$jobs" --timeout 900 -E 'Slow|Integration'

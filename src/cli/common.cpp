@@ -1,0 +1,54 @@
+#include "cli/common.hpp"
+
+#include <unistd.h>
+
+#include <filesystem>
+#include <thread>
+
+#include "mfswarm/config/load.hpp"
+#include "mfswarm/core/error.hpp"
+
+namespace mfswarm::cli {
+
+void add_common_options(CLI::App& cmd, CommonOptions& opts, const std::string& output_help) {
+  cmd.add_option("--config", opts.config, "Scenario YAML file (default: the paper's Section IV)")
+      ->check(CLI::ExistingFile);
+  cmd.add_option("--set", opts.sets, "Override one key, e.g. --set mfg.gamma=1 (repeatable)")
+      ->allow_extra_args(false);
+  cmd.add_option("--seed", opts.seed, "Random seed (overrides sim.seed)");
+  cmd.add_option("--threads", opts.threads, "Worker threads; 0 = all cores")
+      ->check(CLI::Range(0, 1024));
+  cmd.add_flag("--quiet,-q", opts.quiet, "No progress output");
+  if (!output_help.empty()) cmd.add_option("-o,--output", opts.output, output_help)->required();
+}
+
+Scenario load_scenario(const CommonOptions& opts) {
+  std::vector<std::string> sets = opts.sets;
+  if (opts.seed) sets.push_back("sim.seed=" + std::to_string(*opts.seed));
+  if (opts.config.empty()) return apply_overrides(paper_defaults(), sets);
+  return load_scenario_file(opts.config, sets);
+}
+
+int thread_count(const CommonOptions& opts) {
+  if (opts.threads > 0) return opts.threads;
+  const unsigned n = std::thread::hardware_concurrency();
+  return n == 0 ? 1 : static_cast<int>(n);
+}
+
+bool show_progress(const CommonOptions& opts) { return !opts.quiet && isatty(STDERR_FILENO) == 1; }
+
+void check_writable(const std::string& path, const std::string& flag) {
+  namespace fs = std::filesystem;
+  fs::path dir = fs::path(path).parent_path();
+  if (dir.empty()) dir = ".";
+  std::error_code ec;
+  if (!fs::is_directory(dir, ec))
+    throw InputError(flag, "folder '" + dir.string() + "' of '" + path +
+                               "' does not exist; create it or choose another path");
+  if (access(dir.c_str(), W_OK) != 0)
+    throw InputError(flag, "folder '" + dir.string() + "' is not writable; choose a writable path");
+  if (fs::is_directory(path, ec))
+    throw InputError(flag, "'" + path + "' is a folder; give a file name");
+}
+
+}  // namespace mfswarm::cli

@@ -1,0 +1,63 @@
+#pragma once
+// What every subcommand shares: the common flags, loading the scenario through the one validation
+// path, exit codes, and the terminal checks for progress output.
+#include <CLI/CLI.hpp>
+
+#include <cstdint>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "mfswarm/config/scenario.hpp"
+
+namespace mfswarm::cli {
+
+// Exit codes of every subcommand.
+enum Exit : int {
+  kOk = 0,
+  kFailure = 1,      // a runtime failure: I/O, a file that cannot be written
+  kBadInput = 2,     // a bad config, flag or input file; nothing was written
+  kDiverged = 3,     // the solver diverged (NaN); nothing was written
+  kInterrupted = 130 // SIGINT; finished work is kept
+};
+
+struct CommonOptions {
+  std::string config;                 // --config FILE; empty: the paper's defaults
+  std::vector<std::string> sets;      // --set key=value, in order
+  std::optional<std::uint32_t> seed;  // --seed overrides sim.seed
+  int threads = 0;                    // --threads; 0: all cores
+  std::string output;                 // -o FILE
+  bool quiet = false;                 // --quiet: no progress output
+};
+
+// Adds --config, --set, --seed, --threads, --quiet and (when `output_help` is non-empty) -o.
+void add_common_options(CLI::App& cmd, CommonOptions& opts, const std::string& output_help);
+
+// The effective scenario: defaults or --config, then every --set and --seed, then validation.
+// Throws InputError listing every problem.
+Scenario load_scenario(const CommonOptions& opts);
+
+// Number of worker threads: --threads, or all cores when 0.
+int thread_count(const CommonOptions& opts);
+
+// True when progress lines should be drawn: stderr is a terminal and --quiet is off.
+bool show_progress(const CommonOptions& opts);
+
+// Fails with InputError before any computing when `path`'s folder is missing or not writable.
+void check_writable(const std::string& path, const std::string& flag);
+
+// The subcommands; each lives in its own <name>_command.cpp and registers itself on `app`.
+// A subcommand's callback throws InputError for bad input; main() turns it into exit code 2.
+// It reports its exit code through `exit_code`.
+void register_config(CLI::App& app, int& exit_code);
+void register_channel(CLI::App& app, int& exit_code);
+void register_solve(CLI::App& app, int& exit_code);
+void register_simulate(CLI::App& app, int& exit_code);
+void register_run(CLI::App& app, int& exit_code);
+void register_sweep(CLI::App& app, int& exit_code);
+void register_info(CLI::App& app, int& exit_code);
+
+// Registers every subcommand (commands.cpp).
+void register_all(CLI::App& app, int& exit_code);
+
+}  // namespace mfswarm::cli

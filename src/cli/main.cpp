@@ -1,0 +1,41 @@
+// mfswarm: mean-field UAV swarm control, from YAML scenario to HDF5 policy and Monte Carlo runs.
+#include <CLI/CLI.hpp>
+
+#include <iostream>
+
+#include "cli/common.hpp"
+#include "mfswarm/core/error.hpp"
+#include "mfswarm/core/version.hpp"
+
+int main(int argc, char** argv) {
+  using namespace mfswarm;
+  CLI::App app{"mfswarm: mean-field game control of massive UAV swarms (Kim, Park, Bennis, Kim)",
+               "mfswarm"};
+  app.set_version_flag("--version", std::string("mfswarm ") + kVersion);
+  app.require_subcommand(1);
+  app.footer(
+      "Examples:\n"
+      "  mfswarm config --config configs/paper.yaml\n"
+      "  mfswarm channel --height 300 --d2d 0:300:50\n"
+      "  mfswarm solve --config configs/paper.yaml -o policy.h5\n"
+      "  mfswarm simulate --config configs/paper.yaml --policy policy.h5 -o run.h5\n"
+      "Exit codes: 0 ok, 1 runtime failure, 2 bad input, 3 solver diverged, 130 interrupted.");
+  int exit_code = cli::kOk;
+  cli::register_all(app, exit_code);
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::Success& e) {
+    return app.exit(e);  // --help, --version
+  } catch (const CLI::ParseError& e) {
+    app.exit(e);  // prints the message and the usage hint
+    return cli::kBadInput;
+  } catch (const InputError& e) {
+    for (const Problem& p : e.problems()) std::cerr << "error: " << p.str() << '\n';
+    std::cerr << "mfswarm: " << e.problems().size() << " problem(s); nothing was written\n";
+    return cli::kBadInput;
+  } catch (const std::exception& e) {
+    std::cerr << "error: " << e.what() << '\n';
+    return cli::kFailure;
+  }
+  return exit_code;
+}

@@ -1,0 +1,1 @@
+// Placeholder translation unit until the layer's first source lands; removed then.

@@ -1,0 +1,41 @@
+#pragma once
+// Shared helpers of the test executables: temporary folders, running the mfswarm binary, paths.
+#include <filesystem>
+#include <string>
+#include <vector>
+
+namespace mfswarm::test {
+
+// The source tree (configs/, ../shared/) and the built mfswarm executable.
+std::filesystem::path source_dir();
+std::filesystem::path shared_dir();  // ../shared beside the checkout
+std::string mfswarm_binary();
+
+// A fresh, empty folder removed when the object dies.
+class TempDir {
+ public:
+  TempDir();
+  ~TempDir();
+  TempDir(const TempDir&) = delete;
+  TempDir& operator=(const TempDir&) = delete;
+  const std::filesystem::path& path() const { return path_; }
+  std::filesystem::path operator/(const std::string& name) const { return path_ / name; }
+
+ private:
+  std::filesystem::path path_;
+};
+
+struct CommandResult {
+  int exit_code = -1;
+  std::string out;  // stdout
+  std::string err;  // stderr
+};
+
+// Runs mfswarm with `args` (no shell), stdin closed, and captures both streams.
+CommandResult run_mfswarm(const std::vector<std::string>& args);
+
+// Writes `text` to `path`.
+void write_file(const std::filesystem::path& path, const std::string& text);
+std::string read_file(const std::filesystem::path& path);
+
+}  // namespace mfswarm::test
