@@ -1,0 +1,26 @@
+#pragma once
+// The agent-based Monte Carlo simulator: N UAVs x R replications, Euler–Maruyama under the wind
+// model, control from the policy table (or none), channel draws, exact collision counts, statistics.
+// MODEL.md sections 2, 3 and 6.
+#include <atomic>
+#include <functional>
+
+#include "mfswarm/config/scenario.hpp"
+#include "mfswarm/policy/policy_table.hpp"
+#include "mfswarm/sim/run_result.hpp"
+
+namespace mfswarm {
+
+struct SimOptions {
+  int threads = 1;  // replications run in parallel over this many threads
+  // Called now and then (from any worker thread, serialised) with finished replications and the
+  // total; the CLI draws a progress bar.
+  std::function<void(int replications_done, int replications_total)> progress;
+  const std::atomic<bool>* stop = nullptr;  // when set to true, the run stops early (interrupted)
+};
+
+// Flies s.sim.replications replications of s.geometry.num_uavs UAVs over s.horizon. `policy` may be
+// null only when s.sim.control == ControlMode::none. Results are bit-identical for any `threads`.
+RunResult simulate(const Scenario& s, const PolicyTable* policy, const SimOptions& options = {});
+
+}  // namespace mfswarm

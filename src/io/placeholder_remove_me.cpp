@@ -1,1 +1,0 @@
-// Placeholder translation unit until the layer's first source lands; removed then.
