@@ -66,10 +66,16 @@ endif()
 function(mfswarm_layer name)
   cmake_parse_arguments(L "" "" "DEPS" ${ARGN})
   file(GLOB_RECURSE sources CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/src/${name}/*.cpp)
-  add_library(mfswarm_${name} STATIC ${sources})
-  target_include_directories(mfswarm_${name} PUBLIC ${PROJECT_SOURCE_DIR}/include
+  if(sources)
+    add_library(mfswarm_${name} STATIC ${sources})
+    set(scope PUBLIC)
+  else()  # a layer of headers only
+    add_library(mfswarm_${name} INTERFACE)
+    set(scope INTERFACE)
+  endif()
+  target_include_directories(mfswarm_${name} ${scope} ${PROJECT_SOURCE_DIR}/include
                              ${PROJECT_BINARY_DIR}/include)
-  target_link_libraries(mfswarm_${name} PUBLIC mfswarm_flags ${L_DEPS})
+  target_link_libraries(mfswarm_${name} ${scope} mfswarm_flags ${L_DEPS})
 endfunction()
 
 configure_file(include/mfswarm/core/version.hpp.in include/mfswarm/core/version.hpp @ONLY)
@@ -83,8 +89,14 @@ mfswarm_layer(mfg DEPS mfswarm_core mfswarm_config mfswarm_channel mfswarm_polic
 mfswarm_layer(sim DEPS mfswarm_core mfswarm_config mfswarm_channel mfswarm_policy fcl PkgConfig::CCD)
 mfswarm_layer(io DEPS mfswarm_core mfswarm_config mfswarm_policy mfswarm_sim ${HDF5_C_LIBRARIES}
               ${HDF5_HL_LIBRARIES})
-target_include_directories(mfswarm_io SYSTEM PUBLIC ${HDF5_INCLUDE_DIRS})
-target_compile_definitions(mfswarm_io PUBLIC ${HDF5_DEFINITIONS})
+get_target_property(io_type mfswarm_io TYPE)
+if(io_type STREQUAL "INTERFACE_LIBRARY")
+  set(io_scope INTERFACE)
+else()
+  set(io_scope PUBLIC)
+endif()
+target_include_directories(mfswarm_io SYSTEM ${io_scope} ${HDF5_INCLUDE_DIRS})
+target_compile_definitions(mfswarm_io ${io_scope} ${HDF5_DEFINITIONS})
 
 # All of mfswarm except main(): what the executable, the tests and the benchmarks link.
 mfswarm_layer(cli DEPS mfswarm_core mfswarm_config mfswarm_channel mfswarm_policy mfswarm_mfg
