@@ -4,6 +4,7 @@
 #include <iostream>
 
 #include "cli/common.hpp"
+#include "cli/pipeline.hpp"
 #include "mfswarm/core/error.hpp"
 #include "mfswarm/core/version.hpp"
 
@@ -33,6 +34,9 @@ int main(int argc, char** argv) {
     for (const Problem& p : e.problems()) std::cerr << "error: " << p.str() << '\n';
     std::cerr << "mfswarm: " << e.problems().size() << " problem(s); nothing was written\n";
     return cli::kBadInput;
+  } catch (const cli::SolverDiverged& e) {
+    std::cerr << "error: " << e.what() << '\n';
+    return cli::kDiverged;
   } catch (const std::exception& e) {
     std::cerr << "error: " << e.what() << '\n';
     return cli::kFailure;

@@ -1,0 +1,11 @@
+# The `gust` collision-aware coupling (MODEL.md section 5): the paper's flocking cost evaluated on
+# the actual velocities (control + Ornstein-Uhlenbeck gust) instead of the controls alone. With
+# independent gusts E|u_i - u_j|^2 = sigma_u^2 / theta, so the flocking cost gains
+# w_f (sigma_u^2 / theta) S(z): the crowd costs something by itself, and gamma becomes the
+# collision-aversion factor the paper says it is. Keys not given keep configs/paper.yaml's value.
+wind:
+  model: ou           # "we assume the wind dynamics follows an Ornstein-Uhlenbeck process"
+  theta: 1.0          # gust mean reversion [1/s]: gusts decorrelate in about a second
+  sigma_u: 0.1        # gust intensity [m/s^1.5]: sigma_u / theta = eta_A = 0.1, the paper's spread
+costs:
+  congestion: gust

@@ -1,0 +1,33 @@
+# The study behind `scripts/reproduce-paper`: the paper's Section IV (configs/paper.yaml's values
+# for every key not set here), gamma in {0.1, 1, 10}, for the literal model, its first-order
+# upwind artefact, and the two collision-aware couplings, each with its w_e = 0 baseline.
+# The baselines sweep more settings than the MF points, so that each MF point's time-averaged
+# collision fraction is bracketed and the saving "under the same target collision probability"
+# can be read off by interpolation (scripts/figures.py).
+geometry:
+  num_uavs: 100       # "one hundred UAVs"
+sim:
+  replications: 50    # Monte Carlo replications per point; 95% CIs in every figure
+  snapshot_every: 20  # positions every 20 steps (1 s) for the empirical heat maps of Fig. 2
+  seed: 1
+
+sweep:
+  key: mfg.gamma
+  values: [0.1, 1, 10]                 # "gamma in {0.1, 1, 10}"
+  variants:
+    - name: literal                    # the paper's equations, low-diffusion numerics
+    - name: literal_baseline           # "flocking algorithm with w_e = 0"
+      set: {costs.w_e: 0}
+    - name: upwind                     # the same equations, first-order upwind FPK
+      set: {mfg.scheme: upwind}
+    - name: gust                       # flocking cost on actual (gusty) velocities
+      set: {costs.congestion: gust, wind.model: ou}
+    - name: gust_baseline
+      set: {costs.congestion: gust, wind.model: ou, costs.w_e: 0}
+      values: [0.01, 0.03, 0.1, 0.3, 1, 3, 10, 30, 100]
+    - name: collision                  # Lagrangian relaxation of the collision constraint
+      set: {costs.congestion: collision, costs.w_c: 1}
+    - name: collision_baseline
+      set: {costs.congestion: collision, costs.w_e: 0}
+      key: costs.w_c
+      values: [0.03, 0.1, 0.3, 1, 3, 10]

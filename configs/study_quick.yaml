@@ -1,0 +1,25 @@
+# A small version of configs/study_paper.yaml for CI and for trying the workflow in seconds:
+# configs/quick.yaml's scenario with two gamma values and two variants.
+geometry:
+  num_uavs: 20
+  x_min: 0
+  x_max: 100
+users:
+  center_x: 50
+initial:
+  mean_x: 70
+time:
+  horizon: 10
+sim:
+  replications: 8
+  snapshot_every: 20
+
+sweep:
+  key: mfg.gamma
+  values: [1, 10]
+  variants:
+    - name: gust
+      set: {costs.congestion: gust, wind.model: ou}
+    - name: gust_baseline
+      set: {costs.congestion: gust, wind.model: ou, costs.w_e: 0}
+      values: [0.1, 1, 10, 100]

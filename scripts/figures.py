@@ -1,0 +1,354 @@
+#!/usr/bin/env python3
+"""Draw the paper's figures from an mfswarm sweep file.
+
+    scripts/figures.py SWEEP.h5 OUTDIR [--threshold 0.01]
+
+Reads only the HDF5 file (layout in README.md, "Output files") and writes into OUTDIR:
+  fig2_density.{png,pdf}     mean-field density m(t,x) per model and gamma, beside the empirical
+                             density of the simulated UAVs;
+  fig3_collisions.{png,pdf}  collision fraction over time, per model, each gamma and the baseline,
+                             95% CI bands, MF prediction dotted;
+  fig4_energy.{png,pdf}      swarm energy per bit (sum e / sum R) over time; the paper's heavy-tailed
+                             mean over UAVs of e_i/R_i in a second row;
+  claims.txt                 each of the paper's four claims, per model, with our numbers;
+  summary.md, summary.csv    per point: time-averaged collision fraction, time to fall below the
+                             threshold, time-averaged energy per bit, saving against the same
+                             model's baseline at the same gamma and at an equal collision fraction.
+Needs numpy, h5py and matplotlib; when the running Python lacks them it re-runs itself with
+Debian's /usr/bin/python3 (apt-get install python3-numpy python3-h5py python3-matplotlib).
+"""
+import os
+import sys
+
+
+def _reexec_with_a_python_that_has_the_packages():
+    try:
+        import h5py  # noqa: F401
+        import matplotlib  # noqa: F401
+        import numpy  # noqa: F401
+        return
+    except ImportError as e:
+        missing = e.name
+    for candidate in ("/usr/bin/python3",):
+        if os.path.realpath(candidate) != os.path.realpath(sys.executable) and os.access(candidate, os.X_OK):
+            os.execv(candidate, [candidate] + sys.argv)
+    sys.exit(f"figures.py: Python module '{missing}' is missing; run scripts/setup.sh "
+             "(apt-get install python3-numpy python3-h5py python3-matplotlib)")
+
+
+_reexec_with_a_python_that_has_the_packages()
+
+import argparse  # noqa: E402
+import csv  # noqa: E402
+
+import h5py  # noqa: E402
+import matplotlib  # noqa: E402
+
+matplotlib.use("Agg")
+import matplotlib.pyplot as plt  # noqa: E402
+import numpy as np  # noqa: E402
+
+MODEL_TITLES = {
+    "literal": "literal model (paper's equations)",
+    "upwind": "literal model, first-order upwind FPK (numerical artefact)",
+    "gust": "gust coupling (flocking on actual velocities)",
+    "collision": "collision coupling (Lagrangian relaxation)",
+}
+
+
+def text(v):
+    return v.decode() if isinstance(v, bytes) else str(v)
+
+
+class Point:
+    """One complete sweep point: its attributes, policy and run data."""
+
+    def __init__(self, name, g):
+        a = g.attrs
+        self.name = name
+        self.model = text(a["model"])
+        self.baseline = bool(int(a["baseline"]))
+        self.value = float(a["value"])
+        self.key = text(a["key"])
+        run = g["run"]
+        self.t = run["time"][()]
+        self.series = {}
+        for s in run["series"]:
+            grp = run["series"][s]
+            self.series[s] = (grp["mean"][()], grp["ci95"][()])
+        self.mf_collision = run["collision_fraction_mf"][()] if "collision_fraction_mf" in run else None
+        self.summaries = {}
+        for s in run.get("summaries", {}):
+            ds = run["summaries"][s]  # (R), attributes mean, ci95
+            self.summaries[s] = (float(ds.attrs["mean"]), float(ds.attrs["ci95"]), ds[()])
+        self.snap_t = self.snap = None
+        if "snapshots" in run:
+            self.snap_t = run["snapshots"]["time"][()]
+            self.snap = run["snapshots"]["positions"][()]  # (R, ns, N, dims)
+        self.density = self.x = self.tm = None
+        if "policy" in g:
+            p = g["policy"]
+            self.density = p["density"][()]
+            self.x = p["x"][()]
+            self.tm = p["time"][()]
+
+
+def load(path):
+    with h5py.File(path, "r") as f:
+        if text(f.attrs.get("kind", "")) != "sweep":
+            sys.exit(f"figures.py: {path} is not an mfswarm sweep file (root attribute kind != 'sweep')")
+        points = [Point(n, g) for n, g in f["points"].items() if int(g.attrs.get("complete", 0)) == 1]
+        key = text(f.attrs.get("sweep_key", "mfg.gamma"))
+    if not points:
+        sys.exit(f"figures.py: {path} holds no complete sweep point")
+    return points, key
+
+
+def models_in(points):
+    order = [m for m in MODEL_TITLES if any(p.model == m for p in points)]
+    return order + sorted({p.model for p in points} - set(order))
+
+
+def mf_points(points, model):
+    return sorted([p for p in points if p.model == model and not p.baseline], key=lambda p: p.value)
+
+
+def baselines(points, model):
+    return sorted([p for p in points if p.model == model and p.baseline], key=lambda p: p.value)
+
+
+def short(key):
+    return key.split(".")[-1]
+
+
+def save(fig, outdir, name):
+    for ext in ("png", "pdf"):
+        fig.savefig(os.path.join(outdir, f"{name}.{ext}"), dpi=130, bbox_inches="tight")
+    plt.close(fig)
+
+
+def fig2_density(points, key, outdir):
+    rows = [(m, p) for m in models_in(points) for p in mf_points(points, m) if p.density is not None]
+    if not rows:
+        return
+    models = models_in(points)
+    values = sorted({p.value for _, p in rows})
+    fig, axes = plt.subplots(len(models), 2 * len(values), figsize=(3.2 * 2 * len(values), 2.6 * len(models)),
+                             squeeze=False)
+    for i, m in enumerate(models):
+        for j, v in enumerate(values):
+            ax_mf, ax_emp = axes[i][2 * j], axes[i][2 * j + 1]
+            match = [p for mm, p in rows if mm == m and p.value == v]
+            if not match:
+                ax_mf.axis("off")
+                ax_emp.axis("off")
+                continue
+            p = match[0]
+            dens = p.density if p.density.ndim == 2 else p.density.sum(axis=2)
+            ax_mf.pcolormesh(p.tm, p.x, dens.T, shading="auto", cmap="inferno")
+            ax_mf.set_title(f"{m}, {key}={v:g}: MF m(t,x)", fontsize=8)
+            if p.snap is not None and p.snap.size:
+                xs = p.snap[..., 0]  # (R, ns, N)
+                edges = np.linspace(p.x[0] - 0.5 * (p.x[1] - p.x[0]), p.x[-1] + 0.5 * (p.x[1] - p.x[0]), 121)
+                h = np.stack([np.histogram(xs[:, k, :].ravel(), bins=edges, density=True)[0]
+                              for k in range(xs.shape[1])])
+                ax_emp.pcolormesh(p.snap_t, 0.5 * (edges[1:] + edges[:-1]), h.T, shading="auto", cmap="inferno")
+                ax_emp.set_title("simulated UAVs (histogram)", fontsize=8)
+            else:
+                ax_emp.text(0.5, 0.5, "no snapshots", ha="center", va="center", transform=ax_emp.transAxes)
+            for ax in (ax_mf, ax_emp):
+                ax.set_xlabel("time t [s]", fontsize=8)
+                ax.set_ylabel("position x [m]", fontsize=8)
+                ax.tick_params(labelsize=7)
+    fig.suptitle("Fig. 2: UAV density over time (bright = more UAVs)")
+    save(fig, outdir, "fig2_density")
+
+
+def band(ax, t, mean, ci, **kw):
+    line, = ax.plot(t, mean, **kw)
+    ax.fill_between(t, mean - ci, mean + ci, color=line.get_color(), alpha=0.2, linewidth=0)
+    return line
+
+
+def fig3_collisions(points, key, outdir):
+    models = models_in(points)
+    fig, axes = plt.subplots(1, len(models), figsize=(4.6 * len(models), 3.6), squeeze=False)
+    for ax, m in zip(axes[0], models):
+        for p in mf_points(points, m):
+            mean, ci = p.series["collision_fraction"]
+            line = band(ax, p.t, mean, ci, label=f"{key}={p.value:g}")
+            if p.mf_collision is not None and len(p.mf_collision) == len(p.t):
+                ax.plot(p.t, p.mf_collision, ":", color=line.get_color())
+        for k, p in enumerate(baselines(points, m)):
+            mean, _ = p.series["collision_fraction"]
+            b = baselines(points, m)
+            ax.plot(p.t, mean, "--", color="gray", linewidth=0.8,
+                    label=f"baselines w_e=0 ({short(p.key)} = {b[0].value:g} .. {b[-1].value:g})"
+                    if k == 0 else None)
+        ax.set_title(MODEL_TITLES.get(m, m), fontsize=9)
+        ax.set_xlabel("time t [s]")
+        ax.set_ylabel("collision fraction [-]")
+        ax.legend(fontsize=7)
+    fig.suptitle("Fig. 3: collision fraction over time (solid: simulated, 95% CI; dotted: mean-field prediction)")
+    save(fig, outdir, "fig3_collisions")
+
+
+def fig4_energy(points, key, outdir):
+    models = models_in(points)
+    fig, axes = plt.subplots(2, len(models), figsize=(4.6 * len(models), 6.6), squeeze=False)
+    for col, m in enumerate(models):
+        for row, (series, label) in enumerate((("energy_per_bit_swarm", "swarm energy per bit  sum e / sum R [J/bit]"),
+                                               ("energy_per_bit_mean", "paper's mean of e_i/R_i [J/bit]"))):
+            ax = axes[row][col]
+            for p in mf_points(points, m):
+                mean, ci = p.series[series]
+                band(ax, p.t, mean, ci, label=f"{key}={p.value:g}")
+            for p in baselines(points, m)[:1]:
+                mean, ci = p.series[series]
+                band(ax, p.t, mean, ci, color="gray", linestyle="--",
+                     label=f"baseline w_e=0, {short(p.key)}={p.value:g}")
+            ax.set_xlabel("time t [s]")
+            ax.set_ylabel(label, fontsize=8)
+            if row == 0:
+                ax.set_title(MODEL_TITLES.get(m, m), fontsize=9)
+            ax.legend(fontsize=7)
+    fig.suptitle("Fig. 4: energy per bit over time (the paper's mean is heavy-tailed: E[1/R] is infinite under Rayleigh fading)")
+    save(fig, outdir, "fig4_energy")
+
+
+def time_below(p, threshold):
+    mean, _ = p.series["collision_fraction"]
+    above = np.nonzero(mean >= threshold)[0]
+    if len(above) == 0:
+        return 0.0
+    if above[-1] == len(mean) - 1:
+        return float("nan")
+    return float(p.t[above[-1] + 1])
+
+
+def summary(points, key, outdir, threshold):
+    rows = []
+    for m in models_in(points):
+        base = baselines(points, m)
+        for p in mf_points(points, m) + base:
+            c_mean, c_ci, _ = p.summaries["time_avg_collision_fraction"]
+            e_mean, e_ci, e_reps = p.summaries["time_avg_energy_per_bit"]
+            row = {"point": p.name, "model": m, "baseline": int(p.baseline), key: p.value,
+                   "collision_time_avg": c_mean, "collision_time_avg_ci95": c_ci,
+                   f"time_below_{threshold:g}_s": time_below(p, threshold),
+                   "energy_per_bit_time_avg_J_per_bit": e_mean, "energy_per_bit_ci95": e_ci,
+                   "saving_same_setting": float("nan"), "saving_same_setting_ci95": float("nan"),
+                   "saving_equal_collision": float("nan")}
+            if not p.baseline:
+                same = [b for b in base if b.value == p.value and b.key == p.key]
+                if same:
+                    b_mean, b_ci, _ = same[0].summaries["time_avg_energy_per_bit"]
+                    # saving 1 - E/E_b; delta method for the CI of the ratio of independent means
+                    r = e_mean / b_mean
+                    row["saving_same_setting"] = 1.0 - r
+                    row["saving_same_setting_ci95"] = abs(r) * np.hypot(e_ci / e_mean, b_ci / b_mean)
+                # equal time-averaged collision fraction: interpolate the baseline's energy at
+                # this point's collision level, along the baseline settings (must bracket it)
+                bc = np.array([b.summaries["time_avg_collision_fraction"][0] for b in base])
+                be = np.array([b.summaries["time_avg_energy_per_bit"][0] for b in base])
+                if len(base) >= 2 and bc.min() <= c_mean <= bc.max():
+                    order = np.argsort(bc)
+                    e_at = np.interp(c_mean, bc[order], be[order])
+                    row["saving_equal_collision"] = 1.0 - e_mean / e_at
+            rows.append(row)
+    with open(os.path.join(outdir, "summary.csv"), "w", newline="") as f:
+        w = csv.DictWriter(f, fieldnames=list(rows[0].keys()))
+        w.writeheader()
+        w.writerows(rows)
+    cols = list(rows[0].keys())
+    with open(os.path.join(outdir, "summary.md"), "w") as f:
+        f.write("| " + " | ".join(cols) + " |\n|" + "---|" * len(cols) + "\n")
+        for r in rows:
+            f.write("| " + " | ".join(f"{r[c]:.4g}" if isinstance(r[c], float) else str(r[c]) for c in cols) + " |\n")
+        f.write("\nSavings are 1 - E/E_baseline of the time-averaged swarm energy per bit (sum e / sum R). "
+                "`saving_same_setting` compares with the w_e = 0 baseline at the same setting; "
+                "`saving_equal_collision` with the baseline interpolated to the same time-averaged collision "
+                "fraction (NaN where the baselines do not bracket it): that is the paper's "
+                "\"under the same target collision probability\".\n")
+    return rows
+
+
+def mf_std(p):
+    """Standard deviation of the mean-field density over time [m] (line: x only)."""
+    dens = p.density if p.density.ndim == 2 else p.density.sum(axis=2)
+    w = dens / dens.sum(axis=1, keepdims=True)
+    mu = (w * p.x).sum(axis=1)
+    return np.sqrt(np.maximum((w * (p.x[None, :] - mu[:, None]) ** 2).sum(axis=1), 0.0))
+
+
+def verdict(ok):
+    return "holds" if ok else "does not hold"
+
+
+def claims(points, key, rows, threshold):
+    """The paper's four claims, each per model, with the numbers and the figure that shows it."""
+    out = []
+    for m in models_in(points):
+        mf = mf_points(points, m)
+        if not mf:
+            continue
+        out.append(f"== {MODEL_TITLES.get(m, m)}")
+        # 1. first drift together, then spread: the collision fraction peaks after t = 0
+        parts, ok1 = [], True
+        for p in mf:
+            c, _ = p.series["collision_fraction"]
+            k = int(np.nanargmax(c))
+            std = mf_std(p) if p.density is not None else None
+            grow = f", MF std {std[0]:.2f} -> {std.min():.2f} (min) -> {std[-1]:.2f} m" if std is not None else ""
+            parts.append(f"{key}={p.value:g}: c(0)={c[0]:.3f}, peak {c[k]:.3f} at t={p.t[k]:.1f} s, "
+                         f"c(T)={c[-1]:.3f}{grow}")
+            ok1 = ok1 and k > 0 and c[k] > c[0] + 0.01 and c[-1] < c[k] - 0.01
+        out.append(f"1. UAVs first drift together, then spread: {verdict(ok1)} (fig2_density, fig3_collisions)")
+        out += ["     " + t for t in parts]
+        # 2. collisions vanish sooner for higher gamma
+        tb = [(p.value, time_below(p, threshold)) for p in mf]
+        finite = [t for _, t in tb]
+        ok2 = len(tb) > 1 and all(np.isfinite(finite)) and all(a >= b for a, b in zip(finite, finite[1:])) \
+            and finite[0] > finite[-1]
+        out.append(f"2. collisions vanish sooner for a higher {key}: {verdict(ok2)} (fig3_collisions); "
+                   f"time to c < {threshold:g}: " +
+                   ", ".join(f"{key}={v:g}: {'never' if not np.isfinite(t) else f'{t:.1f} s'}" for v, t in tb))
+        # 3. energy per bit higher for higher gamma
+        e = [(p.value, p.summaries["time_avg_energy_per_bit"][0]) for p in mf]
+        ok3 = len(e) > 1 and all(a[1] < b[1] for a, b in zip(e, e[1:]))
+        out.append(f"3. energy per bit is higher for a higher {key}: {verdict(ok3)} (fig4_energy); "
+                   "time-averaged sum e / sum R: " + ", ".join(f"{key}={v:g}: {x:.4g} J/bit" for v, x in e))
+        # 4. the 55% saving against the w_e = 0 baseline (the paper's gamma = 10)
+        r = [row for row in rows if row["model"] == m and not row["baseline"]]
+        top = max(r, key=lambda row: row[key]) if r else None
+        if top is not None:
+            same, eq = top["saving_same_setting"], top["saving_equal_collision"]
+            out.append(f"4. 55% energy saving against the w_e = 0 baseline at {key}={top[key]:g}: "
+                       f"same setting {100 * same:.1f}% (+/- {100 * top['saving_same_setting_ci95']:.1f}), "
+                       f"equal collision fraction "
+                       f"{'n/a (baselines do not bracket it)' if not np.isfinite(eq) else f'{100 * eq:.1f}%'} "
+                       "(summary.md)")
+    return "\n".join(out) + "\n"
+
+
+def main():
+    ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
+    ap.add_argument("sweep", help="sweep file written by `mfswarm sweep`")
+    ap.add_argument("outdir", help="folder for the figures and the summary")
+    ap.add_argument("--threshold", type=float, default=0.01, help="collision-fraction threshold [-]")
+    args = ap.parse_args()
+    os.makedirs(args.outdir, exist_ok=True)
+    points, key = load(args.sweep)
+    fig2_density(points, key, args.outdir)
+    fig3_collisions(points, key, args.outdir)
+    fig4_energy(points, key, args.outdir)
+    rows = summary(points, key, args.outdir, args.threshold)
+    report = claims(points, key, rows, args.threshold)
+    with open(os.path.join(args.outdir, "claims.txt"), "w") as f:
+        f.write(report)
+    print(report, end="")
+    print(f"figures.py: {len(points)} points -> {args.outdir}")
+
+
+if __name__ == "__main__":
+    main()

@@ -1,0 +1,29 @@
+#pragma once
+// The flow of one study point, shared by `solve`, `run` and `sweep`: scenario -> solve_mfg ->
+// PolicyTable, with the CLI's handling of the solver's status.
+#include <functional>
+#include <stdexcept>
+#include <string>
+
+#include "mfswarm/config/scenario.hpp"
+#include "mfswarm/policy/policy_table.hpp"
+
+namespace mfswarm::cli {
+
+// The solver diverged (NaN): main() turns it into exit code 3, and nothing is written.
+class SolverDiverged : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
+};
+
+// Solves `s` and stores the effective config in the table. Divergence throws SolverDiverged;
+// non-convergence returns the table and calls `warn` with the final residuals. `progress`
+// (may be empty) receives (iteration, residual of m, residual of v) after every iteration.
+PolicyTable solve_checked(const Scenario& s,
+                          const std::function<void(int, double, double)>& progress,
+                          const std::function<void(const std::string&)>& warn);
+
+// "converged in 12 iterations (residuals m 3.1e-07, v 2.0e-07; 0.42 s)".
+std::string describe_solve(const PolicyTable& table);
+
+}  // namespace mfswarm::cli

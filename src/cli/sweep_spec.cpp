@@ -1,0 +1,250 @@
+#include "cli/sweep_spec.hpp"
+
+#include <yaml-cpp/yaml.h>
+
+#include <cmath>
+#include <cstdio>
+#include <sstream>
+
+#include "mfswarm/config/load.hpp"
+
+namespace mfswarm::cli {
+namespace {
+
+SourceLocation at(const std::string& source, const YAML::Node& n) {
+  const YAML::Mark m = n.Mark();
+  if (m.line < 0) return {source, 0, 0};
+  return {source, m.line + 1, m.column + 1};
+}
+
+bool valid_name(const std::string& s) {
+  if (s.empty()) return false;
+  for (char c : s)
+    if (!(std::isalnum(static_cast<unsigned char>(c)) || c == '_' || c == '-')) return false;
+  return true;
+}
+
+// "0.1" for a scalar node, with a problem recorded when it is not a scalar.
+std::vector<std::string> scalar_list(const YAML::Node& n, const std::string& key,
+                                     const std::string& source, std::vector<Problem>& bad) {
+  std::vector<std::string> out;
+  if (!n.IsSequence() || n.size() == 0) {
+    bad.push_back({key, "expected a non-empty list of values, e.g. [0.1, 1, 10]", at(source, n)});
+    return out;
+  }
+  for (const YAML::Node& v : n) {
+    if (!v.IsScalar())
+      bad.push_back({key, "every value must be a scalar", at(source, v)});
+    else
+      out.push_back(v.Scalar());
+  }
+  return out;
+}
+
+std::string format_value(double v) {
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "%.12g", v);
+  return buf;
+}
+
+}  // namespace
+
+std::string SweepSpec::yaml() const {
+  std::ostringstream o;
+  o << "key: " << key << "\nvalues: [";
+  for (size_t i = 0; i < values.size(); ++i) o << (i ? ", " : "") << values[i];
+  o << "]\nvariants:\n";
+  for (const SweepVariant& v : variants) {
+    o << "  - name: " << v.name << "\n";
+    if (!v.overrides.empty()) {
+      o << "    set: {";
+      for (size_t i = 0; i < v.overrides.size(); ++i) {
+        const std::string& s = v.overrides[i];
+        const size_t eq = s.find('=');
+        o << (i ? ", " : "") << s.substr(0, eq) << ": " << s.substr(eq + 1);
+      }
+      o << "}\n";
+    }
+    if (!v.key.empty()) o << "    key: " << v.key << "\n";
+    if (!v.values.empty()) {
+      o << "    values: [";
+      for (size_t i = 0; i < v.values.size(); ++i) o << (i ? ", " : "") << v.values[i];
+      o << "]\n";
+    }
+  }
+  return o.str();
+}
+
+void split_sweep_block(const std::string& text, std::string& scenario_yaml, std::string& block) {
+  std::istringstream in(text);
+  std::ostringstream keep, taken;
+  std::string line;
+  bool inside = false;
+  while (std::getline(in, line)) {
+    const bool top_level = !line.empty() && line[0] != ' ' && line[0] != '\t' && line[0] != '#';
+    if (top_level) inside = line.rfind("sweep:", 0) == 0;
+    if (inside) {
+      taken << line << '\n';
+      keep << '\n';  // keep the line count for the scenario loader's positions
+    } else {
+      keep << line << '\n';
+      taken << '\n';
+    }
+  }
+  scenario_yaml = keep.str();
+  const std::string t = taken.str();
+  block = t.find_first_not_of("\n") == std::string::npos ? std::string() : t;
+}
+
+SweepSpec parse_sweep_block(const std::string& text, const std::string& source) {
+  YAML::Node root;
+  try {
+    root = YAML::Load(text);
+  } catch (const YAML::Exception& e) {
+    throw InputError("sweep", e.msg, {source, e.mark.line + 1, e.mark.column + 1});
+  }
+  const YAML::Node sw = root["sweep"];
+  std::vector<Problem> bad;
+  SweepSpec spec;
+  if (!sw.IsMap()) throw InputError("sweep", "expected a map with key, values, variants", at(source, sw));
+  for (const auto& kv : sw) {
+    const std::string k = kv.first.Scalar();
+    if (k != "key" && k != "values" && k != "variants")
+      bad.push_back({"sweep." + k, "unknown key; allowed: key, values, variants", at(source, kv.first)});
+  }
+  if (!sw["key"] || !sw["key"].IsScalar())
+    bad.push_back({"sweep.key", "required: the config key to sweep, e.g. mfg.gamma", at(source, sw)});
+  else
+    spec.key = sw["key"].Scalar();
+  if (sw["values"]) spec.values = scalar_list(sw["values"], "sweep.values", source, bad);
+  if (const YAML::Node vs = sw["variants"]) {
+    if (!vs.IsSequence()) bad.push_back({"sweep.variants", "expected a list of variants", at(source, vs)});
+    for (const YAML::Node& v : vs) {
+      SweepVariant var;
+      const std::string where = "sweep.variants[" + std::to_string(spec.variants.size()) + "]";
+      if (!v.IsMap() || !v["name"] || !valid_name(v["name"].Scalar())) {
+        bad.push_back({where + ".name", "every variant needs a name of letters, digits, _ or -",
+                       at(source, v)});
+        continue;
+      }
+      var.name = v["name"].Scalar();
+      for (const auto& kv : v) {
+        const std::string k = kv.first.Scalar();
+        if (k == "name") continue;
+        if (k == "set") {
+          if (!kv.second.IsMap()) {
+            bad.push_back({where + ".set", "expected a map of key: value", at(source, kv.second)});
+            continue;
+          }
+          for (const auto& o : kv.second) {
+            if (!o.second.IsScalar())
+              bad.push_back({where + ".set." + o.first.Scalar(), "expected a scalar value",
+                             at(source, o.second)});
+            else
+              var.overrides.push_back(o.first.Scalar() + "=" + o.second.Scalar());
+          }
+        } else if (k == "values") {
+          var.values = scalar_list(kv.second, where + ".values", source, bad);
+        } else if (k == "key" && kv.second.IsScalar()) {
+          var.key = kv.second.Scalar();
+        } else {
+          bad.push_back({where + "." + k, "unknown key; allowed: name, set, values, key",
+                         at(source, kv.first)});
+        }
+      }
+      spec.variants.push_back(std::move(var));
+    }
+  }
+  if (spec.variants.empty()) spec.variants.push_back({"default", {}, {}, {}});
+  for (const SweepVariant& v : spec.variants)
+    if (v.values.empty() && spec.values.empty())
+      bad.push_back({"sweep.values", "variant '" + v.name + "' has no values: give sweep.values",
+                     at(source, sw)});
+  if (!bad.empty()) throw InputError(bad);
+  return spec;
+}
+
+std::vector<std::string> parse_value_list(const std::string& text, const std::string& flag) {
+  std::vector<std::string> out;
+  if (text.find(':') != std::string::npos) {
+    double a, b, h;
+    char c1, c2;
+    std::istringstream in(text);
+    if (!(in >> a >> c1 >> b >> c2 >> h) || c1 != ':' || c2 != ':' || !(h > 0) || b < a ||
+        (b - a) / h > 1e5)
+      throw InputError(flag, "range '" + text + "' must be start:stop:step with step > 0 and "
+                                 "stop >= start, e.g. 0:300:50");
+    const long n = std::lround(std::floor((b - a) / h + 1e-9));
+    for (long i = 0; i <= n; ++i) out.push_back(format_value(a + h * i));
+    return out;
+  }
+  std::stringstream ss(text);
+  std::string item;
+  while (std::getline(ss, item, ',')) {
+    const size_t b = item.find_first_not_of(' '), e = item.find_last_not_of(' ');
+    if (b == std::string::npos)
+      throw InputError(flag, "empty value in list '" + text + "'; e.g. 0.1,1,10");
+    out.push_back(item.substr(b, e - b + 1));
+  }
+  if (out.empty()) throw InputError(flag, "no values given; e.g. 0.1,1,10 or 0:300:50");
+  return out;
+}
+
+SweepVariant parse_variant_flag(const std::string& text) {
+  SweepVariant v;
+  const size_t colon = text.find(':');
+  v.name = text.substr(0, colon);
+  if (!valid_name(v.name))
+    throw InputError("--variant", "'" + text + "': a variant is NAME or NAME:key=value,key=value "
+                                  "with NAME of letters, digits, _ or -");
+  if (colon == std::string::npos) return v;
+  std::stringstream ss(text.substr(colon + 1));
+  std::string item;
+  while (std::getline(ss, item, ',')) {
+    if (item.find('=') == std::string::npos)
+      throw InputError("--variant", "'" + item + "' in '" + text + "' is not key=value");
+    v.overrides.push_back(item);
+  }
+  return v;
+}
+
+std::vector<SweepPoint> expand(const SweepSpec& spec, const Scenario& base) {
+  std::vector<SweepPoint> points;
+  std::vector<Problem> bad;
+  for (const SweepVariant& var : spec.variants) {
+    for (const std::string& value : var.values.empty() ? spec.values : var.values) {
+      SweepPoint p;
+      char idx[16];
+      std::snprintf(idx, sizeof idx, "%03zu", points.size());
+      p.key = var.key.empty() ? spec.key : var.key;
+      p.name = std::string(idx) + "_" + var.name + "_" + p.key + "=" + value;
+      p.variant = var.name;
+      p.value = value;
+      p.overrides = var.overrides;
+      p.overrides.push_back(p.key + "=" + value);
+      try {
+        p.scenario = apply_overrides(base, p.overrides);
+      } catch (const InputError& e) {
+        for (Problem q : e.problems()) {
+          q.message += " (sweep point " + p.name + ")";
+          bad.push_back(q);
+        }
+        continue;
+      }
+      const Costs& c = p.scenario.costs;
+      p.baseline = c.w_e == 0.0;
+      switch (c.congestion) {
+        case Congestion::none:
+          p.model = p.scenario.mfg.scheme == FpkScheme::upwind ? "upwind" : "literal";
+          break;
+        case Congestion::gust: p.model = "gust"; break;
+        case Congestion::collision: p.model = "collision"; break;
+      }
+      points.push_back(std::move(p));
+    }
+  }
+  if (!bad.empty()) throw InputError(bad);
+  return points;
+}
+
+}  // namespace mfswarm::cli

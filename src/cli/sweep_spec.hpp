@@ -1,0 +1,69 @@
+#pragma once
+// A sweep: one config key over a list of values, crossed with named variants (each a set of
+// overrides, e.g. the w_e = 0 baseline or a coupling). Given on the command line
+// (--key, --values, --variant) or as a `sweep:` block in the config file:
+//
+//   sweep:
+//     key: mfg.gamma
+//     values: [0.1, 1, 10]
+//     variants:
+//       - name: literal                # overrides: none
+//       - name: literal_baseline
+//         set: {costs.w_e: 0}
+//         values: [0.01, 0.1, 1, 10]   # optional: this variant's own values
+//         key: costs.w_c               # optional: this variant's own key
+//
+// Every point is (variant, value); its overrides are the variant's, then `key=value`.
+#include <string>
+#include <vector>
+
+#include "mfswarm/config/scenario.hpp"
+#include "mfswarm/core/error.hpp"
+
+namespace mfswarm::cli {
+
+struct SweepVariant {
+  std::string name;                    // [A-Za-z0-9_-]+
+  std::vector<std::string> overrides;  // "a.b=value", in order
+  std::vector<std::string> values;     // this variant's own values; empty: the sweep's
+  std::string key;                     // this variant's own swept key; empty: the sweep's
+};
+
+struct SweepSpec {
+  std::string key;                   // the swept config key, e.g. "mfg.gamma"
+  std::vector<std::string> values;   // as YAML scalar text, in order
+  std::vector<SweepVariant> variants;  // at least one ("default" with no overrides)
+  std::string yaml() const;          // canonical text, stored in the sweep file
+};
+
+// One run of the flow: a scenario and where it sits in the sweep.
+struct SweepPoint {
+  std::string name;                    // group name below points/, e.g. "003_gust_mfg.gamma=10"
+ std::string variant;
+  std::string key;                     // the swept key of this point
+  std::string value;                   // the swept value's text
+  std::vector<std::string> overrides;  // everything applied on top of the base config
+  Scenario scenario;                   // effective, validated
+  std::string model;                   // "literal", "upwind", "gust" or "collision"
+  bool baseline = false;               // costs.w_e == 0
+};
+
+// Splits a config file's text into the scenario part and its `sweep:` block. The block's lines are
+// blanked in `scenario_yaml`, so that the scenario loader still reports the original line numbers.
+// `block` is empty when the file has no sweep block.
+void split_sweep_block(const std::string& text, std::string& scenario_yaml, std::string& block);
+
+// Parses a `sweep:` block; throws InputError with file:line:column for every problem.
+SweepSpec parse_sweep_block(const std::string& text_with_block, const std::string& source);
+
+// "0.1,1,10" or a range "start:stop:step" (inclusive of stop within rounding) -> value texts.
+std::vector<std::string> parse_value_list(const std::string& text, const std::string& flag);
+
+// "name" or "name:key=value,key=value" -> a variant.
+SweepVariant parse_variant_flag(const std::string& text);
+
+// Every point, in order: variants outer, values inner. Each scenario is `base` with the point's
+// overrides applied and validated (a bad value throws InputError naming the point).
+std::vector<SweepPoint> expand(const SweepSpec& spec, const Scenario& base);
+
+}  // namespace mfswarm::cli
