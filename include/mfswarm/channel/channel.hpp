@@ -2,6 +2,8 @@
 // 3GPP TR 36.777 Annex B aerial channel (UMi-AV; UMa-AV and RMa-AV slot in as further
 // ChannelScenario values of the same interface). Formulas: ../shared/design/MODEL.md section 3.
 // Units: distances [m], losses [dB], powers [W], bandwidth [Hz], rates [bit/s].
+// Nothing here allocates after the first call (the quadrature tables are built once), and nothing
+// but ChannelParams::from throws.
 #include <vector>
 
 #include "mfswarm/config/scenario.hpp"
@@ -11,58 +13,102 @@ namespace mfswarm {
 // Everything a link computation needs, derived once from a Scenario.
 struct ChannelParams {
   ChannelScenario scenario = ChannelScenario::umi_av;
-  double carrier_ghz = 2.0;       // f_c [GHz]
-  double tx_power_w = 0.2;        // P_u [W]
-  double noise_w_per_hz = 0.0;    // N_0 [W/Hz]
-  double bandwidth_hz = 200e3;    // per-UAV bandwidth B [Hz]
-  double altitude = 300.0;        // UAV height h [m]
-  double user_height = 0.0;       // [m]
+  double carrier_ghz = 2.0;                        // f_c [GHz]
+  double tx_power_w = 0.19952623149688797;         // P_u [W] (23 dBm)
+  double noise_w_per_hz = 5.0118723362727229e-21;  // N_0 [W/Hz] (-173 dBm/Hz)
+  double bandwidth_hz = 200e3;                     // per-UAV bandwidth B [Hz]
+  double altitude = 300.0;                         // UAV height h [m]
+  double user_height = 0.0;                        // [m]
   ShadowingModel shadowing = ShadowingModel::paper;
-  double shadow_sigma_db = 8.0;   // paper mode [dB]
+  double shadow_sigma_db = 8.0;  // paper mode [dB]
   FadingModel fading = FadingModel::rayleigh;
-  int hermite_nodes = 20;
+  int hermite_nodes = 20;  // Gauss–Hermite nodes, 1..kMaxQuadratureNodes [-]
 
   // Throws InputError when h or the domain's largest d2D is outside the model's validity range
-  // (22.5 m < h <= 300 m, d2D <= 4 km).
+  // (22.5 m < h <= 300 m, d2D <= 4 km), or a channel value is unusable (bandwidth <= 0, node
+  // counts outside 1..kMaxQuadratureNodes). Every problem is reported together.
   static ChannelParams from(const Scenario& s);
 };
 
+// Where a ChannelScenario's formulas hold (3GPP TR 36.777 Table B-1/B-2).
+struct ValidityRange {
+  double altitude_min = 22.5;   // h must be > this [m]
+  double altitude_max = 300.0;  // h must be <= this [m]
+  double d2d_max = 4000.0;      // [m]
+};
+ValidityRange validity_range(ChannelScenario scenario);
+
+// Largest horizontal UAV–user distance of a scenario: any UAV position in the domain against any
+// user position in the user area [m].
+double max_d2d(const Scenario& s);
+
 // Large-scale figures of one link at horizontal distance d2d.
 struct LinkBudget {
-  double d2d = 0.0;           // [m]
-  double d3d = 0.0;           // [m]
-  double pl_los_db = 0.0;     // LOS path loss, with the free-space bound [dB]
-  double pl_nlos_db = 0.0;    // NLOS path loss, >= pl_los_db [dB]
-  double p_los = 1.0;         // LOS probability [-]
-  double sigma_los_db = 0.0;  // shadowing std of a LOS link [dB]
-  double sigma_nlos_db = 0.0; // shadowing std of a NLOS link [dB]
+  double d2d = 0.0;            // [m]
+  double d3d = 0.0;            // [m]
+  double pl_los_db = 0.0;      // LOS path loss, with the free-space bound [dB]
+  double pl_nlos_db = 0.0;     // NLOS path loss, >= pl_los_db [dB]
+  double p_los = 1.0;          // LOS probability [-]
+  double sigma_los_db = 0.0;   // shadowing std of a LOS link [dB]
+  double sigma_nlos_db = 0.0;  // shadowing std of a NLOS link [dB]
 };
 
 // Path losses, LOS probability and shadowing stds. Does not throw: the range is checked by from().
 LinkBudget link_budget(const ChannelParams& c, double d2d);
 
+// Mean SNR a = P_u 10^(-loss/10) / (N_0 B) of a link with total loss [dB] and unit gain [-].
+double mean_snr(const ChannelParams& c, double loss_db);
+
 // R = B log2(1 + g P_u 10^(-loss/10) / (N_0 B)) for total loss [dB] (path loss + shadowing) and
 // small-scale power gain g (|g|^2, Exp(1) under Rayleigh) [bit/s].
 double link_rate(const ChannelParams& c, double loss_db, double gain);
 
+// E_g[R] over the small-scale fading for a fixed total loss [dB]: under Rayleigh
+// B e^(1/a) E1(1/a) / ln 2 with a = mean_snr; without fading the plain rate [bit/s].
+double faded_rate(const ChannelParams& c, double loss_db);
+
+// E[R] over lognormal shadowing S ~ N(0, sigma^2) dB (Gauss–Hermite, c.hermite_nodes) and fading,
+// for a link state with path loss pl_db and shadowing std sigma_db [bit/s].
+double shadowed_rate(const ChannelParams& c, double pl_db, double sigma_db);
+
 // E[R] over LOS/NLOS, lognormal shadowing (Gauss–Hermite) and fading (closed form
 // B e^(1/a) E1(1/a) / ln 2 for Rayleigh) at horizontal distance d2d [bit/s].
 double expected_rate(const ChannelParams& c, double d2d);
+double expected_rate(const ChannelParams& c, const LinkBudget& b);
+
+// Per-step draws of one link, for the simulator. u_los ~ U(0,1): LOS when u_los < p_los.
+// z_shadow ~ N(0,1): shadowing S = sigma z_shadow dB of the drawn state. u_fade ~ U(0,1]:
+// fading gain g = -ln u_fade ~ Exp(1) under Rayleigh, g = 1 without fading.
+bool draw_los(const LinkBudget& b, double u_los);
+double draw_loss_db(const LinkBudget& b, double u_los, double z_shadow);  // PL + S [dB]
+double fading_gain(const ChannelParams& c, double u_fade);                // g [-]
+// The instantaneous rate link_rate(c, draw_loss_db(b, u_los, z_shadow), fading_gain(c, u_fade))
+// [bit/s].
+double draw_rate(const ChannelParams& c, const LinkBudget& b, double u_los, double z_shadow,
+                 double u_fade);
 
 // The expected rate averaged over the user distribution (uniform segment on the line, uniform disc
 // in the plane, from Scenario::users), by Gauss–Legendre quadrature with `user_nodes` per axis.
-// Build once; evaluating is cheap enough for every MFG grid node.
+// Build once; evaluating is cheap enough for every MFG grid node. Throws InputError as
+// ChannelParams::from does.
 class UserAveragedRate {
  public:
   explicit UserAveragedRate(const Scenario& s);
   // R-bar at UAV position z (z has s.geometry.dims components) [bit/s].
   double operator()(const double* z) const;
+  // The same at (x, y); y is ignored on the line [bit/s].
+  double at(double x, double y = 0.0) const;
+  const ChannelParams& params() const { return params_; }
+  int nodes() const { return static_cast<int>(w_.size()); }  // user quadrature points [-]
 
  private:
   ChannelParams params_;
   int dims_ = 1;
-  // Quadrature: user positions (x, y) and weights summing to 1.
-  std::vector<double> ux_, uy_, w_;
+  double cx_ = 0.0, cy_ = 0.0;  // centre of the user area [m]
+  // Quadrature nodes (nodes()) and weights summing to 1 [-]. Line: user x positions pos_ [m].
+  // Plane: polar nodes about the centre, radius pos_ [m] and cos(theta) cos_ [-], theta in (0, pi)
+  // (the disc is symmetric about the line from its centre to the UAV).
+  std::vector<double> pos_, cos_, w_;
 };
 
 }  // namespace mfswarm

@@ -1,0 +1,102 @@
+// Channel costs per call: the expected rate (solver), the user-averaged rate (one per MFG grid
+// node), and link_budget + draw_rate (simulator, per UAV per step). Paper scenario (h = 300 m,
+// 8 dB shadowing with 20 Gauss–Hermite nodes, Rayleigh, 16 user nodes).
+#include <benchmark/benchmark.h>
+
+#include <cmath>
+#include <cstdint>
+
+#include "mfswarm/channel/channel.hpp"
+#include "mfswarm/channel/special.hpp"
+#include "mfswarm/core/rng.hpp"
+
+namespace mfswarm {
+namespace {
+
+// Distances swept so no call repeats the previous one's arguments [m].
+double distance(std::int64_t i) { return static_cast<double>(i % 301); }
+
+void BM_ExpectedRate(benchmark::State& state) {
+  const ChannelParams c = ChannelParams::from(paper_defaults());
+  std::int64_t i = 0;
+  for (auto _ : state) benchmark::DoNotOptimize(expected_rate(c, distance(i++)));
+}
+BENCHMARK(BM_ExpectedRate);
+
+// Both LOS states: h = 100 m at 300-600 m has P_LOS < 1 (twice the Hermite sums).
+void BM_ExpectedRateTwoStates(benchmark::State& state) {
+  Scenario s = paper_defaults();
+  s.geometry.altitude = 100.0;
+  const ChannelParams c = ChannelParams::from(s);
+  std::int64_t i = 0;
+  for (auto _ : state) benchmark::DoNotOptimize(expected_rate(c, 300.0 + distance(i++)));
+}
+BENCHMARK(BM_ExpectedRateTwoStates);
+
+void BM_UserAveragedRateLine(benchmark::State& state) {
+  const UserAveragedRate rbar(paper_defaults());
+  std::int64_t i = 0;
+  for (auto _ : state) benchmark::DoNotOptimize(rbar.at(distance(i++)));
+}
+BENCHMARK(BM_UserAveragedRateLine);
+
+void BM_UserAveragedRatePlane(benchmark::State& state) {
+  Scenario s = paper_defaults();
+  s.geometry.dims = 2;
+  const UserAveragedRate rbar(s);
+  std::int64_t i = 0;
+  for (auto _ : state) benchmark::DoNotOptimize(rbar.at(distance(i++), 150.0));
+}
+BENCHMARK(BM_UserAveragedRatePlane);
+
+// One simulator link per iteration: the budget at the UAV's distance, then one draw. The uniforms
+// and the normal are drawn outside the timed expression's dependency only through Philox, which
+// is included (it is part of the per-UAV cost of a step).
+void BM_LinkBudgetDrawRate(benchmark::State& state) {
+  const ChannelParams c = ChannelParams::from(paper_defaults());
+  const Rng rng(1, 0);
+  std::uint32_t i = 0;
+  for (auto _ : state) {
+    const auto u = rng.uniform2(i, 0, Purpose::los);
+    const auto z = rng.normal2(i, 0, Purpose::shadowing);
+    const LinkBudget b = link_budget(c, distance(i));
+    benchmark::DoNotOptimize(draw_rate(c, b, u[0], z[0], u[1]));
+    ++i;
+  }
+}
+BENCHMARK(BM_LinkBudgetDrawRate);
+
+// The same without Philox: fixed draws, distance varying.
+void BM_LinkBudgetDrawRateNoRng(benchmark::State& state) {
+  const ChannelParams c = ChannelParams::from(paper_defaults());
+  std::int64_t i = 0;
+  for (auto _ : state) {
+    const LinkBudget b = link_budget(c, distance(i++));
+    benchmark::DoNotOptimize(draw_rate(c, b, 0.5, 0.3, 0.7));
+  }
+}
+BENCHMARK(BM_LinkBudgetDrawRateNoRng);
+
+// E1: our scaled implementation against libstdc++'s std::expint (unscaled), x = 1/SNR-like.
+void BM_ExpintE1Scaled(benchmark::State& state) {
+  double x = 1e-7;
+  for (auto _ : state) {
+    benchmark::DoNotOptimize(expint_e1_scaled(x));
+    x = x < 100.0 ? x * 1.7 : 1e-7;
+  }
+}
+BENCHMARK(BM_ExpintE1Scaled);
+
+void BM_StdExpint(benchmark::State& state) {
+  double x = 1e-7;
+  for (auto _ : state) {
+    benchmark::DoNotOptimize(std::exp(x) * -std::expint(-x));
+    x = x < 100.0 ? x * 1.7 : 1e-7;
+  }
+}
+BENCHMARK(BM_StdExpint);
+
+}  // namespace
+}  // namespace mfswarm
+
+BENCHMARK_MAIN();

@@ -1,0 +1,209 @@
+// `mfswarm channel`: the channel model's figures for given UAV heights and horizontal distances.
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <iostream>
+#include <memory>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include "cli/common.hpp"
+#include "mfswarm/channel/channel.hpp"
+#include "mfswarm/core/error.hpp"
+
+namespace mfswarm::cli {
+namespace {
+
+struct ChannelOptions {
+  CommonOptions common;
+  std::vector<std::string> heights;          // --height items; empty: geometry.altitude
+  std::vector<std::string> d2d{"0:300:50"};  // --d2d items
+  bool csv = false;                          // --csv
+};
+
+constexpr int kMaxValues = 100000;  // a range longer than this is a typo, not a table
+
+std::string num(double v) {
+  std::ostringstream os;
+  os.precision(10);
+  os << v;
+  return os.str();
+}
+
+// One number, the whole token.
+double parse_number(const std::string& flag, const std::string& token) {
+  std::size_t used = 0;
+  double v = 0.0;
+  try {
+    v = std::stod(token, &used);
+  } catch (const std::exception&) {
+    used = 0;
+  }
+  if (used == 0 || used != token.size() || !std::isfinite(v))
+    throw InputError(flag, "'" + token + "' is not a number");
+  return v;
+}
+
+// Comma lists of numbers and start:stop:step ranges (stop included when a step lands on it).
+std::vector<double> parse_values(const std::string& flag, const std::vector<std::string>& items) {
+  std::vector<double> out;
+  for (const std::string& item : items) {
+    std::size_t begin = 0;
+    while (begin <= item.size()) {
+      const std::size_t comma = std::min(item.find(',', begin), item.size());
+      const std::string token = item.substr(begin, comma - begin);
+      begin = comma + 1;
+      if (token.empty()) throw InputError(flag, "empty value in '" + item + "'");
+      const std::size_t c1 = token.find(':');
+      if (c1 == std::string::npos) {
+        out.push_back(parse_number(flag, token));
+        continue;
+      }
+      const std::size_t c2 = token.find(':', c1 + 1);
+      if (c2 == std::string::npos || token.find(':', c2 + 1) != std::string::npos)
+        throw InputError(flag, "range '" + token + "' must be start:stop:step");
+      const double start = parse_number(flag, token.substr(0, c1));
+      const double stop = parse_number(flag, token.substr(c1 + 1, c2 - c1 - 1));
+      const double step = parse_number(flag, token.substr(c2 + 1));
+      if (!(step > 0.0) || stop < start)
+        throw InputError(flag, "range '" + token + "' needs step > 0 and stop >= start");
+      if ((stop - start) / step > kMaxValues)
+        throw InputError(
+            flag, "range '" + token + "' has more than " + std::to_string(kMaxValues) + " values");
+      for (long k = 0;; ++k) {
+        const double v = start + static_cast<double>(k) * step;
+        if (v > stop + 1e-9 * step) break;
+        out.push_back(v);
+      }
+    }
+  }
+  if (out.empty()) throw InputError(flag, "no values given");
+  return out;
+}
+
+struct Row {
+  LinkBudget b;
+  double rate_los = 0, rate_nlos = 0, expected = 0;  // [bit/s]
+};
+
+struct Table {
+  double height = 0;  // [m]
+  ChannelParams params;
+  std::vector<Row> rows;
+};
+
+const char* shadowing_name(ShadowingModel m) {
+  return m == ShadowingModel::tgpp ? "3gpp" : "paper";
+}
+const char* fading_name(FadingModel m) { return m == FadingModel::none ? "none" : "rayleigh"; }
+
+void print_text(const Scenario& s, const std::vector<Table>& tables) {
+  const Channel& ch = s.channel;
+  std::printf(
+      "# 3GPP TR 36.777 Annex B UMi-AV: fc = %g GHz, Pu = %g dBm, N0 = %g dBm/Hz, B = %g kHz "
+      "per UAV, user height %g m\n",
+      ch.carrier_ghz, ch.tx_power_dbm, ch.noise_dbm_per_hz, bandwidth_per_uav(s) / 1e3,
+      s.users.height);
+  std::printf(
+      "# R_LOS, R_NLOS: gain g = 1, no shadowing. E[R]: mean over LOS/NLOS, shadowing (%s) and "
+      "fading (%s)\n",
+      shadowing_name(ch.shadowing), fading_name(ch.fading));
+  for (const Table& t : tables) {
+    const LinkBudget b0 = link_budget(t.params, 0.0);
+    std::printf("\nh = %g m (shadowing std: LOS %g dB, NLOS %g dB)\n", t.height, b0.sigma_los_db,
+                b0.sigma_nlos_db);
+    std::printf("%10s %10s %11s %12s %9s %14s %15s %13s\n", "d2D[m]", "d3D[m]", "PL_LOS[dB]",
+                "PL_NLOS[dB]", "P_LOS[-]", "R_LOS[Mbit/s]", "R_NLOS[Mbit/s]", "E[R][Mbit/s]");
+    for (const Row& r : t.rows)
+      std::printf("%10.3f %10.3f %11.4f %12.4f %9.6f %14.6f %15.6f %13.6f\n", r.b.d2d, r.b.d3d,
+                  r.b.pl_los_db, r.b.pl_nlos_db, r.b.p_los, r.rate_los / 1e6, r.rate_nlos / 1e6,
+                  r.expected / 1e6);
+  }
+}
+
+void print_csv(const std::vector<Table>& tables) {
+  std::printf(
+      "h_m,d2d_m,d3d_m,pl_los_db,pl_nlos_db,p_los,rate_los_bps,rate_nlos_bps,expected_rate_bps\n");
+  for (const Table& t : tables)
+    for (const Row& r : t.rows)
+      std::printf("%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g\n", t.height, r.b.d2d,
+                  r.b.d3d, r.b.pl_los_db, r.b.pl_nlos_db, r.b.p_los, r.rate_los, r.rate_nlos,
+                  r.expected);
+}
+
+int run_channel(const ChannelOptions& o) {
+  const Scenario s = load_scenario(o.common);
+  const std::vector<double> heights = o.heights.empty() ? std::vector<double>{s.geometry.altitude}
+                                                        : parse_values("--height", o.heights);
+  const std::vector<double> d2d = parse_values("--d2d", o.d2d);
+
+  // Check every input before printing anything.
+  std::vector<Problem> problems;
+  const ValidityRange v = validity_range(s.channel.scenario);
+  for (double d : d2d)
+    if (!(d >= 0.0 && d <= v.d2d_max))
+      problems.push_back({"--d2d",
+                          "horizontal distance " + num(d) +
+                              " m is outside the model's range 0 <= d2D <= " + num(v.d2d_max) +
+                              " m",
+                          {}});
+  std::vector<Table> tables;
+  for (double h : heights) {
+    Scenario sh = s;
+    sh.geometry.altitude = h;
+    try {
+      tables.push_back({h, ChannelParams::from(sh), {}});
+    } catch (const InputError& e) {
+      for (Problem p : e.problems()) {
+        if (p.key == "geometry.altitude") p.key = "--height";
+        problems.push_back(p);
+      }
+    }
+  }
+  if (!problems.empty()) throw InputError(std::move(problems));
+
+  for (Table& t : tables) {
+    for (double d : d2d) {
+      Row r;
+      r.b = link_budget(t.params, d);
+      r.rate_los = link_rate(t.params, r.b.pl_los_db, 1.0);
+      r.rate_nlos = link_rate(t.params, r.b.pl_nlos_db, 1.0);
+      r.expected = expected_rate(t.params, r.b);
+      t.rows.push_back(r);
+    }
+  }
+  if (o.csv)
+    print_csv(tables);
+  else
+    print_text(s, tables);
+  std::fflush(stdout);
+  return kOk;
+}
+
+}  // namespace
+
+void register_channel(CLI::App& app, int& exit_code) {
+  auto opts = std::make_shared<ChannelOptions>();
+  CLI::App* cmd = app.add_subcommand(
+      "channel",
+      "Print the channel model's path losses, LOS probability and rates for given UAV heights "
+      "and horizontal UAV-user distances");
+  add_common_options(*cmd, opts->common, "");
+  cmd->add_option("--height", opts->heights,
+                  "UAV altitudes [m]: numbers and start:stop:step ranges, comma separated, "
+                  "within 22.5 < h <= 300 (default: the config's geometry.altitude)");
+  cmd->add_option("--d2d", opts->d2d,
+                  "Horizontal UAV-user distances [m]: numbers and start:stop:step ranges, comma "
+                  "separated, within 0..4000")
+      ->capture_default_str();
+  cmd->add_flag("--csv", opts->csv, "CSV output, rates in bit/s, 17 significant digits");
+  cmd->footer(
+      "Examples:\n"
+      "  mfswarm channel --height 300 --d2d 0:300:50\n"
+      "  mfswarm channel --height 100,300 --d2d 0,50,300 --csv\n"
+      "  mfswarm channel --set channel.shadowing=3gpp --height 50:300:50 --d2d 150\n");
+  cmd->callback([opts, &exit_code] { exit_code = run_channel(*opts); });
+}
+
+}  // namespace mfswarm::cli

@@ -1,0 +1,145 @@
+// Channel: UMi-AV path losses, LOS probability and shadowing stds against the shared reference
+// vectors and against cases derived by hand from 3GPP TR 36.777 Table B-2.
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+#include <fstream>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include "mfswarm/channel/channel.hpp"
+#include "support/test_support.hpp"
+
+namespace mfswarm {
+namespace {
+
+// The paper's link: fc = 2 GHz, Pu = 23 dBm, N0 = -173 dBm/Hz, B = 200 kHz, user on the ground.
+ChannelParams paper_link(double h) {
+  ChannelParams c = ChannelParams::from(paper_defaults());
+  c.altitude = h;
+  return c;
+}
+
+// |got - want| within `rel` relative, or within half a unit of the file's last printed digit.
+void expect_close(double got, double want, double rel, double half_ulp, const std::string& what) {
+  const double tol = std::max(rel * std::abs(want), half_ulp);
+  EXPECT_NEAR(got, want, tol) << what;
+}
+
+}  // namespace
+
+// The shared file prints d3D, path losses and P_LOS with 6 decimals and rates with 3. Each column
+// must match to relative 1e-9, or to the rounding of its printed digits where that is coarser
+// (5e-7 absolute on the 6-decimal columns; 5e-4 bit/s is below 1e-9 of every rate, so the rate
+// columns are checked at the full 1e-9).
+TEST(ChannelReference, MatchesSharedUmiAvVectors) {
+  std::ifstream in(test::shared_dir() / "data" / "channel_umi_av_vectors.csv");
+  ASSERT_TRUE(in.good()) << "missing " << (test::shared_dir() / "data").string();
+  std::string line;
+  int rows = 0;
+  while (std::getline(in, line)) {
+    if (line.empty() || line[0] == '#' || line[0] == 'h') continue;
+    std::vector<double> v;
+    std::stringstream ss(line);
+    std::string cell;
+    while (std::getline(ss, cell, ',')) v.push_back(std::stod(cell));
+    ASSERT_EQ(v.size(), 8u) << line;
+    const ChannelParams c = paper_link(v[0]);
+    const LinkBudget b = link_budget(c, v[1]);
+    const std::string at = "h=" + std::to_string(v[0]) + " d2d=" + std::to_string(v[1]);
+    expect_close(b.d3d, v[2], 1e-9, 5e-7, "d3d " + at);
+    expect_close(b.pl_los_db, v[3], 1e-9, 5e-7, "pl_los " + at);
+    expect_close(b.pl_nlos_db, v[4], 1e-9, 5e-7, "pl_nlos " + at);
+    expect_close(b.p_los, v[5], 1e-9, 5e-7, "p_los " + at);
+    expect_close(link_rate(c, b.pl_los_db, 1.0), v[6], 1e-9, 5e-4, "rate_los " + at);
+    expect_close(link_rate(c, b.pl_nlos_db, 1.0), v[7], 1e-9, 5e-4, "rate_nlos " + at);
+    ++rows;
+  }
+  EXPECT_EQ(rows, 12);
+}
+
+// h = 30 m: 294.05 log10(30) - 432.94 = -0.61 < 18, so d1 = 18 m binds, and
+// p1 = 233.98 log10(30) - 0.95 = 344.6668 m. At d2D = 36 m: P_LOS = 1/2 + e^(-36/p1)/2.
+TEST(ChannelLos, DistanceD1BindsAtLowAltitude) {
+  const ChannelParams c = paper_link(30.0);
+  EXPECT_EQ(link_budget(c, 17.999).p_los, 1.0);
+  EXPECT_EQ(link_budget(c, 18.0).p_los, 1.0);
+  EXPECT_NEAR(link_budget(c, 36.0).p_los, 0.950410507371040519, 1e-14);
+}
+
+// h = 100 m: d1 = 294.05 * 2 - 432.94 = 155.16 m. P_LOS is 1 up to d1 and continuous there:
+// d1/d2D + e^(-d2D/p1)(1 - d1/d2D) -> 1 as d2D -> d1.
+TEST(ChannelLos, ProbabilityIsContinuousAtD1AndStaysInUnitInterval) {
+  const ChannelParams c = paper_link(100.0);
+  const double d1 = 155.16;
+  EXPECT_EQ(link_budget(c, d1 * (1 - 1e-12)).p_los, 1.0);
+  EXPECT_NEAR(link_budget(c, d1 * (1 + 1e-9)).p_los, 1.0, 1e-9);
+  EXPECT_LT(link_budget(c, d1 * 1.01).p_los, 1.0);
+  for (double h : {22.6, 50.0, 100.0, 200.0, 300.0}) {
+    const ChannelParams ch = paper_link(h);
+    double prev = 1.0;
+    for (double d = 0.0; d <= 4000.0; d += 5.0) {
+      const double p = link_budget(ch, d).p_los;
+      EXPECT_GE(p, 0.0);
+      EXPECT_LE(p, 1.0);
+      EXPECT_LE(p, prev + 1e-15) << "h=" << h << " d2d=" << d;  // non-increasing in d2D
+      prev = p;
+    }
+  }
+}
+
+TEST(ChannelPathLoss, IncreasesWithDistanceAndNlosIsNeverBelowLos) {
+  for (double h : {22.6, 50.0, 100.0, 200.0, 300.0}) {
+    const ChannelParams c = paper_link(h);
+    LinkBudget prev = link_budget(c, 0.0);
+    for (double d = 1.0; d <= 4000.0; d += 7.0) {
+      const LinkBudget b = link_budget(c, d);
+      EXPECT_GT(b.d3d, prev.d3d);
+      EXPECT_GT(b.pl_los_db, prev.pl_los_db) << "h=" << h << " d2d=" << d;
+      EXPECT_GT(b.pl_nlos_db, prev.pl_nlos_db) << "h=" << h << " d2d=" << d;
+      EXPECT_GE(b.pl_nlos_db, b.pl_los_db);
+      prev = b;
+    }
+  }
+}
+
+// User at 290 m under a UAV at 300 m, d2D = 0: d3D = 10 m. Free space 20 log10(40 pi 10 2 / 3)
+// = 58.46237 dB beats 30.9 + (22.25 - 0.5 log10 300) + 20 log10 2 = 57.93204 dB, so the bound
+// binds.
+TEST(ChannelPathLoss, FreeSpaceBoundBindsAtShortRange) {
+  ChannelParams c = paper_link(300.0);
+  c.user_height = 290.0;
+  const LinkBudget b = link_budget(c, 0.0);
+  EXPECT_NEAR(b.d3d, 10.0, 1e-12);
+  EXPECT_NEAR(b.pl_los_db, 58.4623720993283, 1e-11);
+}
+
+// d3D = 0.5 m: the NLOS formula 32.4 + (43.2 - 7.6 log10 300) log10 0.5 + 20 log10 2 = 31.08333 dB
+// falls below PL_LOS (the free-space 32.44177 dB), so PL_NLOS = PL_LOS.
+TEST(ChannelPathLoss, NlosMaxBindsWhenItsFormulaFallsBelowLos) {
+  ChannelParams c = paper_link(300.0);
+  c.user_height = 299.5;
+  const LinkBudget b = link_budget(c, 0.0);
+  EXPECT_NEAR(b.pl_los_db, 32.4417721860487, 1e-11);
+  EXPECT_EQ(b.pl_nlos_db, b.pl_los_db);
+}
+
+// `paper`: one sigma for both states. `3gpp`: LOS max(5 e^(-0.01 h), 2) dB, NLOS 8 dB;
+// h = 50 m gives 5 e^(-0.5) = 3.0326533 dB; h = 100 m gives 5/e = 1.84 < 2, so 2 dB.
+TEST(ChannelShadowing, PaperAndTgppStds) {
+  ChannelParams c = paper_link(50.0);
+  c.shadow_sigma_db = 6.5;
+  EXPECT_EQ(link_budget(c, 10.0).sigma_los_db, 6.5);
+  EXPECT_EQ(link_budget(c, 10.0).sigma_nlos_db, 6.5);
+  c.shadowing = ShadowingModel::tgpp;
+  EXPECT_NEAR(link_budget(c, 10.0).sigma_los_db, 3.03265329856316712, 1e-14);
+  EXPECT_EQ(link_budget(c, 10.0).sigma_nlos_db, 8.0);
+  c.altitude = 100.0;
+  EXPECT_EQ(link_budget(c, 10.0).sigma_los_db, 2.0);
+  c.altitude = 300.0;
+  EXPECT_EQ(link_budget(c, 10.0).sigma_los_db, 2.0);
+}
+
+}  // namespace mfswarm
