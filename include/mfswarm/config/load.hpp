@@ -4,7 +4,8 @@
 // A key missing from the file keeps its paper default (paper_defaults()). Every problem — unknown
 // key, duplicate key, wrong type, value out of range, inconsistent combination — is collected and
 // thrown together as one InputError; each Problem names the key path, the value, what is allowed,
-// and file:line:column.
+// and file:line:column. The keys, types, units and ranges come from one table (fields.hpp).
+#include <functional>
 #include <string>
 #include <vector>
 
@@ -14,7 +15,8 @@
 namespace mfswarm {
 
 // Reads `path`, applies `overrides` ("a.b=value", later ones win), validates. Throws InputError.
-Scenario load_scenario_file(const std::string& path, const std::vector<std::string>& overrides = {});
+Scenario load_scenario_file(const std::string& path,
+                            const std::vector<std::string>& overrides = {});
 
 // The same from YAML text; `source` names it in messages (e.g. a file name).
 Scenario load_scenario_string(const std::string& yaml, const std::string& source,
@@ -23,12 +25,18 @@ Scenario load_scenario_string(const std::string& yaml, const std::string& source
 // Applies overrides to `base` and validates. Throws InputError.
 Scenario apply_overrides(Scenario base, const std::vector<std::string>& overrides);
 
-// Every field, in a fixed order, with its units as a comment. load_scenario_string(dump_yaml(s))
-// gives back s exactly (doubles are printed with 17 significant digits).
+// Every field, in a fixed order (sections as in fields.hpp), each with a "# [unit] description"
+// comment. load_scenario_string(dump_yaml(s)) gives back s exactly: doubles are printed in the
+// shortest form that reads back to the same bits, always with a '.' (300.0, 2.0e+07).
 std::string dump_yaml(const Scenario& s);
 
-// Range and consistency checks of a whole scenario. `where` gives the location to report for a key
-// (the YAML position it came from); it may return an empty location.
+// Where a key's value came from; an empty SourceLocation when it was not given (a default).
+using KeyLocator = std::function<SourceLocation(const std::string& key)>;
+
+// Range and consistency checks of a whole scenario; empty when it is valid. `where` gives the
+// location to report for a key (the YAML position it came from); it may return an empty location.
+// A problem that involves several keys is located at the first of them that has a location.
+std::vector<Problem> validate(const Scenario& s, const KeyLocator& where);
 std::vector<Problem> validate(const Scenario& s);
 
 }  // namespace mfswarm

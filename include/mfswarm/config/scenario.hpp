@@ -111,7 +111,7 @@ struct Mfg {
 
 enum class ControlMode { table, local, none };
 enum class LocalRate { expected, large_scale, instantaneous };
-enum class CollisionEngine { fcl, sort, brute };
+enum class CollisionEngine { fcl, sort, brute, grid };  // grid: exact uniform cell list
 
 struct Sim {
   double dt{};            // Euler–Maruyama step [s]

@@ -1,0 +1,105 @@
+# The scenario of Section IV ("Numerical Results") of Kim, Park, Bennis, Kim, "Massive
+# UAV-to-Ground Communication and its Stable Movement Control: A Mean-Field Approach".
+# Every key of mfswarm is here. A quoted comment is the paper's wording; "not in the paper" marks
+# what mfswarm chose where the paper is silent, and why (../shared/design/MODEL.md). Units are in
+# brackets. Loading this file gives exactly the built-in defaults (paper_defaults()).
+geometry:
+  dims: 1                 # [-] "flying over a line": the first target is the paper's 1-D line
+  altitude: 300.0         # [m] "one hundred UAVs are located at the height of 300 m"
+  x_min: 0.0              # [m] "a line whose length is 300 m": x in [0, 300]
+  x_max: 300.0            # [m]
+  y_min: 0.0              # [m] not in the paper (plane only): a 300 m square for plane studies
+  y_max: 300.0            # [m]
+  num_uavs: 100           # [-] "one hundred UAVs"
+  safety_distance: 2.5    # [m] "d_s = 2.5 m"
+
+users:
+  center_x: 150.0         # [m] "its center is vertically same to the center of the line space
+                          #      where UAV are flying on"
+  center_y: 150.0         # [m] not in the paper (plane only): centred in y
+  extent: 60.0            # [m] "uniformly distributed on a line of which length is 60m"
+  height: 0.0             # [m] "N ground users are concentrated at a disaster hotspot, i.e., h=0"
+  pairing: random         # not in the paper: "each user is served by a single dedicated UAV";
+                          # which one is not said, so pairs are drawn at random (sorted: option)
+
+initial:
+  mean_x: 210.0           # [m] "a normal distribution N(210, sqrt(30))"
+  mean_y: 150.0           # [m] not in the paper (plane only): centred in y
+  std: 5.477225575051661  # [m] sqrt(30), read as the standard deviation (MATLAB's normpdf(x, mu,
+                          #     sigma) convention); it gives the initial collision fraction 0.25
+
+wind:
+  model: brownian         # "dz_i(t) = (v_i(t) + A) dt + eta_A dW_i(t)", the paper's SDE (1)
+  mean_x: -3.0            # [m/s] "A = -3 m/s"
+  mean_y: 0.0             # [m/s] not in the paper (plane only): no cross wind
+  eta: 0.1                # [m/s^0.5] "eta_A = 0.1"
+  theta: 1.0              # [1/s] not in the paper (ou only): gusts decorrelate in about 1 s
+  sigma_u: 0.1            # [m/s^1.5] not in the paper (ou only): sigma_u / theta = eta, the same
+                          #           long-run spread as brownian
+  common_share: 0.0       # [-] "W_i(t) is the standard Wiener process, which is identical and
+                          #     independent among UAVs": no common gust
+
+channel:
+  scenario: umi_av        # "the urban-micro UAV channel model provided by the 3GPP" (TR 36.777)
+  carrier_ghz: 2.0        # [GHz] "f_c = 2 GHz"
+  tx_power_dbm: 23.0      # [dBm] "P_u = 23 dBm"
+  noise_dbm_per_hz: -173.0  # [dBm/Hz] "N_o = -173 dbm/Hz"
+  bandwidth_mode: shared  # "B = 20/N MHz": a total of 20 MHz split equally among the N UAVs
+  bandwidth_total_hz: 2.0e+07  # [Hz] the 20 MHz of "B = 20/N MHz"
+  bandwidth_per_uav_hz: 2.0e+05  # [Hz] per_uav mode only: 20 MHz / 100, the paper's value
+  shadowing: paper        # "the shadow fading standard deviation 8 dB" for every link
+  shadow_sigma_db: 8.0    # [dB] "8 dB"
+  fading: rayleigh        # "g_i(t) is the fading coefficient": not specified; Rayleigh, mean one
+  hermite_nodes: 20       # [-] not in the paper: Gauss-Hermite nodes of the shadowing average,
+                          #     exact to about 1e-12 relative
+  user_nodes: 16          # [-] not in the paper: Gauss-Legendre nodes of the user average,
+                          #     exact to about 1e-12 for the smooth rate
+
+costs:
+  w_e: 1.0                # [-] "w_e = 1"
+  w_f: 1.0                # [-] "w_f = 1"
+  a_e: 0.0                # [W] "a_e = 0"
+  a_m: 1.0                # [kg] "a_m = 1"
+  rate_unit: 1.0e+06      # [bit/s] not in the paper: rates enter the cost in Mbit/s; in bit/s the
+                          #         energy term is about 3e-7 and plays no role (MODEL.md sec. 4)
+  congestion: none        # not in the paper's equations: the literal model, no collision-aware
+                          # coupling (gust and collision are MODEL.md section 5's options)
+  w_c: 1.0                # [-] collision coupling only: Lagrange multiplier of constraint (3)
+  collision_width: 1.25   # [m] collision coupling only: d_s / 2
+  baseline: min_norm      # the baseline is "a flocking algorithm with w_e = 0"; w_e = 0 has a
+                          # continuum of equilibria: the least-norm one (pure wind drift)
+
+time:
+  horizon: 40.0           # [s] not in the paper's text: the figures' time axes reach about 40 s
+
+mfg:
+  gamma: 10.0             # [1/m^2] "our algorithm with gamma = 10" (the headline); the figures
+                          #         also show gamma = 0.1 and 1 (sweep mfg.gamma)
+  beta: 0.5               # [-] "beta = 0.5"
+  dx: 0.5                 # [m] not in the paper ("MATLAB PDE solver"): with WENO5 the pure
+                          #     drift-diffusion std is within 0.1% at T = 40 s
+  dt: 0.05                # [s] not in the paper: CFL |A| dt / dx = 0.3
+  scheme: weno5           # not in the paper: low numerical diffusion; first-order upwinding
+                          # spreads the swarm by numerical diffusion alone (MODEL.md section 7)
+  iteration: anderson     # not in the paper: Anderson acceleration of the HJB-FPK fixed point
+  tolerance: 1.0e-06      # [-] not in the paper: MODEL.md's fixed-point tolerance
+  max_iterations: 300     # [-] not in the paper
+  damping: 0.5            # [-] not in the paper: Picard relaxation, used by iteration: picard
+  anderson_window: 10     # [-] MODEL.md section 7: "a window of about 10"
+  anderson_mixing: 0.1    # [-] MODEL.md section 7: "mixing about 0.1" converged
+  control_tolerance: 1.0e-12  # [-] not in the paper: residual of the Proposition 1 control solve
+  control_max_iterations: 500  # [-] not in the paper
+
+sim:
+  dt: 0.05                # [s] not in the paper: the solver's step
+  replications: 50        # [-] not in the paper: 95% confidence intervals over 50 swarms
+  seed: 1                 # [-] not in the paper: the Philox key; same seed, same data
+  control: table          # the MF policy v*(t, x) of Proposition 1, read from the solved table
+  local_rate: expected    # control: local only: "own location and channel states" with R-bar
+  collision_every: 1      # [steps] not in the paper: the collision fraction at every step
+  collision_engine: fcl   # not in the paper: FCL broadphase, spheres of radius d_s / 2
+  snapshot_every: 0       # [steps] not in the paper: no position snapshots
+
+output:
+  compression: 4          # [-] not in the paper: gzip level 4 of the HDF5 datasets
+  per_replication: true   # not in the paper: keep each replication's series besides mean and CI

@@ -1,0 +1,222 @@
+// validate(): every field's range (from the field table), then the consistency of combinations.
+#include <cmath>
+#include <set>
+#include <sstream>
+
+#include "internal.hpp"
+#include "mfswarm/config/load.hpp"
+
+namespace mfswarm {
+namespace {
+
+using config_detail::range_message;
+
+constexpr double kMinCells = 10;   // fewer cells cannot resolve the initial density
+constexpr double kMaxCells = 1e6;  // memory of the policy table: nt x cells doubles per field
+constexpr double kWhole = 1e-6;    // relative distance from a whole number that still counts
+
+// Numbers in messages that are results of arithmetic (cell and step counts).
+std::string approx(double v) {
+  std::ostringstream os;
+  os.precision(10);
+  os << v;
+  return os.str();
+}
+std::string num(double v) { return shortest(v); }
+
+bool whole(double n) { return std::abs(n - std::round(n)) <= kWhole * std::max(1.0, n); }
+
+// Where the 3GPP channel formulas hold (TR 36.777 Table B-1/B-2).
+struct Validity {
+  const char* model;
+  double altitude_min;  // exclusive [m]
+  double altitude_max;  // inclusive [m]
+  double d2d_max;       // [m]
+};
+Validity validity(ChannelScenario c) {
+  switch (c) {
+    case ChannelScenario::umi_av:
+      return {"3GPP UMi-AV model", 22.5, 300.0, 4000.0};
+  }
+  return {"channel model", 0.0, 0.0, 0.0};
+}
+
+// The largest horizontal UAV-user distance: on the line, a domain end against the far end of the
+// user segment; in the plane, the domain corner farthest from the disc centre plus the radius.
+double max_d2d(const Scenario& s) {
+  const Geometry& g = s.geometry;
+  const Users& u = s.users;
+  const double r = 0.5 * u.extent;
+  const double dx = std::max(std::abs(g.x_min - u.center_x), std::abs(g.x_max - u.center_x));
+  if (g.dims >= 2) {
+    const double dy = std::max(std::abs(g.y_min - u.center_y), std::abs(g.y_max - u.center_y));
+    return std::hypot(dx, dy) + r;
+  }
+  return dx + r;
+}
+
+class Checker {
+ public:
+  explicit Checker(const KeyLocator& where) : where_(where) {}
+
+  // Field ranges, from the table. A key that fails here is left out of the combination checks.
+  void ranges(const Scenario& s) {
+    for (const Field& f : scenario_fields()) {
+      const double v = f.get(s);
+      std::string message;
+      if (f.type == FieldType::enumeration || f.type == FieldType::boolean) {
+        if (!f.range.contains(v)) message = "enumerator index " + shortest(v) + " has no name";
+      } else if (!std::isfinite(v)) {
+        message = "value " + shortest(v) + " is not a finite number";
+      } else if (!f.range.contains(v)) {
+        message = range_message(f, shortest(v));
+      }
+      if (!message.empty()) {
+        bad_.insert(std::string(f.key));
+        fail({f.key}, message);
+      }
+    }
+  }
+
+  // A problem about keys[0], involving the other keys; located at the first key that has a
+  // location. Skipped when one of the keys already failed its range.
+  void fail(std::initializer_list<std::string_view> keys, const std::string& message) {
+    SourceLocation at;
+    for (std::string_view k : keys) {
+      if (keys.size() > 1 && bad_.count(std::string(k))) return;
+      if (at.file.empty() && where_) at = where_(std::string(k));
+    }
+    out.push_back({std::string(*keys.begin()), message, at});
+  }
+
+  // Leaves these keys out of the later combination checks (e.g. an empty domain).
+  void mark_bad(std::initializer_list<std::string_view> keys) {
+    for (std::string_view k : keys) bad_.insert(std::string(k));
+  }
+
+  std::vector<Problem> out;
+
+ private:
+  const KeyLocator& where_;
+  std::set<std::string> bad_;
+};
+
+void check_geometry(const Scenario& s, Checker& c) {
+  const Geometry& g = s.geometry;
+  const bool plane = g.dims >= 2;
+  if (!(g.x_max > g.x_min)) {
+    c.fail({"geometry.x_max", "geometry.x_min"},
+           "value " + num(g.x_max) + " must be > geometry.x_min = " + num(g.x_min) + " [m]");
+    c.mark_bad({"geometry.x_max", "geometry.x_min"});
+  }
+  if (plane && !(g.y_max > g.y_min)) {
+    c.fail({"geometry.y_max", "geometry.y_min"},
+           "value " + num(g.y_max) + " must be > geometry.y_min = " + num(g.y_min) + " [m]");
+    c.mark_bad({"geometry.y_max", "geometry.y_min"});
+  }
+
+  // The users' segment (line) or disc (plane) lies inside the domain.
+  const Users& u = s.users;
+  const double r = 0.5 * u.extent;
+  auto inside = [](double a, double b, double lo, double hi) { return a >= lo && b <= hi; };
+  if (!inside(u.center_x - r, u.center_x + r, g.x_min, g.x_max))
+    c.fail({"users.center_x", "users.extent", "geometry.x_min", "geometry.x_max"},
+           "the user area spans x in [" + num(u.center_x - r) + ", " + num(u.center_x + r) +
+               "] m (users.center_x -/+ users.extent / 2); it must lie inside the domain [" +
+               num(g.x_min) + ", " + num(g.x_max) + "] m");
+  if (plane && !inside(u.center_y - r, u.center_y + r, g.y_min, g.y_max))
+    c.fail({"users.center_y", "users.extent", "geometry.y_min", "geometry.y_max"},
+           "the user area spans y in [" + num(u.center_y - r) + ", " + num(u.center_y + r) +
+               "] m (users.center_y -/+ users.extent / 2); it must lie inside the domain [" +
+               num(g.y_min) + ", " + num(g.y_max) + "] m");
+  if (!(u.height < g.altitude))
+    c.fail({"users.height", "geometry.altitude"},
+           "value " + num(u.height) + " must be below geometry.altitude = " + num(g.altitude) +
+               " [m]");
+
+  const InitialDensity& m = s.initial;
+  if (!(m.mean_x >= g.x_min && m.mean_x <= g.x_max))
+    c.fail({"initial.mean_x", "geometry.x_min", "geometry.x_max"},
+           "value " + num(m.mean_x) + " must lie inside the domain [" + num(g.x_min) + ", " +
+               num(g.x_max) + "] [m]");
+  if (plane && !(m.mean_y >= g.y_min && m.mean_y <= g.y_max))
+    c.fail({"initial.mean_y", "geometry.y_min", "geometry.y_max"},
+           "value " + num(m.mean_y) + " must lie inside the domain [" + num(g.y_min) + ", " +
+               num(g.y_max) + "] [m]");
+}
+
+void check_channel(const Scenario& s, Checker& c) {
+  const Validity v = validity(s.channel.scenario);
+  const double h = s.geometry.altitude;
+  if (!(h > v.altitude_min && h <= v.altitude_max))
+    c.fail({"geometry.altitude", "channel.scenario"},
+           "value " + num(h) + " is outside the " + v.model + "'s range " + num(v.altitude_min) +
+               " < h <= " + num(v.altitude_max) + " [m]");
+  const double d = max_d2d(s);
+  if (!(d <= v.d2d_max))
+    c.fail({"geometry.x_max", "geometry.x_min", "users.center_x", "users.extent"},
+           "the largest horizontal UAV-user distance over the domain and the user area is " +
+               approx(d) + " m; the " + v.model + " holds for d2D <= " + num(v.d2d_max) + " m");
+}
+
+// The grid: dx divides each side into a whole number of cells, and not too few or too many.
+void check_side(Checker& c, double dx, double lo, double hi, const char* side) {
+  const double length = hi - lo;
+  const double n = length / dx;
+  if (!whole(n))
+    c.fail({"mfg.dx", "geometry.x_min", "geometry.x_max"},
+           "value " + num(dx) + " divides the domain length " + num(length) + " m in " + side +
+               " into " + approx(n) + " cells; it must give a whole number of cells [m]");
+  else if (std::round(n) < kMinCells)
+    c.fail({"mfg.dx", "geometry.x_min", "geometry.x_max"},
+           "value " + num(dx) + " gives " + approx(std::round(n)) +
+               " cells over the domain length " + num(length) + " m in " + side + "; at least " +
+               num(kMinCells) + " are needed [m]");
+}
+
+void check_grid(const Scenario& s, Checker& c) {
+  const Geometry& g = s.geometry;
+  const bool plane = g.dims >= 2;
+  if (!(g.x_max > g.x_min) || (plane && !(g.y_max > g.y_min))) return;  // reported above
+  const double dx = s.mfg.dx;
+  check_side(c, dx, g.x_min, g.x_max, "x");
+  if (plane) check_side(c, dx, g.y_min, g.y_max, "y");
+  const double cells =
+      std::round((g.x_max - g.x_min) / dx) * (plane ? std::round((g.y_max - g.y_min) / dx) : 1.0);
+  if (cells > kMaxCells)
+    c.fail({"mfg.dx", "geometry.x_min", "geometry.x_max"},
+           "value " + num(dx) + " gives " + approx(cells) + " cells; at most " + approx(kMaxCells) +
+               " are allowed [m]");
+}
+
+// A time step fits a whole number of times into the horizon.
+void check_step(const Scenario& s, Checker& c, std::string_view key, double dt) {
+  const double n = s.horizon / dt;
+  if (!(dt <= s.horizon))
+    c.fail({key, "time.horizon"},
+           "value " + num(dt) + " is longer than time.horizon = " + num(s.horizon) + " [s]");
+  else if (!whole(n))
+    c.fail({key, "time.horizon"}, "value " + num(dt) + " gives time.horizon / dt = " + approx(n) +
+                                      " steps; it must be a whole number of steps [s]");
+}
+
+}  // namespace
+
+std::vector<Problem> validate(const Scenario& s, const KeyLocator& where) {
+  Checker c(where);
+  c.ranges(s);
+  check_geometry(s, c);
+  check_channel(s, c);
+  check_grid(s, c);
+  check_step(s, c, "mfg.dt", s.mfg.dt);
+  check_step(s, c, "sim.dt", s.sim.dt);
+  if (s.costs.w_e == 0.0 && s.costs.w_f == 0.0)
+    c.fail({"costs.w_f", "costs.w_e"},
+           "costs.w_e and costs.w_f are both 0: no cost term fixes the control (the denominator "
+           "of Proposition 1 vanishes)");
+  return std::move(c.out);
+}
+
+std::vector<Problem> validate(const Scenario& s) { return validate(s, KeyLocator{}); }
+
+}  // namespace mfswarm

@@ -1,0 +1,96 @@
+// `mfswarm config` end to end, and the top-level flags: --help, --version, a bad flag.
+#include <gtest/gtest.h>
+
+#include <string>
+
+#include "mfswarm/config/fields.hpp"
+#include "mfswarm/config/load.hpp"
+#include "support/test_support.hpp"
+
+namespace mfswarm {
+namespace {
+
+using test::run_mfswarm;
+
+std::string config(const std::string& name) {
+  return (test::source_dir() / "configs" / name).string();
+}
+
+bool contains(const std::string& text, const std::string& part) {
+  return text.find(part) != std::string::npos;
+}
+
+TEST(CliConfig, PrintsYamlThatLoadsBackToTheSameScenario) {
+  const auto r = run_mfswarm({"config", "--config", config("quick.yaml"), "--set", "mfg.gamma=1",
+                              "--set", "channel.shadowing=3gpp", "--seed", "42"});
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_TRUE(r.err.empty()) << r.err;
+  Scenario expected = load_scenario_file(config("quick.yaml"));
+  expected.mfg.gamma = 1.0;
+  expected.channel.shadowing = ShadowingModel::tgpp;
+  expected.sim.seed = 42;
+  const Scenario back = load_scenario_string(r.out, "stdout");
+  for (const std::string& key : differing_keys(back, expected)) ADD_FAILURE() << key;
+  EXPECT_EQ(r.out, dump_yaml(expected));
+}
+
+TEST(CliConfig, WithoutConfigPrintsThePaperDefaults) {
+  const auto r = run_mfswarm({"config"});
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_EQ(r.out, dump_yaml(paper_defaults()));
+}
+
+TEST(CliConfig, BadConfigExitsWithTwoAndEveryMessage) {
+  test::TempDir dir;
+  const std::string path = (dir / "bad.yaml").string();
+  test::write_file(path, "mfg:\n  gama: 1\n  beta: 0.9\nsim:\n  replications: many\n");
+  const auto r = run_mfswarm({"config", "--config", path});
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_TRUE(r.out.empty()) << r.out;
+  EXPECT_TRUE(
+      contains(r.err, "error: " + path + ":2:3: mfg.gama: unknown key; did you mean mfg.gamma?"))
+      << r.err;
+  EXPECT_TRUE(contains(r.err, path + ":5:17: sim.replications: expected an integer, got 'many'"))
+      << r.err;
+  EXPECT_TRUE(
+      contains(r.err, path + ":3:9: mfg.beta: value 0.9 is out of range; allowed: (0, 0.5]"))
+      << r.err;
+  EXPECT_TRUE(contains(r.err, "3 problem(s)")) << r.err;
+}
+
+TEST(CliConfig, BadSetExitsWithTwo) {
+  const auto r = run_mfswarm({"config", "--set", "mfg.gamma=abc"});
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_TRUE(contains(r.err, "--set: mfg.gamma: expected a number [1/m^2], got 'abc'")) << r.err;
+}
+
+TEST(CliConfig, MissingFileExitsWithTwo) {
+  const auto r = run_mfswarm({"config", "--config", "/nonexistent/paper.yaml"});
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_TRUE(contains(r.err, "/nonexistent/paper.yaml")) << r.err;
+  EXPECT_TRUE(r.out.empty());
+}
+
+TEST(CliConfig, BadFlagExitsWithTwo) {
+  const auto r = run_mfswarm({"config", "--no-such-flag"});
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_TRUE(contains(r.err, "--no-such-flag")) << r.err;
+  EXPECT_EQ(run_mfswarm({"--no-such-flag"}).exit_code, 2);
+  EXPECT_EQ(run_mfswarm({}).exit_code, 2);  // a subcommand is required
+}
+
+TEST(CliConfig, HelpShowsAnExampleAndVersionPrints) {
+  const auto help = run_mfswarm({"config", "--help"});
+  EXPECT_EQ(help.exit_code, 0);
+  EXPECT_TRUE(contains(help.out, "mfswarm config --config configs/paper.yaml")) << help.out;
+  EXPECT_TRUE(contains(help.out, "--set")) << help.out;
+  const auto top = run_mfswarm({"--help"});
+  EXPECT_EQ(top.exit_code, 0);
+  EXPECT_TRUE(contains(top.out, "config")) << top.out;
+  const auto version = run_mfswarm({"--version"});
+  EXPECT_EQ(version.exit_code, 0);
+  EXPECT_TRUE(contains(version.out, "mfswarm ")) << version.out;
+}
+
+}  // namespace
+}  // namespace mfswarm

@@ -1,0 +1,240 @@
+// Loading YAML: values override the defaults, and each class of error is reported with its exact
+// message and 1-based position, all problems of one input together.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <string>
+#include <vector>
+
+#include "mfswarm/config/fields.hpp"
+#include "mfswarm/config/load.hpp"
+#include "support/test_support.hpp"
+
+namespace mfswarm {
+namespace {
+
+// The problems of loading `yaml` (named "t.yaml"); fails the test when it loads.
+std::vector<Problem> problems_of(const std::string& yaml,
+                                 const std::vector<std::string>& overrides = {}) {
+  try {
+    load_scenario_string(yaml, "t.yaml", overrides);
+  } catch (const InputError& e) {
+    return e.problems();
+  }
+  ADD_FAILURE() << "loaded without error:\n" << yaml;
+  return {};
+}
+
+std::string only(const std::vector<Problem>& p) {
+  EXPECT_EQ(p.size(), 1u);
+  return p.empty() ? "" : p.front().str();
+}
+
+TEST(ConfigLoad, KeysOverrideDefaultsAndTheRestStays) {
+  const Scenario s = load_scenario_string(
+      "mfg:\n  gamma: 0.1\nchannel:\n  shadowing: 3gpp\n  hermite_nodes: 12\nsim:\n  seed: "
+      "4294967295\n  control: local\noutput:\n  per_replication: false\n",
+      "t.yaml");
+  EXPECT_EQ(s.mfg.gamma, 0.1);
+  EXPECT_EQ(s.channel.shadowing, ShadowingModel::tgpp);
+  EXPECT_EQ(s.channel.hermite_nodes, 12);
+  EXPECT_EQ(s.sim.seed, 4294967295u);
+  EXPECT_EQ(s.sim.control, ControlMode::local);
+  EXPECT_FALSE(s.output.per_replication);
+  Scenario expected = paper_defaults();
+  expected.mfg.gamma = 0.1;
+  expected.channel.shadowing = ShadowingModel::tgpp;
+  expected.channel.hermite_nodes = 12;
+  expected.sim.seed = 4294967295u;
+  expected.sim.control = ControlMode::local;
+  expected.output.per_replication = false;
+  EXPECT_TRUE(differing_keys(s, expected).empty());
+}
+
+TEST(ConfigLoad, EmptyTextAndEmptySectionsGiveTheDefaults) {
+  EXPECT_TRUE(differing_keys(load_scenario_string("", "t.yaml"), paper_defaults()).empty());
+  EXPECT_TRUE(
+      differing_keys(load_scenario_string("# only a comment\nmfg:\n", "t.yaml"), paper_defaults())
+          .empty());
+}
+
+TEST(ConfigLoad, NumbersInEveryYamlSpelling) {
+  const Scenario s =
+      load_scenario_string("mfg:\n  gamma: +1.5e1\n  beta: .25\ngeometry:\n  x_min: -0\n", "t");
+  EXPECT_EQ(s.mfg.gamma, 15.0);
+  EXPECT_EQ(s.mfg.beta, 0.25);
+  EXPECT_TRUE(std::signbit(s.geometry.x_min));  // -0 is kept as written
+}
+
+TEST(ConfigLoad, UnknownKeySuggestsTheClosest) {
+  EXPECT_EQ(only(problems_of("mfg:\n  gama: 1\n")),
+            "t.yaml:2:3: mfg.gama: unknown key; did you mean mfg.gamma?");
+  // The right name in the wrong section.
+  EXPECT_EQ(only(problems_of("geometry:\n  gamma: 1\n")),
+            "t.yaml:2:3: geometry.gamma: unknown key; did you mean mfg.gamma?");
+  EXPECT_EQ(only(problems_of("mgf:\n  gamma: 1\n")),
+            "t.yaml:1:1: mgf: unknown section; did you mean mfg?");
+  EXPECT_EQ(only(problems_of("time:\n  zzzzzz: 1\n")),
+            "t.yaml:2:3: time.zzzzzz: unknown key; the keys of section time are horizon");
+  EXPECT_EQ(
+      only(problems_of("mfg.gamma: 1\n")),
+      "t.yaml:1:1: mfg.gamma: keys are nested by section: write 'mfg:' and under it 'gamma:'");
+}
+
+TEST(ConfigLoad, DuplicateKeyNamesBothLines) {
+  EXPECT_EQ(only(problems_of("mfg:\n  gamma: 1\n  beta: 0.5\n  gamma: 2\n")),
+            "t.yaml:4:3: mfg.gamma: duplicate key (first at line 2, column 3; again at line 4, "
+            "column 3)");
+  // A repeated section, and a duplicate inside a flow map.
+  EXPECT_EQ(
+      only(problems_of("mfg:\n  gamma: 1\nsim:\n  seed: 2\nmfg:\n  beta: 0.5\n")),
+      "t.yaml:5:1: mfg: duplicate key (first at line 1, column 1; again at line 5, column 1)");
+  EXPECT_EQ(only(problems_of("sim: {seed: 1, seed: 2}\n")),
+            "t.yaml:1:16: sim.seed: duplicate key (first at line 1, column 7; again at line 1, "
+            "column 16)");
+}
+
+TEST(ConfigLoad, WrongTypes) {
+  EXPECT_EQ(only(problems_of("mfg:\n  gamma: abc\n")),
+            "t.yaml:2:10: mfg.gamma: expected a number [1/m^2], got 'abc'");
+  EXPECT_EQ(only(problems_of("mfg:\n  gamma: \"10\"\n")),
+            "t.yaml:2:10: mfg.gamma: expected a number [1/m^2], got the quoted string '10'");
+  EXPECT_EQ(only(problems_of("mfg:\n  gamma: !!str 10\n")),
+            "t.yaml:2:10: mfg.gamma: expected a number [1/m^2], got the quoted string '10'");
+  EXPECT_EQ(only(problems_of("geometry:\n  num_uavs: 2.5\n")),
+            "t.yaml:2:13: geometry.num_uavs: expected an integer, got '2.5'");
+  EXPECT_EQ(only(problems_of("geometry:\n  num_uavs: 1e2\n")),
+            "t.yaml:2:13: geometry.num_uavs: expected an integer, got '1e2'");
+  EXPECT_EQ(only(problems_of("mfg:\n  gamma: {a: 1}\n")),
+            "t.yaml:2:10: mfg.gamma: expected a number [1/m^2], got a map");
+  EXPECT_EQ(only(problems_of("mfg:\n  gamma: [1, 2]\n")),
+            "t.yaml:2:10: mfg.gamma: expected a number [1/m^2], got a sequence");
+  EXPECT_EQ(only(problems_of("mfg:\n  gamma:\n")),
+            "t.yaml:2:3: mfg.gamma: expected a number [1/m^2], got nothing (null)");
+  EXPECT_EQ(only(problems_of("output:\n  per_replication: yes\n")),
+            "t.yaml:2:20: output.per_replication: expected true or false, got 'yes'");
+  EXPECT_EQ(only(problems_of("sim:\n  control: tabel\n")),
+            "t.yaml:2:12: sim.control: expected one of table, local, none; got 'tabel'; did you "
+            "mean table?");
+  EXPECT_EQ(only(problems_of("channel:\n  shadowing: tgpp\n")),
+            "t.yaml:2:14: channel.shadowing: expected one of paper, 3gpp; got 'tgpp'; did you "
+            "mean 3gpp?");
+  EXPECT_EQ(only(problems_of("mfg: 3\n")),
+            "t.yaml:1:6: mfg: expected a map of keys under section mfg, got '3'");
+  EXPECT_EQ(only(problems_of("- 1\n- 2\n")),
+            "t.yaml:1:1: the top level must be a map of sections (geometry, users, initial, wind, "
+            "channel, costs, time, mfg, sim, output)");
+}
+
+TEST(ConfigLoad, NonFiniteAndOutOfRange) {
+  EXPECT_EQ(only(problems_of("mfg:\n  gamma: .inf\n")),
+            "t.yaml:2:10: mfg.gamma: value .inf is not a finite number");
+  EXPECT_EQ(only(problems_of("mfg:\n  gamma: .nan\n")),
+            "t.yaml:2:10: mfg.gamma: value .nan is not a finite number");
+  EXPECT_EQ(only(problems_of("mfg:\n  gamma: 1e999\n")),
+            "t.yaml:2:10: mfg.gamma: value 1e999 is not a finite number");
+  EXPECT_EQ(only(problems_of("mfg:\n  beta: 0.7\n")),
+            "t.yaml:2:9: mfg.beta: value 0.7 is out of range; allowed: (0, 0.5]");
+  EXPECT_EQ(only(problems_of("mfg:\n  beta: 0\n")),
+            "t.yaml:2:9: mfg.beta: value 0 is out of range; allowed: (0, 0.5]");
+  EXPECT_EQ(only(problems_of("geometry:\n  safety_distance: -1\n")),
+            "t.yaml:2:20: geometry.safety_distance: value -1 is out of range; allowed: > 0 [m]");
+  EXPECT_EQ(only(problems_of("geometry:\n  num_uavs: 1\n")),
+            "t.yaml:2:13: geometry.num_uavs: value 1 is out of range; allowed: 2..10000000");
+  EXPECT_EQ(only(problems_of("sim:\n  seed: -1\n")),
+            "t.yaml:2:9: sim.seed: value -1 is out of range; allowed: 0..4294967295");
+  EXPECT_EQ(only(problems_of("sim:\n  replications: 99999999999999999999999\n")),
+            "t.yaml:2:17: sim.replications: value 99999999999999999999999 is out of range; "
+            "allowed: 1..1000000");
+  EXPECT_EQ(only(problems_of("mfg:\n  anderson_window: 0\n")),
+            "t.yaml:2:20: mfg.anderson_window: value 0 is out of range; allowed: 1..1000");
+  EXPECT_EQ(only(problems_of("sim:\n  collision_every: 0\n")),
+            "t.yaml:2:20: sim.collision_every: value 0 is out of range; allowed: 1..2147483647 "
+            "[steps]");
+}
+
+TEST(ConfigLoad, InconsistentCombinations) {
+  EXPECT_EQ(only(problems_of("geometry:\n  x_min: 300\n  x_max: 0\n")),
+            "t.yaml:3:10: geometry.x_max: value 0 must be > geometry.x_min = 300 [m]");
+  EXPECT_EQ(only(problems_of("users:\n  center_x: 280\n")),
+            "t.yaml:2:13: users.center_x: the user area spans x in [250, 310] m (users.center_x "
+            "-/+ users.extent / 2); it must lie inside the domain [0, 300] m");
+  EXPECT_EQ(only(problems_of("initial:\n  mean_x: 301\n")),
+            "t.yaml:2:11: initial.mean_x: value 301 must lie inside the domain [0, 300] [m]");
+  EXPECT_EQ(only(problems_of("geometry:\n  altitude: 20\n")),
+            "t.yaml:2:13: geometry.altitude: value 20 is outside the 3GPP UMi-AV model's range "
+            "22.5 < h <= 300 [m]");
+  EXPECT_EQ(only(problems_of("geometry:\n  x_min: -4000\n")),
+            "t.yaml:2:10: geometry.x_max: the largest horizontal UAV-user distance over the domain "
+            "and the user area is 4180 m; the 3GPP UMi-AV model holds for d2D <= 4000 m");
+  EXPECT_EQ(only(problems_of("mfg:\n  dx: 0.7\n")),
+            "t.yaml:2:7: mfg.dx: value 0.7 divides the domain length 300 m in x into 428.5714286 "
+            "cells; it must give a whole number of cells [m]");
+  EXPECT_EQ(
+      only(problems_of("mfg:\n  dx: 50\n")),
+      "t.yaml:2:7: mfg.dx: value 50 gives 6 cells over the domain length 300 m in x; at least "
+      "10 are needed [m]");
+  EXPECT_EQ(
+      only(problems_of("mfg:\n  dx: 0.0001\n")),
+      "t.yaml:2:7: mfg.dx: value 0.0001 gives 3000000 cells; at most 1000000 are allowed [m]");
+  EXPECT_EQ(only(problems_of("mfg:\n  dt: 50\n")),
+            "t.yaml:2:7: mfg.dt: value 50 is longer than time.horizon = 40 [s]");
+  EXPECT_EQ(only(problems_of("sim:\n  dt: 0.03\n")),
+            "t.yaml:2:7: sim.dt: value 0.03 gives time.horizon / dt = 1333.333333 steps; it must "
+            "be a whole number of steps [s]");
+  // Located at the key that was given, even when it is not the problem's first key.
+  EXPECT_EQ(only(problems_of("costs:\n  w_e: 0\n  w_f: 0\n")),
+            "t.yaml:3:8: costs.w_f: costs.w_e and costs.w_f are both 0: no cost term fixes the "
+            "control (the denominator of Proposition 1 vanishes)");
+  EXPECT_EQ(only(problems_of("time:\n  horizon: 10\nusers:\n  height: 400\n")),
+            "t.yaml:4:11: users.height: value 400 must be below geometry.altitude = 300 [m]");
+}
+
+TEST(ConfigLoad, SyntaxErrorHasItsPosition) {
+  EXPECT_EQ(only(problems_of("mfg:\n  gamma: [1, 2\nsim:\n  seed: 1\n")),
+            "t.yaml:3:4: YAML syntax error: end of sequence flow not found");
+  EXPECT_EQ(only(problems_of("mfg:\n  gamma: 1\n---\nsim:\n  seed: 1\n")),
+            "t.yaml:3:1: a config holds one YAML document; a second one starts here");
+}
+
+TEST(ConfigLoad, AllProblemsAreReportedTogether) {
+  const std::vector<Problem> p =
+      problems_of("mfg:\n  gama: 1\n  beta: 0.9\nsim:\n  replications: many\n");
+  ASSERT_EQ(p.size(), 3u);
+  EXPECT_EQ(p[0].key, "mfg.gama");
+  EXPECT_EQ(p[0].where.line, 2);
+  EXPECT_EQ(p[1].key, "sim.replications");
+  EXPECT_EQ(p[1].where.line, 5);
+  EXPECT_EQ(p[2].key, "mfg.beta");
+  EXPECT_EQ(p[2].where.line, 3);
+  EXPECT_EQ(p[2].where.column, 9);
+}
+
+TEST(ConfigLoad, RefusedValueIsNotValidatedAgain) {
+  // num_uavs: 2.5 is refused as a type error; the default stands in, and no range or
+  // combination problem is added on top.
+  EXPECT_EQ(problems_of("geometry:\n  num_uavs: 2.5\n  x_max: abc\n").size(), 2u);
+}
+
+TEST(ConfigLoad, MissingFileIsReportedClearly) {
+  try {
+    load_scenario_file("/nonexistent/dir/x.yaml");
+    FAIL() << "loaded a missing file";
+  } catch (const InputError& e) {
+    ASSERT_EQ(e.problems().size(), 1u);
+    EXPECT_EQ(e.problems()[0].str(),
+              "/nonexistent/dir/x.yaml: cannot open config file '/nonexistent/dir/x.yaml': No such "
+              "file or directory; give an existing YAML file to --config");
+  }
+}
+
+TEST(ConfigLoad, FileAndOverridesTogether) {
+  test::TempDir dir;
+  test::write_file(dir / "s.yaml", "mfg:\n  gamma: 1\n");
+  const Scenario s = load_scenario_file((dir / "s.yaml").string(), {"sim.replications=3"});
+  EXPECT_EQ(s.mfg.gamma, 1.0);
+  EXPECT_EQ(s.sim.replications, 3);
+}
+
+}  // namespace
+}  // namespace mfswarm
