@@ -1,0 +1,38 @@
+#pragma once
+// policy.h5: the PolicyTable on its (t, x[, y]) grid, readable without the C++ code.
+//
+// Layout of a policy group (the root of a policy file, or `policy` in a run file):
+//   attributes  dims, status, iterations, config (YAML), a_m [kg], w_e [-], rate_unit [bit/s]
+//   time (nt) [s], x (nx) [m], y (ny) [m, plane only]      dimension scales
+//   velocity, grad_psi, flock_q   (nt, nx) line; (nt, nx, ny, 2) plane, components (x, y) last
+//   flock_s, density, value       (nt, nx[, ny])
+//   expected_rate (nx[, ny]) [bit/s];  collision_fraction (nt) [1]
+//   solver/residual_density, solver/residual_velocity (iterations) [1];
+//   solver attributes initial_guess, seconds, status, iterations
+//   profile/ phase, seconds, calls (write_profile)
+// Every dataset has a `units` attribute. A policy file adds the root provenance (kind "policy").
+#include <string>
+
+#include "mfswarm/io/h5.hpp"
+#include "mfswarm/io/provenance.hpp"
+#include "mfswarm/policy/policy_table.hpp"
+
+namespace mfswarm::io {
+
+// Writes `table` into group `g` (which should be empty). Throws h5::WriteError.
+void write_policy(const h5::Group& g, const PolicyTable& table, int compression = 0);
+
+// Reads a policy from group `g` and validates shapes, axes and finiteness (check()). Throws
+// InputError naming the file, the dataset and what to do.
+PolicyTable read_policy(const h5::Group& g);
+
+// Atomically writes a policy file: provenance (kind "policy"; config from table.config_yaml) and
+// the policy at the root. `provenance.config_yaml` is ignored: the table carries its own config.
+void save_policy_file(const std::string& path, const PolicyTable& table,
+                      const Provenance& provenance, int compression = 0);
+
+// Reads the policy of a policy file, or of a run file that embeds one in group `policy`.
+// Throws InputError for a missing, non-HDF5, truncated, corrupt or incomplete file.
+PolicyTable load_policy_file(const std::string& path);
+
+}  // namespace mfswarm::io

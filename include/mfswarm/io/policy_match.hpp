@@ -1,0 +1,26 @@
+#pragma once
+// Does a policy fit a scenario? A policy is solved for one scenario; the simulator may change only
+// what the table does not depend on. Comparison is key by key on canonical YAML dumps
+// (config/load.hpp dump_yaml), flattened to "section.field" keys.
+#include <string>
+#include <vector>
+
+namespace mfswarm::io {
+
+struct KeyDifference {
+  std::string key;            // e.g. "mfg.gamma"
+  std::string policy_value;   // as in the policy's config; "(absent)" when missing
+  std::string current_value;  // as in the current config; "(absent)" when missing
+};
+
+// True for the keys the policy table depends on: geometry (except num_uavs), users, initial,
+// wind, channel (except the bandwidth keys), costs, mfg and time.horizon. sim.* and output.* may
+// differ between solving and simulating.
+bool affects_policy(const std::string& key);
+
+// The keys that affect the policy and differ between the two YAML texts, in the order of
+// `policy_yaml` (then keys only in `current_yaml`). Throws InputError when a text is not YAML.
+std::vector<KeyDifference> policy_key_differences(const std::string& policy_yaml,
+                                                  const std::string& current_yaml);
+
+}  // namespace mfswarm::io

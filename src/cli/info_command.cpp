@@ -1,0 +1,192 @@
+// `mfswarm info FILE`: what an mfswarm output file holds, in a few lines.
+#include <yaml-cpp/yaml.h>
+
+#include <algorithm>
+#include <cstdio>
+#include <iostream>
+#include <memory>
+
+#include "cli/common.hpp"
+#include "mfswarm/core/error.hpp"
+#include "mfswarm/io/h5.hpp"
+#include "mfswarm/io/provenance.hpp"
+
+namespace mfswarm::cli {
+namespace {
+
+std::string fmt(const char* format, double v) {
+  char buf[64];
+  std::snprintf(buf, sizeof buf, format, v);
+  return buf;
+}
+
+// A short printable form of an attribute: numbers, and strings of one short line.
+std::string attribute_text(const h5::Node& n, const std::string& name) {
+  switch (n.attribute_kind(name)) {
+    case h5::Kind::integer:
+      return std::to_string(n.get_int(name));
+    case h5::Kind::floating:
+      return fmt("%.6g", n.get_double(name));
+    case h5::Kind::string: {
+      const std::string s = n.get_string(name);
+      return s.find('\n') == std::string::npos && s.size() <= 80
+                 ? s
+                 : "(" + std::to_string(s.size()) + " characters)";
+    }
+    case h5::Kind::other:
+      break;
+  }
+  return "(unprintable)";
+}
+
+// "N = 100, gamma = 10 1/m^2, ..." from the effective config text.
+std::string scenario_line(const std::string& yaml) {
+  try {
+    const YAML::Node c = YAML::Load(yaml);
+    auto get = [&](const char* section, const char* key) {
+      const YAML::Node v = c[section][key];
+      return v && v.IsScalar() ? v.Scalar() : std::string("?");
+    };
+    return "N = " + get("geometry", "num_uavs") + ", gamma = " + get("mfg", "gamma") +
+           " 1/m^2, congestion = " + get("costs", "congestion") + ", w_e = " + get("costs", "w_e") +
+           ", horizon = " + get("time", "horizon") + " s";
+  } catch (const YAML::Exception& e) {
+    return std::string("(config attribute is not readable YAML: ") + e.what() + ")";
+  }
+}
+
+double last_value(const h5::Group& g, const std::string& name) {
+  if (!g.has_dataset(name)) return 0.0;
+  const std::vector<double> v = g.open_dataset(name).read_double();
+  return v.empty() ? 0.0 : v.back();
+}
+
+void print_policy(const h5::Group& g, std::ostream& out) {
+  const h5::Dataset v = g.open_dataset("density");
+  std::string grid;
+  for (hsize_t n : v.shape()) grid += (grid.empty() ? "" : " x ") + std::to_string(n);
+  const char* axes = v.shape().size() == 3 ? "t x x x y" : "t x x";
+  std::string residuals;
+  double seconds = 0.0;
+  if (g.has_group("solver")) {
+    const h5::Group s = g.open_group("solver");
+    residuals = ", residuals m " + fmt("%.2e", last_value(s, "residual_density")) + " v " +
+                fmt("%.2e", last_value(s, "residual_velocity"));
+    if (s.has_attribute("seconds")) seconds = s.get_double("seconds");
+  }
+  out << "policy:    " << g.get_string("status") << ", " << g.get_int("iterations") << " iterations"
+      << residuals << ", grid " << grid << " (" << axes << "), " << fmt("%.3g", seconds) << " s\n";
+}
+
+void print_run(const h5::Group& g, std::ostream& out) {
+  const std::int64_t reps = g.get_int("replications");
+  out << "run:       " << reps << " replications of " << g.get_int("num_uavs") << " UAVs, seed "
+      << g.get_int("seed") << ", " << fmt("%.3g", g.get_double("seconds")) << " s\n";
+  if (!g.has_group("summaries")) return;
+  const h5::Group all = g.open_group("summaries");
+  for (const std::string& name : all.children()) {
+    const h5::Dataset d = all.open_dataset(name);
+    char buf[256];
+    if (d.get_int("defined") == 0)
+      std::snprintf(buf, sizeof buf, "  %-32s undefined in all %lld replications", name.c_str(),
+                    static_cast<long long>(reps));
+    else
+      std::snprintf(buf, sizeof buf, "  %-32s %.6g +- %.2g %s (%lld of %lld replications)",
+                    name.c_str(), d.get_double("mean"), d.get_double("ci95"),
+                    d.get_string("units").c_str(), static_cast<long long>(d.get_int("defined")),
+                    static_cast<long long>(reps));
+    out << buf << '\n';
+  }
+}
+
+// "a=1 b=2" from the newline- or space-separated overrides of a sweep point.
+std::string one_line(std::string s) {
+  for (char& c : s)
+    if (c == '\n') c = ' ';
+  while (!s.empty() && s.back() == ' ') s.pop_back();
+  return s;
+}
+
+// "name=mean" for every run summary of a sweep point.
+std::string point_summaries(const h5::Group& p) {
+  if (!p.has_group("run/summaries")) return "";
+  const h5::Group all = p.open_group("run/summaries");
+  std::string out;
+  for (const std::string& name : all.children())
+    out += "  " + name + "=" + fmt("%.4g", all.open_dataset(name).get_double("mean"));
+  return out;
+}
+
+void print_sweep(const h5::File& f, std::ostream& out) {
+  const std::string key = f.has_attribute("sweep_key") ? f.get_string("sweep_key") : "?";
+  if (!f.has_group("points")) {
+    out << "sweep:     key " << key << ", no points yet\n";
+    return;
+  }
+  const h5::Group points = f.open_group("points");
+  struct Line {
+    std::string name, state, what;
+  };
+  std::vector<Line> lines;
+  std::size_t width = 0;
+  int complete = 0;
+  for (const std::string& name : points.children()) {
+    if (!points.has_group(name)) continue;
+    const h5::Group p = points.open_group(name);
+    const bool done = p.has_attribute("complete") &&
+                      p.attribute_kind("complete") == h5::Kind::integer &&
+                      p.get_int("complete") == 1;
+    complete += done;
+    std::string what;
+    if (p.has_attribute("overrides"))
+      what = one_line(p.get_string("overrides"));
+    else
+      for (const std::string& a : p.attribute_names())
+        if (a != "complete" && a != "config") what += a + "=" + attribute_text(p, a) + " ";
+    lines.push_back({name, done ? "complete" : "partial", what + (done ? point_summaries(p) : "")});
+    width = std::max(width, name.size());
+  }
+  out << "sweep:     key " << key << ", " << lines.size() << " points (" << complete
+      << " complete)\n";
+  for (const Line& l : lines)
+    out << "  " << l.name << std::string(width - l.name.size() + 2, ' ') << l.state
+        << std::string(10 - l.state.size(), ' ') << l.what << '\n';
+}
+
+int run_info(const std::string& path) {
+  const h5::File f = h5::File::open_read(path);
+  const std::string kind = io::read_kind(f);
+  const bool embedded = kind == "run" && f.has_group("policy");
+  std::ostream& out = std::cout;
+  out << "file:      " << path << '\n';
+  out << "kind:      " << (embedded ? "run+policy" : kind) << '\n';
+  out << "software:  " << f.get_string("software") << ' '
+      << (f.has_attribute("version") ? f.get_string("version") : "?") << ", created "
+      << (f.has_attribute("created") ? f.get_string("created") : "?") << '\n';
+  if (f.has_attribute("config"))
+    out << "scenario:  " << scenario_line(f.get_string("config")) << '\n';
+  if (kind == "policy") print_policy(f, out);
+  if (embedded) print_policy(f.open_group("policy"), out);
+  if (kind == "run") print_run(f, out);
+  if (kind == "sweep") print_sweep(f, out);
+  if (kind != "policy" && kind != "run" && kind != "sweep")
+    throw InputError("/",
+                     "has an unknown kind '" + kind +
+                         "'; this mfswarm reads policy, run and "
+                         "sweep files",
+                     SourceLocation{path, 0, 0});
+  return kOk;
+}
+
+}  // namespace
+
+void register_info(CLI::App& app, int& exit_code) {
+  auto path = std::make_shared<std::string>();
+  CLI::App* cmd =
+      app.add_subcommand("info", "Summarise an mfswarm output file (policy, run, sweep)");
+  cmd->add_option("file", *path, "HDF5 file written by mfswarm")->required();
+  cmd->footer("Example:\n  mfswarm info run.h5");
+  cmd->callback([path, &exit_code] { exit_code = run_info(*path); });
+}
+
+}  // namespace mfswarm::cli

@@ -1,0 +1,127 @@
+// `mfswarm simulate`: config + policy.h5 -> Monte Carlo swarm -> run.h5.
+#include <csignal>
+#include <cstdio>
+#include <iostream>
+#include <memory>
+#include <optional>
+
+#include "cli/common.hpp"
+#include "cli/interrupt.hpp"
+#include "cli/progress.hpp"
+#include "mfswarm/config/load.hpp"
+#include "mfswarm/core/error.hpp"
+#include "mfswarm/io/policy_file.hpp"
+#include "mfswarm/io/policy_match.hpp"
+#include "mfswarm/io/run_file.hpp"
+#include "mfswarm/sim/simulate.hpp"
+
+namespace mfswarm::cli {
+namespace {
+
+struct SimulateOptions {
+  CommonOptions common;
+  std::string policy;  // --policy FILE
+};
+
+// Refuses a policy solved for another scenario, naming every differing key with both values.
+void check_policy_fits(const PolicyTable& policy, const Scenario& s, const SimulateOptions& o) {
+  const SourceLocation policy_file{o.policy, 0, 0};
+  if (policy.config_yaml.empty())
+    throw InputError("--policy",
+                     "'" + o.policy +
+                         "' has no config attribute, so it cannot be "
+                         "checked against the scenario; solve again with mfswarm solve",
+                     policy_file);
+  const Scenario solved = load_scenario_string(policy.config_yaml, o.policy + " (config)");
+  const std::vector<io::KeyDifference> diffs =
+      io::policy_key_differences(dump_yaml(solved), dump_yaml(s));
+  if (diffs.empty()) return;
+  const SourceLocation config{o.common.config.empty() ? "defaults and --set" : o.common.config, 0,
+                              0};
+  std::vector<Problem> problems;
+  for (const io::KeyDifference& d : diffs)
+    problems.push_back({d.key,
+                        "the policy '" + o.policy + "' was solved with " + d.policy_value +
+                            ", the scenario has " + d.current_value +
+                            "; solve again for this scenario, or simulate with the policy's config "
+                            "(mfswarm info " +
+                            o.policy + " shows it)",
+                        config});
+  throw InputError(std::move(problems));
+}
+
+std::string format_summary(const Summary& m, int replications) {
+  char buf[256];
+  if (m.defined == 0) {
+    std::snprintf(buf, sizeof buf, "  %-32s undefined in all %d replications", m.name.c_str(),
+                  replications);
+    return buf;
+  }
+  std::snprintf(buf, sizeof buf, "  %-32s %.6g +- %.2g %s (%d of %d replications)", m.name.c_str(),
+                m.mean, m.ci95, m.units.c_str(), m.defined, replications);
+  return buf;
+}
+
+int run_simulate(const SimulateOptions& o) {
+  // Every input is checked before any work: scenario, output path, policy and its fit.
+  const Scenario s = load_scenario(o.common);
+  check_writable(o.common.output, "-o");
+  std::optional<PolicyTable> policy;
+  if (o.policy.empty()) {
+    if (s.sim.control != ControlMode::none)
+      throw InputError("--policy",
+                       "is required unless sim.control = none; write one with "
+                       "`mfswarm solve`, or add --set sim.control=none");
+  } else {
+    policy = io::load_policy_file(o.policy);
+    check_policy_fits(*policy, s, o);
+  }
+
+  Progress progress(show_progress(o.common), "simulate");
+  SimOptions so;
+  so.threads = thread_count(o.common);
+  so.progress = [&](int done, int total) { progress.bar(done, total); };
+  RunResult run;
+  {
+    const SigintGuard guard;  // Ctrl-C sets interrupt_flag(); the simulator stops early
+    so.stop = &interrupt_flag();
+    run = simulate(s, policy ? &*policy : nullptr, so);
+  }
+  progress.finish();
+  if (interrupt_flag().load()) {
+    std::cerr << "simulate: interrupted; nothing was written\n";
+    return kInterrupted;
+  }
+
+  io::save_run_file(o.common.output, run, {dump_yaml(s), "mfswarm simulate"}, nullptr,
+                    {s.output.compression, s.output.per_replication});
+  if (!o.common.quiet) {
+    char head[160];
+    std::snprintf(head, sizeof head, "simulate: %d replications of %d UAVs over %g s in %.2f s",
+                  run.replications, run.num_uavs, s.horizon, run.seconds);
+    std::cout << head << " -> " << o.common.output << '\n';
+    for (const Summary& m : run.summaries) std::cout << format_summary(m, run.replications) << '\n';
+  }
+  return kOk;
+}
+
+}  // namespace
+
+void register_simulate(CLI::App& app, int& exit_code) {
+  auto opts = std::make_shared<SimulateOptions>();
+  CLI::App* cmd = app.add_subcommand(
+      "simulate", "Fly R replications of N UAVs with a policy and write the statistics (HDF5)");
+  add_common_options(*cmd, opts->common, "Run file to write (HDF5), e.g. run.h5");
+  cmd->add_option("--policy", opts->policy,
+                  "Policy file from `mfswarm solve` (or a run file of `mfswarm run`); may be "
+                  "omitted with sim.control = none");
+  cmd->footer(
+      "Examples:\n"
+      "  mfswarm simulate --config configs/quick.yaml --policy policy.h5 -o run.h5\n"
+      "  mfswarm simulate --config configs/quick.yaml --set sim.control=none -o drift.h5\n"
+      "The policy must have been solved for the same scenario (sim.* and output.* may differ).\n"
+      "Ctrl-C stops the run cleanly without writing (exit code 130).");
+  cmd->callback([opts, &exit_code] { exit_code = run_simulate(*opts); });
+}
+
+}  // namespace mfswarm::cli

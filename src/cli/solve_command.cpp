@@ -1,0 +1,58 @@
+// `mfswarm solve`: config -> mean-field fixed point -> policy.h5.
+#include <cstdio>
+#include <iostream>
+#include <memory>
+
+#include "cli/common.hpp"
+#include "cli/pipeline.hpp"
+#include "cli/progress.hpp"
+#include "mfswarm/config/load.hpp"
+#include "mfswarm/io/policy_file.hpp"
+
+namespace mfswarm::cli {
+namespace {
+
+int run_solve(const CommonOptions& o) {
+  // Every input is checked before any work: the scenario, then the output path.
+  const Scenario s = load_scenario(o);
+  check_writable(o.output, "-o");
+
+  Progress progress(show_progress(o), "solve");
+  auto on_iteration = [&](int iteration, double rm, double rv) {
+    char buf[128];
+    std::snprintf(buf, sizeof buf, "iteration %d  residual m %.2e  v %.2e  (tolerance %.1e)",
+                  iteration, rm, rv, s.mfg.tolerance);
+    progress.text(buf);
+  };
+  std::string warning;
+  PolicyTable table;
+  try {
+    table = solve_checked(s, on_iteration, [&](const std::string& w) { warning = w; });
+  } catch (const SolverDiverged& e) {
+    progress.finish();
+    std::cerr << "error: " << e.what() << '\n';
+    return kDiverged;
+  }
+  progress.finish();
+  io::save_policy_file(o.output, table, {dump_yaml(s), "mfswarm solve"}, s.output.compression);
+  if (!warning.empty()) std::cerr << "warning: " << warning << '\n';
+  if (!o.quiet) std::cout << "solve: " << describe_solve(table) << " -> " << o.output << '\n';
+  return kOk;
+}
+
+}  // namespace
+
+void register_solve(CLI::App& app, int& exit_code) {
+  auto opts = std::make_shared<CommonOptions>();
+  CLI::App* cmd = app.add_subcommand(
+      "solve", "Solve the mean-field game for a scenario and write the policy table (HDF5)");
+  add_common_options(*cmd, *opts, "Policy file to write (HDF5), e.g. policy.h5");
+  cmd->footer(
+      "Example:\n"
+      "  mfswarm solve --config configs/quick.yaml --set mfg.gamma=10 -o policy.h5\n"
+      "Exit codes: 0 written (a warning on stderr when not converged), 2 bad input,\n"
+      "3 the solver diverged (nothing written).");
+  cmd->callback([opts, &exit_code] { exit_code = run_solve(*opts); });
+}
+
+}  // namespace mfswarm::cli

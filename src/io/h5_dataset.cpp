@@ -1,0 +1,201 @@
+// Datasets and dimension scales of the HDF5 wrapper.
+#include <hdf5_hl.h>
+
+#include <algorithm>
+
+#include "mfswarm/io/h5.hpp"
+
+namespace mfswarm::h5 {
+namespace {
+
+// Chunks of at most this many values (256 KiB of doubles) when a dataset is compressed; the
+// leading (slowest) dimensions are halved first so that a chunk holds whole rows.
+constexpr hsize_t kChunkValues = 32768;
+
+std::vector<hsize_t> chunk_shape(const std::vector<hsize_t>& shape) {
+  std::vector<hsize_t> chunk = shape;
+  auto product = [&] {
+    hsize_t p = 1;
+    for (hsize_t c : chunk) p *= c;
+    return p;
+  };
+  for (std::size_t i = 0; i < chunk.size() && product() > kChunkValues; ++i)
+    while (chunk[i] > 1 && product() > kChunkValues) chunk[i] = (chunk[i] + 1) / 2;
+  return chunk;
+}
+
+}  // namespace
+
+Dataset Group::write_typed(const std::string& name, const std::vector<hsize_t>& shape,
+                           hid_t file_type, const void* data, const DatasetOptions& options,
+                           hid_t mem_type) const {
+  const std::string where = child_path(name);
+  if (shape.empty() || shape.size() > 4) fail(where, "datasets have 1 to 4 dimensions");
+  hsize_t size = 1;
+  for (hsize_t n : shape) size *= n;
+  Id space(H5Screate_simple(static_cast<int>(shape.size()), shape.data(), nullptr), H5Sclose);
+  if (!space.valid()) fail(where, "cannot make the dataspace");
+  Id dcpl(H5Pcreate(H5P_DATASET_CREATE), H5Pclose);
+  if (options.compression > 0 && size > 0) {
+    const std::vector<hsize_t> chunk = chunk_shape(shape);
+    H5Pset_chunk(dcpl.get(), static_cast<int>(chunk.size()), chunk.data());
+    H5Pset_shuffle(dcpl.get());
+    H5Pset_deflate(dcpl.get(), static_cast<unsigned>(std::min(options.compression, 9)));
+  }
+  Id lcpl(H5Pcreate(H5P_LINK_CREATE), H5Pclose);
+  H5Pset_create_intermediate_group(lcpl.get(), 1);
+  Id d(H5Dcreate2(id(), name.c_str(), file_type, space.get(), lcpl.get(), dcpl.get(), H5P_DEFAULT),
+       H5Dclose);
+  if (!d.valid()) fail(where, "cannot create the dataset");
+  if (size > 0 && H5Dwrite(d.get(), mem_type, H5S_ALL, H5S_ALL, H5P_DEFAULT, data) < 0)
+    fail(where, "cannot write the dataset");
+  Dataset out(std::move(d), file_, where, reading_);
+  out.set_string("units", options.units);
+  if (!options.description.empty()) out.set_string("description", options.description);
+  return out;
+}
+
+Dataset Group::write(const std::string& name, const std::vector<hsize_t>& shape, const double* data,
+                     const DatasetOptions& options) const {
+  return write_typed(name, shape, H5T_IEEE_F64LE, data, options, H5T_NATIVE_DOUBLE);
+}
+
+Dataset Group::write(const std::string& name, const std::vector<hsize_t>& shape, const float* data,
+                     const DatasetOptions& options) const {
+  return write_typed(name, shape, H5T_IEEE_F32LE, data, options, H5T_NATIVE_FLOAT);
+}
+
+Dataset Group::write(const std::string& name, const std::vector<hsize_t>& shape,
+                     const std::int64_t* data, const DatasetOptions& options) const {
+  return write_typed(name, shape, H5T_STD_I64LE, data, options, H5T_NATIVE_INT64);
+}
+
+template <class T>
+Dataset Group::write_vector(const std::string& name, const std::vector<hsize_t>& shape,
+                            const std::vector<T>& data, const DatasetOptions& options) const {
+  std::size_t size = 1;
+  for (hsize_t n : shape) size *= static_cast<std::size_t>(n);
+  if (data.size() != size)
+    fail(child_path(name), "holds " + std::to_string(data.size()) + " values but its shape needs " +
+                               std::to_string(size));
+  return write(name, shape, data.data(), options);
+}
+
+Dataset Group::write(const std::string& name, const std::vector<hsize_t>& shape,
+                     const std::vector<double>& data, const DatasetOptions& options) const {
+  return write_vector(name, shape, data, options);
+}
+
+Dataset Group::write(const std::string& name, const std::vector<hsize_t>& shape,
+                     const std::vector<float>& data, const DatasetOptions& options) const {
+  return write_vector(name, shape, data, options);
+}
+
+Dataset Group::write(const std::string& name, const std::vector<hsize_t>& shape,
+                     const std::vector<std::int64_t>& data, const DatasetOptions& options) const {
+  return write_vector(name, shape, data, options);
+}
+
+Dataset Group::write_strings(const std::string& name, const std::vector<std::string>& values,
+                             const DatasetOptions& options) const {
+  Id type(H5Tcopy(H5T_C_S1), H5Tclose);
+  H5Tset_size(type.get(), H5T_VARIABLE);
+  H5Tset_cset(type.get(), H5T_CSET_UTF8);
+  std::vector<const char*> text;
+  text.reserve(values.size());
+  for (const std::string& v : values) text.push_back(v.c_str());
+  DatasetOptions plain = options;
+  plain.compression = 0;  // variable-length data live in the global heap; gzip would not help
+  return write_typed(name, {values.size()}, type.get(), text.data(), plain, type.get());
+}
+
+// --- reading -----------------------------------------------------------------------------------
+std::vector<hsize_t> Dataset::shape() const {
+  Id space(H5Dget_space(id()), H5Sclose);
+  const int rank = space.valid() ? H5Sget_simple_extent_ndims(space.get()) : -1;
+  if (rank < 0) fail("cannot read the shape");
+  std::vector<hsize_t> dims(static_cast<std::size_t>(rank));
+  H5Sget_simple_extent_dims(space.get(), dims.data(), nullptr);
+  return dims;
+}
+
+std::size_t Dataset::size() const {
+  std::size_t n = 1;
+  for (hsize_t d : shape()) n *= static_cast<std::size_t>(d);
+  return n;
+}
+
+Kind Dataset::kind() const {
+  Id type(H5Dget_type(id()), H5Tclose);
+  if (!type.valid()) fail("cannot read the type");
+  return kind_of(type.get());
+}
+
+namespace {
+template <class T>
+std::vector<T> read_numbers(const Dataset& d, hid_t mem_type, bool allow_float) {
+  const Kind k = d.kind();
+  if (k != Kind::integer && !(allow_float && k == Kind::floating))
+    d.fail(allow_float ? "should hold numbers" : "should hold integers");
+  std::vector<T> out(d.size());
+  if (!out.empty() && H5Dread(d.id(), mem_type, H5S_ALL, H5S_ALL, H5P_DEFAULT, out.data()) < 0)
+    d.fail("cannot read the data; the file is truncated or corrupt");
+  return out;
+}
+}  // namespace
+
+std::vector<double> Dataset::read_double() const {
+  return read_numbers<double>(*this, H5T_NATIVE_DOUBLE, true);
+}
+
+std::vector<float> Dataset::read_float() const {
+  return read_numbers<float>(*this, H5T_NATIVE_FLOAT, true);
+}
+
+std::vector<std::int64_t> Dataset::read_int() const {
+  return read_numbers<std::int64_t>(*this, H5T_NATIVE_INT64, false);
+}
+
+std::vector<std::string> Dataset::read_strings() const {
+  if (kind() != Kind::string) fail("should hold strings");
+  Id type(H5Dget_type(id()), H5Tclose);
+  const std::size_t n = size();
+  std::vector<std::string> out;
+  out.reserve(n);
+  if (n == 0) return out;
+  if (H5Tis_variable_str(type.get()) > 0) {
+    Id mem(H5Tcopy(H5T_C_S1), H5Tclose);
+    H5Tset_size(mem.get(), H5T_VARIABLE);
+    H5Tset_cset(mem.get(), H5Tget_cset(type.get()));
+    std::vector<char*> text(n, nullptr);
+    if (H5Dread(id(), mem.get(), H5S_ALL, H5S_ALL, H5P_DEFAULT, text.data()) < 0)
+      fail("cannot read the strings; the file is truncated or corrupt");
+    for (char* t : text) out.emplace_back(t == nullptr ? "" : t);
+    Id space(H5Dget_space(id()), H5Sclose);
+    H5Dvlen_reclaim(mem.get(), space.get(), H5P_DEFAULT, text.data());
+    return out;
+  }
+  const std::size_t width = H5Tget_size(type.get());
+  std::vector<char> buffer(n * width);
+  if (H5Dread(id(), type.get(), H5S_ALL, H5S_ALL, H5P_DEFAULT, buffer.data()) < 0)
+    fail("cannot read the strings; the file is truncated or corrupt");
+  for (std::size_t i = 0; i < n; ++i) {
+    std::string s(buffer.data() + i * width, width);
+    while (!s.empty() && (s.back() == '\0' || s.back() == ' ')) s.pop_back();
+    out.push_back(std::move(s));
+  }
+  return out;
+}
+
+// --- dimension scales --------------------------------------------------------------------------
+void Dataset::make_scale(const std::string& name) const {
+  if (H5DSset_scale(id(), name.c_str()) < 0) fail("cannot make it a dimension scale");
+}
+
+void Dataset::attach_scale(const Dataset& scale, unsigned dim) const {
+  if (H5DSattach_scale(id(), scale.id(), dim) < 0)
+    fail("cannot attach the dimension scale " + scale.path() + " to dimension " +
+         std::to_string(dim));
+}
+
+}  // namespace mfswarm::h5

@@ -1,0 +1,148 @@
+// Files and groups of the HDF5 wrapper.
+#include <filesystem>
+
+#include "mfswarm/core/error.hpp"
+#include "mfswarm/io/h5.hpp"
+
+namespace mfswarm::h5 {
+namespace {
+
+// Switches HDF5's automatic error printing off; failures come back as exceptions instead.
+void quiet() { H5Eset_auto2(H5E_DEFAULT, nullptr, nullptr); }
+
+herr_t collect_link(hid_t, const char* name, const H5L_info_t*, void* data) {
+  static_cast<std::vector<std::string>*>(data)->emplace_back(name);
+  return 0;
+}
+
+// The type of object at `name` below `loc` (H5I_GROUP, H5I_DATASET, ...), or H5I_BADID.
+H5I_type_t object_type(hid_t loc, const std::string& name) {
+  Id obj(H5Oopen(loc, name.c_str(), H5P_DEFAULT), H5Oclose);
+  H5Eclear2(H5E_DEFAULT);
+  return obj.valid() ? H5Iget_type(obj.get()) : H5I_BADID;
+}
+
+InputError open_problem(const std::string& path, const std::string& what) {
+  return InputError("", "'" + path + "' " + what, SourceLocation{});
+}
+
+}  // namespace
+
+Group Group::create_group(const std::string& name) const {
+  Id lcpl(H5Pcreate(H5P_LINK_CREATE), H5Pclose);
+  H5Pset_create_intermediate_group(lcpl.get(), 1);
+  Id g(H5Gcreate2(id(), name.c_str(), lcpl.get(), H5P_DEFAULT, H5P_DEFAULT), H5Gclose);
+  if (!g.valid()) fail(child_path(name), "cannot create the group");
+  return Group(std::move(g), file_, child_path(name), reading_);
+}
+
+Group Group::open_group(const std::string& name) const {
+  if (!has_group(name))
+    fail(child_path(name), "group is missing; the file is not a complete mfswarm file");
+  Id g(H5Gopen2(id(), name.c_str(), H5P_DEFAULT), H5Gclose);
+  if (!g.valid()) fail(child_path(name), "cannot open the group");
+  return Group(std::move(g), file_, child_path(name), reading_);
+}
+
+bool Group::has(const std::string& name) const {
+  // H5Lexists needs every intermediate link to exist, so walk the path one link at a time.
+  std::string prefix;
+  std::size_t start = 0;
+  while (start <= name.size()) {
+    const std::size_t end = name.find('/', start);
+    const std::string part = name.substr(start, end == std::string::npos ? end : end - start);
+    if (!part.empty()) {
+      prefix += (prefix.empty() ? "" : "/") + part;
+      const htri_t exists = H5Lexists(id(), prefix.c_str(), H5P_DEFAULT);
+      H5Eclear2(H5E_DEFAULT);
+      if (exists <= 0) return false;
+    }
+    if (end == std::string::npos) break;
+    start = end + 1;
+  }
+  return !prefix.empty();
+}
+
+bool Group::has_group(const std::string& name) const {
+  return has(name) && object_type(id(), name) == H5I_GROUP;
+}
+
+bool Group::has_dataset(const std::string& name) const {
+  return has(name) && object_type(id(), name) == H5I_DATASET;
+}
+
+std::vector<std::string> Group::children() const {
+  std::vector<std::string> names;
+  hsize_t index = 0;
+  if (H5Literate(id(), H5_INDEX_NAME, H5_ITER_INC, &index, collect_link, &names) < 0)
+    fail("cannot list the group");
+  return names;
+}
+
+void Group::remove(const std::string& name) const {
+  if (H5Ldelete(id(), name.c_str(), H5P_DEFAULT) < 0) fail(child_path(name), "cannot remove");
+}
+
+Dataset Group::open_dataset(const std::string& name) const {
+  if (!has_dataset(name))
+    fail(child_path(name), "dataset is missing; the file is not a complete mfswarm file");
+  Id d(H5Dopen2(id(), name.c_str(), H5P_DEFAULT), H5Dclose);
+  if (!d.valid()) fail(child_path(name), "cannot open the dataset");
+  return Dataset(std::move(d), file_, child_path(name), reading_);
+}
+
+// --- files -------------------------------------------------------------------------------------
+File File::create(const std::string& path) {
+  quiet();
+  Id f(H5Fcreate(path.c_str(), H5F_ACC_TRUNC, H5P_DEFAULT, H5P_DEFAULT), H5Fclose);
+  if (!f.valid()) {
+    const std::string hdf5 = last_hdf5_message();
+    throw WriteError("cannot create '" + path + "'" +
+                     (hdf5.empty() ? "" : " (HDF5: " + hdf5 + ")"));
+  }
+  return File(std::move(f), path, "/", false);
+}
+
+namespace {
+Id open_existing(const std::string& path, unsigned flags) {
+  quiet();
+  std::error_code ec;
+  if (!std::filesystem::exists(path, ec))
+    throw open_problem(path, "does not exist; check the path");
+  if (std::filesystem::is_directory(path, ec))
+    throw open_problem(path, "is a folder; give an mfswarm HDF5 file");
+  const htri_t is_hdf5 = H5Fis_hdf5(path.c_str());
+  H5Eclear2(H5E_DEFAULT);
+  if (is_hdf5 <= 0)
+    throw open_problem(path,
+                       "is not an HDF5 file; give a file written by mfswarm (solve, simulate, "
+                       "run or sweep)");
+  Id f(H5Fopen(path.c_str(), flags, H5P_DEFAULT), H5Fclose);
+  if (!f.valid()) {
+    const std::string hdf5 = last_hdf5_message();
+    throw open_problem(path, "cannot be opened as HDF5; it is truncated or corrupt (HDF5: " + hdf5 +
+                                 "); write it again");
+  }
+  return f;
+}
+}  // namespace
+
+File File::open_read(const std::string& path) {
+  return File(open_existing(path, H5F_ACC_RDONLY), path, "/", true);
+}
+
+File File::open_write(const std::string& path) {
+  return File(open_existing(path, H5F_ACC_RDWR), path, "/", false);
+}
+
+void File::flush() const {
+  if (H5Fflush(id(), H5F_SCOPE_GLOBAL) < 0) fail("cannot flush the file to disk");
+}
+
+void File::close() {
+  if (!id_.valid()) return;
+  if (!reading_) flush();
+  if (!id_.reset()) fail("cannot close the file");
+}
+
+}  // namespace mfswarm::h5

@@ -1,0 +1,165 @@
+// Writer and reader of the policy layout (policy_file.hpp).
+#include "mfswarm/io/policy_file.hpp"
+
+#include "mfswarm/core/error.hpp"
+#include "mfswarm/io/atomic.hpp"
+#include "mfswarm/io/layout.hpp"
+
+namespace mfswarm::io {
+namespace {
+
+// Shapes of the fields: vector fields carry `dims` components innermost, only on the plane.
+struct Shapes {
+  std::vector<hsize_t> vector_field, scalar_field, space, time;
+};
+
+Shapes shapes_of(int dims, const UniformAxis& t, const UniformAxis& x, const UniformAxis& y) {
+  const hsize_t nt = static_cast<hsize_t>(t.size), nx = static_cast<hsize_t>(x.size);
+  if (dims == 2) {
+    const hsize_t ny = static_cast<hsize_t>(y.size);
+    return {{nt, nx, ny, 2}, {nt, nx, ny}, {nx, ny}, {nt}};
+  }
+  return {{nt, nx}, {nt, nx}, {nx}, {nt}};
+}
+
+SolveStatus parse_status(const h5::Group& g, const std::string& text) {
+  for (SolveStatus s : {SolveStatus::converged, SolveStatus::not_converged, SolveStatus::diverged})
+    if (text == to_string(s)) return s;
+  throw InputError(g.path() + " attribute 'status'",
+                   "is '" + text + "'; expected converged, not_converged or diverged",
+                   SourceLocation{g.file(), 0, 0});
+}
+
+}  // namespace
+
+void write_policy(const h5::Group& g, const PolicyTable& t, int compression) {
+  const std::string density_units = t.dims == 2 ? "1/m^2" : "1/m";
+  g.set_int("dims", t.dims);
+  g.set_string("status", to_string(t.report.status));
+  g.set_int("iterations", t.report.iterations);
+  g.set_string("config", t.config_yaml);
+  g.set_double("a_m", t.a_m);
+  g.set_double("w_e", t.w_e);
+  g.set_double("rate_unit", t.rate_unit);
+  g.set_string("description",
+               "mean-field policy table; Proposition 1 with a UAV's own rate R [bit/s]: "
+               "v = (flock_q - grad_psi) / (a_m * w_e * rate_unit / R + flock_s); "
+               "a_m [kg], w_e [-], rate_unit [bit/s]");
+
+  const h5::Dataset time = write_axis(g, "time", t.time, "s", "time levels of the table");
+  std::vector<h5::Dataset> space_scales;
+  space_scales.push_back(write_axis(g, "x", t.space[0], "m", "cell centres along x"));
+  if (t.dims == 2)
+    space_scales.push_back(write_axis(g, "y", t.space[1], "m", "cell centres along y"));
+  const Shapes sh = shapes_of(t.dims, t.time, t.space[0], t.space[1]);
+  const char* comp = t.dims == 2 ? "; last dimension: components (x, y)" : "";
+
+  // A field over (t, space...) gets time on dimension 0 and the space scales after it.
+  auto field = [&](const char* name, const std::vector<hsize_t>& shape,
+                   const std::vector<double>& v, const std::string& units,
+                   const std::string& description, bool timed) {
+    const h5::Dataset d = g.write(name, shape, v, {units, description, compression});
+    unsigned dim = 0;
+    if (timed) d.attach_scale(time, dim++);
+    for (const h5::Dataset& s : space_scales) d.attach_scale(s, dim++);
+  };
+  field("velocity", sh.vector_field, t.velocity, "m/s",
+        std::string("equilibrium control v*(t, z)") + comp, true);
+  field("grad_psi", sh.vector_field, t.grad_psi, "cost/m",
+        std::string("gradient of the value function") + comp, true);
+  field("flock_q", sh.vector_field, t.flock_q, "cost*s/m",
+        std::string("2 w_f Q(t, z), Q = int m(y) v(y) / K(z - y) dy") + comp, true);
+  field("flock_s", sh.scalar_field, t.flock_s, "cost*s^2/m^2",
+        "2 w_f S(t, z), S = int m(y) / K(z - y) dy", true);
+  field("density", sh.scalar_field, t.density, density_units,
+        "mean-field density m(t, z), integrates to 1", true);
+  field("value", sh.scalar_field, t.value, "cost*s", "value function psi(t, z)", true);
+  field("expected_rate", sh.space, t.expected_rate, "bit/s",
+        "expected rate over users, LOS state, shadowing and fading", false);
+  g.write("collision_fraction", sh.time, t.collision_fraction,
+          {"1", "mean-field collision fraction int int m m 1(|z - y| < d_s)", compression})
+      .attach_scale(time, 0);
+
+  const h5::Group solver = g.create_group("solver");
+  solver.set_string("status", to_string(t.report.status));
+  solver.set_int("iterations", t.report.iterations);
+  solver.set_string("initial_guess", t.report.initial_guess);
+  solver.set_double("seconds", t.report.seconds);
+  solver.write("residual_density", {t.report.residual_density.size()}, t.report.residual_density,
+               {"1", "relative change of m per fixed-point iteration", compression});
+  solver.write("residual_velocity", {t.report.residual_velocity.size()}, t.report.residual_velocity,
+               {"1", "relative change of v per fixed-point iteration", compression});
+  write_profile(g, t.report.profile, compression);
+}
+
+PolicyTable read_policy(const h5::Group& g) {
+  PolicyTable t;
+  t.dims = static_cast<int>(g.get_int("dims"));
+  if (t.dims != 1 && t.dims != 2)
+    throw InputError(g.path() + " attribute 'dims'",
+                     "is " + std::to_string(t.dims) + "; a policy has 1 or 2 dimensions",
+                     SourceLocation{g.file(), 0, 0});
+  t.report.status = parse_status(g, g.get_string("status"));
+  t.report.iterations = static_cast<int>(g.get_int("iterations"));
+  t.config_yaml = g.get_string("config");
+  t.a_m = g.get_double("a_m");
+  t.w_e = g.get_double("w_e");
+  t.rate_unit = g.get_double("rate_unit");
+
+  t.time = read_axis(g, "time");
+  t.space[0] = read_axis(g, "x");
+  if (t.dims == 2) t.space[1] = read_axis(g, "y");
+  const Shapes sh = shapes_of(t.dims, t.time, t.space[0], t.space[1]);
+  t.velocity = read_doubles(g, "velocity", sh.vector_field);
+  t.grad_psi = read_doubles(g, "grad_psi", sh.vector_field);
+  t.flock_q = read_doubles(g, "flock_q", sh.vector_field);
+  t.flock_s = read_doubles(g, "flock_s", sh.scalar_field);
+  t.density = read_doubles(g, "density", sh.scalar_field);
+  t.value = read_doubles(g, "value", sh.scalar_field);
+  t.expected_rate = read_doubles(g, "expected_rate", sh.space);
+  t.collision_fraction = read_doubles(g, "collision_fraction", sh.time);
+
+  const h5::Group solver = g.open_group("solver");
+  t.report.initial_guess = solver.get_string("initial_guess");
+  t.report.seconds = solver.get_double("seconds");
+  const h5::Dataset rd = solver.open_dataset("residual_density");
+  const h5::Dataset rv = solver.open_dataset("residual_velocity");
+  t.report.residual_density = read_doubles(solver, "residual_density", {rd.size()});
+  t.report.residual_velocity = read_doubles(solver, "residual_velocity", {rv.size()});
+  t.report.profile = read_profile(g);
+
+  // Finiteness and consistency of the whole table, all problems at once.
+  const std::vector<std::string> bad = check(t);
+  if (!bad.empty()) {
+    std::vector<Problem> problems;
+    for (const std::string& b : bad)
+      problems.push_back({g.path(), "invalid policy: " + b + "; the file is corrupt, solve again",
+                          SourceLocation{g.file(), 0, 0}});
+    throw InputError(std::move(problems));
+  }
+  return t;
+}
+
+void save_policy_file(const std::string& path, const PolicyTable& table,
+                      const Provenance& provenance, int compression) {
+  write_file_atomically(path, [&](h5::File& f) {
+    Provenance p = provenance;
+    p.config_yaml.clear();  // the policy group writes the table's own `config`
+    write_provenance(f, "policy", p);
+    write_policy(f, table, compression);
+  });
+}
+
+PolicyTable load_policy_file(const std::string& path) {
+  const h5::File f = h5::File::open_read(path);
+  const std::string kind = read_kind(f);
+  if (f.has_dataset("velocity")) return read_policy(f);
+  if (f.has_group("policy")) return read_policy(f.open_group("policy"));
+  throw InputError("/",
+                   "is an mfswarm " + kind +
+                       " file without a policy; give a file written by `mfswarm solve` "
+                       "or `mfswarm run`",
+                   SourceLocation{path, 0, 0});
+}
+
+}  // namespace mfswarm::io

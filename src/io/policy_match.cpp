@@ -1,0 +1,78 @@
+// Key-by-key comparison of the scenario a policy was solved for with the current one.
+#include "mfswarm/io/policy_match.hpp"
+
+#include <yaml-cpp/yaml.h>
+
+#include <algorithm>
+#include <utility>
+
+#include "mfswarm/core/error.hpp"
+
+namespace mfswarm::io {
+namespace {
+
+using Flat = std::vector<std::pair<std::string, std::string>>;  // key path, scalar text
+
+void flatten(const YAML::Node& node, const std::string& prefix, Flat& out) {
+  if (node.IsMap()) {
+    for (const auto& kv : node)
+      flatten(kv.second, prefix.empty() ? kv.first.Scalar() : prefix + "." + kv.first.Scalar(),
+              out);
+  } else if (node.IsSequence()) {
+    std::string joined = "[";
+    for (std::size_t i = 0; i < node.size(); ++i) joined += (i ? ", " : "") + YAML::Dump(node[i]);
+    out.emplace_back(prefix, joined + "]");
+  } else {
+    out.emplace_back(prefix, node.IsNull() ? "null" : node.Scalar());
+  }
+}
+
+Flat parse(const std::string& yaml, const char* which) {
+  Flat out;
+  try {
+    flatten(YAML::Load(yaml), "", out);
+  } catch (const YAML::Exception& e) {
+    throw InputError("config",
+                     std::string("the ") + which + " config is not valid YAML: " + e.what(),
+                     SourceLocation{which, 0, 0});
+  }
+  return out;
+}
+
+bool starts_with(const std::string& s, const char* prefix) { return s.rfind(prefix, 0) == 0; }
+
+}  // namespace
+
+bool affects_policy(const std::string& key) {
+  if (key == "geometry.num_uavs") return false;
+  if (starts_with(key, "channel.bandwidth")) return false;
+  for (const char* section :
+       {"geometry.", "users.", "initial.", "wind.", "channel.", "costs.", "mfg."})
+    if (starts_with(key, section)) return true;
+  return key == "time.horizon";
+}
+
+std::vector<KeyDifference> policy_key_differences(const std::string& policy_yaml,
+                                                  const std::string& current_yaml) {
+  const Flat a = parse(policy_yaml, "policy's");
+  const Flat b = parse(current_yaml, "current");
+  auto find = [](const Flat& f, const std::string& key) -> const std::string* {
+    for (const auto& kv : f)
+      if (kv.first == key) return &kv.second;
+    return nullptr;
+  };
+  std::vector<KeyDifference> out;
+  for (const auto& [key, value] : a) {
+    if (!affects_policy(key)) continue;
+    const std::string* other = find(b, key);
+    if (other == nullptr)
+      out.push_back({key, value, "(absent)"});
+    else if (*other != value)
+      out.push_back({key, value, *other});
+  }
+  for (const auto& [key, value] : b)
+    if (affects_policy(key) && find(a, key) == nullptr) out.push_back({key, "(absent)", value});
+  return out;
+}
+
+}  // namespace mfswarm::io

@@ -1,0 +1,93 @@
+// `mfswarm info`: a summary of policy, run and sweep files; anything else is refused with exit 2.
+#include <gtest/gtest.h>
+
+#include "io_fixtures.hpp"
+#include "mfswarm/io/atomic.hpp"
+#include "mfswarm/io/policy_file.hpp"
+#include "mfswarm/io/run_file.hpp"
+#include "support/test_support.hpp"
+
+namespace mfswarm {
+namespace {
+
+bool contains(const std::string& s, const std::string& part) {
+  return s.find(part) != std::string::npos;
+}
+
+const char* kConfig =
+    "geometry:\n  num_uavs: 20\nmfg:\n  gamma: 10\ncosts:\n  w_e: 1\n"
+    "  congestion: gust\ntime:\n  horizon: 10\n";
+
+TEST(CliInfo, PolicyFile) {
+  test::TempDir dir;
+  const std::string path = (dir / "p.h5").string();
+  PolicyTable t = test::make_policy(1);
+  t.config_yaml = kConfig;
+  io::save_policy_file(path, t, {});
+  const test::CommandResult r = test::run_mfswarm({"info", path});
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_TRUE(contains(r.out, "kind:      policy")) << r.out;
+  EXPECT_TRUE(contains(r.out, "not_converged, 3 iterations")) << r.out;
+  EXPECT_TRUE(contains(r.out, "grid 5 x 7")) << r.out;
+  EXPECT_TRUE(contains(r.out, "N = 20, gamma = 10 1/m^2, congestion = gust, w_e = 1, horizon = 10"))
+      << r.out;
+}
+
+TEST(CliInfo, RunFileWithEmbeddedPolicyShowsSummaries) {
+  test::TempDir dir;
+  const std::string path = (dir / "run.h5").string();
+  const PolicyTable t = test::make_policy(1);
+  io::save_run_file(path, test::make_run(), {kConfig, ""}, &t, {});
+  const test::CommandResult r = test::run_mfswarm({"info", path});
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_TRUE(contains(r.out, "kind:      run+policy")) << r.out;
+  EXPECT_TRUE(contains(r.out, "3 replications of 4 UAVs, seed 4000000000")) << r.out;
+  EXPECT_TRUE(contains(r.out, "time_to_collision_free")) << r.out;
+  EXPECT_TRUE(contains(r.out, "(2 of 3 replications)")) << r.out;
+}
+
+TEST(CliInfo, SweepFileListsPointsWithOverridesAndCompletion) {
+  test::TempDir dir;
+  const std::string path = (dir / "sweep.h5").string();
+  auto init = [](h5::File& f) {
+    io::write_provenance(f, "sweep", {kConfig, "mfswarm sweep"});
+    f.set_string("sweep_key", "mfg.gamma");
+  };
+  for (const char* v : {"1", "10"})
+    io::append_group_atomically(
+        path, std::string("points/g") + v,
+        [&](h5::Group& g) { g.set_string("overrides", std::string("mfg.gamma=") + v); }, init);
+  {
+    h5::File f = h5::File::open_write(path);
+    f.create_group("points/g100").set_string("overrides", "mfg.gamma=100");  // never finished
+    f.close();
+  }
+  const test::CommandResult r = test::run_mfswarm({"info", path});
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_TRUE(contains(r.out, "kind:      sweep")) << r.out;
+  EXPECT_TRUE(contains(r.out, "3 points (2 complete)")) << r.out;
+  EXPECT_TRUE(contains(r.out, "mfg.gamma=10")) << r.out;
+  EXPECT_TRUE(contains(r.out, "partial")) << r.out;
+}
+
+TEST(CliInfo, NonHdf5AndForeignFilesExitWithTwo) {
+  test::TempDir dir;
+  test::write_file(dir / "notes.txt", "hello\n");
+  test::CommandResult r = test::run_mfswarm({"info", (dir / "notes.txt").string()});
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_TRUE(contains(r.err, "is not an HDF5 file")) << r.err;
+  {
+    h5::File f = h5::File::create((dir / "other.h5").string());
+    f.set_string("creator", "another program");
+    f.close();
+  }
+  r = test::run_mfswarm({"info", (dir / "other.h5").string()});
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_TRUE(contains(r.err, "not an mfswarm output file")) << r.err;
+  r = test::run_mfswarm({"info", (dir / "absent.h5").string()});
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_TRUE(contains(r.err, "does not exist")) << r.err;
+}
+
+}  // namespace
+}  // namespace mfswarm

@@ -1,0 +1,144 @@
+// `mfswarm simulate`: policy checks before any work, end-to-end runs of configs/quick.yaml,
+// Ctrl-C, and the progress bar's arithmetic.
+#include <gtest/gtest.h>
+#include <signal.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <chrono>
+#include <filesystem>
+#include <thread>
+
+#include "cli/progress.hpp"
+#include "mfswarm/io/policy_file.hpp"
+#include "mfswarm/io/run_file.hpp"
+#include "support/test_support.hpp"
+
+namespace mfswarm {
+namespace {
+namespace fs = std::filesystem;
+
+std::string quick() { return (test::source_dir() / "configs" / "quick.yaml").string(); }
+
+bool contains(const std::string& s, const std::string& part) {
+  return s.find(part) != std::string::npos;
+}
+
+TEST(Progress, BarShowsShareElapsedAndEta) {
+  // 5 of 20 after 10 s: a quarter of the bar, and 15 more at 2 s each gives ETA 0:30.
+  EXPECT_EQ(cli::Progress::bar_line("simulate", 5, 20, 10.0, 8),
+            "simulate [##......] 5/20  elapsed 0:10  ETA 0:30");
+  EXPECT_EQ(cli::Progress::bar_line("s", 0, 4, 3.0, 4), "s [....] 0/4  elapsed 0:03  ETA --:--");
+  EXPECT_EQ(cli::Progress::bar_line("s", 4, 4, 3.0, 4), "s [####] 4/4  elapsed 0:03  ETA 0:00");
+  EXPECT_EQ(cli::Progress::duration(3725.0), "1:02:05");
+  EXPECT_EQ(cli::Progress::duration(-1.0), "--:--");
+}
+
+TEST(CliSimulate, PolicyIsRequiredUnlessControlIsNone) {
+  test::TempDir dir;
+  const test::CommandResult r =
+      test::run_mfswarm({"simulate", "--config", quick(), "-o", (dir / "run.h5").string()});
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_TRUE(contains(r.err, "--policy")) << r.err;
+  EXPECT_FALSE(fs::exists(dir / "run.h5"));
+}
+
+TEST(CliSimulate, CorruptPolicyAndUnwritableOutputAreRefused) {
+  test::TempDir dir;
+  test::write_file(dir / "policy.h5", std::string(2048, 'x'));
+  test::CommandResult r =
+      test::run_mfswarm({"simulate", "--config", quick(), "--policy", (dir / "policy.h5").string(),
+                         "-o", (dir / "run.h5").string()});
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_TRUE(contains(r.err, "not an HDF5 file")) << r.err;
+  r = test::run_mfswarm({"simulate", "--config", quick(), "--set", "sim.control=none", "-o",
+                         (dir / "missing" / "run.h5").string()});
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_TRUE(contains(r.err, (dir / "missing").string())) << r.err;
+}
+
+TEST(IntegrationSimulate, WithoutControlNeedsNoPolicy) {
+  test::TempDir dir;
+  const std::string out = (dir / "drift.h5").string();
+  const test::CommandResult r = test::run_mfswarm(
+      {"simulate", "--config", quick(), "--set", "sim.control=none", "-o", out, "--threads", "2"});
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const RunResult run = io::load_run_file(out);
+  EXPECT_EQ(run.replications, 8);
+  EXPECT_EQ(run.num_uavs, 20);
+  EXPECT_FALSE(run.series.empty());
+  EXPECT_TRUE(contains(r.out, out)) << r.out;
+  EXPECT_TRUE(contains(h5::File::open_read(out).get_string("config"), "control: none"));
+  EXPECT_EQ(std::distance(fs::directory_iterator(dir.path()), fs::directory_iterator()), 1);
+}
+
+TEST(IntegrationSimulate, PolicyOfAnotherScenarioIsRefusedNamingTheKeys) {
+  test::TempDir dir;
+  const std::string policy = (dir / "policy.h5").string(), out = (dir / "run.h5").string();
+  test::CommandResult r =
+      test::run_mfswarm({"solve", "--config", quick(), "-o", policy, "--quiet"});
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  // sim.* keys and N may differ from the solve: accepted.
+  r = test::run_mfswarm({"simulate", "--config", quick(), "--policy", policy, "--set",
+                         "sim.replications=2", "--set", "geometry.num_uavs=10", "-o", out});
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_EQ(io::load_run_file(out).replications, 2);
+  // A policy key differs: refused, naming each key with both values, and nothing is written.
+  fs::remove(out);
+  r = test::run_mfswarm({"simulate", "--config", quick(), "--policy", policy, "--set",
+                         "mfg.gamma=0.5", "--set", "wind.eta=0.25", "-o", out});
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_TRUE(contains(r.err, "mfg.gamma")) << r.err;
+  EXPECT_TRUE(contains(r.err, "0.5")) << r.err;
+  EXPECT_TRUE(contains(r.err, "wind.eta")) << r.err;
+  EXPECT_TRUE(contains(r.err, "0.25")) << r.err;
+  EXPECT_FALSE(fs::exists(out));
+}
+
+// Ctrl-C during a long run: the run stops, exit code 130, and no file (or temporary) is left.
+TEST(IntegrationSimulate, InterruptStopsCleanlyAndWritesNothing) {
+  test::TempDir dir;
+  const std::string out = (dir / "run.h5").string();
+  std::vector<std::string> args{test::mfswarm_binary(),
+                                "simulate",
+                                "--config",
+                                quick(),
+                                "--set",
+                                "sim.control=none",
+                                "--set",
+                                "sim.replications=20000",
+                                "--threads",
+                                "1",
+                                "--quiet",
+                                "-o",
+                                out};
+  const pid_t pid = fork();
+  ASSERT_GE(pid, 0);
+  if (pid == 0) {
+    std::vector<char*> argv;
+    for (std::string& a : args) argv.push_back(a.data());
+    argv.push_back(nullptr);
+    execv(argv[0], argv.data());
+    _exit(127);
+  }
+  std::this_thread::sleep_for(std::chrono::milliseconds(1500));
+  kill(pid, SIGINT);
+  // The run would take about a minute; after Ctrl-C it must end within 20 s, else it is killed.
+  int status = 0;
+  pid_t ended = 0;
+  for (int i = 0; i < 200 && ended == 0; ++i) {
+    ended = waitpid(pid, &status, WNOHANG);
+    if (ended == 0) std::this_thread::sleep_for(std::chrono::milliseconds(100));
+  }
+  if (ended == 0) {
+    kill(pid, SIGKILL);
+    waitpid(pid, &status, 0);
+    FAIL() << "simulate did not stop within 20 s of SIGINT";
+  }
+  ASSERT_TRUE(WIFEXITED(status)) << "ended by signal " << WTERMSIG(status);
+  EXPECT_EQ(WEXITSTATUS(status), 130);
+  EXPECT_EQ(std::distance(fs::directory_iterator(dir.path()), fs::directory_iterator()), 0);
+}
+
+}  // namespace
+}  // namespace mfswarm

@@ -1,0 +1,67 @@
+// `mfswarm solve`: input checked before any work, and an end-to-end solve of configs/quick.yaml.
+#include <gtest/gtest.h>
+
+#include <chrono>
+#include <filesystem>
+
+#include "mfswarm/io/policy_file.hpp"
+#include "support/test_support.hpp"
+
+namespace mfswarm {
+namespace {
+
+std::string quick() { return (test::source_dir() / "configs" / "quick.yaml").string(); }
+
+bool contains(const std::string& s, const std::string& part) {
+  return s.find(part) != std::string::npos;
+}
+
+TEST(CliSolve, UnwritableOutputFolderFailsBeforeComputing) {
+  test::TempDir dir;
+  const std::string out = (dir / "no_such_folder" / "policy.h5").string();
+  const auto start = std::chrono::steady_clock::now();
+  // A grid 10 x finer in space and 5 x in time: solving it takes several seconds.
+  const test::CommandResult r = test::run_mfswarm(
+      {"solve", "--config", quick(), "--set", "mfg.dx=0.05", "--set", "mfg.dt=0.01", "-o", out});
+  const double seconds =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  EXPECT_EQ(r.exit_code, 2) << r.err;
+  EXPECT_TRUE(contains(r.err, (dir / "no_such_folder").string())) << r.err;
+  EXPECT_FALSE(std::filesystem::exists(out));
+  EXPECT_LT(seconds, 2.0);  // refused at once, before the solve
+}
+
+TEST(CliSolve, BadOverrideIsRefusedWithTheKey) {
+  test::TempDir dir;
+  const test::CommandResult r = test::run_mfswarm(
+      {"solve", "--config", quick(), "--set", "mfg.gamma=-1", "-o", (dir / "p.h5").string()});
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_TRUE(contains(r.err, "mfg.gamma")) << r.err;
+  EXPECT_FALSE(std::filesystem::exists(dir / "p.h5"));
+}
+
+TEST(IntegrationSolve, QuickConfigWritesAValidPolicyFile) {
+  test::TempDir dir;
+  const std::string out = (dir / "policy.h5").string();
+  // A grid 10 x finer in space and 5 x in time: solving it takes several seconds.
+  const test::CommandResult r = test::run_mfswarm(
+      {"solve", "--config", quick(), "--set", "mfg.dx=0.05", "--set", "mfg.dt=0.01", "-o", out});
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const PolicyTable t = io::load_policy_file(out);  // validates shapes and finiteness
+  EXPECT_NE(t.report.status, SolveStatus::diverged);
+  EXPECT_GE(t.report.iterations, 1);
+  // The one-line summary names the status and the output; a warning goes with non-convergence.
+  EXPECT_TRUE(contains(r.out, to_string(t.report.status))) << r.out;
+  EXPECT_TRUE(contains(r.out, out)) << r.out;
+  EXPECT_EQ(contains(r.err, "warning"), t.report.status == SolveStatus::not_converged) << r.err;
+  EXPECT_TRUE(contains(t.config_yaml, "num_uavs: 20")) << t.config_yaml;
+  EXPECT_EQ(std::filesystem::directory_iterator(dir.path())->path().filename(), "policy.h5");
+  // --quiet prints nothing on stdout.
+  const test::CommandResult q =
+      test::run_mfswarm({"solve", "--config", quick(), "-o", out, "--quiet"});
+  EXPECT_EQ(q.exit_code, 0) << q.err;
+  EXPECT_EQ(q.out, "");
+}
+
+}  // namespace
+}  // namespace mfswarm
