@@ -104,7 +104,8 @@ struct Mfg {
   int max_iterations{};  // [-]
   double damping{};      // Picard relaxation: new = (1 - damping) old + damping update [-]
   int anderson_window{};  // [-]
-  double anderson_mixing{};  // [-]
+  double anderson_mixing{};  // initial Anderson mixing; above 0.1 it is halved (down to 0.1)
+                             // when the residual grows [-]
   double control_tolerance{};  // relative residual of the per-time control solve [-]
   int control_max_iterations{};  // [-]
 };

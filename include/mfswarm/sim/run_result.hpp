@@ -13,9 +13,9 @@ namespace mfswarm {
 
 // One statistic over time, per replication and as mean with a 95% confidence interval.
 struct Series {
-  std::string name;         // HDF5 dataset name, e.g. "collision_fraction"
-  std::string units;        // e.g. "1", "J/bit", "m"
-  std::string description;  // one line for the `description` attribute
+  std::string name;                     // HDF5 dataset name, e.g. "collision_fraction"
+  std::string units;                    // e.g. "1", "J/bit", "m"
+  std::string description;              // one line for the `description` attribute
   std::vector<double> per_replication;  // (R x nt), row-major; NaN where not sampled
   std::vector<double> mean;             // (nt) mean over replications
   std::vector<double> ci95;             // (nt) half-width of the 95% CI of the mean

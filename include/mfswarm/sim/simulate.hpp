@@ -1,7 +1,7 @@
 #pragma once
 // The agent-based Monte Carlo simulator: N UAVs x R replications, Euler–Maruyama under the wind
-// model, control from the policy table (or none), channel draws, exact collision counts, statistics.
-// MODEL.md sections 2, 3 and 6.
+// model, control from the policy table (or none), channel draws, exact collision counts,
+// statistics. MODEL.md sections 2, 3 and 6.
 #include <atomic>
 #include <functional>
 
@@ -12,7 +12,7 @@
 namespace mfswarm {
 
 struct SimOptions {
-  int threads = 1;  // replications run in parallel over this many threads
+  int threads = 1;  // replications run in parallel over this many threads; <= 0: all cores
   // Called now and then (from any worker thread, serialised) with finished replications and the
   // total; the CLI draws a progress bar.
   std::function<void(int replications_done, int replications_total)> progress;
@@ -20,7 +20,9 @@ struct SimOptions {
 };
 
 // Flies s.sim.replications replications of s.geometry.num_uavs UAVs over s.horizon. `policy` may be
-// null only when s.sim.control == ControlMode::none. Results are bit-identical for any `threads`.
+// null only when s.sim.control == ControlMode::none (otherwise the UAVs fly with v = 0 and every
+// UAV-step is counted in the `out_of_table` counter). Results are bit-identical for any `threads`.
+// Throws InputError only from ChannelParams::from (the channel's validity range).
 RunResult simulate(const Scenario& s, const PolicyTable* policy, const SimOptions& options = {});
 
 }  // namespace mfswarm

@@ -1,0 +1,109 @@
+#pragma once
+// One time step of one replication as a short list of named, timed phases (STYLE.md habit 4):
+//   control    v_i = v*(t_k, z_i) (table), Proposition 1 with the UAV's own rate (local), or 0
+//   collisions exact pair count of z(t_k) (every sim.collision_every steps)
+//   stats      the per-step figures at t_k
+//   wind_sde   Euler–Maruyama from t_k to t_{k+1} under the wind model, reflecting edges
+//   channel    LOS state, shadowing and fading of every link at t_{k+1}; rate and large-scale rate
+// Everything is allocated before the loop: StepParams is read-only and shared by all threads,
+// SwarmState and StepScratch belong to one replication (one worker).
+#include <cstdint>
+#include <memory>
+#include <vector>
+
+#include "mfswarm/channel/channel.hpp"
+#include "mfswarm/config/scenario.hpp"
+#include "mfswarm/core/profile.hpp"
+#include "mfswarm/core/rng.hpp"
+#include "mfswarm/policy/policy_table.hpp"
+#include "mfswarm/sim/collisions.hpp"
+#include "mfswarm/sim/swarm_state.hpp"
+
+namespace mfswarm {
+
+// Everything a step needs, derived once from a Scenario (and the policy table).
+struct StepParams {
+  const Scenario* scenario = nullptr;
+  const PolicyTable* policy = nullptr;  // null for control `none`
+  ChannelParams channel;
+  CollisionDomain domain;
+  int n = 0, dims = 1;
+  int steps = 0;    // time steps; samples t_k = k dt for k = 0 .. steps [-]
+  double dt = 0.0;  // [s]
+
+  // Wind (Scenario::wind): brownian dz = (v + A) dt + eta sqrt(dt) xi; ou: exact transition
+  // u' = A + (u - A) e^{-theta dt} + sigma_u sqrt((1 - e^{-2 theta dt}) / (2 theta)) xi and
+  // dz = (v + u) dt; xi = sqrt(rho) xi_common + sqrt(1 - rho) xi_i.
+  bool ou = false;
+  double ou_decay = 0.0;      // e^{-theta dt} [-]
+  double noise = 0.0;         // eta sqrt(dt) [m] (brownian) or the OU transition std [m/s]
+  double share_common = 0.0;  // sqrt(rho) [-]
+  double share_own = 1.0;     // sqrt(1 - rho) [-]
+
+  // Energy: e_i = 1/2 a_m |v_i|^2 + P_u + a_e [W], energy per bit e_i / R_i [J/bit].
+  double a_m = 0.0, power_w = 0.0;  // [kg], P_u + a_e [W]
+
+  // Policy table extent: cell centres +- half a cell, and its last time [m], [s].
+  double table_lo[2] = {0, 0}, table_hi[2] = {0, 0}, table_t_end = 0.0;
+
+  // The link budget tabulated on d2d (link_budget() costs five logarithms per call): per node
+  // PL_LOS, PL_NLOS [dB] and P_LOS [-], interleaved (nodes x 3), at d2d = k * link_step. Linear
+  // interpolation errs by < 1e-5 dB on the path losses (their curvature is <= 8.7 / h^2 dB/m^2)
+  // and by < link_step / d1 on P_LOS in the one interval holding its kink at d1.
+  std::vector<double> link_table;
+  double link_step = 0.0;     // [m]
+  double sigma_los_db = 0.0;  // shadowing std of a LOS / NLOS link [dB]
+  double sigma_nlos_db = 0.0;
+
+  // `local` control with local_rate = expected: the UAV's own-link E[R] tabulated on d2d.
+  std::vector<double> own_expected_rate;  // [bit/s] (nodes), at d2d = k * d2d_step
+  double d2d_step = 0.0;                  // [m]
+
+  // Throws nothing: the Scenario is validated, `channel` comes from ChannelParams::from.
+  static StepParams make(const Scenario& s, const PolicyTable* policy, const ChannelParams& c);
+};
+
+// The tabulated link budget at horizontal distance d2d (held at the table's last node beyond it).
+LinkBudget tabulated_budget(const StepParams& p, double d2d);
+
+// What the stats phase measures at one sample time (one replication).
+struct StepSample {
+  bool collisions_counted = false;
+  double collision_fraction = 0.0;  // 2 pairs / N^2 [-]
+  double uavs_in_collision = 0.0;   // fraction of UAVs with a neighbour closer than d_s [-]
+  double min_distance = 0.0;        // [m]
+  double epb_mean = 0.0;            // mean_i e_i / R_i [J/bit]
+  double epb_swarm = 0.0;           // sum_i e_i / sum_i R_i [J/bit]
+  double epb_median = 0.0;          // median_i e_i / R_i [J/bit]
+  double mean_rate = 0.0;           // [bit/s]
+  double mean_speed = 0.0;          // mean |v_i| [m/s]
+  double mean_x = 0.0;              // swarm centre x [m]
+  double var_x = 0.0;               // variance of x over UAVs [m^2]
+};
+
+// Per-replication scratch, allocated once.
+struct StepScratch {
+  std::unique_ptr<CollisionCounter> counter;
+  std::vector<std::uint8_t> in_collision;  // (N)
+  std::vector<double> epb;                 // e_i / R_i [J/bit] (N)
+  std::vector<int> order;                  // closest-pair sweep (N)
+  CollisionCount last_count;
+  Profile profile;
+
+  void allocate(const StepParams& p);
+};
+
+// The phases (also used one by one by the benchmarks and tests).
+void control_phase(const StepParams& p, const UserLinks& users, SwarmState& st);
+CollisionCount collision_phase(const StepParams& p, SwarmState& st, StepScratch& scratch);
+StepSample stats_phase(const StepParams& p, const SwarmState& st, StepScratch& scratch,
+                       bool counted);
+void wind_sde_phase(const StepParams& p, const Rng& rng, SwarmState& st);  // t_k -> t_{k+1}
+void channel_phase(const StepParams& p, const Rng& rng, const UserLinks& users, SwarmState& st);
+
+// control, collisions (when due), stats at t_k; then, unless k is the last sample, wind_sde and
+// channel to t_{k+1}. Each phase is timed into scratch.profile.
+StepSample step(const StepParams& p, const Rng& rng, const UserLinks& users, SwarmState& st,
+                StepScratch& scratch);
+
+}  // namespace mfswarm

@@ -1,0 +1,47 @@
+#pragma once
+// The state of one replication's swarm, structure-of-arrays, allocated once (MODEL.md section 6).
+// Every UAV flies at the scenario's altitude h, so a position is (x, y, h); on the line y = 0.
+#include <cstdint>
+#include <vector>
+
+#include "mfswarm/config/scenario.hpp"
+#include "mfswarm/core/rng.hpp"
+
+namespace mfswarm {
+
+// Each UAV's ground user, fixed for the run: read every step, never written (N entries each).
+struct UserLinks {
+  std::vector<double> x;  // paired user's x [m] (N)
+  std::vector<double> y;  // paired user's y [m] (N); 0 on the line
+};
+
+struct SwarmState {
+  int n = 0;     // N [-]
+  int dims = 1;  // 1 or 2
+  int step = 0;  // index k of the current time t_k = k dt [-]
+
+  std::vector<double> x, y;       // positions [m] (N); y stays 0 on the line
+  std::vector<double> ux, uy;     // OU gust state u_i [m/s] (N); unused by `brownian`
+  std::vector<double> vx, vy;     // control velocity v_i of the current step [m/s] (N)
+  std::vector<double> rate;       // drawn instantaneous rate R_i at t_k [bit/s] (N)
+  std::vector<double> rate_ls;    // large-scale rate (drawn LOS + shadowing, gain 1) [bit/s] (N)
+  std::vector<std::uint8_t> los;  // drawn LOS state at t_k, 1 = LOS (N)
+
+  // Event counts of this replication [-].
+  std::int64_t out_of_table = 0;  // UAV-steps outside the policy table's space or time range
+  std::int64_t reflections = 0;   // reflections at the domain edges
+  std::int64_t nonfinite = 0;     // UAV-steps with a non-finite position, velocity or rate
+
+  void resize(int n, int dims);  // allocates every array (zeroed)
+};
+
+// Initial positions from s.initial (an isotropic Gaussian restricted to the domain: a draw outside
+// is redrawn, as the solver's FPK starts from the restricted, renormalised Gaussian), OU gusts from
+// their stationary law N(A, sigma_u^2 / (2 theta)) with the configured common share, zero control.
+void init_swarm(const Scenario& s, const Rng& rng, SwarmState& state);
+
+// Users uniform on the segment (line) or disc (plane) of s.users; random pairing is a Philox
+// Fisher–Yates permutation, sorted pairing gives the UAV of x-rank i the user of x-rank i.
+void init_users(const Scenario& s, const Rng& rng, const SwarmState& state, UserLinks& users);
+
+}  // namespace mfswarm

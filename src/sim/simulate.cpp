@@ -1,0 +1,273 @@
+// The Monte Carlo driver: replications in parallel over threads, each a loop of step() on its own
+// SwarmState; results land at fixed (replication, time) slots, so they do not depend on which
+// thread ran which replication.
+#include "mfswarm/sim/simulate.hpp"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <limits>
+#include <mutex>
+#include <thread>
+
+#include "mfswarm/sim/statistics.hpp"
+#include "mfswarm/sim/step.hpp"
+
+namespace mfswarm {
+namespace {
+
+constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
+
+// The series of a run, in RunResult::series order.
+enum SeriesId {
+  kCollision,
+  kInCollision,
+  kMinDistance,
+  kEpbMean,
+  kEpbSwarm,
+  kEpbMedian,
+  kMeanRate,
+  kMeanSpeed,
+  kMeanX,
+  kVarX,
+  kNumSeries
+};
+
+struct SeriesInfo {
+  const char* name;
+  const char* units;
+  const char* description;
+};
+constexpr SeriesInfo kSeries[kNumSeries] = {
+    {"collision_fraction", "1",
+     "(1/N^2) sum_i sum_{j != i} 1(|z_i - z_j| < d_s) = 2 pairs / N^2; NaN where not counted"},
+    {"uavs_in_collision", "1", "fraction of UAVs with a neighbour closer than d_s"},
+    {"min_distance", "m", "smallest inter-UAV centre distance"},
+    {"energy_per_bit_mean", "J/bit",
+     "mean over UAVs of e_i / R_i (the paper's figure; heavy-tailed under Rayleigh fading)"},
+    {"energy_per_bit_swarm", "J/bit", "swarm energy per bit sum_i e_i / sum_i R_i"},
+    {"energy_per_bit_median", "J/bit", "median over UAVs of e_i / R_i"},
+    {"mean_rate", "bit/s", "mean drawn rate R_i over UAVs"},
+    {"mean_speed", "m/s", "mean control speed |v_i| over UAVs"},
+    {"mean_x", "m", "swarm centre, x"},
+    {"var_x", "m^2", "variance of x over UAVs"},
+};
+
+enum CounterId { kOutOfTable, kReflections, kNonfinite, kCompletedSteps, kNumCounters };
+constexpr SeriesInfo kCounters[kNumCounters] = {
+    {"out_of_table", "", "UAV-steps outside the policy table's space or time range (edge-clamped)"},
+    {"reflections", "", "reflections at the domain edges"},
+    {"nonfinite", "", "UAV-steps with a non-finite position or rate"},
+    {"completed_steps", "", "time samples computed (fewer than nt when interrupted)"},
+};
+
+// One replication's summaries from its rows (nt samples each).
+struct RowSummary {
+  double time_avg_collision = kNaN;   // mean over counted samples [-]
+  double time_collision_free = kNaN;  // first counted t after which every counted c(t) = 0 [s]
+  double time_avg_epb = kNaN;         // mean over samples of the swarm energy per bit [J/bit]
+};
+
+RowSummary summarise(const UniformAxis& time, const double* coll, const double* epb) {
+  RowSummary r;
+  double sum = 0.0, sum_e = 0.0;
+  int counted = 0, ne = 0;
+  double free_since = kNaN;  // start of the current collision-free stretch
+  for (int k = 0; k < time.size; ++k) {
+    if (!std::isnan(coll[k])) {
+      sum += coll[k];
+      ++counted;
+      if (coll[k] > 0.0) {
+        free_since = kNaN;
+      } else if (std::isnan(free_since)) {
+        free_since = time.at(k);
+      }
+    }
+    if (!std::isnan(epb[k])) {
+      sum_e += epb[k];
+      ++ne;
+    }
+  }
+  if (counted > 0) r.time_avg_collision = sum / counted;
+  r.time_collision_free = free_since;
+  if (ne > 0) r.time_avg_epb = sum_e / ne;
+  return r;
+}
+
+// The MF prediction on the run's sample times: linear in time, held at the table's ends.
+std::vector<double> mf_prediction(const PolicyTable* t, const UniformAxis& time) {
+  std::vector<double> out;
+  if (!t || t->collision_fraction.empty() || t->time.size < 1) return out;
+  const auto& f = t->collision_fraction;
+  const int last = std::min<int>(t->time.size, static_cast<int>(f.size())) - 1;
+  out.resize(static_cast<std::size_t>(time.size));
+  for (int k = 0; k < time.size; ++k) {
+    const double s = (time.at(k) - t->time.origin) / t->time.step;
+    if (!(s > 0.0) || last == 0) {
+      out[k] = f[0];
+    } else if (s >= last) {
+      out[k] = f[last];
+    } else {
+      const int j = static_cast<int>(s);
+      const double w = s - j;
+      out[k] = (1.0 - w) * f[j] + w * f[j + 1];
+    }
+  }
+  return out;
+}
+
+}  // namespace
+
+RunResult simulate(const Scenario& s, const PolicyTable* policy, const SimOptions& options) {
+  const auto wall0 = std::chrono::steady_clock::now();
+  const ChannelParams channel = ChannelParams::from(s);  // the scenario was validated on input
+  const StepParams p = StepParams::make(s, policy, channel);
+  const int reps = std::max(0, s.sim.replications);
+  const int nt = p.steps + 1;
+  const int n = p.n;
+
+  RunResult res;
+  res.time = UniformAxis{0.0, p.dt, nt};
+  res.replications = reps;
+  res.num_uavs = n;
+  res.dims = p.dims;
+  res.seed = s.sim.seed;
+  res.series.resize(kNumSeries);
+  for (int j = 0; j < kNumSeries; ++j) {
+    Series& sr = res.series[j];
+    sr.name = kSeries[j].name;
+    sr.units = kSeries[j].units;
+    sr.description = kSeries[j].description;
+    sr.per_replication.assign(static_cast<std::size_t>(reps) * nt, kNaN);
+  }
+  res.counters.resize(kNumCounters);
+  for (int j = 0; j < kNumCounters; ++j) {
+    res.counters[j].name = kCounters[j].name;
+    res.counters[j].description = kCounters[j].description;
+    res.counters[j].per_replication.assign(static_cast<std::size_t>(reps), 0);
+  }
+  const int every = s.sim.snapshot_every;
+  const int ns = every > 0 ? p.steps / every + 1 : 0;
+  for (int k = 0; k < ns; ++k) res.snapshot_times.push_back(k * every * p.dt);
+  const std::size_t snap_rep = static_cast<std::size_t>(ns) * n * p.dims;  // floats per replication
+  res.snapshots.assign(snap_rep * reps, 0.0f);
+  std::vector<RowSummary> row_summary(static_cast<std::size_t>(reps));
+
+  std::mutex mutex;  // guards the profile merge and the progress callback
+  std::atomic<int> next{0};
+  int done = 0;
+  auto worker = [&]() {
+    SwarmState st;
+    UserLinks users;
+    Profile profile;
+    for (int r = next++; r < reps; r = next++) {
+      const Rng rng(s.sim.seed, static_cast<std::uint32_t>(r));
+      StepScratch sc;  // a fresh collision engine per replication: its tree is built on t_0
+      sc.allocate(p);
+      st.resize(n, p.dims);
+      init_swarm(s, rng, st);
+      init_users(s, rng, st, users);
+      {
+        ScopedPhase ph(sc.profile, "channel");
+        channel_phase(p, rng, users, st);
+      }
+      int k = 0;
+      for (; k < nt; ++k) {
+        if (options.stop && options.stop->load(std::memory_order_relaxed)) break;
+        if (every > 0 && k % every == 0) {  // positions before the step moves them
+          float* out = res.snapshots.data() + snap_rep * r +
+                       static_cast<std::size_t>(k / every) * n * p.dims;
+          for (int i = 0; i < n; ++i) {
+            out[i * p.dims] = static_cast<float>(st.x[i]);
+            if (p.dims == 2) out[i * p.dims + 1] = static_cast<float>(st.y[i]);
+          }
+        }
+        const StepSample smp = step(p, rng, users, st, sc);
+        const std::size_t at = static_cast<std::size_t>(r) * nt + k;
+        auto put = [&](int id, double v) { res.series[id].per_replication[at] = v; };
+        if (smp.collisions_counted) {
+          put(kCollision, smp.collision_fraction);
+          put(kInCollision, smp.uavs_in_collision);
+          put(kMinDistance, smp.min_distance);
+        }
+        put(kEpbMean, smp.epb_mean);
+        put(kEpbSwarm, smp.epb_swarm);
+        put(kEpbMedian, smp.epb_median);
+        put(kMeanRate, smp.mean_rate);
+        put(kMeanSpeed, smp.mean_speed);
+        put(kMeanX, smp.mean_x);
+        put(kVarX, smp.var_x);
+      }
+      res.counters[kOutOfTable].per_replication[r] = st.out_of_table;
+      res.counters[kReflections].per_replication[r] = st.reflections;
+      res.counters[kNonfinite].per_replication[r] = st.nonfinite;
+      res.counters[kCompletedSteps].per_replication[r] = k;
+      if (k == nt) {  // summaries only of complete replications
+        const std::size_t row = static_cast<std::size_t>(r) * nt;
+        row_summary[r] = summarise(res.time, res.series[kCollision].per_replication.data() + row,
+                                   res.series[kEpbSwarm].per_replication.data() + row);
+      }
+      profile.merge(sc.profile);
+      std::lock_guard<std::mutex> lock(mutex);
+      ++done;
+      if (options.progress) options.progress(done, reps);
+    }
+    std::lock_guard<std::mutex> lock(mutex);
+    res.profile.merge(profile);
+  };
+
+  int threads =
+      options.threads > 0 ? options.threads : static_cast<int>(std::thread::hardware_concurrency());
+  threads = std::max(1, std::min(threads, reps));
+  if (threads == 1) {
+    worker();
+  } else {
+    std::vector<std::thread> pool;
+    for (int t = 0; t < threads; ++t) pool.emplace_back(worker);
+    for (auto& th : pool) th.join();
+  }
+
+  // Mean and 95% CI (Student t) over replications at every sample time.
+  for (Series& sr : res.series) {
+    sr.mean.resize(static_cast<std::size_t>(nt));
+    sr.ci95.resize(static_cast<std::size_t>(nt));
+    for (int k = 0; k < nt; ++k) {
+      const MeanCi m =
+          reps > 0 ? mean_ci(sr.per_replication.data() + k, reps, nt) : MeanCi{kNaN, kNaN, 0};
+      sr.mean[k] = m.mean;
+      sr.ci95[k] = m.ci95;
+    }
+  }
+  struct SummaryInfo {
+    const char* name;
+    const char* units;
+    const char* description;
+    double RowSummary::*field;
+  };
+  const SummaryInfo summaries[] = {
+      {"time_avg_collision_fraction", "1", "collision fraction averaged over the counted samples",
+       &RowSummary::time_avg_collision},
+      {"time_collision_free", "s",
+       "first counted time after which no pair collides; NaN when collisions remain at T",
+       &RowSummary::time_collision_free},
+      {"time_avg_energy_per_bit", "J/bit", "swarm energy per bit averaged over the samples",
+       &RowSummary::time_avg_epb},
+  };
+  for (const SummaryInfo& info : summaries) {
+    Summary sm;
+    sm.name = info.name;
+    sm.units = info.units;
+    sm.description = info.description;
+    for (const RowSummary& rs : row_summary) sm.per_replication.push_back(rs.*info.field);
+    const MeanCi m = mean_ci(sm.per_replication.data(), reps);
+    sm.mean = m.mean;
+    sm.ci95 = m.ci95;
+    sm.defined = m.defined;
+    res.summaries.push_back(std::move(sm));
+  }
+  res.collision_fraction_mf = mf_prediction(p.policy ? p.policy : policy, res.time);
+  res.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall0).count();
+  return res;
+}
+
+}  // namespace mfswarm

@@ -1,0 +1,332 @@
+#include "mfswarm/sim/step.hpp"
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+
+#include "mfswarm/core/units.hpp"
+#include "mfswarm/policy/sampler.hpp"
+
+namespace mfswarm {
+namespace {
+
+// Relative tolerance of the policy-table extent test, so that round-off at the edge of the table
+// is not counted as leaving it [-].
+constexpr double kEdgeTolerance = 1e-9;
+
+// Reflects a coordinate into [lo, hi] (no-flux edges): z -> 2 lo - z or 2 hi - z; a step longer
+// than the domain is clamped. Returns 1 when it reflected.
+inline int reflect(double& z, double lo, double hi) {
+  if (z < lo) {
+    z = std::min(2.0 * lo - z, hi);
+    return 1;
+  }
+  if (z > hi) {
+    z = std::max(2.0 * hi - z, lo);
+    return 1;
+  }
+  return 0;
+}
+
+inline double d2d_of(const SwarmState& st, const UserLinks& u, int i, bool plane) {
+  const double dx = st.x[i] - u.x[i];
+  if (!plane) return std::abs(dx);
+  const double dy = st.y[i] - u.y[i];
+  return std::sqrt(dx * dx + dy * dy);
+}
+
+// (k + 1/2) / 2^32: a uniform strictly inside (0, 1).
+inline double unit32(std::uint32_t k) { return (static_cast<double>(k) + 0.5) * 0x1.0p-32; }
+
+// Linear interpolation of the own-link expected-rate table at d2d [bit/s].
+inline double own_expected(const StepParams& p, double d2d) {
+  const auto& f = p.own_expected_rate;
+  const double s = d2d / p.d2d_step;
+  const int last = static_cast<int>(f.size()) - 1;
+  if (!(s < last)) return f[last];
+  const int k = static_cast<int>(s);
+  const double w = s - k;
+  return (1.0 - w) * f[k] + w * f[k + 1];
+}
+
+}  // namespace
+
+StepParams StepParams::make(const Scenario& s, const PolicyTable* policy, const ChannelParams& c) {
+  StepParams p;
+  p.scenario = &s;
+  p.policy = s.sim.control == ControlMode::none ? nullptr : policy;
+  p.channel = c;
+  p.domain = collision_domain(s);
+  p.n = s.geometry.num_uavs;
+  p.dims = s.geometry.dims;
+  p.dt = s.sim.dt;
+  p.steps = std::max(0, static_cast<int>(std::lround(s.horizon / s.sim.dt)));
+
+  const Wind& w = s.wind;
+  p.ou = w.model == WindModel::ou;
+  if (p.ou) {
+    p.ou_decay = std::exp(-w.theta * p.dt);
+    p.noise = w.sigma_u * std::sqrt(-std::expm1(-2.0 * w.theta * p.dt) / (2.0 * w.theta));
+  } else {
+    p.noise = w.eta * std::sqrt(p.dt);
+  }
+  p.share_common = std::sqrt(w.common_share);
+  p.share_own = std::sqrt(1.0 - w.common_share);
+
+  p.a_m = s.costs.a_m;
+  p.power_w = c.tx_power_w + s.costs.a_e;
+
+  if (p.policy) {
+    const PolicyTable& t = *p.policy;
+    for (int d = 0; d < t.dims && d < 2; ++d) {
+      const UniformAxis& a = t.space[d];
+      const double tol = kEdgeTolerance * std::max(1.0, std::abs(a.back()) + a.step);
+      p.table_lo[d] = a.front() - 0.5 * a.step - tol;
+      p.table_hi[d] = a.back() + 0.5 * a.step + tol;
+    }
+    p.table_t_end = t.time.back() + kEdgeTolerance * std::max(1.0, t.time.back());
+  }
+  {
+    // Nodes every 0.1 m up to the largest d2d, at most 2^16 of them.
+    constexpr double kFinest = 0.1;  // [m]
+    constexpr int kMaxNodes = 1 << 16;
+    const double top = std::max(s.geometry.num_uavs > 0 ? max_d2d(s) : 0.0, 1.0) * 1.01 + 1.0;
+    p.link_step = std::max(kFinest, top / (kMaxNodes - 1));
+    const int nodes = static_cast<int>(std::ceil(top / p.link_step)) + 2;
+    p.link_table.resize(static_cast<std::size_t>(nodes) * 3);
+    for (int k = 0; k < nodes; ++k) {
+      const LinkBudget b = link_budget(c, k * p.link_step);
+      p.link_table[3 * k] = b.pl_los_db;
+      p.link_table[3 * k + 1] = b.pl_nlos_db;
+      p.link_table[3 * k + 2] = b.p_los;
+    }
+    const LinkBudget b0 = link_budget(c, 0.0);
+    p.sigma_los_db = b0.sigma_los_db;
+    p.sigma_nlos_db = b0.sigma_nlos_db;
+  }
+  if (p.policy && s.sim.control == ControlMode::local && s.sim.local_rate == LocalRate::expected) {
+    // E[R] of the UAV's own link on 2048 intervals of d2d; E[R] varies on the scale of h, so
+    // linear interpolation is accurate to ~(step / h)^2.
+    constexpr int kIntervals = 2048;
+    const double top = std::max(max_d2d(s), 1.0) * 1.01;
+    p.d2d_step = top / kIntervals;
+    p.own_expected_rate.resize(kIntervals + 1);
+    for (int k = 0; k <= kIntervals; ++k) p.own_expected_rate[k] = expected_rate(c, k * p.d2d_step);
+  }
+  return p;
+}
+
+LinkBudget tabulated_budget(const StepParams& p, double d2d) {
+  const int last = static_cast<int>(p.link_table.size() / 3) - 2;  // last interval's left node
+  const double s = d2d / p.link_step;
+  int k = static_cast<int>(s);
+  k = k < 0 ? 0 : (k > last ? last : k);
+  const double w = std::min(s - k, 1.0);
+  const double* a = p.link_table.data() + 3 * k;
+  LinkBudget b;
+  b.d2d = d2d;
+  b.pl_los_db = a[0] + w * (a[3] - a[0]);
+  b.pl_nlos_db = a[1] + w * (a[4] - a[1]);
+  b.p_los = a[2] + w * (a[5] - a[2]);
+  b.sigma_los_db = p.sigma_los_db;
+  b.sigma_nlos_db = p.sigma_nlos_db;
+  return b;
+}
+
+void StepScratch::allocate(const StepParams& p) {
+  counter = make_collision_counter(p.scenario->sim.collision_engine, p.domain, p.n);
+  in_collision.assign(static_cast<std::size_t>(p.n), 0);
+  epb.assign(static_cast<std::size_t>(p.n), 0.0);
+  order.assign(static_cast<std::size_t>(p.n), 0);
+  last_count = {};
+}
+
+void control_phase(const StepParams& p, const UserLinks& users, SwarmState& st) {
+  const int n = st.n;
+  const bool plane = p.dims == 2;
+  if (!p.policy) {  // `none`: drift with the wind
+    std::fill(st.vx.begin(), st.vx.end(), 0.0);
+    std::fill(st.vy.begin(), st.vy.end(), 0.0);
+    // `table` or `local` without a table: every UAV-step flew without its policy.
+    if (p.scenario->sim.control != ControlMode::none) st.out_of_table += n;
+    return;
+  }
+  const PolicyTable& table = *p.policy;
+  const PolicySampler sampler(table);
+  const double t = st.step * p.dt;
+  const bool late = t > p.table_t_end;
+  const Sim& sim = p.scenario->sim;
+  std::int64_t outside = 0;
+  for (int i = 0; i < n; ++i) {
+    const double z[2] = {st.x[i], st.y[i]};
+    double v[2] = {0.0, 0.0};
+    if (sim.control == ControlMode::table) {
+      sampler.velocity(t, z, v);
+    } else {  // `local`: Proposition 1 with the UAV's own rate
+      const PolicySample smp = sampler.sample(t, z);
+      const double r = sim.local_rate == LocalRate::instantaneous ? st.rate[i]
+                       : sim.local_rate == LocalRate::large_scale
+                           ? st.rate_ls[i]
+                           : own_expected(p, d2d_of(st, users, i, plane));
+      local_control(table, smp, r, v);
+    }
+    st.vx[i] = v[0];
+    st.vy[i] = plane ? v[1] : 0.0;
+    const bool in = z[0] >= p.table_lo[0] && z[0] <= p.table_hi[0] &&
+                    (!plane || (z[1] >= p.table_lo[1] && z[1] <= p.table_hi[1]));
+    outside += (!in || late) ? 1 : 0;
+  }
+  st.out_of_table += outside;
+}
+
+CollisionCount collision_phase(const StepParams& p, SwarmState& st, StepScratch& sc) {
+  (void)p;
+  sc.last_count = sc.counter->count(st.x.data(), st.y.data(), sc.in_collision.data());
+  return sc.last_count;
+}
+
+StepSample stats_phase(const StepParams& p, const SwarmState& st, StepScratch& sc, bool counted) {
+  StepSample s;
+  const int n = st.n;
+  if (n == 0) return s;
+  const double nn = static_cast<double>(n);
+  if (counted) {
+    const CollisionCount& c = sc.last_count;
+    s.collisions_counted = true;
+    s.collision_fraction = 2.0 * static_cast<double>(c.pairs) / (nn * nn);
+    s.uavs_in_collision = static_cast<double>(c.uavs_in_collision) / nn;
+    s.min_distance = c.pairs > 0
+                         ? c.min_pair_distance
+                         : closest_pair_distance(p.dims, n, st.x.data(), st.y.data(), sc.order);
+  }
+  // Energy e_i = 1/2 a_m |v_i|^2 + P_u + a_e [W]; per bit e_i / R_i [J/bit].
+  double sum_e = 0.0, sum_r = 0.0, sum_epb = 0.0, sum_speed = 0.0, sum_x = 0.0;
+  for (int i = 0; i < n; ++i) {
+    const double v2 = st.vx[i] * st.vx[i] + st.vy[i] * st.vy[i];
+    const double e = 0.5 * p.a_m * v2 + p.power_w;
+    sc.epb[i] = e / st.rate[i];
+    sum_e += e;
+    sum_r += st.rate[i];
+    sum_epb += sc.epb[i];
+    sum_speed += std::sqrt(v2);
+    sum_x += st.x[i];
+  }
+  s.epb_mean = sum_epb / nn;
+  s.epb_swarm = sum_e / sum_r;
+  s.mean_rate = sum_r / nn;
+  s.mean_speed = sum_speed / nn;
+  s.mean_x = sum_x / nn;
+  double sxx = 0.0;
+  for (int i = 0; i < n; ++i) sxx += (st.x[i] - s.mean_x) * (st.x[i] - s.mean_x);
+  s.var_x = sxx / nn;
+  // Median: the middle order statistic, or the mean of the two middle ones for even N.
+  const auto mid = sc.epb.begin() + n / 2;
+  std::nth_element(sc.epb.begin(), mid, sc.epb.end());
+  s.epb_median = (n % 2 == 1) ? *mid : 0.5 * (*mid + *std::max_element(sc.epb.begin(), mid));
+  return s;
+}
+
+void wind_sde_phase(const StepParams& p, const Rng& rng, SwarmState& st) {
+  const Scenario& s = *p.scenario;
+  const Geometry& g = s.geometry;
+  const double ax = s.wind.mean_x, ay = s.wind.mean_y;
+  const auto k = static_cast<std::uint32_t>(st.step);
+  // The gust common to all UAVs (zero weight when rho = 0).
+  const auto c = rng.normal2(0, k, Purpose::common_wind);
+  const double cx = p.share_common * c[0], cy = p.share_common * c[1];
+  const double dt = p.dt, q = p.noise, own = p.share_own;
+  const bool plane = p.dims == 2;
+  std::int64_t refl = 0, bad = 0;
+  // One Box–Muller pair per UAV in the plane (x and y); on the line one pair serves the UAVs
+  // 2m and 2m + 1 (counter m), so no normal is wasted.
+  std::array<double, 2> z{};
+  for (int i = 0; i < st.n; ++i) {
+    if (plane) {
+      z = rng.normal2(static_cast<std::uint32_t>(i), k, Purpose::wind);
+    } else if ((i & 1) == 0) {
+      z = rng.normal2(static_cast<std::uint32_t>(i >> 1), k, Purpose::wind);
+    } else {
+      z[0] = z[1];
+    }
+    const double nx = cx + own * z[0], ny = cy + own * z[1];
+    double x = st.x[i], y = st.y[i];
+    if (p.ou) {  // Euler–Maruyama for z with the current gust, exact OU transition for u
+      x += (st.vx[i] + st.ux[i]) * dt;
+      st.ux[i] = ax + (st.ux[i] - ax) * p.ou_decay + q * nx;
+      if (plane) {
+        y += (st.vy[i] + st.uy[i]) * dt;
+        st.uy[i] = ay + (st.uy[i] - ay) * p.ou_decay + q * ny;
+      }
+    } else {  // the paper's SDE: dz = (v + A) dt + eta dW
+      x += (st.vx[i] + ax) * dt + q * nx;
+      if (plane) y += (st.vy[i] + ay) * dt + q * ny;
+    }
+    bad += std::isfinite(x) && std::isfinite(y) ? 0 : 1;
+    refl += reflect(x, g.x_min, g.x_max);
+    if (plane) refl += reflect(y, g.y_min, g.y_max);
+    st.x[i] = x;
+    st.y[i] = y;
+  }
+  st.reflections += refl;
+  st.nonfinite += bad;
+  ++st.step;
+}
+
+void channel_phase(const StepParams& p, const Rng& rng, const UserLinks& users, SwarmState& st) {
+  const auto k = static_cast<std::uint32_t>(st.step);
+  const bool plane = p.dims == 2;
+  const bool need_ls = p.policy && p.scenario->sim.control == ControlMode::local &&
+                       p.scenario->sim.local_rate == LocalRate::large_scale;
+  std::int64_t bad = 0;
+  // One link: LOS state, loss PL + S [dB], rate with the fading gain, and the large-scale rate.
+  auto link = [&](int i, double u_los, double u_fade, double zs) {
+    const LinkBudget b = tabulated_budget(p, d2d_of(st, users, i, plane));
+    st.los[i] = draw_los(b, u_los) ? 1 : 0;
+    const double loss = draw_loss_db(b, u_los, zs);
+    st.rate[i] = link_rate(p.channel, loss, fading_gain(p.channel, u_fade));
+    if (need_ls) st.rate_ls[i] = link_rate(p.channel, loss, 1.0);
+    bad += std::isfinite(st.rate[i]) && st.rate[i] > 0.0 ? 0 : 1;
+  };
+  // UAVs 2m and 2m + 1 share two Philox draws (counter m): four 32-bit words give their LOS
+  // uniforms (w0, w1) and fading uniforms (w2, w3), and one Box–Muller pair their shadowing
+  // normals. A 32-bit uniform (j + 1/2) / 2^32 resolves P_LOS to 2e-10 and keeps g = -ln u > 0.
+  const int n = st.n;
+  for (int m = 0; 2 * m < n; ++m) {
+    const auto a = static_cast<std::uint32_t>(m);
+    const auto w = rng.bits(a, k, Purpose::los);
+    const auto z = rng.normal2(a, k, Purpose::shadowing);
+    link(2 * m, unit32(w[0]), unit32(w[2]), z[0]);
+    if (2 * m + 1 < n) link(2 * m + 1, unit32(w[1]), unit32(w[3]), z[1]);
+  }
+  st.nonfinite += bad;
+}
+
+StepSample step(const StepParams& p, const Rng& rng, const UserLinks& users, SwarmState& st,
+                StepScratch& sc) {
+  {
+    ScopedPhase ph(sc.profile, "control");
+    control_phase(p, users, st);
+  }
+  const int every = std::max(1, p.scenario->sim.collision_every);
+  const bool due = st.step % every == 0;
+  if (due) {
+    ScopedPhase ph(sc.profile, "collisions");
+    collision_phase(p, st, sc);
+  }
+  StepSample s;
+  {
+    ScopedPhase ph(sc.profile, "stats");
+    s = stats_phase(p, st, sc, due);
+  }
+  if (st.step < p.steps) {
+    {
+      ScopedPhase ph(sc.profile, "wind_sde");
+      wind_sde_phase(p, rng, st);
+    }
+    ScopedPhase ph(sc.profile, "channel");
+    channel_phase(p, rng, users, st);
+  }
+  return s;
+}
+
+}  // namespace mfswarm

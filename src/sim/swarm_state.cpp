@@ -1,0 +1,101 @@
+#include "mfswarm/sim/swarm_state.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <numeric>
+
+#include "mfswarm/core/units.hpp"
+
+namespace mfswarm {
+namespace {
+
+// Redraws of an initial position outside the domain before it is clamped (the chance of needing
+// more than 64 is negligible unless the Gaussian lies almost entirely outside) [-].
+constexpr int kMaxRedraws = 64;
+
+}  // namespace
+
+void SwarmState::resize(int n_uavs, int d) {
+  n = n_uavs;
+  dims = d;
+  step = 0;
+  const auto sz = static_cast<std::size_t>(n_uavs);
+  for (auto* v : {&x, &y, &ux, &uy, &vx, &vy, &rate, &rate_ls}) v->assign(sz, 0.0);
+  los.assign(sz, 0);
+  out_of_table = reflections = nonfinite = 0;
+}
+
+void init_swarm(const Scenario& s, const Rng& rng, SwarmState& st) {
+  const Geometry& g = s.geometry;
+  const bool plane = g.dims == 2;
+  const double sd = s.initial.std;
+  for (int i = 0; i < st.n; ++i) {
+    const auto a = static_cast<std::uint32_t>(i);
+    double x = s.initial.mean_x, y = plane ? s.initial.mean_y : 0.0;
+    for (int k = 0; k < kMaxRedraws; ++k) {
+      const auto z = rng.normal2(a, 0, Purpose::initial_position, static_cast<std::uint32_t>(k));
+      x = s.initial.mean_x + sd * z[0];
+      y = plane ? s.initial.mean_y + sd * z[1] : 0.0;
+      const bool in = x >= g.x_min && x <= g.x_max && (!plane || (y >= g.y_min && y <= g.y_max));
+      if (in) break;
+    }
+    st.x[i] = std::clamp(x, g.x_min, g.x_max);
+    st.y[i] = plane ? std::clamp(y, g.y_min, g.y_max) : 0.0;
+  }
+  // Stationary OU gusts: u = A + s_u (sqrt(rho) xi_common + sqrt(1 - rho) xi_i),
+  // s_u^2 = sigma_u^2 / (2 theta).
+  const Wind& w = s.wind;
+  const double su = w.model == WindModel::ou ? w.sigma_u / std::sqrt(2.0 * w.theta) : 0.0;
+  const double rc = std::sqrt(w.common_share), ri = std::sqrt(1.0 - w.common_share);
+  const auto c = rng.normal2(0, 0, Purpose::common_wind, 1);
+  for (int i = 0; i < st.n; ++i) {
+    const auto z = rng.normal2(static_cast<std::uint32_t>(i), 0, Purpose::wind, 1);
+    st.ux[i] = w.mean_x + su * (rc * c[0] + ri * z[0]);
+    st.uy[i] = plane ? w.mean_y + su * (rc * c[1] + ri * z[1]) : 0.0;
+  }
+}
+
+void init_users(const Scenario& s, const Rng& rng, const SwarmState& st, UserLinks& users) {
+  const int n = st.n;
+  const bool plane = s.geometry.dims == 2;
+  const Users& u = s.users;
+  std::vector<double> px(n), py(n);  // user positions before pairing [m] (N)
+  for (int i = 0; i < n; ++i) {
+    const auto r = rng.uniform2(static_cast<std::uint32_t>(i), 0, Purpose::user_position);
+    if (plane) {  // uniform on the disc of diameter `extent`: radius ~ sqrt(U)
+      const double rad = 0.5 * u.extent * std::sqrt(r[0]), phi = 2.0 * kPi * r[1];
+      px[i] = u.center_x + rad * std::cos(phi);
+      py[i] = u.center_y + rad * std::sin(phi);
+    } else {
+      px[i] = u.center_x + u.extent * (r[0] - 0.5);
+      py[i] = 0.0;
+    }
+  }
+  std::vector<int> user_of(n);  // user index served by UAV i (N)
+  std::iota(user_of.begin(), user_of.end(), 0);
+  if (u.pairing == Pairing::random) {
+    // Fisher–Yates with Philox draws: swap k with a uniform index in [0, k].
+    for (int k = n - 1; k > 0; --k) {
+      const double r = rng.uniform2(static_cast<std::uint32_t>(k), 0, Purpose::pairing)[0];
+      const int j = std::min(k, static_cast<int>(r * (k + 1)));
+      std::swap(user_of[k], user_of[j]);
+    }
+  } else {
+    std::vector<int> uav_rank(n), user_rank(n);
+    std::iota(uav_rank.begin(), uav_rank.end(), 0);
+    std::iota(user_rank.begin(), user_rank.end(), 0);
+    std::stable_sort(uav_rank.begin(), uav_rank.end(),
+                     [&](int a, int b) { return st.x[a] < st.x[b]; });
+    std::stable_sort(user_rank.begin(), user_rank.end(),
+                     [&](int a, int b) { return px[a] < px[b]; });
+    for (int k = 0; k < n; ++k) user_of[uav_rank[k]] = user_rank[k];
+  }
+  users.x.resize(n);
+  users.y.resize(n);
+  for (int i = 0; i < n; ++i) {
+    users.x[i] = px[user_of[i]];
+    users.y[i] = py[user_of[i]];
+  }
+}
+
+}  // namespace mfswarm

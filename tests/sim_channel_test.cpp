@@ -1,0 +1,130 @@
+// The per-step channel draws of the simulator: LOS frequency, shadowing moments, Rayleigh gains,
+// independence across steps. Rates are inverted back to the drawn loss and gain with the channel
+// layer's own formulas. Each statistical bound is 5 standard errors of its estimator.
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "mfswarm/core/units.hpp"
+#include "mfswarm/sim/step.hpp"
+#include "sim_fixtures.hpp"
+
+namespace mfswarm {
+namespace {
+
+// N UAVs all at horizontal distance d2d from their users (users at x = 0, UAVs at x = d2d).
+struct LinkBench {
+  Scenario s;
+  StepParams p;
+  SwarmState st;
+  UserLinks users;
+  Rng rng{7, 3};
+  LinkBench(Scenario sc, double d2d)
+      : s(sc), p(StepParams::make(s, nullptr, ChannelParams::from(s))) {
+    st.resize(p.n, 1);
+    for (double& x : st.x) x = d2d;
+    users.x.assign(p.n, 0.0);
+    users.y.assign(p.n, 0.0);
+  }
+  void draw(int step) {
+    st.step = step;
+    channel_phase(p, rng, users, st);
+  }
+  // g 10^{-loss/10} from a drawn rate: R = B log2(1 + g P 10^{-loss/10} / (N0 B)).
+  double gain_over_loss(int i) const {
+    const ChannelParams& c = p.channel;
+    return std::expm1(st.rate[i] / c.bandwidth_hz * std::log(2.0)) * c.noise_w_per_hz *
+           c.bandwidth_hz / c.tx_power_w;
+  }
+};
+
+Scenario base(int n) {
+  Scenario s = test::small_line(n, 1.0, 1);
+  s.geometry.x_max = 2000.0;
+  return s;
+}
+
+TEST(SimChannel, LosFrequencyMatchesTheModel) {
+  // At h = 50 m and d2d = 500 m the UMi-AV LOS probability is well inside (0, 1).
+  const int n = 40000;
+  Scenario s = base(n);
+  s.geometry.altitude = 50.0;
+  LinkBench b(s, 500.0);
+  const double p_los = link_budget(b.p.channel, 500.0).p_los;
+  ASSERT_GT(p_los, 0.2);
+  ASSERT_LT(p_los, 0.9);
+  for (int step : {0, 1, 17}) {
+    b.draw(step);
+    double k = 0;
+    for (auto l : b.st.los) k += l;
+    EXPECT_NEAR(k / n, p_los, 5.0 * std::sqrt(p_los * (1 - p_los) / n)) << "step " << step;
+  }
+}
+
+TEST(SimChannel, ShadowingMomentsAndIndependenceAcrossSteps) {
+  // No fading: loss = PL_LOS + S exactly, with S ~ N(0, 8^2) dB.
+  const int n = 40000;
+  Scenario s = base(n);
+  s.channel.fading = FadingModel::none;
+  LinkBench b(s, 100.0);
+  const LinkBudget lb = link_budget(b.p.channel, 100.0);
+  ASSERT_EQ(lb.p_los, 1.0);
+  std::vector<double> s0(n);
+  b.draw(4);
+  for (int i = 0; i < n; ++i) s0[i] = -10.0 * std::log10(b.gain_over_loss(i)) - lb.pl_los_db;
+  double m = 0, v = 0;
+  for (double x : s0) m += x;
+  m /= n;
+  for (double x : s0) v += (x - m) * (x - m);
+  v /= n;
+  const double sig = s.channel.shadow_sigma_db;
+  EXPECT_NEAR(m, 0.0, 5.0 * sig / std::sqrt(n));
+  EXPECT_NEAR(v, sig * sig, 5.0 * std::sqrt(2.0 / n) * sig * sig);
+  // The next step's shadowing is a fresh draw (i.i.d. per step): correlation ~ N(0, 1/n).
+  b.draw(5);
+  double c = 0;
+  for (int i = 0; i < n; ++i)
+    c += (s0[i] - m) * (-10.0 * std::log10(b.gain_over_loss(i)) - lb.pl_los_db);
+  EXPECT_NEAR(c / (n * v), 0.0, 5.0 / std::sqrt(n));
+}
+
+TEST(SimChannel, RayleighGainsAreExponential) {
+  // No shadowing: g = gain_over_loss * 10^{PL/10} ~ Exp(1): mean 1, P(g > 1) = e^{-1}.
+  const int n = 40000;
+  Scenario s = base(n);
+  s.channel.shadow_sigma_db = 0.0;
+  LinkBench b(s, 100.0);
+  const LinkBudget lb = link_budget(b.p.channel, 100.0);
+  b.draw(2);
+  double mean = 0, above = 0;
+  for (int i = 0; i < n; ++i) {
+    const double g = b.gain_over_loss(i) * db_to_linear(lb.pl_los_db);
+    ASSERT_GT(g, 0.0);
+    mean += g;
+    above += g > 1.0 ? 1 : 0;
+  }
+  EXPECT_NEAR(mean / n, 1.0, 5.0 / std::sqrt(n));
+  const double q = std::exp(-1.0);
+  EXPECT_NEAR(above / n, q, 5.0 * std::sqrt(q * (1 - q) / n));
+}
+
+TEST(SimChannel, TabulatedBudgetMatchesTheChannelLayer) {
+  // The simulator's table of link_budget on d2d: path losses within 1e-5 dB, P_LOS within
+  // link_step / d1 (its kink), at random distances, for a height where P_LOS < 1 and the paper's.
+  for (double h : {50.0, 300.0}) {
+    Scenario s = base(10);
+    s.geometry.altitude = h;
+    const StepParams p = StepParams::make(s, nullptr, ChannelParams::from(s));
+    for (int k = 0; k < 2000; ++k) {
+      const double d = 1900.0 * ((k * 0.6180339887) - std::floor(k * 0.6180339887));
+      const LinkBudget want = link_budget(p.channel, d), got = tabulated_budget(p, d);
+      ASSERT_NEAR(got.pl_los_db, want.pl_los_db, 1e-5) << d;
+      ASSERT_NEAR(got.pl_nlos_db, want.pl_nlos_db, 1e-5) << d;
+      ASSERT_NEAR(got.p_los, want.p_los, p.link_step / 18.0) << d;
+      ASSERT_EQ(got.sigma_los_db, want.sigma_los_db);
+    }
+  }
+}
+
+}  // namespace
+}  // namespace mfswarm

@@ -1,0 +1,150 @@
+// Every collision engine against the O(N^2) brute-force twin on many layouts: dense, sparse,
+// exactly at d_s, partly outside the domain, on the line and in the plane, over several moves (the
+// FCL manager and the sort order persist across calls).
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <random>
+#include <vector>
+
+#include "mfswarm/sim/collisions.hpp"
+
+namespace mfswarm {
+namespace {
+
+constexpr CollisionEngine kEngines[] = {CollisionEngine::fcl, CollisionEngine::sort,
+                                        CollisionEngine::grid};
+
+CollisionDomain domain(int dims, double lx, double ly) {
+  CollisionDomain d;
+  d.dims = dims;
+  d.x_min = 0.0;
+  d.x_max = lx;
+  d.y_min = 0.0;
+  d.y_max = ly;
+  d.altitude = 300.0;
+  d.safety_distance = 2.5;
+  return d;
+}
+
+// Checks every engine against brute force on `moves` successive layouts: the first is uniform
+// in [lo, hi] per axis, each next one moves every UAV by a normal step of std `jitter`.
+void check_engines(const CollisionDomain& d, int n, double lo, double hi, double jitter, int moves,
+                   unsigned seed) {
+  std::mt19937_64 gen(seed);
+  std::uniform_real_distribution<double> ux(lo, hi);
+  std::normal_distribution<double> step(0.0, jitter);
+  std::vector<double> x(n), y(n, 0.0);
+  for (int i = 0; i < n; ++i) {
+    x[i] = ux(gen);
+    if (d.dims == 2) y[i] = ux(gen);
+  }
+  std::vector<std::unique_ptr<CollisionCounter>> engines;
+  for (CollisionEngine e : kEngines) engines.push_back(make_collision_counter(e, d, n));
+  std::vector<std::uint8_t> want(n), got(n);
+  std::vector<int> order(n);
+  for (int m = 0; m < moves; ++m) {
+    const CollisionCount ref = count_pairs_brute(d, n, x.data(), y.data(), want.data());
+    for (auto& e : engines) {
+      const CollisionCount c = e->count(x.data(), y.data(), got.data());
+      ASSERT_EQ(c.pairs, ref.pairs) << e->name() << " move " << m;
+      ASSERT_EQ(c.uavs_in_collision, ref.uavs_in_collision) << e->name();
+      ASSERT_EQ(got, want) << e->name();
+      ASSERT_EQ(c.min_pair_distance, ref.min_pair_distance) << e->name();
+    }
+    // The closest-pair sweep against the brute-force minimum over all pairs.
+    double best = INFINITY;
+    for (int i = 0; i < n; ++i)
+      for (int j = i + 1; j < n; ++j)
+        best = std::min(best, std::hypot(x[j] - x[i], d.dims == 2 ? y[j] - y[i] : 0.0));
+    ASSERT_NEAR(closest_pair_distance(d.dims, n, x.data(), y.data(), order), best, 1e-12 * best);
+    if (ref.pairs > 0) {
+      ASSERT_NEAR(ref.min_pair_distance, best, 1e-12 * best);
+    }
+    for (int i = 0; i < n; ++i) {
+      x[i] += step(gen);
+      if (d.dims == 2) y[i] += step(gen);
+    }
+  }
+}
+
+TEST(SimCollisions, LineDenseAndSparse) {
+  check_engines(domain(1, 300, 0), 300, 0, 300, 0.3, 6, 1);      // about 2.5 neighbours per UAV
+  check_engines(domain(1, 30000, 0), 400, 0, 30000, 5.0, 6, 2);  // a few pairs
+  check_engines(domain(1, 100, 0), 500, 40, 60, 0.1, 4, 3);      // everyone in one crowd
+}
+
+TEST(SimCollisions, PlaneDenseAndSparse) {
+  check_engines(domain(2, 60, 60), 600, 0, 60, 0.3, 6, 4);
+  check_engines(domain(2, 3000, 3000), 500, 0, 3000, 2.0, 6, 5);
+  check_engines(domain(2, 100, 100), 400, 45, 55, 0.05, 4, 6);
+}
+
+TEST(SimCollisions, PositionsOutsideTheDomainStayExact) {
+  // UAVs spilling over every edge: the cell list clamps them into edge cells.
+  check_engines(domain(2, 50, 50), 400, -10, 60, 0.5, 4, 7);
+  check_engines(domain(1, 50, 0), 200, -20, 70, 0.5, 4, 8);
+}
+
+TEST(SimCollisions, PairsExactlyAtSafetyDistanceDoNotCollide) {
+  // A lattice with spacing exactly d_s = 2.5 (exact in binary), on the line and in the plane, and
+  // 3-4-5 triangles of hypotenuse exactly 2.5: no pair collides.
+  for (int dims : {1, 2}) {
+    const CollisionDomain d = domain(dims, 200, 200);
+    std::vector<double> x, y;
+    for (int i = 0; i < 40; ++i)
+      for (int j = 0; j < (dims == 2 ? 40 : 1); ++j) {
+        x.push_back(2.5 * i);
+        y.push_back(dims == 2 ? 2.5 * j : 0.0);
+      }
+    if (dims == 2) {  // (150, 150) and (151.5, 152): distance sqrt(2.25 + 4) = 2.5
+      x.insert(x.end(), {150.0, 151.5});
+      y.insert(y.end(), {150.0, 152.0});
+    }
+    const int n = static_cast<int>(x.size());
+    std::vector<std::uint8_t> f(n);
+    EXPECT_EQ(count_pairs_brute(d, n, x.data(), y.data(), f.data()).pairs, 0);
+    for (CollisionEngine e : kEngines) {
+      auto c = make_collision_counter(e, d, n);
+      EXPECT_EQ(c->count(x.data(), y.data(), f.data()).pairs, 0) << c->name();
+    }
+    // Shrunk by one part in 1e12: the lattice neighbours collide.
+    for (int k = 0; k < n; ++k) {
+      x[k] *= 1.0 - 1e-12;
+      y[k] *= 1.0 - 1e-12;
+    }
+    const CollisionCount ref = count_pairs_brute(d, n, x.data(), y.data(), f.data());
+    EXPECT_GE(ref.pairs, dims == 1 ? 39 : 2 * 40 * 39);
+    for (CollisionEngine e : kEngines) {
+      auto c = make_collision_counter(e, d, n);
+      EXPECT_EQ(c->count(x.data(), y.data(), f.data()).pairs, ref.pairs) << c->name();
+    }
+  }
+  // One ulp inside d_s collides: 102.5 - ulp minus 100 is exact (Sterbenz) and below 2.5.
+  const CollisionDomain d = domain(1, 200, 0);
+  const double x[2] = {100.0, std::nextafter(102.5, 0.0)}, y[2] = {0.0, 0.0};
+  std::uint8_t f[2];
+  for (CollisionEngine e : kEngines) {
+    auto c = make_collision_counter(e, d, 2);
+    EXPECT_EQ(c->count(x, y, f).pairs, 1) << c->name();
+  }
+}
+
+TEST(SimCollisions, KnownCountsOnTheLine) {
+  // Spacing 2 m < d_s: each UAV collides with its neighbours only (4 m > d_s): N - 1 pairs.
+  const CollisionDomain d = domain(1, 1000, 0);
+  const int n = 100;
+  std::vector<double> x(n), y(n, 0.0);
+  for (int i = 0; i < n; ++i) x[i] = 10.0 + 2.0 * i;
+  std::vector<std::uint8_t> f(n);
+  for (CollisionEngine e : kEngines) {
+    auto c = make_collision_counter(e, d, n);
+    const CollisionCount k = c->count(x.data(), y.data(), f.data());
+    EXPECT_EQ(k.pairs, n - 1) << c->name();
+    EXPECT_EQ(k.uavs_in_collision, n) << c->name();
+    EXPECT_DOUBLE_EQ(k.min_pair_distance, 2.0) << c->name();
+  }
+}
+
+}  // namespace
+}  // namespace mfswarm

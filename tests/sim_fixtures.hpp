@@ -1,0 +1,65 @@
+#pragma once
+// Scenes shared by the simulator's tests: small scenarios and synthetic policy tables.
+#include <cmath>
+#include <functional>
+
+#include "mfswarm/config/scenario.hpp"
+#include "mfswarm/policy/policy_table.hpp"
+
+namespace mfswarm::test {
+
+// The paper's line, shortened to `horizon` seconds with `n` UAVs, no control.
+inline Scenario small_line(int n, double horizon, int replications) {
+  Scenario s = paper_defaults();
+  s.geometry.num_uavs = n;
+  s.horizon = horizon;
+  s.sim.replications = replications;
+  s.sim.control = ControlMode::none;
+  s.output.per_replication = true;
+  return s;
+}
+
+// A table on nodes of (t, x[, y]) whose every field is f(field, component, t, x, y); velocity
+// from `vel`, the mean-field terms from `q`, `g`, `s`, `rbar` (all bilinear or constant in tests).
+struct TableFields {
+  std::function<double(int d, double t, double x, double y)> velocity;
+  std::function<double(int d, double t, double x, double y)> grad_psi;
+  std::function<double(int d, double t, double x, double y)> flock_q;
+  std::function<double(double t, double x, double y)> flock_s;
+  std::function<double(double x, double y)> rbar;
+};
+
+inline PolicyTable make_table(int dims, UniformAxis time, UniformAxis ax, UniformAxis ay,
+                              const TableFields& f) {
+  PolicyTable t;
+  t.dims = dims;
+  t.time = time;
+  t.space = {ax, dims == 2 ? ay : UniformAxis{0.0, 1.0, 1}};
+  const int ny = dims == 2 ? ay.size : 1;
+  const long nc = static_cast<long>(ax.size) * ny;
+  const long nt = time.size;
+  t.velocity.resize(nt * nc * dims);
+  t.grad_psi.resize(nt * nc * dims);
+  t.flock_q.resize(nt * nc * dims);
+  t.flock_s.resize(nt * nc);
+  t.density.assign(nt * nc, 0.0);
+  t.value.assign(nt * nc, 0.0);
+  t.expected_rate.resize(nc);
+  t.collision_fraction.assign(nt, 0.0);
+  for (long k = 0; k < nt; ++k)
+    for (int i = 0; i < ax.size; ++i)
+      for (int j = 0; j < ny; ++j) {
+        const long c = k * nc + static_cast<long>(i) * ny + j;
+        const double tt = time.at(static_cast<int>(k)), x = ax.at(i), y = dims == 2 ? ay.at(j) : 0;
+        for (int d = 0; d < dims; ++d) {
+          t.velocity[c * dims + d] = f.velocity ? f.velocity(d, tt, x, y) : 0.0;
+          t.grad_psi[c * dims + d] = f.grad_psi ? f.grad_psi(d, tt, x, y) : 0.0;
+          t.flock_q[c * dims + d] = f.flock_q ? f.flock_q(d, tt, x, y) : 0.0;
+        }
+        t.flock_s[c] = f.flock_s ? f.flock_s(tt, x, y) : 0.0;
+        if (k == 0) t.expected_rate[static_cast<long>(i) * ny + j] = f.rbar ? f.rbar(x, y) : 1e6;
+      }
+  return t;
+}
+
+}  // namespace mfswarm::test
