@@ -26,6 +26,9 @@ struct SolveReport {
   std::string initial_guess;              // how the iteration started (uniqueness is not known)
   Profile profile;                        // time per phase: hjb, fpk, control, convolution, ...
   double seconds = 0.0;                   // wall time of the whole solve [s]
+  double control_residual = 0.0;  // largest relative residual of the final per-level control
+                                  // solve (M - 2 w_f K_m) v = -grad psi [-]
+  int control_iterations = 0;     // most CG iterations any level of that final solve took [-]
 };
 
 struct PolicyTable {

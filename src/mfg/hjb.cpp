@@ -1,0 +1,148 @@
+#include <algorithm>
+#include <cmath>
+
+#include "denormals.hpp"
+#include "mfswarm/mfg/transport.hpp"
+#include "reconstruct.hpp"
+
+namespace mfswarm {
+namespace {
+
+inline double minmod(double a, double b) {
+  return a * b <= 0.0 ? 0.0 : (std::abs(a) < std::abs(b) ? a : b);
+}
+
+}  // namespace
+
+HjbStepper::HjbStepper(FpkScheme scheme, int n, double dx, double nu, double wind)
+    : scheme_(scheme),
+      n_(n),
+      dx_(dx),
+      nu_(nu),
+      wind_(wind),
+      pad_(n + 6),
+      diff_(n + 5),
+      c_(n),
+      M_(n),
+      G_(n),
+      u1_(n),
+      u2_(n),
+      u3_(n),
+      pm_(n + 1),
+      pp_(n + 1) {}
+
+// In backward time tau = T - t the HJB reads psi_tau + Hc(psi_x) = nu psi_xx with the convex
+// Hc(p) = -H(p) = -c - A p + (p - G)^2 / (2M), minimal at pbar = G + A M. Godunov's flux for a
+// convex Hamiltonian: Hc_G(p-, p+) = max(Hc(max(p-, pbar)), Hc(min(p+, pbar))). Since
+// Hc'(p) = -(A + v*(p)) = -b, it takes the backward difference p- where b < 0: psi at x looks
+// downstream, where a UAV at x is carried.
+void HjbStepper::euler(const double* psi, const double* c, const double* M, const double* G,
+                       double dt, double* out, double* p) {
+  const int n = n_;
+  double* q = pad_.data();
+  for (int i = 0; i < n; ++i) q[i + 3] = psi[i];
+  for (int g = 0; g < 3; ++g) {  // mirror ghosts: psi_x = 0 at the walls (reflection)
+    q[2 - g] = psi[g];
+    q[n + 3 + g] = psi[n - 1 - g];
+  }
+  double* d = diff_.data();  // d[j] = (q[j+1] - q[j]) / dx; backward difference at cell i: d[i+2]
+  const double inv = 1.0 / dx_;
+  for (int j = 0; j < n + 5; ++j) d[j] = (q[j + 1] - q[j]) * inv;
+  // One-sided derivatives p- and p+ at every cell, in branch-free loops.
+  double* pm = pm_.data();
+  double* pp = pp_.data();
+  switch (scheme_) {
+    case FpkScheme::upwind:
+      for (int i = 0; i < n; ++i) {
+        pm[i] = d[i + 2];
+        pp[i] = d[i + 3];
+      }
+      break;
+    case FpkScheme::muscl:
+      for (int i = 0; i < n; ++i) {
+        pm[i] = d[i + 2] + 0.5 * minmod(d[i + 2] - d[i + 1], d[i + 3] - d[i + 2]);
+        pp[i] = d[i + 3] - 0.5 * minmod(d[i + 3] - d[i + 2], d[i + 4] - d[i + 3]);
+      }
+      break;
+    default:
+      // The window d[j .. j+4] gives p-_j (Jiang & Peng) and, mirrored, p+_(j-1).
+      for (int j = 0; j <= n; ++j) {
+        double l, r;
+        detail::weno5_pair(d[j], d[j + 1], d[j + 2], d[j + 3], d[j + 4], l, r);
+        pm[j] = l;  // pm has n + 1 slots; slot n is unused
+        pp[j] = r;  // pp[j] holds p+_(j-1)
+      }
+      break;
+  }
+  const int shift = scheme_ == FpkScheme::weno5 ? 1 : 0;
+  const double A = wind_;
+  for (int i = 0; i < n; ++i) {
+    const double pmi = pm[i], ppi = pp[i + shift];
+    const double half_inv_m = 0.5 / M[i];
+    const double pbar = G[i] + A * M[i];
+    const double pl = std::max(pmi, pbar), pr = std::min(ppi, pbar);
+    const double hl = -c[i] - A * pl + (pl - G[i]) * (pl - G[i]) * half_inv_m;
+    const double hr = -c[i] - A * pr + (pr - G[i]) * (pr - G[i]) * half_inv_m;
+    const double hg = hl >= hr ? hl : hr;
+    if (p) p[i] = hl >= hr ? pl : pr;
+    const double lap = (d[i + 3] - d[i + 2]) * inv;
+    out[i] = psi[i] + dt * (nu_ * lap - hg);
+  }
+}
+
+void HjbStepper::gradient(const double* psi, const HamiltonianLevel& at, double* p) {
+  // A zero step returns psi unchanged and records the selected gradient.
+  euler(psi, at.c, at.M, at.G, 0.0, u3_.data(), p);
+}
+
+int HjbStepper::step(double* psi, const HamiltonianLevel& late, const HamiltonianLevel& early,
+                     double dt, double* p_late) {
+  const detail::FlushDenormals flush;
+  const int n = n_;
+  // Substeps from the drift |A + v*| with the central gradient of psi and the larger of the levels.
+  double bmax = 0.0;
+  for (int i = 0; i < n; ++i) {
+    const double pc = (psi[std::min(i + 1, n - 1)] - psi[std::max(i - 1, 0)]) / (2.0 * dx_);
+    for (const HamiltonianLevel* h : {&late, &early})
+      bmax = std::max(bmax, std::abs(wind_ + (h->G[i] - pc) / h->M[i]));
+  }
+  const double cfl = bmax * dt / dx_ + 2.0 * nu_ * dt / (dx_ * dx_);
+  const int sub = std::max(1, static_cast<int>(std::ceil(cfl / max_cfl)));
+  const double h = dt / sub;
+  // s = 0 at t + dt (late), s = 1 at t (early).
+  // Coefficients at fraction s of the step; the levels themselves are used without a copy.
+  struct Coeffs {
+    const double *c, *M, *G;
+  };
+  auto coeffs = [&](double s) -> Coeffs {
+    if (s == 0.0) return {late.c, late.M, late.G};
+    if (s == 1.0) return {early.c, early.M, early.G};
+    for (int i = 0; i < n; ++i) {
+      c_[i] = late.c[i] + s * (early.c[i] - late.c[i]);
+      M_[i] = late.M[i] + s * (early.M[i] - late.M[i]);
+      G_[i] = late.G[i] + s * (early.G[i] - late.G[i]);
+    }
+    return {c_.data(), M_.data(), G_.data()};
+  };
+  for (int q = 0; q < sub; ++q) {
+    const double s0 = static_cast<double>(q) / sub, s1 = static_cast<double>(q + 1) / sub;
+    Coeffs k = coeffs(s0);
+    // The first stage sees psi(t + dt) with the late coefficients: its gradient is gradient().
+    double* p = q == 0 ? p_late : nullptr;
+    if (scheme_ == FpkScheme::upwind) {
+      euler(psi, k.c, k.M, k.G, h, u1_.data(), p);
+      std::copy(u1_.begin(), u1_.end(), psi);
+      continue;
+    }
+    euler(psi, k.c, k.M, k.G, h, u1_.data(), p);
+    k = coeffs(s1);
+    euler(u1_.data(), k.c, k.M, k.G, h, u2_.data(), nullptr);
+    for (int i = 0; i < n; ++i) u2_[i] = 0.75 * psi[i] + 0.25 * u2_[i];
+    k = coeffs(0.5 * (s0 + s1));
+    euler(u2_.data(), k.c, k.M, k.G, h, u3_.data(), nullptr);
+    for (int i = 0; i < n; ++i) psi[i] = psi[i] / 3.0 + 2.0 / 3.0 * u3_[i];
+  }
+  return sub;
+}
+
+}  // namespace mfswarm

@@ -1,0 +1,40 @@
+#include "mfswarm/mfg/solve.hpp"
+
+#include <chrono>
+
+#include "mfswarm/channel/channel.hpp"
+#include "mfswarm/core/error.hpp"
+#include "mfswarm/mfg/fixed_point.hpp"
+#include "mfswarm/mfg/grid.hpp"
+
+namespace mfswarm {
+
+PolicyTable solve_mfg(const Scenario& s, const SolveOptions& options) {
+  // Input checks the solver needs beyond the config's own validation.
+  if (s.geometry.dims != 1)
+    throw InputError("geometry.dims",
+                     "dims: " + std::to_string(s.geometry.dims) +
+                         ": the solver handles the line (dims: 1); the plane is the next step");
+  if (s.costs.w_e == 0.0 && s.costs.w_f == 0.0)
+    throw InputError("costs.w_f",
+                     "w_e = 0 and w_f = 0 leave the control unpriced; set one of them > 0");
+
+  const Grid g = make_grid(s);
+  // Rbar on the grid: the expected rate averaged over users, LOS, shadowing and fading.
+  const auto t0 = std::chrono::steady_clock::now();
+  const UserAveragedRate rbar(s);
+  std::vector<double> rate(g.cells());
+  for (int i = 0; i < g.cells(); ++i) {
+    const double z[2] = {g.space[0].at(i), 0.0};
+    rate[i] = rbar(z);
+  }
+  const double rate_seconds =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+
+  PolicyTable t = solve_mfg_on_grid(s, g, rate, options);
+  t.report.profile.add("rate", rate_seconds);
+  t.report.seconds += rate_seconds;
+  return t;
+}
+
+}  // namespace mfswarm
