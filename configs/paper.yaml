@@ -86,7 +86,8 @@ mfg:
   max_iterations: 300     # [-] not in the paper
   damping: 0.5            # [-] not in the paper: Picard relaxation, used by iteration: picard
   anderson_window: 10     # [-] MODEL.md section 7: "a window of about 10"
-  anderson_mixing: 0.1    # [-] MODEL.md section 7: "mixing about 0.1" converged
+  anderson_mixing: 1.0    # [-] initial mixing, halved down to 0.1 (MODEL.md section 7: "mixing
+                          #     about 0.1" converged) whenever the residual grows
   control_tolerance: 1.0e-12  # [-] not in the paper: residual of the Proposition 1 control solve
   control_max_iterations: 500  # [-] not in the paper
 

@@ -21,9 +21,9 @@ sweep:
     - name: upwind                     # the same equations, first-order upwind FPK
       set: {mfg.scheme: upwind}
     - name: gust                       # flocking cost on actual (gusty) velocities
-      set: {costs.congestion: gust, wind.model: ou}
+      set: {costs.congestion: gust, wind.model: ou, wind.theta: 10, wind.sigma_u: 1}
     - name: gust_baseline
-      set: {costs.congestion: gust, wind.model: ou, costs.w_e: 0}
+      set: {costs.congestion: gust, wind.model: ou, wind.theta: 10, wind.sigma_u: 1, costs.w_e: 0}
       values: [0.01, 0.03, 0.1, 0.3, 1, 3, 10, 30, 100]
     - name: collision                  # Lagrangian relaxation of the collision constraint
       set: {costs.congestion: collision, costs.w_c: 1}

@@ -9,7 +9,7 @@ users:
 initial:
   mean_x: 70
 time:
-  horizon: 10
+  horizon: 20
 sim:
   replications: 8
   snapshot_every: 20
@@ -19,7 +19,7 @@ sweep:
   values: [1, 10]
   variants:
     - name: gust
-      set: {costs.congestion: gust, wind.model: ou}
+      set: {costs.congestion: gust, wind.model: ou, wind.theta: 10, wind.sigma_u: 1}
     - name: gust_baseline
-      set: {costs.congestion: gust, wind.model: ou, costs.w_e: 0}
+      set: {costs.congestion: gust, wind.model: ou, wind.theta: 10, wind.sigma_u: 1, costs.w_e: 0}
       values: [0.1, 1, 10, 100]

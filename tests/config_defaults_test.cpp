@@ -70,7 +70,7 @@ TEST(ConfigDefaults, EveryFieldHasThePapersValue) {
       {"mfg.max_iterations", 300},
       {"mfg.damping", 0.5},
       {"mfg.anderson_window", 10},
-      {"mfg.anderson_mixing", 0.1},
+      {"mfg.anderson_mixing", 1.0},
       {"mfg.control_tolerance", 1e-12},
       {"mfg.control_max_iterations", 500},
       {"sim.dt", 0.05},

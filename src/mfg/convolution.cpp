@@ -5,11 +5,19 @@
 #include <algorithm>
 #include <cmath>
 #include <cstring>
+#include <mutex>
 
 #include "mfswarm/core/units.hpp"
 
 namespace mfswarm {
 namespace {
+
+// FFTW's planner is not thread-safe (only fftw_execute is): plans are made and destroyed under
+// this lock, so that solves may run in parallel threads (e.g. points of a sweep).
+std::mutex& planner_mutex() {
+  static std::mutex m;
+  return m;
+}
 
 // Smallest L >= n whose prime factors are 2, 3, 5, 7 (FFTW is fastest on these).
 int good_fft_size(int n) {
@@ -87,6 +95,7 @@ FftConvolution::FftConvolution(int n) : n_(n), len_(good_fft_size(2 * n - 1)) {
   out_ = fftw_alloc_real(len_);
   spec_ = reinterpret_cast<std::complex<double>*>(fftw_alloc_complex(nc));
   work_ = reinterpret_cast<std::complex<double>*>(fftw_alloc_complex(nc));
+  const std::lock_guard<std::mutex> lock(planner_mutex());
   plan_forward_ =
       fftw_plan_dft_r2c_1d(len_, real_, reinterpret_cast<fftw_complex*>(spec_), FFTW_ESTIMATE);
   plan_inverse_ =
@@ -95,6 +104,7 @@ FftConvolution::FftConvolution(int n) : n_(n), len_(good_fft_size(2 * n - 1)) {
 }
 
 FftConvolution::~FftConvolution() {
+  const std::lock_guard<std::mutex> lock(planner_mutex());
   fftw_destroy_plan(static_cast<fftw_plan>(plan_forward_));
   fftw_destroy_plan(static_cast<fftw_plan>(plan_inverse_));
   fftw_free(real_);

@@ -1,0 +1,254 @@
+// `mfswarm run`, `mfswarm sweep` (resume after an interruption), `mfswarm info`, and the figures
+// script on a quick sweep — all end to end through the executable.
+#include <gtest/gtest.h>
+#include <signal.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <chrono>
+#include <cstdint>
+#include <cstring>
+#include <cstdlib>
+#include <thread>
+
+#include "mfswarm/io/atomic.hpp"
+#include "mfswarm/io/run_file.hpp"
+#include "support/test_support.hpp"
+
+namespace mfswarm {
+namespace {
+
+using test::run_mfswarm;
+using test::TempDir;
+
+std::string quick() { return (test::source_dir() / "configs/quick.yaml").string(); }
+
+// A 2-gamma x 2-variant sweep on quick.yaml with few replications, as a sweep: block.
+std::string write_sweep_config(const TempDir& dir) {
+  const std::string text = test::read_file(quick()) +
+                           "\nsweep:\n"
+                           "  key: mfg.gamma\n"
+                           "  values: [1, 10]\n"
+                           "  variants:\n"
+                           "    - name: mf\n"
+                           "    - name: baseline\n"
+                           "      set: {costs.w_e: 0}\n";
+  const auto path = dir / "sweep.yaml";
+  test::write_file(path, text);
+  return path.string();
+}
+
+// The bit patterns of all numbers of every complete point (the run's series and summaries), for
+// comparing files bit for bit (NaN, e.g. a never collision-free time, compares equal to itself).
+std::vector<std::uint64_t> sweep_numbers(const std::string& path) {
+  std::vector<double> all;
+  h5::File f = h5::File::open_read(path);
+  for (const std::string& name : io::list_complete_groups(path, "points")) {
+    const RunResult r = io::read_run(f.open_group("points/" + name + "/run"));
+    for (const Series& s : r.series) {
+      all.insert(all.end(), s.mean.begin(), s.mean.end());
+      all.insert(all.end(), s.per_replication.begin(), s.per_replication.end());
+    }
+    for (const Summary& s : r.summaries) {
+      all.push_back(s.mean);
+      all.insert(all.end(), s.per_replication.begin(), s.per_replication.end());
+    }
+  }
+  std::vector<std::uint64_t> bits(all.size());
+  std::memcpy(bits.data(), all.data(), all.size() * sizeof(double));
+  return bits;
+}
+
+TEST(IntegrationRun, SolvesSimulatesAndEmbedsThePolicy) {
+  TempDir dir;
+  const auto out = (dir / "run.h5").string();
+  const auto r = run_mfswarm({"run", "--config", quick(), "--set", "sim.replications=4", "-o", out,
+                              "--threads", "2"});
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_NE(r.out.find("converged"), std::string::npos) << r.out;
+  h5::File f = h5::File::open_read(out);
+  EXPECT_TRUE(f.has_group("policy"));
+  EXPECT_TRUE(f.has_group("series"));
+  // The embedded policy is reusable by `simulate`.
+  const auto again = run_mfswarm({"simulate", "--config", quick(), "--set", "sim.replications=2",
+                                  "--policy", out, "-o", (dir / "again.h5").string()});
+  EXPECT_EQ(again.exit_code, 0) << again.err;
+
+  const auto info = run_mfswarm({"info", out});
+  EXPECT_EQ(info.exit_code, 0) << info.err;
+  EXPECT_NE(info.out.find("run"), std::string::npos) << info.out;
+}
+
+TEST(IntegrationRun, KeepPolicyWritesTwoFiles) {
+  TempDir dir;
+  const auto r = run_mfswarm({"run", "--config", quick(), "--set", "sim.replications=2",
+                              "--keep-policy", (dir / "p.h5").string(), "-o",
+                              (dir / "r.h5").string(), "--quiet"});
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_TRUE(std::filesystem::exists(dir / "p.h5"));
+  EXPECT_FALSE(h5::File::open_read((dir / "r.h5").string()).has_group("policy"));
+}
+
+TEST(IntegrationSweep, RunsEveryPointAndResumesWithoutRedoingThem) {
+  TempDir dir;
+  const std::string cfg = write_sweep_config(dir);
+  const auto out = (dir / "s.h5").string();
+  const auto r = run_mfswarm({"sweep", "--config", cfg, "-o", out});
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const auto names = io::list_complete_groups(out, "points");
+  ASSERT_EQ(names.size(), 4u);
+  EXPECT_EQ(names[0], "000_mf_mfg.gamma=1");
+  EXPECT_EQ(names[3], "003_baseline_mfg.gamma=10");
+
+  const auto before = std::filesystem::last_write_time(out);
+  const auto again = run_mfswarm({"sweep", "--config", cfg, "-o", out});
+  ASSERT_EQ(again.exit_code, 0) << again.err;
+  EXPECT_NE(again.err.find("4 already complete"), std::string::npos) << again.err;
+  EXPECT_EQ(std::filesystem::last_write_time(out), before);  // nothing was rewritten
+
+  const auto info = run_mfswarm({"info", out});
+  EXPECT_EQ(info.exit_code, 0) << info.err;
+  EXPECT_NE(info.out.find("003_baseline_mfg.gamma=10"), std::string::npos) << info.out;
+}
+
+TEST(IntegrationSweep, FlagsDefineTheSweepAndTheThreadCountDoesNotChangeTheData) {
+  TempDir dir;
+  const auto one = (dir / "one.h5").string(), two = (dir / "two.h5").string();
+  const std::vector<std::string> args{"sweep",     "--config", quick(), "--key", "mfg.gamma",
+                                      "--values",  "1,10",     "--set", "sim.replications=3"};
+  auto a = args, b = args;
+  a.insert(a.end(), {"--threads", "1", "-o", one});
+  b.insert(b.end(), {"--threads", "2", "-o", two});
+  ASSERT_EQ(run_mfswarm(a).exit_code, 0);
+  ASSERT_EQ(run_mfswarm(b).exit_code, 0);
+  EXPECT_EQ(sweep_numbers(one), sweep_numbers(two));
+}
+
+// Kill the sweep (SIGKILL, the harshest interruption) while it works on a later point; the file
+// keeps the finished points, and resuming gives the same data as an uninterrupted sweep.
+TEST(IntegrationSweep, ResumeAfterAKillEqualsAnUninterruptedSweep) {
+  TempDir dir;
+  const std::string cfg = write_sweep_config(dir);
+  const auto full = (dir / "full.h5").string(), cut = (dir / "cut.h5").string();
+  ASSERT_EQ(run_mfswarm({"sweep", "--config", cfg, "-o", full, "--quiet", "--jobs", "1"}).exit_code,
+            0);
+
+  const pid_t pid = fork();
+  ASSERT_GE(pid, 0);
+  if (pid == 0) {
+    const std::string bin = test::mfswarm_binary();
+    execl(bin.c_str(), bin.c_str(), "sweep", "--config", cfg.c_str(), "-o", cut.c_str(), "--quiet",
+          "--jobs", "1", static_cast<char*>(nullptr));
+    _exit(127);
+  }
+  // Wait until the first point is complete, then kill.
+  for (int i = 0; i < 600 && io::list_complete_groups(cut, "points").empty(); ++i)
+    std::this_thread::sleep_for(std::chrono::milliseconds(50));
+  kill(pid, SIGKILL);
+  int status = 0;
+  waitpid(pid, &status, 0);
+  const auto kept = io::list_complete_groups(cut, "points");
+  ASSERT_GE(kept.size(), 1u);
+
+  const auto resumed = run_mfswarm({"sweep", "--config", cfg, "-o", cut, "--jobs", "1"});
+  ASSERT_EQ(resumed.exit_code, 0) << resumed.err;
+  EXPECT_NE(resumed.err.find("already complete"), std::string::npos) << resumed.err;
+  EXPECT_EQ(io::list_complete_groups(cut, "points").size(), 4u);
+  EXPECT_EQ(sweep_numbers(cut), sweep_numbers(full));
+}
+
+TEST(IntegrationSweep, SigintStopsCleanlyAndTheNextRunResumes) {
+  TempDir dir;
+  const std::string cfg = write_sweep_config(dir);
+  const auto out = (dir / "s.h5").string();
+  const pid_t pid = fork();
+  ASSERT_GE(pid, 0);
+  if (pid == 0) {
+    const std::string bin = test::mfswarm_binary();
+    execl(bin.c_str(), bin.c_str(), "sweep", "--config", cfg.c_str(), "-o", out.c_str(), "--quiet",
+          "--jobs", "1", static_cast<char*>(nullptr));
+    _exit(127);
+  }
+  for (int i = 0; i < 600 && io::list_complete_groups(out, "points").empty(); ++i)
+    std::this_thread::sleep_for(std::chrono::milliseconds(50));
+  kill(pid, SIGINT);
+  int status = 0;
+  waitpid(pid, &status, 0);
+  ASSERT_TRUE(WIFEXITED(status));
+  const int code = WEXITSTATUS(status);
+  EXPECT_TRUE(code == 130 || code == 0) << code;  // 0 when it had already finished
+  const auto resumed = run_mfswarm({"sweep", "--config", cfg, "-o", out});
+  EXPECT_EQ(resumed.exit_code, 0) << resumed.err;
+  EXPECT_EQ(io::list_complete_groups(out, "points").size(), 4u);
+}
+
+TEST(IntegrationSweep, AnotherSweepIntoTheSameFileIsRefused) {
+  TempDir dir;
+  const auto out = (dir / "s.h5").string();
+  ASSERT_EQ(run_mfswarm({"sweep", "--config", quick(), "--key", "mfg.gamma", "--values", "1", "--set",
+                         "sim.replications=2", "-o", out, "--quiet"})
+                .exit_code,
+            0);
+  const auto r = run_mfswarm({"sweep", "--config", quick(), "--key", "mfg.gamma", "--values", "2",
+                              "--set", "sim.replications=2", "-o", out});
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_NE(r.err.find("another base config or sweep"), std::string::npos) << r.err;
+}
+
+TEST(Sweep, UnwritableOutputFolderFailsBeforeAnyComputing) {
+  const auto r = run_mfswarm({"sweep", "--config", quick(), "--key", "mfg.gamma", "--values",
+                              "1,10", "-o", "/nonexistent-folder/s.h5"});
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_NE(r.err.find("/nonexistent-folder"), std::string::npos) << r.err;
+  EXPECT_EQ(r.err.find("sweep: "), std::string::npos) << "work started: " << r.err;
+}
+
+TEST(Sweep, BadSweepBlockNamesTheKeyAndLine) {
+  TempDir dir;
+  const auto cfg = dir / "bad.yaml";
+  test::write_file(cfg, "sim:\n  replications: 2\nsweep:\n  key: mfg.gamma\n  valuez: [1]\n");
+  const auto r = run_mfswarm({"sweep", "--config", cfg.string(), "-o", (dir / "s.h5").string()});
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_NE(r.err.find("bad.yaml:5:3: sweep.valuez: unknown key"), std::string::npos) << r.err;
+  EXPECT_FALSE(std::filesystem::exists(dir / "s.h5"));
+}
+
+TEST(Sweep, BadValueOfAPointNamesThePoint) {
+  TempDir dir;
+  const auto r = run_mfswarm({"sweep", "--config", quick(), "--key", "mfg.gamma", "--values",
+                              "1,-1", "-o", (dir / "s.h5").string()});
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_NE(r.err.find("mfg.gamma"), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("001_default_mfg.gamma=-1"), std::string::npos) << r.err;
+}
+
+// The figures script on a quick sweep: valid, non-empty PNGs and the summary table.
+TEST(IntegrationFigures, ScriptDrawsThePngsAndTheSummary) {
+  if (std::system("/usr/bin/python3 -c 'import numpy, h5py, matplotlib' 2>/dev/null") != 0)
+    GTEST_SKIP() << "Debian's python3-numpy, python3-h5py, python3-matplotlib are not installed";
+  TempDir dir;
+  const std::string cfg = write_sweep_config(dir);
+  const auto out = (dir / "s.h5").string();
+  ASSERT_EQ(run_mfswarm({"sweep", "--config", cfg, "--set", "sim.snapshot_every=20", "-o", out,
+                         "--quiet"})
+                .exit_code,
+            0);
+  const std::string cmd = "python3 " + (test::source_dir() / "scripts/figures.py").string() + " " +
+                          out + " " + (dir / "fig").string() + " > " + (dir / "log").string() +
+                          " 2>&1";
+  ASSERT_EQ(std::system(cmd.c_str()), 0) << test::read_file(dir / "log");
+  for (const char* name : {"fig2_density.png", "fig3_collisions.png", "fig4_energy.png"}) {
+    const std::string png = test::read_file(dir / "fig" / name);
+    ASSERT_GT(png.size(), 10000u) << name;
+    EXPECT_EQ(png.substr(0, 8), std::string("\x89PNG\r\n\x1a\n", 8)) << name;
+  }
+  const std::string md = test::read_file(dir / "fig" / "summary.md");
+  EXPECT_NE(md.find("saving_equal_collision"), std::string::npos);
+  const std::string csv = test::read_file(dir / "fig" / "summary.csv");
+  EXPECT_EQ(std::count(csv.begin(), csv.end(), '\n'), 5);  // header + 4 points
+  EXPECT_NE(test::read_file(dir / "fig" / "claims.txt").find("1. UAVs first drift together"),
+            std::string::npos);
+}
+
+}  // namespace
+}  // namespace mfswarm
