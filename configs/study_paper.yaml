@@ -30,4 +30,4 @@ sweep:
     - name: collision_baseline
       set: {costs.congestion: collision, costs.w_e: 0}
       key: costs.w_c
-      values: [0.03, 0.1, 0.3, 1, 3, 10]
+      values: [0.03, 0.1, 0.2, 0.3, 0.5, 1]   # brackets the MF points; w_c >= 3 does not converge in 300 iterations

@@ -1,7 +1,7 @@
 #!/usr/bin/env python3
 """Draw the paper's figures from an mfswarm sweep file.
 
-    scripts/figures.py SWEEP.h5 OUTDIR [--threshold 0.01]
+    scripts/figures.py SWEEP.h5 OUTDIR [--threshold 0.2]
 
 Reads only the HDF5 file (layout in README.md, "Output files") and writes into OUTDIR:
   fig2_density.{png,pdf}     mean-field density m(t,x) per model and gamma, beside the empirical
@@ -60,6 +60,28 @@ def text(v):
     return v.decode() if isinstance(v, bytes) else str(v)
 
 
+def parse_dump(yaml_text):
+    """{"section.key": "value"} from mfswarm's canonical config dump (two levels, # comments)."""
+    out, section = {}, ""
+    for line in yaml_text.splitlines():
+        body = line.split("#", 1)[0].rstrip()
+        if not body.strip():
+            continue
+        if not line.startswith(" "):
+            section = body.rstrip(":").strip()
+        elif ":" in body:
+            k, v = body.split(":", 1)
+            out[f"{section}.{k.strip()}"] = v.strip()
+    return out
+
+
+def same_but_energy_weight(a, b):
+    """True when two configs differ at most in costs.w_e (and the w_e = 0 selection rule)."""
+    skip = {"costs.w_e", "costs.baseline"}
+    keys = (set(a) | set(b)) - skip
+    return bool(a) and all(a.get(k) == b.get(k) for k in keys)
+
+
 class Point:
     """One complete sweep point: its attributes, policy and run data."""
 
@@ -85,9 +107,12 @@ class Point:
         if "snapshots" in run:
             self.snap_t = run["snapshots"]["time"][()]
             self.snap = run["snapshots"]["positions"][()]  # (R, ns, N, dims)
+        self.config = parse_dump(text(a["config"])) if "config" in a else {}
+        self.converged = True
         self.density = self.x = self.tm = None
         if "policy" in g:
             p = g["policy"]
+            self.converged = text(p.attrs.get("status", "converged")) == "converged"
             self.density = p["density"][()]
             self.x = p["x"][()]
             self.tm = p["time"][()]
@@ -133,8 +158,8 @@ def fig2_density(points, key, outdir):
         return
     models = models_in(points)
     values = sorted({p.value for _, p in rows})
-    fig, axes = plt.subplots(len(models), 2 * len(values), figsize=(3.2 * 2 * len(values), 2.6 * len(models)),
-                             squeeze=False)
+    fig, axes = plt.subplots(len(models), 2 * len(values), figsize=(3.2 * 2 * len(values), 2.8 * len(models)),
+                             squeeze=False, constrained_layout=True)
     for i, m in enumerate(models):
         for j, v in enumerate(values):
             ax_mf, ax_emp = axes[i][2 * j], axes[i][2 * j + 1]
@@ -164,6 +189,15 @@ def fig2_density(points, key, outdir):
     save(fig, outdir, "fig2_density")
 
 
+def matching_baseline(points, model):
+    """The w_e = 0 baseline at the same setting as the model's highest-gamma MF point, in a list
+    (empty when there is none)."""
+    mf = mf_points(points, model)
+    if not mf:
+        return []
+    return [b for b in baselines(points, model) if same_but_energy_weight(mf[-1].config, b.config)][:1]
+
+
 def band(ax, t, mean, ci, **kw):
     line, = ax.plot(t, mean, **kw)
     ax.fill_between(t, mean - ci, mean + ci, color=line.get_color(), alpha=0.2, linewidth=0)
@@ -179,15 +213,16 @@ def fig3_collisions(points, key, outdir):
             line = band(ax, p.t, mean, ci, label=f"{key}={p.value:g}")
             if p.mf_collision is not None and len(p.mf_collision) == len(p.t):
                 ax.plot(p.t, p.mf_collision, ":", color=line.get_color())
-        for k, p in enumerate(baselines(points, m)):
+        b = [p for p in baselines(points, m) if p.converged]  # a non-converged one is no reference
+        for k, p in enumerate(b):
             mean, _ = p.series["collision_fraction"]
-            b = baselines(points, m)
             ax.plot(p.t, mean, "--", color="gray", linewidth=0.8,
                     label=f"baselines w_e=0 ({short(p.key)} = {b[0].value:g} .. {b[-1].value:g})"
                     if k == 0 else None)
         ax.set_title(MODEL_TITLES.get(m, m), fontsize=9)
         ax.set_xlabel("time t [s]")
         ax.set_ylabel("collision fraction [-]")
+        ax.set_ylim(bottom=0)
         ax.legend(fontsize=7)
     fig.suptitle("Fig. 3: collision fraction over time (solid: simulated, 95% CI; dotted: mean-field prediction)")
     save(fig, outdir, "fig3_collisions")
@@ -203,12 +238,14 @@ def fig4_energy(points, key, outdir):
             for p in mf_points(points, m):
                 mean, ci = p.series[series]
                 band(ax, p.t, mean, ci, label=f"{key}={p.value:g}")
-            for p in baselines(points, m)[:1]:
+            for p in matching_baseline(points, m):
                 mean, ci = p.series[series]
                 band(ax, p.t, mean, ci, color="gray", linestyle="--",
                      label=f"baseline w_e=0, {short(p.key)}={p.value:g}")
             ax.set_xlabel("time t [s]")
             ax.set_ylabel(label, fontsize=8)
+            if row == 1:
+                ax.set_yscale("log")
             if row == 0:
                 ax.set_title(MODEL_TITLES.get(m, m), fontsize=9)
             ax.legend(fontsize=7)
@@ -240,7 +277,7 @@ def summary(points, key, outdir, threshold):
                    "saving_same_setting": float("nan"), "saving_same_setting_ci95": float("nan"),
                    "saving_equal_collision": float("nan")}
             if not p.baseline:
-                same = [b for b in base if b.value == p.value and b.key == p.key]
+                same = [b for b in base if same_but_energy_weight(p.config, b.config)]
                 if same:
                     b_mean, b_ci, _ = same[0].summaries["time_avg_energy_per_bit"]
                     # saving 1 - E/E_b; delta method for the CI of the ratio of independent means
@@ -249,9 +286,10 @@ def summary(points, key, outdir, threshold):
                     row["saving_same_setting_ci95"] = abs(r) * np.hypot(e_ci / e_mean, b_ci / b_mean)
                 # equal time-averaged collision fraction: interpolate the baseline's energy at
                 # this point's collision level, along the baseline settings (must bracket it)
-                bc = np.array([b.summaries["time_avg_collision_fraction"][0] for b in base])
-                be = np.array([b.summaries["time_avg_energy_per_bit"][0] for b in base])
-                if len(base) >= 2 and bc.min() <= c_mean <= bc.max():
+                ok = [b for b in base if b.converged]  # a non-converged baseline is no reference
+                bc = np.array([b.summaries["time_avg_collision_fraction"][0] for b in ok])
+                be = np.array([b.summaries["time_avg_energy_per_bit"][0] for b in ok])
+                if len(ok) >= 2 and bc.min() <= c_mean <= bc.max():
                     order = np.argsort(bc)
                     e_at = np.interp(c_mean, bc[order], be[order])
                     row["saving_equal_collision"] = 1.0 - e_mean / e_at
@@ -285,49 +323,61 @@ def verdict(ok):
     return "holds" if ok else "does not hold"
 
 
+def drift_then_spread(c):
+    """The paper's claim 1 on a collision-fraction curve: it first rises (drifting together) by
+    more than 0.01, peaks after t = 0, then falls by more than 0.01."""
+    k = int(np.nanargmax(c))
+    return k > 0 and c[k] > c[0] + 0.01 and c[-1] < c[k] - 0.01, k
+
+
 def claims(points, key, rows, threshold):
-    """The paper's four claims, each per model, with the numbers and the figure that shows it."""
+    """The paper's four claims, each per model, with the numbers and the figure that shows it.
+    Claims 1-2 are judged on the simulated swarm and on the mean-field prediction; claim 3 needs
+    each step up in gamma to exceed the combined 95% CIs."""
     out = []
     for m in models_in(points):
         mf = mf_points(points, m)
         if not mf:
             continue
         out.append(f"== {MODEL_TITLES.get(m, m)}")
-        # 1. first drift together, then spread: the collision fraction peaks after t = 0
-        parts, ok1 = [], True
+        parts, ok_sim, ok_mf = [], True, True
         for p in mf:
             c, _ = p.series["collision_fraction"]
-            k = int(np.nanargmax(c))
-            std = mf_std(p) if p.density is not None else None
-            grow = f", MF std {std[0]:.2f} -> {std.min():.2f} (min) -> {std[-1]:.2f} m" if std is not None else ""
-            parts.append(f"{key}={p.value:g}: c(0)={c[0]:.3f}, peak {c[k]:.3f} at t={p.t[k]:.1f} s, "
-                         f"c(T)={c[-1]:.3f}{grow}")
-            ok1 = ok1 and k > 0 and c[k] > c[0] + 0.01 and c[-1] < c[k] - 0.01
-        out.append(f"1. UAVs first drift together, then spread: {verdict(ok1)} (fig2_density, fig3_collisions)")
+            ok, k = drift_then_spread(c)
+            ok_sim = ok_sim and ok
+            line = f"{short(p.key)}={p.value:g}: simulated c(0)={c[0]:.3f}, max {c[k]:.3f} at {p.t[k]:.1f} s, c(T)={c[-1]:.3f}"
+            if p.mf_collision is not None:
+                okm, km = drift_then_spread(p.mf_collision)
+                ok_mf = ok_mf and okm
+                line += f"; MF c(0)={p.mf_collision[0]:.3f}, c(T)={p.mf_collision[-1]:.3f}"
+            if p.density is not None:
+                std = mf_std(p)
+                line += f"; MF std {std[0]:.2f} -> {std[-1]:.2f} m"
+            parts.append(line)
+        out.append(f"1. UAVs first drift together, then spread: simulated {verdict(ok_sim)}, "
+                   f"mean-field {verdict(ok_mf)} (fig2_density, fig3_collisions)")
         out += ["     " + t for t in parts]
-        # 2. collisions vanish sooner for higher gamma
         tb = [(p.value, time_below(p, threshold)) for p in mf]
-        finite = [t for _, t in tb]
-        ok2 = len(tb) > 1 and all(np.isfinite(finite)) and all(a >= b for a, b in zip(finite, finite[1:])) \
-            and finite[0] > finite[-1]
-        out.append(f"2. collisions vanish sooner for a higher {key}: {verdict(ok2)} (fig3_collisions); "
-                   f"time to c < {threshold:g}: " +
-                   ", ".join(f"{key}={v:g}: {'never' if not np.isfinite(t) else f'{t:.1f} s'}" for v, t in tb))
-        # 3. energy per bit higher for higher gamma
-        e = [(p.value, p.summaries["time_avg_energy_per_bit"][0]) for p in mf]
-        ok3 = len(e) > 1 and all(a[1] < b[1] for a, b in zip(e, e[1:]))
-        out.append(f"3. energy per bit is higher for a higher {key}: {verdict(ok3)} (fig4_energy); "
-                   "time-averaged sum e / sum R: " + ", ".join(f"{key}={v:g}: {x:.4g} J/bit" for v, x in e))
-        # 4. the 55% saving against the w_e = 0 baseline (the paper's gamma = 10)
+        inf = [t if np.isfinite(t) else np.inf for _, t in tb]
+        ok2 = len(tb) > 1 and np.isfinite(inf[-1]) and all(a >= b for a, b in zip(inf, inf[1:])) and inf[0] > inf[-1]
+        out.append(f"2. collisions vanish sooner for a higher {short(key)}: {verdict(ok2)} (fig3_collisions); "
+                   f"time until the simulated c < {threshold:g}: " +
+                   ", ".join(f"{short(key)}={v:g}: {'never' if not np.isfinite(t) else f'{t:.1f} s'}" for v, t in tb))
+        e = [(p.value,) + p.summaries["time_avg_energy_per_bit"][:2] for p in mf]
+        ok3 = len(e) > 1 and all(b[1] - a[1] > np.hypot(a[2], b[2]) for a, b in zip(e, e[1:]))
+        out.append(f"3. energy per bit is higher for a higher {short(key)}: {verdict(ok3)} (fig4_energy); "
+                   "time-averaged sum e / sum R: " +
+                   ", ".join(f"{short(key)}={v:g}: {x:.5g} +- {ci:.2g} J/bit" for v, x, ci in e))
         r = [row for row in rows if row["model"] == m and not row["baseline"]]
         top = max(r, key=lambda row: row[key]) if r else None
         if top is not None:
             same, eq = top["saving_same_setting"], top["saving_equal_collision"]
-            out.append(f"4. 55% energy saving against the w_e = 0 baseline at {key}={top[key]:g}: "
-                       f"same setting {100 * same:.1f}% (+/- {100 * top['saving_same_setting_ci95']:.1f}), "
-                       f"equal collision fraction "
-                       f"{'n/a (baselines do not bracket it)' if not np.isfinite(eq) else f'{100 * eq:.1f}%'} "
-                       "(summary.md)")
+            fmt = lambda x, ci=None: "n/a" if not np.isfinite(x) else (
+                f"{100 * x:.1f}%" + ("" if ci is None else f" +- {100 * ci:.1f}"))
+            out.append(f"4. 55% energy saving against the w_e = 0 baseline at {short(key)}={top[key]:g}: "
+                       f"at the same setting {fmt(same, top['saving_same_setting_ci95'])}; at an equal "
+                       f"time-averaged collision fraction {fmt(eq)} (summary.md; n/a: no baseline or "
+                       "the baselines do not bracket it)")
     return "\n".join(out) + "\n"
 
 
@@ -335,7 +385,9 @@ def main():
     ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     ap.add_argument("sweep", help="sweep file written by `mfswarm sweep`")
     ap.add_argument("outdir", help="folder for the figures and the summary")
-    ap.add_argument("--threshold", type=float, default=0.01, help="collision-fraction threshold [-]")
+    ap.add_argument("--threshold", type=float, default=0.2,
+                    help="collision-fraction threshold [-] for the time to fall below it (default 0.2: "
+                         "on the paper's line the initial 0.25 cannot fall below ~0.02)")
     args = ap.parse_args()
     os.makedirs(args.outdir, exist_ok=True)
     points, key = load(args.sweep)
