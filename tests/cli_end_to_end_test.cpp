@@ -51,7 +51,8 @@ TEST(IntegrationEndToEnd, GustPolicySpreadsTheSwarmAsTheMeanFieldPredicts) {
   EXPECT_LE(outside, static_cast<int>(0.15 * nt)) << outside << " of " << nt << " outside";
 
   // Energy per bit positive and finite throughout, in each of its three forms.
-  for (const char* name : {"energy_per_bit_swarm", "energy_per_bit_mean", "energy_per_bit_median"}) {
+  for (const char* name :
+       {"energy_per_bit_swarm", "energy_per_bit_mean", "energy_per_bit_median"}) {
     const Series* e = run.find_series(name);
     ASSERT_NE(e, nullptr) << name;
     for (double v : e->mean) {

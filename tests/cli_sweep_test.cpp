@@ -7,8 +7,8 @@
 
 #include <chrono>
 #include <cstdint>
-#include <cstring>
 #include <cstdlib>
+#include <cstring>
 #include <thread>
 
 #include "mfswarm/io/atomic.hpp"
@@ -59,11 +59,26 @@ std::vector<std::uint64_t> sweep_numbers(const std::string& path) {
   return bits;
 }
 
+// Starts `mfswarm sweep --config cfg -o out --quiet --jobs 1` in a child process and waits until
+// its first point is complete (or 30 s pass); returns the child's pid.
+pid_t start_sweep_and_wait_for_a_point(const std::string& cfg, const std::string& out) {
+  const pid_t pid = fork();
+  if (pid == 0) {
+    const std::string bin = test::mfswarm_binary();
+    execl(bin.c_str(), bin.c_str(), "sweep", "--config", cfg.c_str(), "-o", out.c_str(), "--quiet",
+          "--jobs", "1", static_cast<char*>(nullptr));
+    _exit(127);
+  }
+  for (int i = 0; pid > 0 && i < 600 && io::list_complete_groups(out, "points").empty(); ++i)
+    std::this_thread::sleep_for(std::chrono::milliseconds(50));
+  return pid;
+}
+
 TEST(IntegrationRun, SolvesSimulatesAndEmbedsThePolicy) {
   TempDir dir;
   const auto out = (dir / "run.h5").string();
-  const auto r = run_mfswarm({"run", "--config", quick(), "--set", "sim.replications=4", "-o", out,
-                              "--threads", "2"});
+  const auto r = run_mfswarm(
+      {"run", "--config", quick(), "--set", "sim.replications=4", "-o", out, "--threads", "2"});
   ASSERT_EQ(r.exit_code, 0) << r.err;
   EXPECT_NE(r.out.find("converged"), std::string::npos) << r.out;
   h5::File f = h5::File::open_read(out);
@@ -81,9 +96,9 @@ TEST(IntegrationRun, SolvesSimulatesAndEmbedsThePolicy) {
 
 TEST(IntegrationRun, KeepPolicyWritesTwoFiles) {
   TempDir dir;
-  const auto r = run_mfswarm({"run", "--config", quick(), "--set", "sim.replications=2",
-                              "--keep-policy", (dir / "p.h5").string(), "-o",
-                              (dir / "r.h5").string(), "--quiet"});
+  const auto r =
+      run_mfswarm({"run", "--config", quick(), "--set", "sim.replications=2", "--keep-policy",
+                   (dir / "p.h5").string(), "-o", (dir / "r.h5").string(), "--quiet"});
   ASSERT_EQ(r.exit_code, 0) << r.err;
   EXPECT_TRUE(std::filesystem::exists(dir / "p.h5"));
   EXPECT_FALSE(h5::File::open_read((dir / "r.h5").string()).has_group("policy"));
@@ -114,8 +129,9 @@ TEST(IntegrationSweep, RunsEveryPointAndResumesWithoutRedoingThem) {
 TEST(IntegrationSweep, FlagsDefineTheSweepAndTheThreadCountDoesNotChangeTheData) {
   TempDir dir;
   const auto one = (dir / "one.h5").string(), two = (dir / "two.h5").string();
-  const std::vector<std::string> args{"sweep",     "--config", quick(), "--key", "mfg.gamma",
-                                      "--values",  "1,10",     "--set", "sim.replications=3"};
+  const std::vector<std::string> args{"sweep", "--config",  quick(),
+                                      "--key", "mfg.gamma", "--values",
+                                      "1,10",  "--set",     "sim.replications=3"};
   auto a = args, b = args;
   a.insert(a.end(), {"--threads", "1", "-o", one});
   b.insert(b.end(), {"--threads", "2", "-o", two});
@@ -133,17 +149,8 @@ TEST(IntegrationSweep, ResumeAfterAKillEqualsAnUninterruptedSweep) {
   ASSERT_EQ(run_mfswarm({"sweep", "--config", cfg, "-o", full, "--quiet", "--jobs", "1"}).exit_code,
             0);
 
-  const pid_t pid = fork();
-  ASSERT_GE(pid, 0);
-  if (pid == 0) {
-    const std::string bin = test::mfswarm_binary();
-    execl(bin.c_str(), bin.c_str(), "sweep", "--config", cfg.c_str(), "-o", cut.c_str(), "--quiet",
-          "--jobs", "1", static_cast<char*>(nullptr));
-    _exit(127);
-  }
-  // Wait until the first point is complete, then kill.
-  for (int i = 0; i < 600 && io::list_complete_groups(cut, "points").empty(); ++i)
-    std::this_thread::sleep_for(std::chrono::milliseconds(50));
+  const pid_t pid = start_sweep_and_wait_for_a_point(cfg, cut);
+  ASSERT_GT(pid, 0);
   kill(pid, SIGKILL);
   int status = 0;
   waitpid(pid, &status, 0);
@@ -161,16 +168,8 @@ TEST(IntegrationSweep, SigintStopsCleanlyAndTheNextRunResumes) {
   TempDir dir;
   const std::string cfg = write_sweep_config(dir);
   const auto out = (dir / "s.h5").string();
-  const pid_t pid = fork();
-  ASSERT_GE(pid, 0);
-  if (pid == 0) {
-    const std::string bin = test::mfswarm_binary();
-    execl(bin.c_str(), bin.c_str(), "sweep", "--config", cfg.c_str(), "-o", out.c_str(), "--quiet",
-          "--jobs", "1", static_cast<char*>(nullptr));
-    _exit(127);
-  }
-  for (int i = 0; i < 600 && io::list_complete_groups(out, "points").empty(); ++i)
-    std::this_thread::sleep_for(std::chrono::milliseconds(50));
+  const pid_t pid = start_sweep_and_wait_for_a_point(cfg, out);
+  ASSERT_GT(pid, 0);
   kill(pid, SIGINT);
   int status = 0;
   waitpid(pid, &status, 0);
@@ -185,8 +184,8 @@ TEST(IntegrationSweep, SigintStopsCleanlyAndTheNextRunResumes) {
 TEST(IntegrationSweep, AnotherSweepIntoTheSameFileIsRefused) {
   TempDir dir;
   const auto out = (dir / "s.h5").string();
-  ASSERT_EQ(run_mfswarm({"sweep", "--config", quick(), "--key", "mfg.gamma", "--values", "1", "--set",
-                         "sim.replications=2", "-o", out, "--quiet"})
+  ASSERT_EQ(run_mfswarm({"sweep", "--config", quick(), "--key", "mfg.gamma", "--values", "1",
+                         "--set", "sim.replications=2", "-o", out, "--quiet"})
                 .exit_code,
             0);
   const auto r = run_mfswarm({"sweep", "--config", quick(), "--key", "mfg.gamma", "--values", "2",
@@ -229,8 +228,8 @@ TEST(IntegrationFigures, ScriptDrawsThePngsAndTheSummary) {
   TempDir dir;
   const std::string cfg = write_sweep_config(dir);
   const auto out = (dir / "s.h5").string();
-  ASSERT_EQ(run_mfswarm({"sweep", "--config", cfg, "--set", "sim.snapshot_every=20", "-o", out,
-                         "--quiet"})
+  ASSERT_EQ(run_mfswarm(
+                {"sweep", "--config", cfg, "--set", "sim.snapshot_every=20", "-o", out, "--quiet"})
                 .exit_code,
             0);
   const std::string cmd = "python3 " + (test::source_dir() / "scripts/figures.py").string() + " " +

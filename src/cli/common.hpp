@@ -2,7 +2,6 @@
 // What every subcommand shares: the common flags, loading the scenario through the one validation
 // path, exit codes, and the terminal checks for progress output.
 #include <CLI/CLI.hpp>
-
 #include <cstdint>
 #include <optional>
 #include <string>
@@ -15,10 +14,10 @@ namespace mfswarm::cli {
 // Exit codes of every subcommand.
 enum Exit : int {
   kOk = 0,
-  kFailure = 1,      // a runtime failure: I/O, a file that cannot be written
-  kBadInput = 2,     // a bad config, flag or input file; nothing was written
-  kDiverged = 3,     // the solver diverged (NaN); nothing was written
-  kInterrupted = 130 // SIGINT; finished work is kept
+  kFailure = 1,       // a runtime failure: I/O, a file that cannot be written
+  kBadInput = 2,      // a bad config, flag or input file; nothing was written
+  kDiverged = 3,      // the solver diverged (NaN); nothing was written
+  kInterrupted = 130  // SIGINT; finished work is kept
 };
 
 struct CommonOptions {

@@ -1,6 +1,5 @@
 // mfswarm: mean-field UAV swarm control, from YAML scenario to HDF5 policy and Monte Carlo runs.
 #include <CLI/CLI.hpp>
-
 #include <iostream>
 
 #include "cli/common.hpp"

@@ -1,9 +1,13 @@
 #include "cli/pipeline.hpp"
 
 #include <cstdio>
+#include <iostream>
 
+#include "cli/interrupt.hpp"
+#include "cli/progress.hpp"
 #include "mfswarm/config/load.hpp"
 #include "mfswarm/mfg/solve.hpp"
+#include "mfswarm/sim/simulate.hpp"
 
 namespace mfswarm::cli {
 
@@ -25,7 +29,8 @@ PolicyTable solve_checked(const Scenario& s,
   PolicyTable table = solve_mfg(s, options);
   table.config_yaml = dump_yaml(s);
   switch (table.report.status) {
-    case SolveStatus::converged: break;
+    case SolveStatus::converged:
+      break;
     case SolveStatus::not_converged:
       if (warn)
         warn("the mean-field fixed point did not reach mfg.tolerance = " +
@@ -37,6 +42,54 @@ PolicyTable solve_checked(const Scenario& s,
                            "; try a smaller mfg.dt or mfg.damping; nothing was written");
   }
   return table;
+}
+
+PolicyTable solve_with_progress(const Scenario& s, const CommonOptions& o) {
+  Progress progress(show_progress(o), "solve");
+  std::string warning;
+  PolicyTable table = solve_checked(
+      s,
+      [&](int iteration, double rm, double rv) {
+        char buf[128];
+        std::snprintf(buf, sizeof buf, "iteration %d  residual m %.2e  v %.2e  (tolerance %.1e)",
+                      iteration, rm, rv, s.mfg.tolerance);
+        progress.text(buf);
+      },
+      [&](const std::string& w) { warning = w; });
+  progress.finish();
+  if (!warning.empty()) std::cerr << "warning: " << warning << '\n';
+  return table;
+}
+
+bool simulate_with_progress(const Scenario& s, const PolicyTable* policy, const CommonOptions& o,
+                            RunResult& run) {
+  Progress progress(show_progress(o), "simulate");
+  SimOptions so;
+  so.threads = thread_count(o);
+  so.progress = [&](int done, int total) { progress.bar(done, total); };
+  {
+    const SigintGuard guard;  // Ctrl-C sets interrupt_flag(); the simulator stops early
+    so.stop = &interrupt_flag();
+    run = simulate(s, policy, so);
+  }
+  progress.finish();
+  return !interrupt_flag().load();
+}
+
+void print_run_summary(const Scenario& s, const RunResult& run, const std::string& path) {
+  char buf[256];
+  std::snprintf(buf, sizeof buf, "simulate: %d replications of %d UAVs over %g s in %.2f s",
+                run.replications, run.num_uavs, s.horizon, run.seconds);
+  std::cout << buf << " -> " << path << '\n';
+  for (const Summary& m : run.summaries) {
+    if (m.defined == 0)
+      std::snprintf(buf, sizeof buf, "  %-32s undefined in all %d replications", m.name.c_str(),
+                    run.replications);
+    else
+      std::snprintf(buf, sizeof buf, "  %-32s %.6g +- %.2g %s (%d of %d replications)",
+                    m.name.c_str(), m.mean, m.ci95, m.units.c_str(), m.defined, run.replications);
+    std::cout << buf << '\n';
+  }
 }
 
 }  // namespace mfswarm::cli

@@ -1,19 +1,16 @@
 // `mfswarm simulate`: config + policy.h5 -> Monte Carlo swarm -> run.h5.
-#include <csignal>
 #include <cstdio>
 #include <iostream>
 #include <memory>
 #include <optional>
 
 #include "cli/common.hpp"
-#include "cli/interrupt.hpp"
-#include "cli/progress.hpp"
+#include "cli/pipeline.hpp"
 #include "mfswarm/config/load.hpp"
 #include "mfswarm/core/error.hpp"
 #include "mfswarm/io/policy_file.hpp"
 #include "mfswarm/io/policy_match.hpp"
 #include "mfswarm/io/run_file.hpp"
-#include "mfswarm/sim/simulate.hpp"
 
 namespace mfswarm::cli {
 namespace {
@@ -50,18 +47,6 @@ void check_policy_fits(const PolicyTable& policy, const Scenario& s, const Simul
   throw InputError(std::move(problems));
 }
 
-std::string format_summary(const Summary& m, int replications) {
-  char buf[256];
-  if (m.defined == 0) {
-    std::snprintf(buf, sizeof buf, "  %-32s undefined in all %d replications", m.name.c_str(),
-                  replications);
-    return buf;
-  }
-  std::snprintf(buf, sizeof buf, "  %-32s %.6g +- %.2g %s (%d of %d replications)", m.name.c_str(),
-                m.mean, m.ci95, m.units.c_str(), m.defined, replications);
-  return buf;
-}
-
 int run_simulate(const SimulateOptions& o) {
   // Every input is checked before any work: scenario, output path, policy and its fit.
   const Scenario s = load_scenario(o.common);
@@ -77,31 +62,15 @@ int run_simulate(const SimulateOptions& o) {
     check_policy_fits(*policy, s, o);
   }
 
-  Progress progress(show_progress(o.common), "simulate");
-  SimOptions so;
-  so.threads = thread_count(o.common);
-  so.progress = [&](int done, int total) { progress.bar(done, total); };
   RunResult run;
-  {
-    const SigintGuard guard;  // Ctrl-C sets interrupt_flag(); the simulator stops early
-    so.stop = &interrupt_flag();
-    run = simulate(s, policy ? &*policy : nullptr, so);
-  }
-  progress.finish();
-  if (interrupt_flag().load()) {
+  if (!simulate_with_progress(s, policy ? &*policy : nullptr, o.common, run)) {
     std::cerr << "simulate: interrupted; nothing was written\n";
     return kInterrupted;
   }
 
   io::save_run_file(o.common.output, run, {dump_yaml(s), "mfswarm simulate"}, nullptr,
                     {s.output.compression, s.output.per_replication});
-  if (!o.common.quiet) {
-    char head[160];
-    std::snprintf(head, sizeof head, "simulate: %d replications of %d UAVs over %g s in %.2f s",
-                  run.replications, run.num_uavs, s.horizon, run.seconds);
-    std::cout << head << " -> " << o.common.output << '\n';
-    for (const Summary& m : run.summaries) std::cout << format_summary(m, run.replications) << '\n';
-  }
+  if (!o.common.quiet) print_run_summary(s, run, o.common.output);
   return kOk;
 }
 

@@ -1,11 +1,9 @@
 // `mfswarm solve`: config -> mean-field fixed point -> policy.h5.
-#include <cstdio>
 #include <iostream>
 #include <memory>
 
 #include "cli/common.hpp"
 #include "cli/pipeline.hpp"
-#include "cli/progress.hpp"
 #include "mfswarm/config/load.hpp"
 #include "mfswarm/io/policy_file.hpp"
 
@@ -17,25 +15,9 @@ int run_solve(const CommonOptions& o) {
   const Scenario s = load_scenario(o);
   check_writable(o.output, "-o");
 
-  Progress progress(show_progress(o), "solve");
-  auto on_iteration = [&](int iteration, double rm, double rv) {
-    char buf[128];
-    std::snprintf(buf, sizeof buf, "iteration %d  residual m %.2e  v %.2e  (tolerance %.1e)",
-                  iteration, rm, rv, s.mfg.tolerance);
-    progress.text(buf);
-  };
-  std::string warning;
-  PolicyTable table;
-  try {
-    table = solve_checked(s, on_iteration, [&](const std::string& w) { warning = w; });
-  } catch (const SolverDiverged& e) {
-    progress.finish();
-    std::cerr << "error: " << e.what() << '\n';
-    return kDiverged;
-  }
-  progress.finish();
+  // Divergence throws SolverDiverged: main() prints it and exits 3, and nothing is written.
+  const PolicyTable table = solve_with_progress(s, o);
   io::save_policy_file(o.output, table, {dump_yaml(s), "mfswarm solve"}, s.output.compression);
-  if (!warning.empty()) std::cerr << "warning: " << warning << '\n';
   if (!o.quiet) std::cout << "solve: " << describe_solve(table) << " -> " << o.output << '\n';
   return kOk;
 }

@@ -106,19 +106,23 @@ SweepSpec parse_sweep_block(const std::string& text, const std::string& source) 
   const YAML::Node sw = root["sweep"];
   std::vector<Problem> bad;
   SweepSpec spec;
-  if (!sw.IsMap()) throw InputError("sweep", "expected a map with key, values, variants", at(source, sw));
+  if (!sw.IsMap())
+    throw InputError("sweep", "expected a map with key, values, variants", at(source, sw));
   for (const auto& kv : sw) {
     const std::string k = kv.first.Scalar();
     if (k != "key" && k != "values" && k != "variants")
-      bad.push_back({"sweep." + k, "unknown key; allowed: key, values, variants", at(source, kv.first)});
+      bad.push_back(
+          {"sweep." + k, "unknown key; allowed: key, values, variants", at(source, kv.first)});
   }
   if (!sw["key"] || !sw["key"].IsScalar())
-    bad.push_back({"sweep.key", "required: the config key to sweep, e.g. mfg.gamma", at(source, sw)});
+    bad.push_back(
+        {"sweep.key", "required: the config key to sweep, e.g. mfg.gamma", at(source, sw)});
   else
     spec.key = sw["key"].Scalar();
   if (sw["values"]) spec.values = scalar_list(sw["values"], "sweep.values", source, bad);
   if (const YAML::Node vs = sw["variants"]) {
-    if (!vs.IsSequence()) bad.push_back({"sweep.variants", "expected a list of variants", at(source, vs)});
+    if (!vs.IsSequence())
+      bad.push_back({"sweep.variants", "expected a list of variants", at(source, vs)});
     for (const YAML::Node& v : vs) {
       SweepVariant var;
       const std::string where = "sweep.variants[" + std::to_string(spec.variants.size()) + "]";
@@ -172,7 +176,8 @@ std::vector<std::string> parse_value_list(const std::string& text, const std::st
     std::istringstream in(text);
     if (!(in >> a >> c1 >> b >> c2 >> h) || c1 != ':' || c2 != ':' || !(h > 0) || b < a ||
         (b - a) / h > 1e5)
-      throw InputError(flag, "range '" + text + "' must be start:stop:step with step > 0 and "
+      throw InputError(flag, "range '" + text +
+                                 "' must be start:stop:step with step > 0 and "
                                  "stop >= start, e.g. 0:300:50");
     const long n = std::lround(std::floor((b - a) / h + 1e-9));
     for (long i = 0; i <= n; ++i) out.push_back(format_value(a + h * i));
@@ -195,8 +200,9 @@ SweepVariant parse_variant_flag(const std::string& text) {
   const size_t colon = text.find(':');
   v.name = text.substr(0, colon);
   if (!valid_name(v.name))
-    throw InputError("--variant", "'" + text + "': a variant is NAME or NAME:key=value,key=value "
-                                  "with NAME of letters, digits, _ or -");
+    throw InputError("--variant", "'" + text +
+                                      "': a variant is NAME or NAME:key=value,key=value "
+                                      "with NAME of letters, digits, _ or -");
   if (colon == std::string::npos) return v;
   std::stringstream ss(text.substr(colon + 1));
   std::string item;
@@ -237,8 +243,12 @@ std::vector<SweepPoint> expand(const SweepSpec& spec, const Scenario& base) {
         case Congestion::none:
           p.model = p.scenario.mfg.scheme == FpkScheme::upwind ? "upwind" : "literal";
           break;
-        case Congestion::gust: p.model = "gust"; break;
-        case Congestion::collision: p.model = "collision"; break;
+        case Congestion::gust:
+          p.model = "gust";
+          break;
+        case Congestion::collision:
+          p.model = "collision";
+          break;
       }
       points.push_back(std::move(p));
     }

@@ -30,16 +30,16 @@ struct SweepVariant {
 };
 
 struct SweepSpec {
-  std::string key;                   // the swept config key, e.g. "mfg.gamma"
-  std::vector<std::string> values;   // as YAML scalar text, in order
+  std::string key;                     // the swept config key, e.g. "mfg.gamma"
+  std::vector<std::string> values;     // as YAML scalar text, in order
   std::vector<SweepVariant> variants;  // at least one ("default" with no overrides)
-  std::string yaml() const;          // canonical text, stored in the sweep file
+  std::string yaml() const;            // canonical text, stored in the sweep file
 };
 
 // One run of the flow: a scenario and where it sits in the sweep.
 struct SweepPoint {
-  std::string name;                    // group name below points/, e.g. "003_gust_mfg.gamma=10"
- std::string variant;
+  std::string name;  // group name below points/, e.g. "003_gust_mfg.gamma=10"
+  std::string variant;
   std::string key;                     // the swept key of this point
   std::string value;                   // the swept value's text
   std::vector<std::string> overrides;  // everything applied on top of the base config
