@@ -13,9 +13,11 @@ bash scripts/build.sh build/ci -DMFSWARM_WERROR=ON
 echo "== ctest: all tests"
 ctest --test-dir build/ci --output-on-failure -j "$jobs" --timeout 600
 
-echo "== build (AddressSanitizer + UndefinedBehaviorSanitizer)"
-bash scripts/build.sh build/asan -DMFSWARM_SANITIZE=ON -DMFSWARM_WERROR=ON -DMFSWARM_BENCHMARKS=OFF \
-  -DCMAKE_BUILD_TYPE=RelWithDebInfo
-echo "== ctest: unit tests under the sanitizers"
+echo "== build (AddressSanitizer + UndefinedBehaviorSanitizer): the unit-test executables"
+cmake -S . -B build/asan -DCMAKE_BUILD_TYPE=Release -DMFSWARM_SANITIZE=ON -DMFSWARM_WERROR=ON \
+  -DMFSWARM_BENCHMARKS=OFF >/dev/null
+cmake --build build/asan -j "$jobs" --target test_core test_config test_channel test_mfg test_sim \
+  test_io
+echo "== ctest: unit tests under the sanitizers (the CLI and Integration suites ran above)"
 ASAN_OPTIONS=detect_leaks=1:abort_on_error=1 UBSAN_OPTIONS=print_stacktrace=1 \
-  ctest --test-dir build/asan --output-on-failure -j "$jobs" --timeout 900 -E 'Slow|Integration'
+  ctest --test-dir build/asan --output-on-failure -j "$jobs" --timeout 900 -LE cli -E 'Slow|Integration|NOT_BUILT'

@@ -1,5 +1,6 @@
 #include "cli/pipeline.hpp"
 
+#include <cstdint>
 #include <cstdio>
 #include <iostream>
 
@@ -87,8 +88,19 @@ void print_run_summary(const Scenario& s, const RunResult& run, const std::strin
                     run.replications);
     else
       std::snprintf(buf, sizeof buf, "  %-32s %.6g +- %.2g %s (%d of %d replications)",
-                    m.name.c_str(), m.mean, m.ci95, m.units.c_str(), m.defined, run.replications);
+                    m.name.c_str(), m.mean, m.ci95, m.units == "1" ? "" : m.units.c_str(),
+                    m.defined, run.replications);
     std::cout << buf << '\n';
+  }
+  // Counters: UAV-steps clamped at the policy table's edge, reflections, non-finite values.
+  for (const Counter& c : run.counters) {
+    std::int64_t total = 0;
+    for (std::int64_t n : c.per_replication) total += n;
+    if (total == 0 || c.name == "completed_steps") continue;
+    std::snprintf(buf, sizeof buf, "  %-32s %lld over all replications", c.name.c_str(),
+                  static_cast<long long>(total));
+    std::cout << buf << (c.name == "out_of_table" ? "  (UAV-steps outside the policy table)" : "")
+              << '\n';
   }
 }
 
