@@ -119,9 +119,9 @@ int run_sweep(const SweepOptions& o) {
   const bool verbose = !o.common.quiet;
   const bool progress = show_progress(o.common);
   const int threads = thread_count(o.common);
-  const int todo = static_cast<int>(points.size()) - skipped;
+  const int remaining = static_cast<int>(points.size()) - skipped;
   // Points run in parallel; each point's Monte Carlo gets the cores its job leaves free.
-  const int jobs = std::max(1, std::min(o.jobs > 0 ? o.jobs : threads, todo));
+  const int jobs = std::max(1, std::min(o.jobs > 0 ? o.jobs : threads, remaining));
   const int sim_threads = std::max(1, threads / jobs);
   if (verbose)
     std::cerr << "sweep: " << points.size() << " points (" << skipped << " already complete), "

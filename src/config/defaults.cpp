@@ -1,6 +1,6 @@
-#include "mfswarm/config/scenario.hpp"
-
 #include <cmath>
+
+#include "mfswarm/config/scenario.hpp"
 
 namespace mfswarm {
 
@@ -8,20 +8,20 @@ namespace mfswarm {
 Scenario paper_defaults() {
   Scenario s;
   Geometry& g = s.geometry;
-  g.dims = 1;                // "flying over a line whose length is 300 m"
-  g.altitude = 300.0;        // "located at the height of 300 m"
-  g.x_min = 0.0;             // the line [0, 300] m
+  g.dims = 1;          // "flying over a line whose length is 300 m"
+  g.altitude = 300.0;  // "located at the height of 300 m"
+  g.x_min = 0.0;       // the line [0, 300] m
   g.x_max = 300.0;
-  g.y_min = 0.0;             // not in the paper: a square of the same size for plane studies
+  g.y_min = 0.0;  // not in the paper: a square of the same size for plane studies
   g.y_max = 300.0;
-  g.num_uavs = 100;          // "one hundred UAVs"
-  g.safety_distance = 2.5;   // "d_s = 2.5 m"
+  g.num_uavs = 100;         // "one hundred UAVs"
+  g.safety_distance = 2.5;  // "d_s = 2.5 m"
 
   Users& u = s.users;
-  u.center_x = 150.0;        // "its center is vertically same to the center of the line space"
+  u.center_x = 150.0;  // "its center is vertically same to the center of the line space"
   u.center_y = 150.0;
-  u.extent = 60.0;           // "uniformly distributed on a line of which length is 60m"
-  u.height = 0.0;            // users on the ground, "h = 0"
+  u.extent = 60.0;              // "uniformly distributed on a line of which length is 60m"
+  u.height = 0.0;               // users on the ground, "h = 0"
   u.pairing = Pairing::random;  // not in the paper: random pairing, no UAV knows a better one
 
   InitialDensity& m0 = s.initial;
@@ -34,43 +34,43 @@ Scenario paper_defaults() {
   w.model = WindModel::brownian;  // the paper's SDE (1)
   w.mean_x = -3.0;                // "A = -3 m/s"
   w.mean_y = 0.0;
-  w.eta = 0.1;                    // "eta_A = 0.1"
-  w.theta = 1.0;                  // not in the paper (OU only): gusts decorrelate in about 1 s
-  w.sigma_u = 0.1;                // sigma_u / theta = eta: the same long-run spread as brownian
-  w.common_share = 0.0;           // "identical and independent among UAVs"
+  w.eta = 0.1;           // "eta_A = 0.1"
+  w.theta = 1.0;         // not in the paper (OU only): gusts decorrelate in about 1 s
+  w.sigma_u = 0.1;       // sigma_u / theta = eta: the same long-run spread as brownian
+  w.common_share = 0.0;  // "identical and independent among UAVs"
 
   Channel& c = s.channel;
-  c.scenario = ChannelScenario::umi_av;  // "urban-micro UAV channel model provided by the 3GPP"
-  c.carrier_ghz = 2.0;                   // "f_c = 2 GHz"
-  c.tx_power_dbm = 23.0;                 // "P_u = 23 dBm"
-  c.noise_dbm_per_hz = -173.0;           // "N_o = -173 dbm/Hz"
+  c.scenario = ChannelScenario::umi_av;      // "urban-micro UAV channel model provided by the 3GPP"
+  c.carrier_ghz = 2.0;                       // "f_c = 2 GHz"
+  c.tx_power_dbm = 23.0;                     // "P_u = 23 dBm"
+  c.noise_dbm_per_hz = -173.0;               // "N_o = -173 dbm/Hz"
   c.bandwidth_mode = BandwidthMode::shared;  // "B = 20/N MHz"
   c.bandwidth_total_hz = 20e6;
-  c.bandwidth_per_uav_hz = 200e3;        // per_uav mode: the paper's 20 MHz / 100
-  c.shadowing = ShadowingModel::paper;   // "the shadow fading standard deviation 8 dB"
+  c.bandwidth_per_uav_hz = 200e3;       // per_uav mode: the paper's 20 MHz / 100
+  c.shadowing = ShadowingModel::paper;  // "the shadow fading standard deviation 8 dB"
   c.shadow_sigma_db = 8.0;
-  c.fading = FadingModel::rayleigh;      // "g_i(t) is the fading coefficient": Rayleigh, mean one
-  c.hermite_nodes = 20;                  // shadowing average exact to ~1e-12 relative
-  c.user_nodes = 16;                     // user average exact to ~1e-12 for the smooth rate
+  c.fading = FadingModel::rayleigh;  // "g_i(t) is the fading coefficient": Rayleigh, mean one
+  c.hermite_nodes = 20;              // shadowing average exact to ~1e-12 relative
+  c.user_nodes = 16;                 // user average exact to ~1e-12 for the smooth rate
 
   Costs& k = s.costs;
-  k.w_e = 1.0;              // "w_e = 1"
-  k.w_f = 1.0;              // "w_f = 1"
-  k.a_e = 0.0;              // "a_e = 0"
-  k.a_m = 1.0;              // "a_m = 1"
-  k.rate_unit = 1e6;        // not in the paper: Mbit/s makes energy matter (MODEL.md section 4)
-  k.congestion = Congestion::none;  // the literal model
-  k.w_c = 1.0;              // `collision` coupling only
-  k.collision_width = 1.25; // `collision` coupling only: d_s / 2
+  k.w_e = 1.0;        // "w_e = 1"
+  k.w_f = 1.0;        // "w_f = 1"
+  k.a_e = 0.0;        // "a_e = 0"
+  k.a_m = 1.0;        // "a_m = 1"
+  k.rate_unit = 1e6;  // not in the paper: Mbit/s makes energy matter (MODEL.md section 4)
+  k.congestion = Congestion::none;           // the literal model
+  k.w_c = 1.0;                               // `collision` coupling only
+  k.collision_width = 1.25;                  // `collision` coupling only: d_s / 2
   k.baseline = BaselineSelection::min_norm;  // w_e = 0: the least-norm equilibrium (wind drift)
 
-  s.horizon = 40.0;         // not in the paper: the figures' time axes reach about 40 s
+  s.horizon = 40.0;  // not in the paper: the figures' time axes reach about 40 s
 
   Mfg& f = s.mfg;
-  f.gamma = 10.0;           // "gamma = 10" for the headline; the study sweeps {0.1, 1, 10}
-  f.beta = 0.5;             // "beta = 0.5"
-  f.dx = 0.5;               // with WENO5, pure drift-diffusion std within 0.1% at T = 40 s
-  f.dt = 0.05;              // CFL |A| dt / dx = 0.3
+  f.gamma = 10.0;  // "gamma = 10" for the headline; the study sweeps {0.1, 1, 10}
+  f.beta = 0.5;    // "beta = 0.5"
+  f.dx = 0.5;      // with WENO5, pure drift-diffusion std within 0.1% at T = 40 s
+  f.dt = 0.05;     // CFL |A| dt / dx = 0.3
   f.scheme = FpkScheme::weno5;
   f.iteration = Iteration::anderson;
   f.tolerance = 1e-6;
@@ -83,7 +83,7 @@ Scenario paper_defaults() {
   f.control_max_iterations = 500;
 
   Sim& m = s.sim;
-  m.dt = 0.05;              // the solver's step
+  m.dt = 0.05;  // the solver's step
   m.replications = 50;
   m.seed = 1;
   m.control = ControlMode::table;

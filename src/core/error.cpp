@@ -28,6 +28,7 @@ InputError::InputError(std::vector<Problem> problems)
     : std::runtime_error(join(problems)), problems_(std::move(problems)) {}
 
 InputError::InputError(std::string key, std::string message, SourceLocation where)
-    : InputError(std::vector<Problem>{Problem{std::move(key), std::move(message), std::move(where)}}) {}
+    : InputError(
+          std::vector<Problem>{Problem{std::move(key), std::move(message), std::move(where)}}) {}
 
 }  // namespace mfswarm

@@ -6,9 +6,12 @@ namespace mfswarm {
 
 const char* to_string(SolveStatus s) {
   switch (s) {
-    case SolveStatus::converged: return "converged";
-    case SolveStatus::not_converged: return "not_converged";
-    case SolveStatus::diverged: return "diverged";
+    case SolveStatus::converged:
+      return "converged";
+    case SolveStatus::not_converged:
+      return "not_converged";
+    case SolveStatus::diverged:
+      return "diverged";
   }
   return "unknown";
 }

@@ -28,9 +28,9 @@ Bracket bracket(const UniformAxis& a, double x, bool& clamped) {
 // Corners of the interpolation cell: up to 8 (t, x, y) corners with weights.
 struct Stencil {
   int n = 0;
-  long cell[8];    // flat (t, x[, y]) index
+  long cell[8];  // flat (t, x[, y]) index
   double w[8];
-  long space[4];   // flat spatial index of each spatial corner (for time-independent fields)
+  long space[4];  // flat spatial index of each spatial corner (for time-independent fields)
   double ws[4];
   int ns = 0;
 };
@@ -39,7 +39,6 @@ Stencil stencil(const PolicyTable& t, double time, const double* z, bool& clampe
   Stencil st;
   const Bracket bt = bracket(t.time, time, clamped);
   const Bracket bx = bracket(t.space[0], z[0], clamped);
-  const long nx = t.space[0].size;
   if (t.dims == 1) {
     st.ns = 2;
     st.space[0] = bx.i;
@@ -48,8 +47,6 @@ Stencil stencil(const PolicyTable& t, double time, const double* z, bool& clampe
     st.ws[1] = bx.w;
   } else {
     const Bracket by = bracket(t.space[1], z[1], clamped);
-    const long ny = t.space[1].size;
-    (void)ny;
     st.ns = 4;
     const long y0 = by.i, y1 = by.i + 1;
     st.space[0] = bx.i * t.space[1].size + y0;
@@ -61,7 +58,6 @@ Stencil stencil(const PolicyTable& t, double time, const double* z, bool& clampe
     st.ws[2] = bx.w * (1.0 - by.w);
     st.ws[3] = bx.w * by.w;
   }
-  (void)nx;
   const long nc = t.cells();
   for (int k = 0; k < 2; ++k) {
     const long ti = bt.i + k;

@@ -12,32 +12,32 @@ namespace mfswarm {
 
 // Where the UAVs fly.
 struct Geometry {
-  int dims{};                   // 1 = the line (x), 2 = the plane (x, y) [-]
-  double altitude{};        // UAV altitude h [m]
-  double x_min{};             // domain, x [m]
-  double x_max{};           // [m]
-  double y_min{};             // domain, y, plane only [m]
-  double y_max{};           // [m]
-  int num_uavs{};             // N [-]
-  double safety_distance{};   // collision-safe separation d_s [m]
+  int dims{};                // 1 = the line (x), 2 = the plane (x, y) [-]
+  double altitude{};         // UAV altitude h [m]
+  double x_min{};            // domain, x [m]
+  double x_max{};            // [m]
+  double y_min{};            // domain, y, plane only [m]
+  double y_max{};            // [m]
+  int num_uavs{};            // N [-]
+  double safety_distance{};  // collision-safe separation d_s [m]
 };
 
 enum class Pairing { random, sorted };
 
 // Ground users: one per UAV, uniform on a segment (line) or a disc (plane), at user_height.
 struct Users {
-  double center_x{};   // centre of the user area [m]
-  double center_y{};   // plane only [m]
-  double extent{};      // segment length (line) or disc diameter (plane) [m]
-  double height{};       // user height above ground [m]
+  double center_x{};  // centre of the user area [m]
+  double center_y{};  // plane only [m]
+  double extent{};    // segment length (line) or disc diameter (plane) [m]
+  double height{};    // user height above ground [m]
   Pairing pairing{};  // UAV i serves user i after a random or a sorted pairing
 };
 
 // Initial UAV density: an isotropic Gaussian.
 struct InitialDensity {
-  double mean_x{};   // [m]
-  double mean_y{};   // plane only [m]
-  double std{};  // standard deviation [m]; paper's N(210, sqrt(30)), read as std
+  double mean_x{};  // [m]
+  double mean_y{};  // plane only [m]
+  double std{};     // standard deviation [m]; paper's N(210, sqrt(30)), read as std
 };
 
 enum class WindModel { brownian, ou };
@@ -46,45 +46,45 @@ enum class WindModel { brownian, ou };
 // ou: dz = (v + u) dt, du = -theta (u - A) dt + sigma_u dW (exact OU transition for u).
 struct Wind {
   WindModel model{};
-  double mean_x{};   // mean wind A, x [m/s]
-  double mean_y{};    // plane only [m/s]
-  double eta{};       // Brownian intensity eta_A [m/s^0.5]
-  double theta{};     // OU mean-reversion rate [1/s]
-  double sigma_u{};   // OU gust intensity [m/s^1.5]; sigma_u / theta -> eta recovers brownian
+  double mean_x{};        // mean wind A, x [m/s]
+  double mean_y{};        // plane only [m/s]
+  double eta{};           // Brownian intensity eta_A [m/s^0.5]
+  double theta{};         // OU mean-reversion rate [1/s]
+  double sigma_u{};       // OU gust intensity [m/s^1.5]; sigma_u / theta -> eta recovers brownian
   double common_share{};  // share of the noise variance common to all UAVs [-], in [0, 1]
 };
 
-enum class ChannelScenario { umi_av };            // 3GPP TR 36.777 Annex B; uma_av, rma_av later
-enum class ShadowingModel { paper, tgpp };        // YAML: "paper" (one sigma) or "3gpp"
+enum class ChannelScenario { umi_av };      // 3GPP TR 36.777 Annex B; uma_av, rma_av later
+enum class ShadowingModel { paper, tgpp };  // YAML: "paper" (one sigma) or "3gpp"
 enum class FadingModel { rayleigh, none };
-enum class BandwidthMode { shared, per_uav };     // shared: total / N; per_uav: fixed per UAV
+enum class BandwidthMode { shared, per_uav };  // shared: total / N; per_uav: fixed per UAV
 
 struct Channel {
   ChannelScenario scenario{};
-  double carrier_ghz{};          // f_c [GHz]
-  double tx_power_dbm{};        // P_u [dBm]
+  double carrier_ghz{};       // f_c [GHz]
+  double tx_power_dbm{};      // P_u [dBm]
   double noise_dbm_per_hz{};  // N_0 [dBm/Hz]
   BandwidthMode bandwidth_mode{};
-  double bandwidth_total_hz{};   // shared mode: split equally among N UAVs [Hz]
+  double bandwidth_total_hz{};    // shared mode: split equally among N UAVs [Hz]
   double bandwidth_per_uav_hz{};  // per_uav mode [Hz]
   ShadowingModel shadowing{};
-  double shadow_sigma_db{};      // paper mode: sigma for every link [dB]
+  double shadow_sigma_db{};  // paper mode: sigma for every link [dB]
   FadingModel fading{};
-  int hermite_nodes{};            // Gauss–Hermite nodes for the shadowing average [-]
-  int user_nodes{};               // Gauss–Legendre nodes per axis for the user average [-]
+  int hermite_nodes{};  // Gauss–Hermite nodes for the shadowing average [-]
+  int user_nodes{};     // Gauss–Legendre nodes per axis for the user average [-]
 };
 
 enum class Congestion { none, gust, collision };
 enum class BaselineSelection { min_norm, flock };  // how w_e = 0 picks among its equilibria
 
 struct Costs {
-  double w_e{};          // energy weight [-]
-  double w_f{};          // flocking weight [-]
-  double a_e{};          // fixed power besides transmission [W]
-  double a_m{};          // UAV mass in the kinetic term 1/2 a_m v^2 [kg]
-  double rate_unit{};    // rate unit inside the cost [bit/s]; 1e6: rates in Mbit/s
-  Congestion congestion{};  // collision-aware coupling (MODEL.md section 5)
-  double w_c{};          // `collision` coupling weight (Lagrange multiplier) [-]
+  double w_e{};              // energy weight [-]
+  double w_f{};              // flocking weight [-]
+  double a_e{};              // fixed power besides transmission [W]
+  double a_m{};              // UAV mass in the kinetic term 1/2 a_m v^2 [kg]
+  double rate_unit{};        // rate unit inside the cost [bit/s]; 1e6: rates in Mbit/s
+  Congestion congestion{};   // collision-aware coupling (MODEL.md section 5)
+  double w_c{};              // `collision` coupling weight (Lagrange multiplier) [-]
   double collision_width{};  // std of the Gaussian smoothed indicator phi [m]
   BaselineSelection baseline{};
 };
@@ -94,19 +94,19 @@ enum class Iteration { picard, anderson };
 
 // The mean-field game: interaction kernel K(d) = (1/gamma + d^2)^beta and the numerics.
 struct Mfg {
-  double gamma{};       // collision-aversion factor [1/m^2]
-  double beta{};         // kernel exponent [-], 0 < beta <= 0.5
-  double dx{};           // cell size [m]
-  double dt{};          // time step [s]
+  double gamma{};  // collision-aversion factor [1/m^2]
+  double beta{};   // kernel exponent [-], 0 < beta <= 0.5
+  double dx{};     // cell size [m]
+  double dt{};     // time step [s]
   FpkScheme scheme{};
   Iteration iteration{};
-  double tolerance{};   // fixed-point tolerance on the relative change of m and v [-]
-  int max_iterations{};  // [-]
-  double damping{};      // Picard relaxation: new = (1 - damping) old + damping update [-]
-  int anderson_window{};  // [-]
-  double anderson_mixing{};  // initial Anderson mixing; above 0.1 it is halved (down to 0.1)
-                             // when the residual grows [-]
-  double control_tolerance{};  // relative residual of the per-time control solve [-]
+  double tolerance{};            // fixed-point tolerance on the relative change of m and v [-]
+  int max_iterations{};          // [-]
+  double damping{};              // Picard relaxation: new = (1 - damping) old + damping update [-]
+  int anderson_window{};         // [-]
+  double anderson_mixing{};      // initial Anderson mixing; above 0.1 it is halved (down to 0.1)
+                                 // when the residual grows [-]
+  double control_tolerance{};    // relative residual of the per-time control solve [-]
   int control_max_iterations{};  // [-]
 };
 
@@ -115,19 +115,19 @@ enum class LocalRate { expected, large_scale, instantaneous };
 enum class CollisionEngine { fcl, sort, brute, grid };  // grid: exact uniform cell list
 
 struct Sim {
-  double dt{};            // Euler–Maruyama step [s]
-  int replications{};       // Monte Carlo replications [-]
-  std::uint32_t seed{};      // Philox key word; same seed, same data [-]
+  double dt{};           // Euler–Maruyama step [s]
+  int replications{};    // Monte Carlo replications [-]
+  std::uint32_t seed{};  // Philox key word; same seed, same data [-]
   ControlMode control{};
   LocalRate local_rate{};  // which rate feeds `local` control
-  int collision_every{};     // count collisions every k steps [steps]
+  int collision_every{};   // count collisions every k steps [steps]
   CollisionEngine collision_engine{};
-  int snapshot_every{};      // store positions every k steps; 0 = never [steps]
+  int snapshot_every{};  // store positions every k steps; 0 = never [steps]
 };
 
 struct Output {
-  int compression{};              // gzip level of HDF5 datasets, 0 = none [-]
-  bool per_replication{};      // store per-replication series besides mean and CI
+  int compression{};       // gzip level of HDF5 datasets, 0 = none [-]
+  bool per_replication{};  // store per-replication series besides mean and CI
 };
 
 struct Scenario {

@@ -1,6 +1,7 @@
 #pragma once
 // Timing profile of named phases (MuJoCo's TM_START/TM_END, Box2D's b2Profile).
-// A phase is looked up by name in a short list; this happens once per phase per step, never per UAV.
+// A phase is looked up by name in a short list; this happens once per phase per step, never per
+// UAV.
 #include <chrono>
 #include <string>
 #include <utility>
@@ -17,7 +18,7 @@ struct PhaseTime {
 class Profile {
  public:
   void add(const char* name, double seconds, long calls = 1);
-  void merge(const Profile& other);  // adds other's times phase by phase
+  void merge(const Profile& other);        // adds other's times phase by phase
   double seconds(const char* name) const;  // 0 for an unknown phase
   const std::vector<PhaseTime>& phases() const { return phases_; }
 

@@ -1,12 +1,12 @@
 #pragma once
 // Counter-based random streams: Random123's Philox4x32-10.
 // A stream is keyed by (seed, replication); each draw is addressed by a counter
-// (a, b, purpose, sub) — typically a = UAV index, b = step index. A draw depends only on its key and
-// counter, never on the order in which draws are made, so results are bit-identical whatever the
-// number of threads and whatever the order in which replications or UAVs are processed.
-#include <Random123/boxmuller.hpp>
+// (a, b, purpose, sub) — typically a = UAV index, b = step index. A draw depends only on its key
+// and counter, never on the order in which draws are made, so results are bit-identical whatever
+// the number of threads and whatever the order in which replications or UAVs are processed.
 #include <Random123/philox.h>
 
+#include <Random123/boxmuller.hpp>
 #include <array>
 #include <cstdint>
 

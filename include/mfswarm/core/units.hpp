@@ -1,6 +1,6 @@
 #pragma once
-// Unit conversions used across layers. Every quantity in mfswarm is SI unless its name says otherwise
-// (e.g. *_db, *_dbm, *_ghz).
+// Unit conversions used across layers. Every quantity in mfswarm is SI unless its name says
+// otherwise (e.g. *_db, *_dbm, *_ghz).
 #include <cmath>
 
 namespace mfswarm {

@@ -32,19 +32,19 @@ struct SolveReport {
 };
 
 struct PolicyTable {
-  int dims = 1;                              // 1 (line) or 2 (plane)
-  UniformAxis time;                          // time levels 0 .. T [s] (nt)
-  std::array<UniformAxis, 2> space;          // cell centres [m]: x (nx), y (ny, plane only)
+  int dims = 1;                      // 1 (line) or 2 (plane)
+  UniformAxis time;                  // time levels 0 .. T [s] (nt)
+  std::array<UniformAxis, 2> space;  // cell centres [m]: x (nx), y (ny, plane only)
 
-  std::vector<double> velocity;              // v*(t,z) [m/s] (nt x nx [x ny] x dims)
-  std::vector<double> grad_psi;              // grad psi(t,z) [cost/m] (nt x nx [x ny] x dims)
-  std::vector<double> flock_q;               // 2 w_f Q(t,z) [cost*s/m] (nt x nx [x ny] x dims)
-  std::vector<double> flock_s;               // 2 w_f S(t,z) [cost*s^2/m^2] (nt x nx [x ny])
-  std::vector<double> density;               // m(t,z), integrates to 1 [1/m^dims] (nt x nx [x ny])
-  std::vector<double> value;                 // psi(t,z) [cost*s] (nt x nx [x ny])
-  std::vector<double> expected_rate;         // R-bar(z) over users, LOS, shadowing, fading [bit/s]
-                                             // (nx [x ny])
-  std::vector<double> collision_fraction;    // MF prediction: int int m m 1(|z-y| < d_s) [-] (nt)
+  std::vector<double> velocity;            // v*(t,z) [m/s] (nt x nx [x ny] x dims)
+  std::vector<double> grad_psi;            // grad psi(t,z) [cost/m] (nt x nx [x ny] x dims)
+  std::vector<double> flock_q;             // 2 w_f Q(t,z) [cost*s/m] (nt x nx [x ny] x dims)
+  std::vector<double> flock_s;             // 2 w_f S(t,z) [cost*s^2/m^2] (nt x nx [x ny])
+  std::vector<double> density;             // m(t,z), integrates to 1 [1/m^dims] (nt x nx [x ny])
+  std::vector<double> value;               // psi(t,z) [cost*s] (nt x nx [x ny])
+  std::vector<double> expected_rate;       // R-bar(z) over users, LOS, shadowing, fading [bit/s]
+                                           // (nx [x ny])
+  std::vector<double> collision_fraction;  // MF prediction: int int m m 1(|z-y| < d_s) [-] (nt)
 
   // Constants that turn the stored terms into Proposition 1 with a UAV's own rate R [bit/s]:
   //   v = (flock_q - grad_psi) / (a_m * w_e * rate_unit / R + flock_s)
