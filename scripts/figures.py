@@ -170,14 +170,15 @@ def fig2_density(points, key, outdir):
                 continue
             p = match[0]
             dens = p.density if p.density.ndim == 2 else p.density.sum(axis=2)
-            ax_mf.pcolormesh(p.tm, p.x, dens.T, shading="auto", cmap="inferno")
+            every = max(1, len(p.tm) // 200)  # about 200 time columns are plenty for the eye
+            ax_mf.pcolormesh(p.tm[::every], p.x, dens[::every].T, shading="auto", cmap="inferno", rasterized=True)
             ax_mf.set_title(f"{m}, {key}={v:g}: MF m(t,x)", fontsize=8)
             if p.snap is not None and p.snap.size:
                 xs = p.snap[..., 0]  # (R, ns, N)
                 edges = np.linspace(p.x[0] - 0.5 * (p.x[1] - p.x[0]), p.x[-1] + 0.5 * (p.x[1] - p.x[0]), 121)
                 h = np.stack([np.histogram(xs[:, k, :].ravel(), bins=edges, density=True)[0]
                               for k in range(xs.shape[1])])
-                ax_emp.pcolormesh(p.snap_t, 0.5 * (edges[1:] + edges[:-1]), h.T, shading="auto", cmap="inferno")
+                ax_emp.pcolormesh(p.snap_t, 0.5 * (edges[1:] + edges[:-1]), h.T, shading="auto", cmap="inferno", rasterized=True)
                 ax_emp.set_title("simulated UAVs (histogram)", fontsize=8)
             else:
                 ax_emp.text(0.5, 0.5, "no snapshots", ha="center", va="center", transform=ax_emp.transAxes)
