@@ -119,26 +119,24 @@ RuleTable build_hermite() {
         z = 1.91 * z - 0.91 * root[1];
       else
         z = 2.0 * z - root[i - 2];
+      // Orthonormal Hermite recurrence: returns h_n(z) and sets pp = h_n'(z).
       double pp = 0.0;
-      for (int it = 0; it < 200; ++it) {
+      auto hermite = [&](double x) {
         double p1 = pim4, p2 = 0.0;
         for (int j = 0; j < n; ++j) {
           const double p3 = p2;
           p2 = p1;
-          p1 = z * std::sqrt(2.0 / (j + 1)) * p2 - std::sqrt(static_cast<double>(j) / (j + 1)) * p3;
+          p1 = x * std::sqrt(2.0 / (j + 1)) * p2 - std::sqrt(static_cast<double>(j) / (j + 1)) * p3;
         }
         pp = std::sqrt(2.0 * n) * p2;
-        const double dz = p1 / pp;
+        return p1;
+      };
+      for (int it = 0; it < 200; ++it) {
+        const double dz = hermite(z) / pp;  // Newton step
         z -= dz;
         if (std::abs(dz) <= 1e-15 * std::max(1.0, std::abs(z))) break;
       }
-      double p1 = pim4, p2 = 0.0;
-      for (int j = 0; j < n; ++j) {
-        const double p3 = p2;
-        p2 = p1;
-        p1 = z * std::sqrt(2.0 / (j + 1)) * p2 - std::sqrt(static_cast<double>(j) / (j + 1)) * p3;
-      }
-      pp = std::sqrt(2.0 * n) * p2;
+      hermite(z);  // pp at the converged root, for the weight
       root[i] = z;
       const double wt = 2.0 / (pp * pp);
       x[i] = -std::sqrt(2.0) * z;

@@ -6,60 +6,54 @@
 
 namespace mfswarm::detail {
 
-// WENO5-Z (Borges et al. 2008, p = 2): value at the right face of c from the five values
-// a, b, c, d, e (upwind side first). Fifth order where smooth; epsilon far below any density.
-inline double weno5(double a, double b, double c, double d, double e) {
+// Squared, regularised WENO5-Z smoothness indicators B_k = (beta_k + eps)^2 of a five-point window
+// a..e, and tau^2 = |beta_0 - beta_2|^2 (Borges et al. 2008, p = 2). Mirroring the window swaps
+// beta_0 and beta_2 and keeps beta_1 and tau, so one set serves both upwind directions.
+struct WenoIndicators {
+  double B0, B1, B2, tt;
+};
+inline WenoIndicators weno5_indicators(double a, double b, double c, double d, double e) {
   constexpr double kEps = 1e-40;
-  const double q0 = (2.0 * a - 7.0 * b + 11.0 * c) / 6.0;
-  const double q1 = (-b + 5.0 * c + 2.0 * d) / 6.0;
-  const double q2 = (2.0 * c + 5.0 * d - e) / 6.0;
   const double t0 = a - 2.0 * b + c, u0 = a - 4.0 * b + 3.0 * c;
   const double t1 = b - 2.0 * c + d, u1 = b - d;
   const double t2 = c - 2.0 * d + e, u2 = 3.0 * c - 4.0 * d + e;
   const double b0 = 13.0 / 12.0 * t0 * t0 + 0.25 * u0 * u0;
   const double b1 = 13.0 / 12.0 * t1 * t1 + 0.25 * u1 * u1;
   const double b2 = 13.0 / 12.0 * t2 * t2 + 0.25 * u2 * u2;
-  // alpha_k = d_k (1 + (tau / B_k)^2), B_k = beta_k + eps, scaled by B_0^2 B_1^2 B_2^2 so that
-  // one division remains: alpha_k ~ d_k (B_k^2 + tau^2) prod_(j != k) B_j^2. With eps = 1e-40
-  // every product stays above 1e-240, so nothing underflows (beta below 1e50 keeps it finite).
-  const double tau = std::abs(b0 - b2), tt = tau * tau;
-  const double B0 = (b0 + kEps) * (b0 + kEps), B1 = (b1 + kEps) * (b1 + kEps),
-               B2 = (b2 + kEps) * (b2 + kEps);
+  const double tau = std::abs(b0 - b2);
+  return {(b0 + kEps) * (b0 + kEps), (b1 + kEps) * (b1 + kEps), (b2 + kEps) * (b2 + kEps),
+          tau * tau};
+}
+
+// The WENO5-Z value at the right face of c from a, b, c, d, e (upwind side first), given the
+// indicators of that window orientation. alpha_k = d_k (1 + (tau / B_k)^2), scaled by
+// B_0 B_1 B_2 so that one division remains: alpha_k ~ d_k (B_k + tau^2) prod_(j != k) B_j. With
+// eps = 1e-40 every product stays above 1e-240, so nothing underflows (beta below 1e50 keeps it
+// finite).
+inline double weno5_face(double a, double b, double c, double d, double e, double B0, double B1,
+                         double B2, double tt) {
   const double a0 = 0.1 * (B0 + tt) * B1 * B2;
   const double a1 = 0.6 * (B1 + tt) * B0 * B2;
   const double a2 = 0.3 * (B2 + tt) * B0 * B1;
-  return (a0 * q0 + a1 * q1 + a2 * q2) / (a0 + a1 + a2);
+  const double q0 = 2.0 * a - 7.0 * b + 11.0 * c, q1 = -b + 5.0 * c + 2.0 * d,
+               q2 = 2.0 * c + 5.0 * d - e;
+  return (a0 * q0 + a1 * q1 + a2 * q2) / (6.0 * (a0 + a1 + a2));
+}
+
+// WENO5-Z: value at the right face of c from the five values a, b, c, d, e (upwind side first).
+// Fifth order where smooth; epsilon far below any density.
+inline double weno5(double a, double b, double c, double d, double e) {
+  const WenoIndicators w = weno5_indicators(a, b, c, d, e);
+  return weno5_face(a, b, c, d, e, w.B0, w.B1, w.B2, w.tt);
 }
 
 // Both upwind values of one five-point window: left = weno5(a, b, c, d, e) and
-// right = weno5(e, d, c, b, a). Mirroring swaps beta_0 and beta_2 and keeps beta_1 and tau, so
-// the smoothness indicators are computed once.
+// right = weno5(e, d, c, b, a), with the smoothness indicators computed once.
 inline void weno5_pair(double a, double b, double c, double d, double e, double& left,
                        double& right) {
-  constexpr double kEps = 1e-40;
-  const double t0 = a - 2.0 * b + c, u0 = a - 4.0 * b + 3.0 * c;
-  const double t1 = b - 2.0 * c + d, u1 = b - d;
-  const double t2 = c - 2.0 * d + e, u2 = 3.0 * c - 4.0 * d + e;
-  const double b0 = 13.0 / 12.0 * t0 * t0 + 0.25 * u0 * u0;
-  const double b1 = 13.0 / 12.0 * t1 * t1 + 0.25 * u1 * u1;
-  const double b2 = 13.0 / 12.0 * t2 * t2 + 0.25 * u2 * u2;
-  const double tau = std::abs(b0 - b2), tt = tau * tau;
-  const double B0 = (b0 + kEps) * (b0 + kEps), B1 = (b1 + kEps) * (b1 + kEps),
-               B2 = (b2 + kEps) * (b2 + kEps);
-  const double P01 = B0 * B1, P02 = B0 * B2, P12 = B1 * B2;
-  const double a1 = 0.6 * (B1 + tt) * P02;  // the same on both sides
-  {
-    const double a0 = 0.1 * (B0 + tt) * P12, a2 = 0.3 * (B2 + tt) * P01;
-    const double q0 = (2.0 * a - 7.0 * b + 11.0 * c), q1 = (-b + 5.0 * c + 2.0 * d),
-                 q2 = (2.0 * c + 5.0 * d - e);
-    left = (a0 * q0 + a1 * q1 + a2 * q2) / (6.0 * (a0 + a1 + a2));
-  }
-  {
-    const double a0 = 0.1 * (B2 + tt) * P01, a2 = 0.3 * (B0 + tt) * P12;
-    const double q0 = (2.0 * e - 7.0 * d + 11.0 * c), q1 = (-d + 5.0 * c + 2.0 * b),
-                 q2 = (2.0 * c + 5.0 * b - a);
-    right = (a0 * q0 + a1 * q1 + a2 * q2) / (6.0 * (a0 + a1 + a2));
-  }
+  const WenoIndicators w = weno5_indicators(a, b, c, d, e);
+  left = weno5_face(a, b, c, d, e, w.B0, w.B1, w.B2, w.tt);
+  right = weno5_face(e, d, c, b, a, w.B2, w.B1, w.B0, w.tt);
 }
 
 // MUSCL with the monotonised-central limiter: value at the right face of c (upwind b, c, d).
