@@ -9,16 +9,12 @@
 
 #include "mfswarm/config/fields.hpp"
 #include "mfswarm/config/load.hpp"
+#include "support/test_support.hpp"
 
 namespace mfswarm {
 namespace {
 
-// Concatenation by append (GCC 12 warns falsely, -Wrestrict, on "literal" + std::string).
-std::string cat(std::initializer_list<std::string_view> parts) {
-  std::string s;
-  for (std::string_view p : parts) s.append(p);
-  return s;
-}
+using test::cat;
 
 // A valid scenario in which every field differs from the default, except channel.scenario (it
 // has a single enumerator so far). Values with long expansions (1/3, 0.1 + 0.2) test exactness.

@@ -13,12 +13,7 @@
 namespace mfswarm {
 namespace {
 
-// Concatenation by append (GCC 12 warns falsely, -Wrestrict, on "literal" + std::string).
-std::string cat(std::initializer_list<std::string_view> parts) {
-  std::string s;
-  for (std::string_view p : parts) s.append(p);
-  return s;
-}
+using test::cat;
 
 std::string config(const std::string& name) {
   return (test::source_dir() / "configs" / name).string();

@@ -1,7 +1,9 @@
 #pragma once
 // Shared helpers of the test executables: temporary folders, running the mfswarm binary, paths.
 #include <filesystem>
+#include <initializer_list>
 #include <string>
+#include <string_view>
 #include <vector>
 
 namespace mfswarm::test {
@@ -33,6 +35,13 @@ struct CommandResult {
 
 // Runs mfswarm with `args` (no shell), stdin closed, and captures both streams.
 CommandResult run_mfswarm(const std::vector<std::string>& args);
+
+// Concatenation by append (GCC 12 warns falsely, -Wrestrict, on "literal" + std::string).
+inline std::string cat(std::initializer_list<std::string_view> parts) {
+  std::string s;
+  for (std::string_view p : parts) s.append(p);
+  return s;
+}
 
 // Writes `text` to `path`.
 void write_file(const std::filesystem::path& path, const std::string& text);
