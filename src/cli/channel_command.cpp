@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "cli/common.hpp"
+#include "cli/value_list.hpp"
 #include "mfswarm/channel/channel.hpp"
 #include "mfswarm/core/error.hpp"
 
@@ -22,64 +23,11 @@ struct ChannelOptions {
   bool csv = false;                          // --csv
 };
 
-constexpr int kMaxValues = 100000;  // a range longer than this is a typo, not a table
-
 std::string num(double v) {
   std::ostringstream os;
   os.precision(10);
   os << v;
   return os.str();
-}
-
-// One number, the whole token.
-double parse_number(const std::string& flag, const std::string& token) {
-  std::size_t used = 0;
-  double v = 0.0;
-  try {
-    v = std::stod(token, &used);
-  } catch (const std::exception&) {
-    used = 0;
-  }
-  if (used == 0 || used != token.size() || !std::isfinite(v))
-    throw InputError(flag, "'" + token + "' is not a number");
-  return v;
-}
-
-// Comma lists of numbers and start:stop:step ranges (stop included when a step lands on it).
-std::vector<double> parse_values(const std::string& flag, const std::vector<std::string>& items) {
-  std::vector<double> out;
-  for (const std::string& item : items) {
-    std::size_t begin = 0;
-    while (begin <= item.size()) {
-      const std::size_t comma = std::min(item.find(',', begin), item.size());
-      const std::string token = item.substr(begin, comma - begin);
-      begin = comma + 1;
-      if (token.empty()) throw InputError(flag, "empty value in '" + item + "'");
-      const std::size_t c1 = token.find(':');
-      if (c1 == std::string::npos) {
-        out.push_back(parse_number(flag, token));
-        continue;
-      }
-      const std::size_t c2 = token.find(':', c1 + 1);
-      if (c2 == std::string::npos || token.find(':', c2 + 1) != std::string::npos)
-        throw InputError(flag, "range '" + token + "' must be start:stop:step");
-      const double start = parse_number(flag, token.substr(0, c1));
-      const double stop = parse_number(flag, token.substr(c1 + 1, c2 - c1 - 1));
-      const double step = parse_number(flag, token.substr(c2 + 1));
-      if (!(step > 0.0) || stop < start)
-        throw InputError(flag, "range '" + token + "' needs step > 0 and stop >= start");
-      if ((stop - start) / step > kMaxValues)
-        throw InputError(
-            flag, "range '" + token + "' has more than " + std::to_string(kMaxValues) + " values");
-      for (long k = 0;; ++k) {
-        const double v = start + static_cast<double>(k) * step;
-        if (v > stop + 1e-9 * step) break;
-        out.push_back(v);
-      }
-    }
-  }
-  if (out.empty()) throw InputError(flag, "no values given");
-  return out;
 }
 
 struct Row {
@@ -135,8 +83,8 @@ void print_csv(const std::vector<Table>& tables) {
 int run_channel(const ChannelOptions& o) {
   const Scenario s = load_scenario(o.common);
   const std::vector<double> heights = o.heights.empty() ? std::vector<double>{s.geometry.altitude}
-                                                        : parse_values("--height", o.heights);
-  const std::vector<double> d2d = parse_values("--d2d", o.d2d);
+                                                        : parse_numbers("--height", o.heights);
+  const std::vector<double> d2d = parse_numbers("--d2d", o.d2d);
 
   // Check every input before printing anything.
   std::vector<Problem> problems;

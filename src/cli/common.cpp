@@ -22,9 +22,14 @@ void add_common_options(CLI::App& cmd, CommonOptions& opts, const std::string& o
   if (!output_help.empty()) cmd.add_option("-o,--output", opts.output, output_help)->required();
 }
 
-Scenario load_scenario(const CommonOptions& opts) {
+std::vector<std::string> scenario_overrides(const CommonOptions& opts) {
   std::vector<std::string> sets = opts.sets;
   if (opts.seed) sets.push_back("sim.seed=" + std::to_string(*opts.seed));
+  return sets;
+}
+
+Scenario load_scenario(const CommonOptions& opts) {
+  const std::vector<std::string> sets = scenario_overrides(opts);
   if (opts.config.empty()) return apply_overrides(paper_defaults(), sets);
   return load_scenario_file(opts.config, sets);
 }

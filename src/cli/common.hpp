@@ -32,6 +32,9 @@ struct CommonOptions {
 // Adds --config, --set, --seed, --threads, --quiet and (when `output_help` is non-empty) -o.
 void add_common_options(CLI::App& cmd, CommonOptions& opts, const std::string& output_help);
 
+// Every --set, then --seed as sim.seed, in the order they apply.
+std::vector<std::string> scenario_overrides(const CommonOptions& opts);
+
 // The effective scenario: defaults or --config, then every --set and --seed, then validation.
 // Throws InputError listing every problem.
 Scenario load_scenario(const CommonOptions& opts);

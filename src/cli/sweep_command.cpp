@@ -2,16 +2,15 @@
 // solved and simulated, and lands in its own group points/<name> of one HDF5 file. Each group is
 // added atomically and marked complete last, so an interrupted sweep (Ctrl-C, a kill, a full disk)
 // leaves a valid file, and re-running the same command skips the finished points.
-#include <fstream>
 #include <iostream>
 #include <mutex>
-#include <sstream>
 #include <thread>
 
 #include "cli/common.hpp"
 #include "cli/interrupt.hpp"
 #include "cli/pipeline.hpp"
 #include "cli/sweep_spec.hpp"
+#include "cli/value_list.hpp"
 #include "mfswarm/config/load.hpp"
 #include "mfswarm/io/atomic.hpp"
 #include "mfswarm/io/policy_file.hpp"
@@ -30,14 +29,6 @@ struct SweepOptions {
   int jobs = 0;
 };
 
-std::string read_text(const std::string& path) {
-  std::ifstream f(path, std::ios::binary);
-  if (!f) throw InputError("--config", "cannot read '" + path + "'");
-  std::stringstream ss;
-  ss << f.rdbuf();
-  return ss.str();
-}
-
 std::string join_overrides(const std::vector<std::string>& overrides) {
   std::string s;
   for (const std::string& o : overrides) s += o + "\n";
@@ -46,19 +37,18 @@ std::string join_overrides(const std::vector<std::string>& overrides) {
 
 // The base scenario and the sweep, from --config (with or without a sweep: block) and the flags.
 void load_sweep(const SweepOptions& o, Scenario& base, SweepSpec& spec) {
-  std::vector<std::string> sets = o.common.sets;
-  if (o.common.seed) sets.push_back("sim.seed=" + std::to_string(*o.common.seed));
+  const std::vector<std::string> sets = scenario_overrides(o.common);
   std::string block;
   if (o.common.config.empty()) {
     base = apply_overrides(paper_defaults(), sets);
   } else {
     std::string scenario_yaml;
-    split_sweep_block(read_text(o.common.config), scenario_yaml, block);
+    split_sweep_block(read_config_text(o.common.config), scenario_yaml, block);
     base = load_scenario_string(scenario_yaml, o.common.config, sets);
   }
   if (!block.empty()) spec = parse_sweep_block(block, o.common.config);
   if (!o.key.empty()) spec.key = o.key;
-  if (!o.values.empty()) spec.values = parse_value_list(o.values, "--values");
+  if (!o.values.empty()) spec.values = expand_values("--values", {o.values});
   if (!o.variants.empty()) {
     spec.variants.clear();
     for (const std::string& v : o.variants) spec.variants.push_back(parse_variant_flag(v));
@@ -145,11 +135,10 @@ int run_sweep(const SweepOptions& o) {
       }
       try {
         const SweepPoint& p = points[i];
-        PolicyTable policy = solve_checked(p.scenario, {}, [&](const std::string& w) {
+        const PolicyTable policy = solve_checked(p.scenario, {}, [&](const std::string& w) {
           std::lock_guard<std::mutex> lock(write_mutex);
           std::cerr << "warning: " << p.name << ": " << w << "\n";
         });
-        policy.config_yaml = dump_yaml(p.scenario);
         if (g_interrupted.load()) return;
         SimOptions so;
         so.threads = sim_threads;

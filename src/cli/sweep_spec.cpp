@@ -2,7 +2,6 @@
 
 #include <yaml-cpp/yaml.h>
 
-#include <cmath>
 #include <cstdio>
 #include <sstream>
 
@@ -39,12 +38,6 @@ std::vector<std::string> scalar_list(const YAML::Node& n, const std::string& key
       out.push_back(v.Scalar());
   }
   return out;
-}
-
-std::string format_value(double v) {
-  char buf[32];
-  std::snprintf(buf, sizeof buf, "%.12g", v);
-  return buf;
 }
 
 }  // namespace
@@ -166,33 +159,6 @@ SweepSpec parse_sweep_block(const std::string& text, const std::string& source) 
                      at(source, sw)});
   if (!bad.empty()) throw InputError(bad);
   return spec;
-}
-
-std::vector<std::string> parse_value_list(const std::string& text, const std::string& flag) {
-  std::vector<std::string> out;
-  if (text.find(':') != std::string::npos) {
-    double a, b, h;
-    char c1, c2;
-    std::istringstream in(text);
-    if (!(in >> a >> c1 >> b >> c2 >> h) || c1 != ':' || c2 != ':' || !(h > 0) || b < a ||
-        (b - a) / h > 1e5)
-      throw InputError(flag, "range '" + text +
-                                 "' must be start:stop:step with step > 0 and "
-                                 "stop >= start, e.g. 0:300:50");
-    const long n = std::lround(std::floor((b - a) / h + 1e-9));
-    for (long i = 0; i <= n; ++i) out.push_back(format_value(a + h * i));
-    return out;
-  }
-  std::stringstream ss(text);
-  std::string item;
-  while (std::getline(ss, item, ',')) {
-    const size_t b = item.find_first_not_of(' '), e = item.find_last_not_of(' ');
-    if (b == std::string::npos)
-      throw InputError(flag, "empty value in list '" + text + "'; e.g. 0.1,1,10");
-    out.push_back(item.substr(b, e - b + 1));
-  }
-  if (out.empty()) throw InputError(flag, "no values given; e.g. 0.1,1,10 or 0:300:50");
-  return out;
 }
 
 SweepVariant parse_variant_flag(const std::string& text) {

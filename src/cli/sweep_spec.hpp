@@ -56,9 +56,6 @@ void split_sweep_block(const std::string& text, std::string& scenario_yaml, std:
 // Parses a `sweep:` block; throws InputError with file:line:column for every problem.
 SweepSpec parse_sweep_block(const std::string& text_with_block, const std::string& source);
 
-// "0.1,1,10" or a range "start:stop:step" (inclusive of stop within rounding) -> value texts.
-std::vector<std::string> parse_value_list(const std::string& text, const std::string& flag);
-
 // "name" or "name:key=value,key=value" -> a variant.
 SweepVariant parse_variant_flag(const std::string& text);
 

@@ -202,7 +202,7 @@ Scenario load_scenario_string(const std::string& yaml, const std::string& source
   return loader.finish();
 }
 
-Scenario load_scenario_file(const std::string& path, const std::vector<std::string>& overrides) {
+std::string read_config_text(const std::string& path) {
   std::ifstream in(path, std::ios::binary);
   if (!in) {
     const int err = errno;
@@ -213,7 +213,11 @@ Scenario load_scenario_file(const std::string& path, const std::vector<std::stri
   }
   std::ostringstream text;
   text << in.rdbuf();
-  return load_scenario_string(text.str(), path, overrides);
+  return text.str();
+}
+
+Scenario load_scenario_file(const std::string& path, const std::vector<std::string>& overrides) {
+  return load_scenario_string(read_config_text(path), path, overrides);
 }
 
 Scenario apply_overrides(Scenario base, const std::vector<std::string>& overrides) {
