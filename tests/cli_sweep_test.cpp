@@ -194,6 +194,19 @@ TEST(IntegrationSweep, AnotherSweepIntoTheSameFileIsRefused) {
   EXPECT_NE(r.err.find("another base config or sweep"), std::string::npos) << r.err;
 }
 
+TEST(IntegrationSweep, AnEnumKeyCanBeSwept) {
+  TempDir dir;
+  const auto out = (dir / "s.h5").string();
+  const auto r = run_mfswarm({"sweep", "--config", quick(), "--key", "costs.congestion", "--values",
+                              "none,gust", "--set", "sim.replications=2", "-o", out, "--quiet"});
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const auto names = io::list_complete_groups(out, "points");
+  ASSERT_EQ(names.size(), 2u);
+  EXPECT_EQ(names[1], "001_default_costs.congestion=gust");
+  h5::File f = h5::File::open_read(out);
+  EXPECT_EQ(f.open_group("points/" + names[1]).get_string("value_text"), "gust");
+}
+
 TEST(Sweep, UnwritableOutputFolderFailsBeforeAnyComputing) {
   const auto r = run_mfswarm({"sweep", "--config", quick(), "--key", "mfg.gamma", "--values",
                               "1,10", "-o", "/nonexistent-folder/s.h5"});

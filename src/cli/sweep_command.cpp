@@ -3,6 +3,7 @@
 // added atomically and marked complete last, so an interrupted sweep (Ctrl-C, a kill, a full disk)
 // leaves a valid file, and re-running the same command skips the finished points.
 #include <iostream>
+#include <limits>
 #include <mutex>
 #include <thread>
 
@@ -83,7 +84,13 @@ void write_point(const h5::Group& g, const SweepPoint& p, const PolicyTable& pol
   g.set_int("baseline", p.baseline ? 1 : 0);
   g.set_string("key", p.key);
   g.set_string("value_text", p.value);
-  g.set_double("value", std::stod(p.value));
+  // The swept value as a number for plotting; NaN for a non-numeric key such as an enum name.
+  double value = std::numeric_limits<double>::quiet_NaN();
+  try {
+    value = parse_number("--values", p.value);
+  } catch (const InputError&) {
+  }
+  g.set_double("value", value);
   g.set_string("overrides", join_overrides(p.overrides));
   g.set_string("config", dump_yaml(p.scenario));
   io::write_policy(g.create_group("policy"), policy, store.compression);
