@@ -122,6 +122,7 @@ foreach(layer core config channel policy mfg sim io cli)
     target_link_libraries(test_${layer} PRIVATE mfswarm_${layer} GTest::gtest_main)
     target_compile_definitions(test_${layer} PRIVATE
       MFSWARM_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+      MFSWARM_TEST_DATA_DIR="${PROJECT_SOURCE_DIR}/tests/data"
       MFSWARM_BINARY="$<TARGET_FILE:mfswarm>")
     if(layer STREQUAL "cli")
       add_dependencies(test_${layer} mfswarm)  # the CLI tests run the executable

@@ -30,13 +30,14 @@ void expect_close(double got, double want, double rel, double half_ulp, const st
 
 }  // namespace
 
-// The shared file prints d3D, path losses and P_LOS with 6 decimals and rates with 3. Each column
-// must match to relative 1e-9, or to the rounding of its printed digits where that is coarser
-// (5e-7 absolute on the 6-decimal columns; 5e-4 bit/s is below 1e-9 of every rate, so the rate
-// columns are checked at the full 1e-9).
-TEST(ChannelReference, MatchesSharedUmiAvVectors) {
-  std::ifstream in(test::shared_dir() / "data" / "channel_umi_av_vectors.csv");
-  ASSERT_TRUE(in.good()) << "missing " << (test::shared_dir() / "data").string();
+// The reference file (tests/data/) prints d3D, path losses and P_LOS with 6 decimals and rates
+// with 3. Each column must match to relative 1e-9, or to the rounding of its printed digits where
+// that is coarser (5e-7 absolute on the 6-decimal columns; 5e-4 bit/s is below 1e-9 of every rate,
+// so the rate columns are checked at the full 1e-9).
+TEST(ChannelReference, MatchesUmiAvVectors) {
+  const auto path = test::data_dir() / "channel_umi_av_vectors.csv";
+  std::ifstream in(path);
+  ASSERT_TRUE(in.good()) << "missing " << path.string();
   std::string line;
   int rows = 0;
   while (std::getline(in, line)) {

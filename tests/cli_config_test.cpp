@@ -1,7 +1,9 @@
 // `mfswarm config` end to end, and the top-level flags: --help, --version, a bad flag.
 #include <gtest/gtest.h>
 
+#include <filesystem>
 #include <string>
+#include <vector>
 
 #include "mfswarm/config/fields.hpp"
 #include "mfswarm/config/load.hpp"
@@ -56,6 +58,52 @@ TEST(CliConfig, BadConfigExitsWithTwoAndEveryMessage) {
       contains(r.err, path + ":3:9: mfg.beta: value 0.9 is out of range; allowed: (0, 0.5]"))
       << r.err;
   EXPECT_TRUE(contains(r.err, "3 problem(s)")) << r.err;
+}
+
+// An empty or comments-only file is refused (a truncated or unsaved file is not a valid run); the
+// message says that leaving out --config gives the paper's defaults.
+TEST(CliConfig, EmptyOrCommentsOnlyFileExitsWithTwo) {
+  test::TempDir dir;
+  test::write_file(dir / "empty.yaml", "");
+  test::write_file(dir / "comments.yaml", "# nothing yet\n\n   # indented comment\n---\n");
+  for (const char* name : {"empty.yaml", "comments.yaml"}) {
+    const std::string path = (dir / name).string();
+    for (const char* command : {"config", "sweep"}) {
+      std::vector<std::string> args{command, "--config", path};
+      if (std::string(command) == "sweep")
+        args.insert(args.end(), {"-o", (dir / "out.h5").string()});
+      const auto r = run_mfswarm(args);
+      EXPECT_EQ(r.exit_code, 2) << command << " " << name << ": " << r.err;
+      EXPECT_TRUE(contains(r.err, path)) << r.err;
+      EXPECT_TRUE(contains(r.err, "empty")) << r.err;
+      EXPECT_TRUE(contains(r.err, "leave out --config")) << r.err;
+      EXPECT_TRUE(contains(r.err, "paper's defaults")) << r.err;
+    }
+  }
+  EXPECT_FALSE(std::filesystem::exists(dir / "out.h5"));
+}
+
+// A file with a sweep: block prints the base scenario, the sweep and every point; the output is
+// itself a sweep config that prints the same again.
+TEST(CliConfig, SweepFilePrintsTheBaseAndEveryPoint) {
+  const auto r = run_mfswarm({"config", "--config", config("study_quick.yaml")});
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_TRUE(contains(r.out, "  num_uavs: 20")) << r.out;
+  EXPECT_TRUE(contains(r.out, "\nsweep:\n  key: mfg.gamma\n  values: [1, 10]\n")) << r.out;
+  EXPECT_TRUE(contains(r.out, "# 6 points")) << r.out;
+  EXPECT_TRUE(contains(r.out, "#   000_gust_mfg.gamma=1: costs.congestion=gust")) << r.out;
+  EXPECT_TRUE(contains(r.out, "#   005_gust_baseline_mfg.gamma=100: ")) << r.out;
+  EXPECT_TRUE(contains(r.out, "costs.w_e=0 mfg.gamma=100\n")) << r.out;
+  test::TempDir dir;
+  test::write_file(dir / "again.yaml", r.out);
+  const auto again = run_mfswarm({"config", "--config", (dir / "again.yaml").string()});
+  ASSERT_EQ(again.exit_code, 0) << again.err;
+  EXPECT_EQ(again.out, r.out);
+  // A point that does not validate is refused with its name.
+  test::write_file(dir / "bad.yaml", "sweep:\n  key: mfg.gamma\n  values: [1, -1]\n");
+  const auto bad = run_mfswarm({"config", "--config", (dir / "bad.yaml").string()});
+  EXPECT_EQ(bad.exit_code, 2);
+  EXPECT_TRUE(contains(bad.err, "001_default_mfg.gamma=-1")) << bad.err;
 }
 
 TEST(CliConfig, BadSetExitsWithTwo) {

@@ -78,11 +78,26 @@ TEST(IntegrationSimulate, PolicyOfAnotherScenarioIsRefusedNamingTheKeys) {
   test::CommandResult r =
       test::run_mfswarm({"solve", "--config", quick(), "-o", policy, "--quiet"});
   ASSERT_EQ(r.exit_code, 0) << r.err;
-  // sim.* keys and N may differ from the solve: accepted.
+  // sim.* keys may differ from the solve: accepted without a word.
+  r = test::run_mfswarm({"simulate", "--config", quick(), "--policy", policy, "--set",
+                         "sim.replications=2", "-o", out});
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_FALSE(contains(r.err, "warning")) << r.err;
+  EXPECT_FALSE(h5::File::open_read(out).has_attribute("warnings"));
+  fs::remove(out);
+  // Another N (here the shared bandwidth per UAV too): flown, with a warning on stderr naming
+  // geometry.num_uavs and both bandwidths, recorded in the run file.
   r = test::run_mfswarm({"simulate", "--config", quick(), "--policy", policy, "--set",
                          "sim.replications=2", "--set", "geometry.num_uavs=10", "-o", out});
   ASSERT_EQ(r.exit_code, 0) << r.err;
   EXPECT_EQ(io::load_run_file(out).replications, 2);
+  EXPECT_TRUE(contains(r.err, "warning")) << r.err;
+  EXPECT_TRUE(contains(r.err, "geometry.num_uavs = 20")) << r.err;
+  EXPECT_TRUE(contains(r.err, "geometry.num_uavs = 10")) << r.err;
+  EXPECT_TRUE(contains(r.err, "1000000 Hz")) << r.err;  // 20 MHz / 20
+  EXPECT_TRUE(contains(r.err, "2000000 Hz")) << r.err;  // 20 MHz / 10
+  const std::string recorded = h5::File::open_read(out).get_string("warnings");
+  EXPECT_TRUE(contains(recorded, "geometry.num_uavs = 10")) << recorded;
   // A policy key differs: refused, naming each key with both values, and nothing is written.
   fs::remove(out);
   r = test::run_mfswarm({"simulate", "--config", quick(), "--policy", policy, "--set",

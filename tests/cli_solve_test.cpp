@@ -40,6 +40,22 @@ TEST(CliSolve, BadOverrideIsRefusedWithTheKey) {
   EXPECT_FALSE(std::filesystem::exists(dir / "p.h5"));
 }
 
+// tests/data/diverges.yaml overflows the value function on the first sweep (its comment says
+// how): exit code 3, a message that says diverged and what was not finite, and no file at all.
+TEST(CliSolve, DivergingConfigExitsWithThreeAndWritesNothing) {
+  test::TempDir dir;
+  const std::string out = (dir / "p.h5").string();
+  const std::string config = (test::data_dir() / "diverges.yaml").string();
+  for (const char* command : {"solve", "run"}) {
+    const test::CommandResult r = test::run_mfswarm({command, "--config", config, "-o", out});
+    EXPECT_EQ(r.exit_code, 3) << command << ": " << r.err;
+    EXPECT_TRUE(contains(r.err, "diverged")) << r.err;
+    EXPECT_TRUE(contains(r.err, "not finite")) << r.err;
+    EXPECT_TRUE(contains(r.err, "nothing was written")) << r.err;
+    EXPECT_TRUE(std::filesystem::is_empty(dir.path())) << command;
+  }
+}
+
 TEST(IntegrationSolve, QuickConfigWritesAValidPolicyFile) {
   test::TempDir dir;
   const std::string out = (dir / "policy.h5").string();

@@ -228,6 +228,25 @@ TEST(ConfigLoad, MissingFileIsReportedClearly) {
   }
 }
 
+TEST(ConfigLoad, EmptyFileIsRefusedButEmptyTextLoads) {
+  test::TempDir dir;
+  for (const std::string text : {"", "\n  \n", "# a comment\n#another\n", "---\n# x\n...\n"}) {
+    test::write_file(dir / "e.yaml", text);
+    try {
+      load_scenario_file((dir / "e.yaml").string());
+      FAIL() << "loaded an empty file: '" << text << "'";
+    } catch (const InputError& e) {
+      ASSERT_EQ(e.problems().size(), 1u);
+      EXPECT_NE(e.problems()[0].message.find("leave out --config to run the paper's defaults"),
+                std::string::npos)
+          << e.problems()[0].message;
+    }
+  }
+  // One key, or one section, is content.
+  test::write_file(dir / "k.yaml", "# c\nmfg:\n");
+  EXPECT_NO_THROW(load_scenario_file((dir / "k.yaml").string()));
+}
+
 TEST(ConfigLoad, FileAndOverridesTogether) {
   test::TempDir dir;
   test::write_file(dir / "s.yaml", "mfg:\n  gamma: 1\n");

@@ -63,5 +63,32 @@ TEST(PolicyMatch, CanonicalDumpsOfTwoScenarios) {
   EXPECT_EQ(std::stod(gamma.current_value), 0.1);  // the dump round-trips doubles exactly
 }
 
+// Another N (or per-UAV bandwidth) is flown with a warning naming geometry.num_uavs and both
+// bandwidths; the same N and bandwidth give none.
+TEST(PolicyMatch, ScaleWarningNamesNumUavsAndBothBandwidths) {
+  const Scenario solved = paper_defaults();  // shared 20 MHz over N = 100: 200 kHz per UAV
+  EXPECT_TRUE(io::policy_scale_warning(solved, solved).empty());
+  Scenario other = solved;
+  other.geometry.num_uavs = 80;  // 250 kHz per UAV
+  std::string w = io::policy_scale_warning(solved, other);
+  EXPECT_NE(w.find("geometry.num_uavs = 100"), std::string::npos) << w;
+  EXPECT_NE(w.find("geometry.num_uavs = 80"), std::string::npos) << w;
+  EXPECT_NE(w.find("200000 Hz"), std::string::npos) << w;
+  EXPECT_NE(w.find("250000 Hz"), std::string::npos) << w;
+  EXPECT_NE(w.find("enters the expected rate"), std::string::npos) << w;
+  // per_uav mode: another N keeps the bandwidth, and the warning says the policy is unchanged.
+  Scenario a = solved, b = solved;
+  a.channel.bandwidth_mode = b.channel.bandwidth_mode = BandwidthMode::per_uav;
+  b.geometry.num_uavs = 1000;
+  w = io::policy_scale_warning(a, b);
+  EXPECT_NE(w.find("geometry.num_uavs = 1000"), std::string::npos) << w;
+  EXPECT_NE(w.find("the same bandwidth"), std::string::npos) << w;
+  // The same N with another per-UAV bandwidth also warns.
+  b = a;
+  b.channel.bandwidth_per_uav_hz = 1e6;
+  w = io::policy_scale_warning(a, b);
+  EXPECT_NE(w.find("1000000 Hz"), std::string::npos) << w;
+}
+
 }  // namespace
 }  // namespace mfswarm

@@ -1,5 +1,5 @@
 // The fixed-point solver on the paper's case: convergence, the table's consistency, the two
-// baseline selections, and the findings of MODEL.md section 7 for the literal model and the
+// baseline selections, and the findings of docs/model.md section 6 for the literal model and the
 // collision-aware couplings. Cheap grids (dx = 1 m, dt = 0.1 s) keep the suite fast; the paper's
 // grid runs in MfgSolveSlow.
 #include <gtest/gtest.h>
@@ -7,6 +7,7 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <utility>
 #include <vector>
 
 #include "mfswarm/channel/channel.hpp"
@@ -242,8 +243,43 @@ TEST(MfgSolve, StatusesAndInputChecks) {
   rate[100] = std::numeric_limits<double>::quiet_NaN();
   t = solve_mfg_on_grid(s, g, rate);
   EXPECT_EQ(t.report.status, SolveStatus::diverged);
+  EXPECT_NE(t.report.failure.find("not finite"), std::string::npos) << t.report.failure;
   s.geometry.dims = 2;
   EXPECT_THROW(solve_mfg(s), InputError);
+}
+
+// A NaN or inf in any stored field, whatever put it there, turns the outcome into `diverged` and
+// names the field; a finite table keeps its status.
+TEST(MfgSolve, NonFiniteValueInAnyFieldIsDiverged) {
+  Scenario s = cheap();
+  s.mfg.max_iterations = 1;
+  const PolicyTable good = solve_mfg(s);
+  ASSERT_EQ(good.report.status, SolveStatus::not_converged);
+  PolicyTable same = good;
+  mark_non_finite_diverged(same);
+  EXPECT_EQ(same.report.status, SolveStatus::not_converged);
+  EXPECT_TRUE(same.report.failure.empty());
+  using Field = std::vector<double> PolicyTable::*;
+  const std::pair<Field, const char*> fields[] = {
+      {&PolicyTable::velocity, "velocity"},
+      {&PolicyTable::grad_psi, "grad_psi"},
+      {&PolicyTable::flock_q, "flock_q"},
+      {&PolicyTable::flock_s, "flock_s"},
+      {&PolicyTable::density, "density"},
+      {&PolicyTable::value, "value"},
+      {&PolicyTable::expected_rate, "expected_rate"},
+      {&PolicyTable::collision_fraction, "collision_fraction"}};
+  for (const auto& [field, name] : fields) {
+    for (double bad :
+         {std::numeric_limits<double>::quiet_NaN(), -std::numeric_limits<double>::infinity()}) {
+      PolicyTable t = good;
+      std::vector<double>& f = t.*field;
+      f[f.size() / 2] = bad;
+      mark_non_finite_diverged(t);
+      EXPECT_EQ(t.report.status, SolveStatus::diverged) << name;
+      EXPECT_NE(t.report.failure.find(name), std::string::npos) << t.report.failure;
+    }
+  }
 }
 
 TEST(MfgSolve, OuWindUsesItsLongTimeDiffusion) {

@@ -1,13 +1,36 @@
 // `mfswarm config`: validates a scenario (file, --set, --seed) and prints the effective
-// configuration as canonical YAML on stdout. Bad input throws InputError: main() prints every
-// problem and exits with code 2.
+// configuration as canonical YAML on stdout. A file with a `sweep:` block prints the base scenario,
+// the sweep block in canonical form and, as comments, every point with its overrides (each point
+// is validated). Bad input throws InputError: main() prints every problem and exits with code 2.
 #include <iostream>
 #include <memory>
+#include <sstream>
 
 #include "cli/common.hpp"
+#include "cli/sweep_spec.hpp"
 #include "mfswarm/config/load.hpp"
 
 namespace mfswarm::cli {
+namespace {
+
+// The base scenario, the sweep block and its points; loads back as the same sweep config.
+std::string dump_sweep(const Scenario& base, const SweepSpec& spec,
+                       const std::vector<SweepPoint>& points) {
+  std::ostringstream o;
+  o << dump_yaml(base) << "\nsweep:\n";
+  std::istringstream block(spec.yaml());
+  for (std::string line; std::getline(block, line);) o << "  " << line << "\n";
+  o << "# " << points.size() << " points (variants outer, values inner), each the base with its "
+    << "overrides:\n";
+  for (const SweepPoint& p : points) {
+    o << "#   " << p.name << ":";
+    for (const std::string& ov : p.overrides) o << " " << ov;
+    o << "\n";
+  }
+  return o.str();
+}
+
+}  // namespace
 
 void register_config(CLI::App& app, int& exit_code) {
   auto opts = std::make_shared<CommonOptions>();
@@ -21,10 +44,22 @@ void register_config(CLI::App& app, int& exit_code) {
       "  mfswarm config --config configs/quick.yaml --set mfg.gamma=1 --set sim.replications=4 "
       "> effective.yaml\n"
       "Without --config the paper's Section IV scenario is the base. The output loads back to the "
-      "same scenario. Exit code 2 and one message per problem when the configuration is invalid.");
+      "same scenario. A file with a sweep: block (configs/study_quick.yaml) prints the base "
+      "scenario, the sweep and every point. Exit code 2 and one message per problem when the "
+      "configuration is invalid.");
   cmd->callback([opts, &exit_code] {
-    const Scenario s = load_scenario(*opts);  // throws InputError with every problem
-    std::cout << dump_yaml(s) << std::flush;
+    std::string scenario_yaml, block;
+    if (!opts->config.empty())
+      split_sweep_block(read_config_text(opts->config), scenario_yaml, block);
+    if (block.empty()) {
+      const Scenario s = load_scenario(*opts);  // throws InputError with every problem
+      std::cout << dump_yaml(s) << std::flush;
+    } else {
+      const Scenario base =
+          load_scenario_string(scenario_yaml, opts->config, scenario_overrides(*opts));
+      const SweepSpec spec = parse_sweep_block(block, opts->config);
+      std::cout << dump_sweep(base, spec, expand(spec, base)) << std::flush;
+    }
     exit_code = kOk;
   });
 }

@@ -28,6 +28,7 @@ PolicyTable solve_checked(const Scenario& s,
   SolveOptions options;
   options.progress = progress;
   PolicyTable table = solve_mfg(s, options);
+  mark_non_finite_diverged(table);  // whatever solver path ran, no non-finite table goes on
   table.config_yaml = dump_yaml(s);
   switch (table.report.status) {
     case SolveStatus::converged:
@@ -39,8 +40,12 @@ PolicyTable solve_checked(const Scenario& s,
              "; raise mfg.max_iterations, or try mfg.iteration: anderson");
       break;
     case SolveStatus::diverged:
-      throw SolverDiverged("the mean-field solver diverged (NaN): " + describe_solve(table) +
-                           "; try a smaller mfg.dt or mfg.damping; nothing was written");
+      throw SolverDiverged(
+          "the mean-field solver diverged: " +
+          (table.report.failure.empty() ? std::string("a NaN or inf") : table.report.failure) +
+          "; " + describe_solve(table) +
+          "; check the scenario's magnitudes (costs, rates, mfg.gamma), or try "
+          "a smaller mfg.dt or mfg.damping; nothing was written");
   }
   return table;
 }

@@ -21,7 +21,9 @@ struct SimulateOptions {
 };
 
 // Refuses a policy solved for another scenario, naming every differing key with both values.
-void check_policy_fits(const PolicyTable& policy, const Scenario& s, const SimulateOptions& o) {
+// Returns the warning (empty when none) when only N or the per-UAV bandwidth differ.
+std::string check_policy_fits(const PolicyTable& policy, const Scenario& s,
+                              const SimulateOptions& o) {
   const SourceLocation policy_file{o.policy, 0, 0};
   if (policy.config_yaml.empty())
     throw InputError("--policy",
@@ -32,7 +34,7 @@ void check_policy_fits(const PolicyTable& policy, const Scenario& s, const Simul
   const Scenario solved = load_scenario_string(policy.config_yaml, o.policy + " (config)");
   const std::vector<io::KeyDifference> diffs =
       io::policy_key_differences(dump_yaml(solved), dump_yaml(s));
-  if (diffs.empty()) return;
+  if (diffs.empty()) return io::policy_scale_warning(solved, s);
   const SourceLocation config{o.common.config.empty() ? "defaults and --set" : o.common.config, 0,
                               0};
   std::vector<Problem> problems;
@@ -52,6 +54,7 @@ int run_simulate(const SimulateOptions& o) {
   const Scenario s = load_scenario(o.common);
   check_writable(o.common.output, "-o");
   std::optional<PolicyTable> policy;
+  std::string warning;
   if (o.policy.empty()) {
     if (s.sim.control != ControlMode::none)
       throw InputError("--policy",
@@ -59,7 +62,8 @@ int run_simulate(const SimulateOptions& o) {
                        "`mfswarm solve`, or add --set sim.control=none");
   } else {
     policy = io::load_policy_file(o.policy);
-    check_policy_fits(*policy, s, o);
+    warning = check_policy_fits(*policy, s, o);
+    if (!warning.empty()) std::cerr << "simulate: warning: " << warning << "\n";
   }
 
   RunResult run;
@@ -68,7 +72,7 @@ int run_simulate(const SimulateOptions& o) {
     return kInterrupted;
   }
 
-  io::save_run_file(o.common.output, run, {dump_yaml(s), "mfswarm simulate"}, nullptr,
+  io::save_run_file(o.common.output, run, {dump_yaml(s), "mfswarm simulate", warning}, nullptr,
                     {s.output.compression, s.output.per_replication});
   if (!o.common.quiet) print_run_summary(s, run, o.common.output);
   return kOk;
@@ -88,7 +92,9 @@ void register_simulate(CLI::App& app, int& exit_code) {
       "Examples:\n"
       "  mfswarm simulate --config configs/quick.yaml --policy policy.h5 -o run.h5\n"
       "  mfswarm simulate --config configs/quick.yaml --set sim.control=none -o drift.h5\n"
-      "The policy must have been solved for the same scenario (sim.* and output.* may differ).\n"
+      "The policy must have been solved for the same scenario (sim.* and output.* may differ; "
+      "another geometry.num_uavs or per-UAV bandwidth is flown with a warning, also stored in "
+      "the run file's `warnings` attribute).\n"
       "Ctrl-C stops the run cleanly without writing (exit code 130).");
   cmd->callback([opts, &exit_code] { exit_code = run_simulate(*opts); });
 }

@@ -39,6 +39,20 @@ std::string unknown_key_message(std::string_view key) {
   return "unknown key; the keys of section " + std::string(section) + " are " + keys;
 }
 
+// True when YAML text holds anything beyond blank lines, comments and document markers.
+bool has_content(const std::string& text) {
+  std::istringstream in(text);
+  std::string line;
+  while (std::getline(in, line)) {
+    const auto b = line.find_first_not_of(" \t\r");
+    if (b == std::string::npos || line[b] == '#') continue;
+    const std::string rest = line.substr(b, line.find_last_not_of(" \t\r") - b + 1);
+    if (rest == "---" || rest == "...") continue;
+    return true;
+  }
+  return false;
+}
+
 class Loader {
  public:
   explicit Loader(Scenario base, std::string source = {})
@@ -213,6 +227,13 @@ std::string read_config_text(const std::string& path) {
   }
   std::ostringstream text;
   text << in.rdbuf();
+  if (!has_content(text.str()))
+    throw InputError("",
+                     "config file '" + path +
+                         "' is empty (only blank lines or comments); a truncated or unsaved file "
+                         "is not taken for the defaults: leave out --config to run the paper's "
+                         "defaults, or give the keys to set",
+                     SourceLocation{path, 0, 0});
   return text.str();
 }
 

@@ -4,6 +4,7 @@
 #include <yaml-cpp/yaml.h>
 
 #include <algorithm>
+#include <cstdio>
 #include <utility>
 
 #include "mfswarm/core/error.hpp"
@@ -73,6 +74,23 @@ std::vector<KeyDifference> policy_key_differences(const std::string& policy_yaml
   for (const auto& [key, value] : b)
     if (affects_policy(key) && find(a, key) == nullptr) out.push_back({key, "(absent)", value});
   return out;
+}
+
+std::string policy_scale_warning(const Scenario& solved, const Scenario& current) {
+  const double b_solved = bandwidth_per_uav(solved), b_now = bandwidth_per_uav(current);
+  const int n_solved = solved.geometry.num_uavs, n_now = current.geometry.num_uavs;
+  if (n_solved == n_now && b_solved == b_now) return {};
+  char text[512];
+  std::snprintf(text, sizeof text,
+                "the policy was solved for geometry.num_uavs = %d with a per-UAV bandwidth of "
+                "%.9g Hz; this scenario has geometry.num_uavs = %d and %.9g Hz per UAV%s",
+                n_solved, b_solved, n_now, b_now,
+                b_solved == b_now
+                    ? " (the same bandwidth, so the expected rate and the policy are unchanged)"
+                    : "; the per-UAV bandwidth enters the expected rate R-bar and so the policy: "
+                      "the swarm flies a policy solved for another bandwidth (solve again for "
+                      "this scenario to fly its own)");
+  return text;
 }
 
 }  // namespace mfswarm::io

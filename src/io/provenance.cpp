@@ -24,6 +24,7 @@ void write_provenance(const h5::Group& root, const std::string& kind, const Prov
   root.set_string("kind", kind);
   if (!p.config_yaml.empty()) root.set_string("config", p.config_yaml);
   if (!p.command.empty()) root.set_string("command", p.command);
+  if (!p.warnings.empty()) root.set_string("warnings", p.warnings);
 }
 
 std::string read_kind(const h5::File& file) {

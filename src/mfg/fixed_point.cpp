@@ -228,8 +228,8 @@ PolicyTable solve_mfg_on_grid(const Scenario& s, const Grid& g, const std::vecto
   std::vector<double> m_prev(total, 0.0);
   // Anderson's mixing starts at mfg.anderson_mixing and is halved (with the history cleared)
   // whenever the velocity residual grows, down to 0.1: full steps where they work, the small
-  // steps that MODEL.md found to converge where the couplings make the map stiff. A start at or
-  // below 0.1 is kept fixed.
+  // steps that docs/model.md section 6 found to converge where the couplings make the map stiff. A
+  // start at or below 0.1 is kept fixed.
   const bool adapt = anderson;
   double res_v_prev = 0.0;
   const double floor = 1e-12 * std::sqrt(static_cast<double>(total));  // [m/s], for v = 0 cases
@@ -252,6 +252,8 @@ PolicyTable solve_mfg_on_grid(const Scenario& s, const Grid& g, const std::vecto
     if (options.progress) options.progress(it, res_m, res_v);
     if (!std::isfinite(res_v) || !std::isfinite(res_m)) {
       rep.status = SolveStatus::diverged;
+      rep.failure = "the residual of iteration " + std::to_string(it) + " is not finite (m " +
+                    std::to_string(res_m) + ", v " + std::to_string(res_v) + ")";
       break;
     }
     if (res_v <= s.mfg.tolerance && res_m <= s.mfg.tolerance) {
@@ -275,7 +277,10 @@ PolicyTable solve_mfg_on_grid(const Scenario& s, const Grid& g, const std::vecto
         st.exact_controls(s.mfg.control_tolerance, s.mfg.control_max_iterations);
     rep.control_residual = r.residual;
     rep.control_iterations = r.iterations;
-    if (!all_finite(st.fv) || !all_finite(st.m)) rep.status = SolveStatus::diverged;
+    if (!all_finite(st.fv) || !all_finite(st.m)) {
+      rep.status = SolveStatus::diverged;
+      rep.failure = "the final control solve gave a non-finite velocity or density";
+    }
   }
 
   t.dims = 1;

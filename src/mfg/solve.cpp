@@ -9,6 +9,15 @@
 
 namespace mfswarm {
 
+void mark_non_finite_diverged(PolicyTable& t) {
+  if (t.report.status == SolveStatus::diverged) return;
+  for (const std::string& problem : check(t)) {
+    if (problem.find("non-finite") == std::string::npos) continue;
+    t.report.status = SolveStatus::diverged;
+    t.report.failure += (t.report.failure.empty() ? "" : "; ") + problem;
+  }
+}
+
 PolicyTable solve_mfg(const Scenario& s, const SolveOptions& options) {
   // Input checks the solver needs beyond the config's own validation.
   if (s.geometry.dims != 1)
@@ -34,6 +43,7 @@ PolicyTable solve_mfg(const Scenario& s, const SolveOptions& options) {
   PolicyTable t = solve_mfg_on_grid(s, g, rate, options);
   t.report.profile.add("rate", rate_seconds);
   t.report.seconds += rate_seconds;
+  mark_non_finite_diverged(t);
   return t;
 }
 

@@ -14,7 +14,7 @@ namespace mfswarm::test {
 namespace fs = std::filesystem;
 
 fs::path source_dir() { return MFSWARM_SOURCE_DIR; }
-fs::path shared_dir() { return source_dir().parent_path() / "shared"; }
+fs::path data_dir() { return MFSWARM_TEST_DATA_DIR; }
 std::string mfswarm_binary() { return MFSWARM_BINARY; }
 
 TempDir::TempDir() {

@@ -8,9 +8,9 @@
 
 namespace mfswarm::test {
 
-// The source tree (configs/, ../shared/) and the built mfswarm executable.
+// The source tree (configs/), the tests' reference data (tests/data/) and the built executable.
 std::filesystem::path source_dir();
-std::filesystem::path shared_dir();  // ../shared beside the checkout
+std::filesystem::path data_dir();
 std::string mfswarm_binary();
 
 // A fresh, empty folder removed when the object dies.

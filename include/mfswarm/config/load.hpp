@@ -22,7 +22,8 @@ Scenario load_scenario_file(const std::string& path,
 Scenario load_scenario_string(const std::string& yaml, const std::string& source,
                               const std::vector<std::string>& overrides = {});
 
-// The text of a config file; InputError naming the file when it cannot be read.
+// The text of a config file; InputError naming the file when it cannot be read, and when it
+// holds nothing but blank lines and comments (an empty file is not a valid run).
 std::string read_config_text(const std::string& path);
 
 // Applies overrides to `base` and validates. Throws InputError.

@@ -5,6 +5,8 @@
 #include <string>
 #include <vector>
 
+#include "mfswarm/config/scenario.hpp"
+
 namespace mfswarm::io {
 
 struct KeyDifference {
@@ -22,5 +24,10 @@ bool affects_policy(const std::string& key);
 // `policy_yaml` (then keys only in `current_yaml`). Throws InputError when a text is not YAML.
 std::vector<KeyDifference> policy_key_differences(const std::string& policy_yaml,
                                                   const std::string& current_yaml);
+
+// A policy may fly another N, but with shared bandwidth (total / N) the per-UAV bandwidth enters
+// R-bar and so the policy. Empty when N and the per-UAV bandwidth are those of the solve;
+// otherwise one line naming geometry.num_uavs and both bandwidths, for stderr and the run file.
+std::string policy_scale_warning(const Scenario& solved, const Scenario& current);
 
 }  // namespace mfswarm::io

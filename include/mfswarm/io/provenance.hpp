@@ -1,7 +1,8 @@
 #pragma once
 // What every mfswarm output file carries at its root: who wrote it, when, from which config.
 //   software = "mfswarm", version (core/version.hpp), created (UTC ISO 8601),
-//   kind ("policy", "run", "sweep"), config (the effective YAML text), command (optional).
+//   kind ("policy", "run", "sweep"), config (the effective YAML text), command and warnings
+//   (optional).
 #include <string>
 
 #include "mfswarm/io/h5.hpp"
@@ -11,6 +12,7 @@ namespace mfswarm::io {
 struct Provenance {
   std::string config_yaml;  // effective config, YAML text (dump_yaml); skipped when empty
   std::string command;      // command line that wrote the file; skipped when empty
+  std::string warnings{};   // root attribute `warnings`, one per line; skipped when empty
 };
 
 // How datasets are stored (scenario.output).

@@ -1,6 +1,6 @@
 #pragma once
 // The mean-field game solver: backward HJB and forward FPK to their fixed point, with the
-// Proposition 1 control at equilibrium. MODEL.md sections 4, 5 and 7.
+// Proposition 1 control at equilibrium. docs/model.md sections 3, 4 and 6.
 #include <functional>
 
 #include "mfswarm/config/scenario.hpp"
@@ -17,5 +17,10 @@ struct SolveOptions {
 // not converged, diverged), the residual history and the time per phase are in table.report.
 // Does not throw for numerical trouble; the caller inspects table.report.status.
 PolicyTable solve_mfg(const Scenario& s, const SolveOptions& options = {});
+
+// A NaN or inf in any field of the table (velocity, grad_psi, flock terms, density, value, rate,
+// collision fraction) makes the solve `diverged`, with the fields named in report.failure, so that
+// no such table is ever written. solve_mfg calls it; a caller of another solver path should too.
+void mark_non_finite_diverged(PolicyTable& table);
 
 }  // namespace mfswarm

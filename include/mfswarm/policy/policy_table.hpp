@@ -29,6 +29,7 @@ struct SolveReport {
   double control_residual = 0.0;  // largest relative residual of the final per-level control
                                   // solve (M - 2 w_f K_m) v = -grad psi [-]
   int control_iterations = 0;     // most CG iterations any level of that final solve took [-]
+  std::string failure;            // when diverged: what was not finite, for the user's message
 };
 
 struct PolicyTable {
