@@ -1,7 +1,7 @@
 # The scenario of Section IV ("Numerical Results") of Kim, Park, Bennis, Kim, "Massive
 # UAV-to-Ground Communication and its Stable Movement Control: A Mean-Field Approach".
 # Every key of mfswarm is here. A quoted comment is the paper's wording; "not in the paper" marks
-# what mfswarm chose where the paper is silent, and why (../shared/design/MODEL.md). Units are in
+# what mfswarm chose where the paper is silent, and why (docs/model.md). Units are in
 # brackets. Loading this file gives exactly the built-in defaults (paper_defaults()).
 geometry:
   dims: 1                 # [-] "flying over a line": the first target is the paper's 1-D line
@@ -61,9 +61,9 @@ costs:
   a_e: 0.0                # [W] "a_e = 0"
   a_m: 1.0                # [kg] "a_m = 1"
   rate_unit: 1.0e+06      # [bit/s] not in the paper: rates enter the cost in Mbit/s; in bit/s the
-                          #         energy term is about 3e-7 and plays no role (MODEL.md sec. 4)
+                          #         energy term is about 3e-7 and plays no role (docs/model.md section 5)
   congestion: none        # not in the paper's equations: the literal model, no collision-aware
-                          # coupling (gust and collision are MODEL.md section 5's options)
+                          # coupling (gust and collision are docs/model.md section 7's options)
   w_c: 1.0                # [-] collision coupling only: Lagrange multiplier of constraint (3)
   collision_width: 1.25   # [m] collision coupling only: d_s / 2
   baseline: min_norm      # the baseline is "a flocking algorithm with w_e = 0"; w_e = 0 has a
@@ -80,14 +80,14 @@ mfg:
                           #     drift-diffusion std is within 0.1% at T = 40 s
   dt: 0.05                # [s] not in the paper: CFL |A| dt / dx = 0.3
   scheme: weno5           # not in the paper: low numerical diffusion; first-order upwinding
-                          # spreads the swarm by numerical diffusion alone (MODEL.md section 7)
+                          # spreads the swarm by numerical diffusion alone (docs/model.md section 12)
   iteration: anderson     # not in the paper: Anderson acceleration of the HJB-FPK fixed point
-  tolerance: 1.0e-06      # [-] not in the paper: MODEL.md's fixed-point tolerance
+  tolerance: 1.0e-06      # [-] not in the paper: the fixed-point tolerance of docs/model.md section 10
   max_iterations: 300     # [-] not in the paper
   damping: 0.5            # [-] not in the paper: Picard relaxation, used by iteration: picard
-  anderson_window: 10     # [-] MODEL.md section 7: "a window of about 10"
-  anderson_mixing: 1.0    # [-] initial mixing, halved down to 0.1 (MODEL.md section 7: "mixing
-                          #     about 0.1" converged) whenever the residual grows
+  anderson_window: 10     # [-] docs/model.md section 10: a window of 10
+  anderson_mixing: 1.0    # [-] initial mixing, halved down to 0.1 whenever the residual grows
+                          #     (docs/model.md sections 10 and 12: mixing near 0.1 converges)
   control_tolerance: 1.0e-12  # [-] not in the paper: residual of the Proposition 1 control solve
   control_max_iterations: 500  # [-] not in the paper
 

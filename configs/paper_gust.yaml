@@ -1,4 +1,4 @@
-# The `gust` collision-aware coupling (MODEL.md section 5): the paper's flocking cost evaluated on
+# The `gust` collision-aware coupling (docs/model.md section 7): the paper's flocking cost evaluated on
 # the actual velocities (control + Ornstein-Uhlenbeck gust) instead of the controls alone. With
 # independent gusts E|u_i - u_j|^2 = sigma_u^2 / theta, so the flocking cost gains
 # w_f (sigma_u^2 / theta) S(z): the crowd costs something by itself, and gamma becomes the

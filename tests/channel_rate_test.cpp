@@ -131,7 +131,8 @@ TEST(ChannelRate, DrawRateFollowsItsUniformsAndNormal) {
   EXPECT_LT(draw_rate(c, b, 0.95, z, u), draw_rate(c, b, 0.1, z, u));
 }
 
-// The paper's line: R-bar varies by about 2% because h = 300 m dominates d3D (MODEL.md section 4).
+// The paper's line: R-bar varies by about 2% because h = 300 m dominates d3D (docs/model.md section
+// 4).
 TEST(ChannelRate, PaperLinkRateVariesLittleAlongTheLine) {
   const ChannelParams c = ChannelParams::from(paper_defaults());
   const double near = expected_rate(c, 0.0), far = expected_rate(c, 180.0);

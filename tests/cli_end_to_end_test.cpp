@@ -1,6 +1,6 @@
 // End to end through the library: configs/quick.yaml with the `gust` coupling, solved by the
 // mean-field solver and flown by the simulator with the fresh policy. The literal model does not
-// spread the swarm (MODEL.md section 7), so the coupling is what makes this test meaningful.
+// spread the swarm (docs/model.md section 12), so the coupling is what makes this test meaningful.
 #include <gtest/gtest.h>
 
 #include <cmath>

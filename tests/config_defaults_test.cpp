@@ -1,4 +1,4 @@
-// Every default of paper_defaults(), key by key, against the paper's Section IV (and MODEL.md
+// Every default of paper_defaults(), key by key, against the paper's Section IV (and docs/model.md
 // where the paper is silent); and the defaults pass validation.
 #include <gtest/gtest.h>
 

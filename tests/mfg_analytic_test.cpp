@@ -1,4 +1,4 @@
-// The analytic cases of MODEL.md sections 5 and 7: pure drift-diffusion (no control) and the
+// The analytic cases of docs/model.md section 10: pure drift-diffusion (no control) and the
 // linear-quadratic game with wind, each against its closed form.
 #include <gtest/gtest.h>
 
@@ -86,7 +86,7 @@ TEST(MfgAnalytic, DriftDiffusionUpwindFailsTheTest) {
 
 namespace {
 
-// The linear-quadratic game with wind (MODEL.md section 5, reference test 1):
+// The linear-quadratic game with wind (docs/model.md section 10):
 // dX = (alpha + A) dt + sigma dW, cost int 1/2 alpha^2 + 1/2 q (X - mbar)^2 dt + 1/2 qT (X_T -
 // mbar_T)^2. Value u = 1/2 P (x - mbar)^2 + c(t), control alpha = -P (x - mbar), mean
 // mbar_t = mbar_0 + A t, variance V' = -2 P V + sigma^2.

@@ -101,7 +101,7 @@ TEST(MfgCollision, FastSumMatchesDirectAndErf) {
   // A Gaussian of std s: erf(d_s / (2 s)); cell averaging widens s^2 by about dx^2 / 6 in x - y.
   const double s = std::sqrt(30.0);
   EXPECT_NEAR(fast, std::erf(ds / (2.0 * s)), 1e-3);
-  EXPECT_NEAR(std::erf(ds / (2.0 * s)), 0.2531, 1e-4);  // MODEL.md: "about 0.25"
+  EXPECT_NEAR(std::erf(ds / (2.0 * s)), 0.2531, 1e-4);  // docs/model.md section 2: about 0.25
 }
 
 TEST(MfgFpk, MassAndPositivityToRoundOff) {

@@ -1,7 +1,7 @@
 // The paper's grid (dx = 0.5 m, dt = 0.05 s, T = 40 s): the fixed point converges to 1e-6 for
 // every gamma of the study, for the literal model, both w_e = 0 baseline selections and each
 // coupling; and first-order upwinding shows a numerical spreading that the low-diffusion default
-// does not show (MODEL.md section 7). About a minute of CPU in all, so the suite is `Slow`.
+// does not show (docs/model.md section 12). About a minute of CPU in all, so the suite is `Slow`.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -53,7 +53,7 @@ TEST(MfgPaperSlow, ConvergesForEveryGammaSelectionAndCoupling) {
       if (v.congestion == Congestion::collision)
         collision_end.push_back(t.collision_fraction.back());
     }
-  // MODEL.md section 7: with `gust` a higher gamma spreads the swarm further (measured CF(T)
+  // docs/model.md section 12: with `gust` a higher gamma spreads the swarm further (measured CF(T)
   // 0.2448, 0.2379, 0.2312); with `collision` gamma has almost no effect (0.1091 to 0.1095).
   ASSERT_EQ(gust_end.size(), 3u);
   EXPECT_GT(gust_end[0], gust_end[1] + 0.003);
@@ -64,9 +64,9 @@ TEST(MfgPaperSlow, ConvergesForEveryGammaSelectionAndCoupling) {
 }
 
 TEST(MfgPaperSlow, UpwindSpreadsTheSwarmNumerically) {
-  // MODEL.md: with a first-order upwind FPK the literal model's collision fraction falls from
-  // 0.25 to about 0.16 by t = 30 s, purely by numerical diffusion; WENO5 keeps the physical
-  // erf(d_s / (2 sqrt(30 + eta^2 t))) = 0.2517 at 30 s.
+  // docs/model.md section 12: with a first-order upwind FPK the literal model's collision fraction
+  // falls from 0.25 to about 0.16 by t = 30 s, purely by numerical diffusion; WENO5 keeps the
+  // physical erf(d_s / (2 sqrt(30 + eta^2 t))) = 0.2517 at 30 s.
   Scenario s = paper_defaults();
   const PolicyTable weno = solve_mfg(s);
   s.mfg.scheme = FpkScheme::upwind;

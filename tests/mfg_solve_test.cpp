@@ -1,5 +1,5 @@
 // The fixed-point solver on the paper's case: convergence, the table's consistency, the two
-// baseline selections, and the findings of docs/model.md section 6 for the literal model and the
+// baseline selections, and the findings of docs/model.md section 12 for the literal model and the
 // collision-aware couplings. Cheap grids (dx = 1 m, dt = 0.1 s) keep the suite fast; the paper's
 // grid runs in MfgSolveSlow.
 #include <gtest/gtest.h>
@@ -81,7 +81,7 @@ TEST(MfgSolve, LiteralModelDriftsWithTheWind) {
   EXPECT_EQ(calls, t.report.iterations);
   EXPECT_LE(t.report.residual_velocity.back(), s.mfg.tolerance);
   EXPECT_LE(t.report.residual_density.back(), s.mfg.tolerance);
-  // MODEL.md section 7: v ~ 0 (|v| <~ 1e-3 m/s) is the equilibrium.
+  // docs/model.md section 12: v ~ 0 (|v| <~ 1e-3 m/s) is the equilibrium.
   const int n = t.space[0].size;
   double vmax = 0.0;
   for (size_t i = 0; i < t.velocity.size(); ++i)

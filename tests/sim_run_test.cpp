@@ -96,7 +96,8 @@ TEST(SimRun, EnginesAgreeBitForBit) {
 
 TEST(SimRun, FreeDiffusionMatchesTheAnalyticCollisionFraction) {
   // Brownian UAVs without control stay i.i.d. N(mu + A t, s^2), s^2 = s0^2 + eta^2 t, so
-  // E c(t) = (N - 1)/N erf(d_s / (2 s)) (MODEL.md section 7). Bound: 2 CI half-widths (~4 sigma).
+  // E c(t) = (N - 1)/N erf(d_s / (2 s)) (docs/model.md section 9). Bound: 2 CI half-widths (~4
+  // sigma).
   Scenario s = test::small_line(100, 10.0, 40);
   s.geometry.x_max = 3000.0;
   s.initial.mean_x = 1500.0;

@@ -1,6 +1,6 @@
 // The formulas of each ChannelScenario, in one place: path losses, LOS probability, shadowing
-// stds and the validity range. 3GPP TR 36.777 Annex B, Tables B-1 and B-2 (MODEL.md section 3).
-// A new scenario (UMa-AV, RMa-AV) adds one case to each switch below.
+// stds and the validity range. 3GPP TR 36.777 Annex B, Tables B-1 and B-2 (docs/model.md section
+// 4). A new scenario (UMa-AV, RMa-AV) adds one case to each switch below.
 #include <algorithm>
 #include <cmath>
 

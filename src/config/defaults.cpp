@@ -25,10 +25,11 @@ Scenario paper_defaults() {
   u.pairing = Pairing::random;  // not in the paper: random pairing, no UAV knows a better one
 
   InitialDensity& m0 = s.initial;
-  m0.mean_x = 210.0;         // "N(210, sqrt(30))"
-  m0.mean_y = 150.0;         // not in the paper: centred in y
-  m0.std = std::sqrt(30.0);  // read as the standard deviation (MATLAB's normpdf(x, mu, sigma)
-                             // convention); it gives MODEL.md's initial collision fraction 0.25
+  m0.mean_x = 210.0;  // "N(210, sqrt(30))"
+  m0.mean_y = 150.0;  // not in the paper: centred in y
+  m0.std = std::sqrt(
+      30.0);  // read as the standard deviation (MATLAB's normpdf(x, mu, sigma)
+              // convention); it gives the initial collision fraction 0.25 (docs/model.md section 2)
 
   Wind& w = s.wind;
   w.model = WindModel::brownian;  // the paper's SDE (1)
@@ -58,7 +59,7 @@ Scenario paper_defaults() {
   k.w_f = 1.0;        // "w_f = 1"
   k.a_e = 0.0;        // "a_e = 0"
   k.a_m = 1.0;        // "a_m = 1"
-  k.rate_unit = 1e6;  // not in the paper: Mbit/s makes energy matter (MODEL.md section 4)
+  k.rate_unit = 1e6;  // not in the paper: Mbit/s makes energy matter (docs/model.md section 5)
   k.congestion = Congestion::none;           // the literal model
   k.w_c = 1.0;                               // `collision` coupling only
   k.collision_width = 1.25;                  // `collision` coupling only: d_s / 2
@@ -76,8 +77,8 @@ Scenario paper_defaults() {
   f.tolerance = 1e-6;
   f.max_iterations = 300;
   f.damping = 0.5;
-  f.anderson_window = 10;   // MODEL.md section 7: a window of about 10
-  f.anderson_mixing = 1.0;  // start undamped; halved down to 0.1 (MODEL.md: "about 0.1")
+  f.anderson_window = 10;   // docs/model.md section 10: a window of 10
+  f.anderson_mixing = 1.0;  // start undamped; halved down to 0.1 (docs/model.md section 10)
                             // whenever the residual grows: 8 iterations instead of 11
   f.control_tolerance = 1e-12;
   f.control_max_iterations = 500;

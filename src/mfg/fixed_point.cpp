@@ -16,7 +16,8 @@ namespace {
 
 using Clock = std::chrono::steady_clock;
 
-constexpr double kMinMixing = 0.1;  // smallest adapted Anderson mixing [-] (MODEL.md section 7)
+constexpr double kMinMixing =
+    0.1;  // smallest adapted Anderson mixing [-] (docs/model.md section 10)
 
 // Accumulates one phase's time locally; added to the Profile once per solve.
 struct PhaseClock {
@@ -228,7 +229,7 @@ PolicyTable solve_mfg_on_grid(const Scenario& s, const Grid& g, const std::vecto
   std::vector<double> m_prev(total, 0.0);
   // Anderson's mixing starts at mfg.anderson_mixing and is halved (with the history cleared)
   // whenever the velocity residual grows, down to 0.1: full steps where they work, the small
-  // steps that docs/model.md section 6 found to converge where the couplings make the map stiff. A
+  // steps that docs/model.md section 12 found to converge where the couplings make the map stiff. A
   // start at or below 0.1 is kept fixed.
   const bool adapt = anderson;
   double res_v_prev = 0.0;
@@ -262,7 +263,8 @@ PolicyTable solve_mfg_on_grid(const Scenario& s, const Grid& g, const std::vecto
     }
     std::copy(st.m.begin(), st.m.end(), m_prev.begin());
     if (adapt && it > 1 && res_v > res_v_prev && mixer.mixing() > kMinMixing) {
-      // The step overshot: halve it (not below MODEL.md's 0.1) and forget the history.
+      // The step overshot: halve it (not below 0.1, docs/model.md section 10) and forget the
+      // history.
       mixer.set_mixing(std::max(0.5 * mixer.mixing(), kMinMixing));
       mixer.restart();
     }

@@ -1,6 +1,6 @@
 #pragma once
 // 3GPP TR 36.777 Annex B aerial channel (UMi-AV; UMa-AV and RMa-AV slot in as further
-// ChannelScenario values of the same interface). Formulas: ../shared/design/MODEL.md section 3.
+// ChannelScenario values of the same interface). Formulas: docs/model.md section 4.
 // Units: distances [m], losses [dB], powers [W], bandwidth [Hz], rates [bit/s].
 // Nothing here allocates after the first call (the quadrature tables are built once), and nothing
 // but ChannelParams::from throws.

@@ -83,7 +83,7 @@ struct Costs {
   double a_e{};              // fixed power besides transmission [W]
   double a_m{};              // UAV mass in the kinetic term 1/2 a_m v^2 [kg]
   double rate_unit{};        // rate unit inside the cost [bit/s]; 1e6: rates in Mbit/s
-  Congestion congestion{};   // collision-aware coupling (MODEL.md section 5)
+  Congestion congestion{};   // collision-aware coupling (docs/model.md section 7)
   double w_c{};              // `collision` coupling weight (Lagrange multiplier) [-]
   double collision_width{};  // std of the Gaussian smoothed indicator phi [m]
   BaselineSelection baseline{};

@@ -1,6 +1,6 @@
 #pragma once
 // The mean-field game solver: backward HJB and forward FPK to their fixed point, with the
-// Proposition 1 control at equilibrium. docs/model.md sections 3, 4 and 6.
+// Proposition 1 control at equilibrium. docs/model.md sections 6, 7 and 10.
 #include <functional>
 
 #include "mfswarm/config/scenario.hpp"

@@ -1,7 +1,7 @@
 #pragma once
 // Exact pair counts of a swarm at one altitude: every unordered pair (i, j) with centre distance
 // |z_i - z_j| < d_s (strict: a pair exactly at d_s does not collide). Spheres of radius d_s / 2
-// overlap exactly when their centres are closer than d_s (MODEL.md section 6).
+// overlap exactly when their centres are closer than d_s (docs/model.md section 9).
 //
 // Engines (CollisionEngine in scenario.hpp):
 //   fcl   — FCL's DynamicAABBTree broadphase, kept across steps (move, computeAABB, update); the

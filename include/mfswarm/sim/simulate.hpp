@@ -1,7 +1,7 @@
 #pragma once
 // The agent-based Monte Carlo simulator: N UAVs x R replications, Euler–Maruyama under the wind
 // model, control from the policy table (or none), channel draws, exact collision counts,
-// statistics. MODEL.md sections 2, 3 and 6.
+// statistics. docs/model.md sections 3, 4 and 9.
 #include <atomic>
 #include <functional>
 

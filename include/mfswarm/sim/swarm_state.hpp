@@ -1,6 +1,6 @@
 #pragma once
-// The state of one replication's swarm, structure-of-arrays, allocated once (MODEL.md section 6).
-// Every UAV flies at the scenario's altitude h, so a position is (x, y, h); on the line y = 0.
+// The state of one replication's swarm, structure-of-arrays, allocated once (docs/model.md section
+// 9). Every UAV flies at the scenario's altitude h, so a position is (x, y, h); on the line y = 0.
 #include <cstdint>
 #include <vector>
 
