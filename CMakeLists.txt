@@ -12,6 +12,7 @@ endif()
 option(MFSWARM_WERROR "Treat compiler warnings as errors (CI turns this on)" OFF)
 option(MFSWARM_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
 option(MFSWARM_BENCHMARKS "Build the Google Benchmark targets" ON)
+option(MFSWARM_FUZZ "Build the libFuzzer targets of fuzz/ (clang; a build folder of its own)" OFF)
 
 # --- dependencies: each failure names the Debian package that provides it ---------------------
 find_package(PkgConfig REQUIRED)
@@ -59,6 +60,16 @@ if(MFSWARM_SANITIZE)
   target_compile_options(mfswarm_flags INTERFACE -fsanitize=address,undefined
                          -fno-sanitize-recover=all -fno-omit-frame-pointer)
   target_link_options(mfswarm_flags INTERFACE -fsanitize=address,undefined -fno-sanitize-recover=all)
+endif()
+
+if(MFSWARM_FUZZ)  # every layer instrumented for libFuzzer, with ASan and UBSan (fuzz/)
+  if(NOT CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
+    message(FATAL_ERROR "MFSWARM_FUZZ needs clang (Debian package 'clang'): configure a fresh "
+                        "build folder with CC=clang CXX=clang++, or run scripts/fuzz.sh")
+  endif()
+  target_compile_options(mfswarm_flags INTERFACE -fsanitize=fuzzer-no-link,address,undefined
+                         -fno-sanitize-recover=undefined -fno-omit-frame-pointer -g)
+  target_link_options(mfswarm_flags INTERFACE -fsanitize=address,undefined)
 endif()
 
 # --- the library, one static library per layer (ARCHITECTURE.md) ---------------------------
@@ -141,4 +152,8 @@ if(MFSWARM_BENCHMARKS)
     target_link_libraries(${name} PRIVATE mfswarm_${layer} benchmark::benchmark)
     target_compile_definitions(${name} PRIVATE MFSWARM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
   endforeach()
+endif()
+
+if(MFSWARM_FUZZ)
+  add_subdirectory(fuzz)
 endif()

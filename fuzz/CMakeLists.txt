@@ -1,0 +1,23 @@
+# libFuzzer targets (MFSWARM_FUZZ=ON, clang only; scripts/fuzz.sh builds and runs them). Each reads
+# untrusted input the way mfswarm does and must end in InputError or success: any other exception,
+# crash, leak, hang or sanitizer report is a finding. The library layers are compiled with
+# -fsanitize=fuzzer-no-link,address,undefined (top-level CMakeLists.txt); the targets link the
+# libFuzzer driver.
+function(mfswarm_fuzzer name)
+  cmake_parse_arguments(F "" "" "SOURCES;DEPS" ${ARGN})
+  add_executable(${name} ${name}.cpp ${F_SOURCES})
+  target_include_directories(${name} PRIVATE ${PROJECT_SOURCE_DIR}/src ${PROJECT_SOURCE_DIR}/tests)
+  target_link_libraries(${name} PRIVATE ${F_DEPS})
+  target_link_options(${name} PRIVATE -fsanitize=fuzzer)
+endfunction()
+
+# The YAML scenario loader, with the sweep: block of a config file.
+mfswarm_fuzzer(fuzz_config_yaml SOURCES ${PROJECT_SOURCE_DIR}/src/cli/sweep_spec.cpp
+               DEPS mfswarm_config)
+# --set key=value overrides, one per line of the input.
+mfswarm_fuzzer(fuzz_set_override DEPS mfswarm_config)
+# The value-list parser of --values, --height and --d2d.
+mfswarm_fuzzer(fuzz_value_list SOURCES ${PROJECT_SOURCE_DIR}/src/cli/value_list.cpp
+               DEPS mfswarm_core)
+# The policy and run file readers on mutated HDF5 files (structural edits of valid files).
+mfswarm_fuzzer(fuzz_output_files DEPS mfswarm_io)

@@ -1,0 +1,27 @@
+// Fuzz target: a config file's text, as `mfswarm config --config FILE` reads it. The scenario part
+// goes through the pre-scan, the field table and validation; a sweep: block is parsed and expanded
+// into its points. Bad text must end in InputError, never in another exception or a crash.
+#include <cstddef>
+#include <cstdint>
+#include <string>
+
+#include "cli/sweep_spec.hpp"
+#include "mfswarm/config/load.hpp"
+#include "mfswarm/core/error.hpp"
+
+extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
+  const std::string text(reinterpret_cast<const char*>(data), size);
+  try {
+    std::string scenario_yaml, block;
+    mfswarm::cli::split_sweep_block(text, scenario_yaml, block);
+    const mfswarm::Scenario base = mfswarm::load_scenario_string(scenario_yaml, "fuzz.yaml");
+    // The canonical dump must load back to a valid scenario.
+    (void)mfswarm::load_scenario_string(mfswarm::dump_yaml(base), "dump");
+    if (!block.empty()) {
+      const mfswarm::cli::SweepSpec spec = mfswarm::cli::parse_sweep_block(block, "fuzz.yaml");
+      if (spec.variants.size() * (spec.values.size() + 1) <= 64) (void)expand(spec, base);
+    }
+  } catch (const mfswarm::InputError&) {
+  }
+  return 0;
+}

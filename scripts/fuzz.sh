@@ -1,0 +1,86 @@
+#!/usr/bin/env bash
+# Builds the libFuzzer targets (fuzz/) with clang, ASan and UBSan in build/fuzz and runs each for
+# SECONDS (default 60), two at a time. Seeds: configs/*.yaml for the config and --set targets,
+# value lists for the value-list parser, and for the file readers edits of small valid policy and
+# run files (the I/O tests' fixtures).
+# Any crash, leak, timeout (a single input over 10 s) or sanitizer report fails the script; the
+# input that caused it is kept in build/fuzz/findings/ (turn it into a regression test).
+#   scripts/fuzz.sh [SECONDS]
+set -euo pipefail
+cd "$(dirname "$0")/.."
+seconds=${1:-60}
+# Scratch files of the file-reader target in a folder of their own, in memory where possible.
+scratch_root=/dev/shm
+[ -d "$scratch_root" ] && [ -w "$scratch_root" ] || scratch_root=${TMPDIR:-/tmp}
+TMPDIR=$(mktemp -d "$scratch_root/mfswarm-fuzz.XXXXXX")
+export TMPDIR
+trap 'rm -rf "$TMPDIR"' EXIT
+dir=build/fuzz
+targets=(fuzz_config_yaml fuzz_set_override fuzz_value_list fuzz_output_files)
+
+CC=clang CXX=clang++ cmake -S . -B "$dir" -DCMAKE_BUILD_TYPE=RelWithDebInfo -DMFSWARM_FUZZ=ON \
+  -DMFSWARM_BENCHMARKS=OFF >/dev/null
+cmake --build "$dir" -j "$(nproc)" --target "${targets[@]}"
+
+# Seed corpora (the corpus folders keep what the fuzzer adds, so later runs start further on).
+seeds=$dir/seeds
+rm -rf "$seeds" && mkdir -p "$seeds"/{config,set,values,files} "$dir/findings"
+cp configs/*.yaml "$seeds/config/"
+cp tests/data/*.yaml "$seeds/config/"
+i=0
+for f in configs/*.yaml; do
+  # Each key: value line of a config, under its section, as a --set override.
+  awk '/^[a-z_]+:/ {s=$1; sub(":", "", s)} /^  [a-z_0-9]+:/ {k=$1; sub(":", "", k); v=$2;
+       print s "." k "=" v}' "$f" > "$seeds/set/$i.txt"
+  i=$((i + 1))
+done
+printf 'mfg.gamma=10\nsim.seed=7\n' > "$seeds/set/a.txt"
+printf 'wind.model=ou\ncosts.congestion=gust\nmfg.beta=0.4\n' > "$seeds/set/b.txt"
+printf '0.1,1,10\n' > "$seeds/values/a.txt"
+printf '0:300:50\n' > "$seeds/values/b.txt"
+printf '22.5,100:300:0.5\n1e-3:1e-2:1e-3,gust\n' > "$seeds/values/c.txt"
+# The file target's input picks a valid file (byte 0: line policy, plane policy, run, run with its
+# policy) and then edits of it (fuzz/fuzz_output_files.cpp); one seed per file, and a few edits.
+for k in 0 1 2 3; do printf "\\$(printf '%03o' "$k")" > "$seeds/files/plain$k"; done
+printf '\000\001\004\000\001\005' > "$seeds/files/nan"
+printf '\002\003\003\001\002\003\002' > "$seeds/files/reshape"
+printf '\003\002\002\000\000\001\003' > "$seeds/files/attribute"
+
+corpus_of() {
+  case $1 in
+    fuzz_config_yaml) echo config ;;
+    fuzz_set_override) echo set ;;
+    fuzz_value_list) echo values ;;
+    fuzz_output_files) echo files ;;
+  esac
+}
+
+run_one() {
+  local t=$1 c
+  c=$(corpus_of "$t")
+  mkdir -p "$dir/corpus/$t"
+  # -timeout: one input over 10 s is a hang; -rss_limit_mb: more is a memory blow-up.
+  ASAN_OPTIONS=detect_leaks=1:allocator_may_return_null=0 UBSAN_OPTIONS=print_stacktrace=1 \
+    "$dir/fuzz/$t" -max_total_time="$seconds" -timeout=10 -rss_limit_mb=2048 -print_final_stats=1 \
+    -artifact_prefix="$dir/findings/$t-" "$dir/corpus/$t" "$seeds/$c" >"$dir/$t.log" 2>&1
+}
+
+status=0
+for ((k = 0; k < ${#targets[@]}; k += 2)); do
+  pids=()
+  for t in "${targets[@]:k:2}"; do
+    run_one "$t" &
+    pids+=("$!:$t")
+  done
+  for p in "${pids[@]}"; do
+    if wait "${p%%:*}"; then
+      runs=$(grep -o 'stat::number_of_executed_units: *[0-9]*' "$dir/${p#*:}.log" | grep -o '[0-9]*$' || true)
+      echo "fuzz: ${p#*:}: clean for ${seconds} s (${runs:-?} inputs)"
+    else
+      echo "fuzz: ${p#*:}: FAILED; the log is $dir/${p#*:}.log, the input in $dir/findings/" >&2
+      tail -40 "$dir/${p#*:}.log" >&2
+      status=1
+    fi
+  done
+done
+exit $status
