@@ -228,6 +228,19 @@ TEST(ConfigLoad, MissingFileIsReportedClearly) {
   }
 }
 
+// Found by fuzz_config_yaml: a stray ',' where a document or a top-level node starts made the
+// pre-scan loop for ever (yaml-cpp reports an empty document there on every call without moving
+// on). Now it is a syntax error at the comma.
+TEST(ConfigLoad, StrayCommaIsASyntaxErrorNotAHang) {
+  for (const std::string text :
+       {" ,y_max: 300.0            # [m]", ",", "# c\n,", "---\n,", "- 1\n,", "a: 1\n---\n,"}) {
+    const std::vector<Problem> p = problems_of(text);
+    ASSERT_FALSE(p.empty()) << text;
+    EXPECT_NE(p.back().str().find("unexpected ','"), std::string::npos) << p.back().str();
+    EXPECT_GT(p.back().where.line, 0) << text;
+  }
+}
+
 TEST(ConfigLoad, EmptyFileIsRefusedButEmptyTextLoads) {
   test::TempDir dir;
   for (const std::string text : {"", "\n  \n", "# a comment\n#another\n", "---\n# x\n...\n"}) {

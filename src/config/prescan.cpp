@@ -17,8 +17,20 @@ class DuplicateFinder : public YAML::EventHandler {
   DuplicateFinder(const std::string& source, std::vector<Problem>& out)
       : source_(source), out_(out) {}
   int documents = 0;
+  bool stalled = false;  // a document started where the previous one did: the parser is stuck
 
   void OnDocumentStart(const YAML::Mark& mark) override {
+    // yaml-cpp 0.7 does not consume a stray ',' (a flow entry outside [ ] or { }) where a document
+    // or a top-level node starts: it reports an empty document there on every call, for ever.
+    if (documents > 0 && mark.pos == last_start_.pos) {
+      stalled = true;
+      out_.push_back({"",
+                      "YAML syntax error: unexpected ',' here (a comma separates items only "
+                      "inside [ ] or { })",
+                      location(source_, mark)});
+      return;
+    }
+    last_start_ = mark;
     if (++documents == 2)
       out_.push_back({"", "a config holds one YAML document; a second one starts here",
                       location(source_, mark)});
@@ -79,6 +91,7 @@ class DuplicateFinder : public YAML::EventHandler {
   const std::string& source_;
   std::vector<Problem>& out_;
   std::vector<Frame> stack_;
+  YAML::Mark last_start_;
 };
 
 }  // namespace
@@ -88,8 +101,9 @@ bool prescan(const std::string& yaml, const std::string& source, std::vector<Pro
   DuplicateFinder finder(source, out);
   try {
     YAML::Parser parser(in);
-    while (parser.HandleNextDocument(finder)) {
+    while (!finder.stalled && parser.HandleNextDocument(finder)) {
     }
+    if (finder.stalled) return false;
   } catch (const YAML::Exception& e) {
     out.push_back({"", "YAML syntax error: " + e.msg, location(source, e.mark)});
     return false;
