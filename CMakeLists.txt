@@ -87,6 +87,9 @@ mfswarm_layer(channel DEPS mfswarm_core mfswarm_config)
 mfswarm_layer(policy DEPS mfswarm_core)
 mfswarm_layer(mfg DEPS mfswarm_core mfswarm_config mfswarm_channel mfswarm_policy PkgConfig::FFTW3)
 mfswarm_layer(sim DEPS mfswarm_core mfswarm_config mfswarm_channel mfswarm_policy fcl PkgConfig::CCD)
+# Exact pair predicates must round as brute force does (no FMA contraction); `omp simd` marks the
+# collision kernels' reductions for the vectoriser (no OpenMP runtime).
+target_compile_options(mfswarm_sim PRIVATE -ffp-contract=off -fopenmp-simd)
 mfswarm_layer(io DEPS mfswarm_core mfswarm_config mfswarm_policy mfswarm_sim ${HDF5_C_LIBRARIES}
               ${HDF5_HL_LIBRARIES})
 get_target_property(io_type mfswarm_io TYPE)

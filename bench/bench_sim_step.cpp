@@ -1,22 +1,26 @@
-// Per-phase throughput of the simulator in UAV-steps per second, on two scenes shared with the
-// tests' conventions:
-//   line  — the paper's density (100 UAVs per 300 m), the line's length growing with N, users
-//           spread along it with sorted pairing, bandwidth per UAV fixed (per_uav, 200 kHz),
-//           no mean wind (see line_scene);
-//   plane — constant density (one UAV per 25 m^2, about 0.8 neighbours within d_s), control none.
-// Benchmarks with /threads:2 fly two replications at once (one per core) and report the total.
+// Per-phase throughput of the simulator in UAV-steps per second, on four scenes:
+//   Flock line  — the paper's own dense flock: the paper's 300 m line and N(210, sqrt(30)), with N
+//                 raised (each UAV has ~0.15 N neighbours closer than d_s), bandwidth per UAV
+//                 fixed (per_uav, 200 kHz), control none; a new flight every 800 steps;
+//   Flock plane — the paper plane's initial spread N((210, 150), 30 I) (~0.05 N neighbours);
+//   Sparse line — a sparse layout, not the paper's: 100 UAVs per 300 m, the line growing with N,
+//                 users spread along it with sorted pairing, no mean wind (see sparse_line);
+//   Sparse plane — one UAV per 25 m^2 (about 0.8 neighbours within d_s), control none.
+// Benchmarks with /threads:2 fly two replications at once (one per core) and report the total;
+// those with a second argument P fly one replication on P threads (slabs of UAVs, SlabPool).
 // Memory per UAV (state + scratch + collision engine, including FCL's objects) is a counter.
 #include <benchmark/benchmark.h>
 #include <malloc.h>
 
 #include <cmath>
+#include <memory>
 
 #include "mfswarm/sim/step.hpp"
 
 namespace mfswarm {
 namespace {
 
-Scenario line_scene(int n) {
+Scenario sparse_line(int n) {
   Scenario s = paper_defaults();
   const double length = 3.0 * n;  // 100 UAVs per 300 m
   s.geometry.num_uavs = n;
@@ -34,8 +38,8 @@ Scenario line_scene(int n) {
   return s;
 }
 
-Scenario plane_scene(int n) {
-  Scenario s = line_scene(n);
+Scenario sparse_plane(int n) {
+  Scenario s = sparse_line(n);
   const double side = 5.0 * std::sqrt(static_cast<double>(n));  // 25 m^2 per UAV
   s.geometry.dims = 2;
   s.geometry.x_max = s.geometry.y_max = side;
@@ -43,6 +47,16 @@ Scenario plane_scene(int n) {
   s.initial.std = side / 6.0;
   s.users.center_x = s.users.center_y = 0.5 * side;
   s.users.extent = 0.2 * side;
+  return s;
+}
+
+// The paper's dense flock with N UAVs, on the line or the paper plane.
+Scenario flock(int n, bool plane) {
+  Scenario s = paper_defaults();
+  s.geometry.num_uavs = n;
+  s.geometry.dims = plane ? 2 : 1;
+  s.channel.bandwidth_mode = BandwidthMode::per_uav;
+  s.sim.control = ControlMode::none;
   return s;
 }
 
@@ -54,11 +68,14 @@ struct Rig {
   UserLinks users;
   StepScratch sc;
   Rng rng;
+  std::unique_ptr<SlabPool> pool;
   double bytes_per_uav = 0.0;
-  Rig(const Scenario& scene, CollisionEngine e, std::uint32_t rep)
+  Rig(const Scenario& scene, CollisionEngine e, std::uint32_t rep, int threads = 1)
       : s(scene), p(StepParams::make(s, nullptr, ChannelParams{})), rng(1, rep) {
     s.sim.collision_engine = e;
     p.scenario = &s;
+    if (threads > 1) pool = std::make_unique<SlabPool>(threads);
+    sc.pool = pool.get();
     const std::size_t before = mallinfo2().uordblks + mallinfo2().hblkhd;
     st.resize(p.n, p.dims);
     init_swarm(s, rng, st);
@@ -66,39 +83,78 @@ struct Rig {
     sc.allocate(p);
     collision_phase(p, st, sc);  // FCL builds its tree on the first count
     bytes_per_uav = static_cast<double>(mallinfo2().uordblks + mallinfo2().hblkhd - before) / p.n;
-    channel_phase(p, rng, users, st);
+    channel_phase(p, rng, users, st, sc.pool);
+  }
+  // A new flight from t = 0 (the flock drifts with the wind into the edge after T).
+  void restart() {
+    st.resize(p.n, p.dims);
+    init_swarm(s, rng, st);
+    sc.allocate(p);
+    channel_phase(p, rng, users, st, sc.pool);
   }
 };
 
 enum Phase { kDynamics, kWind, kChannel, kCollisions, kStep };
+enum Scene { kSparseLine, kSparsePlane, kFlockLine, kFlockPlane };
 
+Scenario scene(Scene sc, int n) {
+  switch (sc) {
+    case kSparseLine:
+      return sparse_line(n);
+    case kSparsePlane:
+      return sparse_plane(n);
+    case kFlockLine:
+      return flock(n, false);
+    case kFlockPlane:
+      break;
+  }
+  return flock(n, true);
+}
+
+// range(0) = N; range(1), when given, = threads of the one replication.
 template <Phase phase>
-void run(benchmark::State& state, bool plane, CollisionEngine engine) {
+void run(benchmark::State& state, Scene where, CollisionEngine engine) {
   const int n = static_cast<int>(state.range(0));
-  Rig rig(plane ? plane_scene(n) : line_scene(n), engine,
-          static_cast<std::uint32_t>(state.thread_index()));
-  rig.p.steps = 1 << 30;  // never the last step
+  const int threads = static_cast<int>(state.range(1));
+  const bool flock_scene = where == kFlockLine || where == kFlockPlane;
+  Rig rig(scene(where, n), engine, static_cast<std::uint32_t>(state.thread_index()), threads);
+  if (!flock_scene) rig.p.steps = 1 << 30;  // never the last step
+  SlabPool* pool = rig.sc.pool;
+  std::int64_t checks = 0;
   for (auto _ : state) {
+    if (flock_scene && rig.st.step >= rig.p.steps) {
+      state.PauseTiming();
+      rig.restart();
+      state.ResumeTiming();
+    }
     if constexpr (phase == kDynamics) {  // control + wind + SDE + channel
-      control_phase(rig.p, rig.users, rig.st);
-      wind_sde_phase(rig.p, rig.rng, rig.st);
-      channel_phase(rig.p, rig.rng, rig.users, rig.st);
+      control_phase(rig.p, rig.users, rig.st, pool);
+      wind_sde_phase(rig.p, rig.rng, rig.st, pool);
+      channel_phase(rig.p, rig.rng, rig.users, rig.st, pool);
     } else if constexpr (phase == kWind) {
-      wind_sde_phase(rig.p, rig.rng, rig.st);
+      wind_sde_phase(rig.p, rig.rng, rig.st, pool);
     } else if constexpr (phase == kChannel) {
-      channel_phase(rig.p, rig.rng, rig.users, rig.st);
+      channel_phase(rig.p, rig.rng, rig.users, rig.st, pool);
     } else if constexpr (phase == kCollisions) {
       state.PauseTiming();
-      wind_sde_phase(rig.p, rig.rng, rig.st);  // move, so the engine sees a new layout
+      wind_sde_phase(rig.p, rig.rng, rig.st, pool);  // move, so the engine sees a new layout
       state.ResumeTiming();
       benchmark::DoNotOptimize(collision_phase(rig.p, rig.st, rig.sc));
+      checks += rig.sc.last_count.checks;
     } else {
       benchmark::DoNotOptimize(step(rig.p, rig.rng, rig.users, rig.st, rig.sc));
+      checks += rig.sc.last_count.checks;
     }
   }
   state.SetItemsProcessed(state.iterations() * n);
   state.counters["bytes_per_uav"] = rig.bytes_per_uav;
   state.counters["pairs"] = static_cast<double>(rig.sc.last_count.pairs);
+  if (checks > 0)
+    state.counters["pair_checks_per_s"] =
+        benchmark::Counter(static_cast<double>(checks), benchmark::Counter::kIsRate);
+  if constexpr (phase == kStep)
+    for (const PhaseTime& ph : rig.sc.profile.phases())
+      state.counters[ph.name + "_ms"] = 1e3 * ph.seconds / static_cast<double>(ph.calls);
 }
 
 // The paper's line (N = 100, the paper's defaults, FCL) under `table` and `local` control from a
@@ -160,47 +216,110 @@ void BM_PaperLineLocal(benchmark::State& s) { paper_line(s, ControlMode::local);
 BENCHMARK(BM_PaperLineTable)->Unit(benchmark::kMicrosecond);
 BENCHMARK(BM_PaperLineLocal)->Unit(benchmark::kMicrosecond);
 
-#define MFSWARM_SIZES ->RangeMultiplier(10)->Range(1000, 1000000)->Unit(benchmark::kMillisecond)
+// Every benchmark has two arguments: N and the threads of its one replication.
+#define MFSWARM_SIZES                                  \
+  ->ArgsProduct({{1000, 10000, 100000, 1000000}, {1}}) \
+      ->ArgNames({"n", "threads"})                     \
+      ->Unit(benchmark::kMillisecond)
+// N = 1e3 .. 1e6 on one and on two threads of one replication.
+#define MFSWARM_SIZES_P                                   \
+  ->ArgsProduct({{1000, 10000, 100000, 1000000}, {1, 2}}) \
+      ->ArgNames({"n", "threads"})                        \
+      ->Unit(benchmark::kMillisecond)                     \
+      ->UseRealTime()
 
-void BM_LineDynamics(benchmark::State& s) { run<kDynamics>(s, false, CollisionEngine::sort); }
-void BM_LineWindSde(benchmark::State& s) { run<kWind>(s, false, CollisionEngine::sort); }
-void BM_LineChannel(benchmark::State& s) { run<kChannel>(s, false, CollisionEngine::sort); }
-void BM_LineCollisionsFcl(benchmark::State& s) { run<kCollisions>(s, false, CollisionEngine::fcl); }
-void BM_LineCollisionsSort(benchmark::State& s) {
-  run<kCollisions>(s, false, CollisionEngine::sort);
+// The paper's dense flock, one replication on 1 or 2 threads.
+void BM_FlockLineDynamics(benchmark::State& s) {
+  run<kDynamics>(s, kFlockLine, CollisionEngine::sort);
 }
-void BM_LineCollisionsGrid(benchmark::State& s) {
-  run<kCollisions>(s, false, CollisionEngine::grid);
+void BM_FlockLineChannel(benchmark::State& s) {
+  run<kChannel>(s, kFlockLine, CollisionEngine::sort);
 }
-void BM_LineStepFcl(benchmark::State& s) { run<kStep>(s, false, CollisionEngine::fcl); }
-void BM_LineStepSort(benchmark::State& s) { run<kStep>(s, false, CollisionEngine::sort); }
-void BM_LineStepGrid(benchmark::State& s) { run<kStep>(s, false, CollisionEngine::grid); }
-void BM_PlaneDynamics(benchmark::State& s) { run<kDynamics>(s, true, CollisionEngine::grid); }
-void BM_PlaneCollisionsFcl(benchmark::State& s) { run<kCollisions>(s, true, CollisionEngine::fcl); }
-void BM_PlaneCollisionsGrid(benchmark::State& s) {
-  run<kCollisions>(s, true, CollisionEngine::grid);
+void BM_FlockLineCollisionsSort(benchmark::State& s) {
+  run<kCollisions>(s, kFlockLine, CollisionEngine::sort);
 }
-void BM_PlaneCollisionsSort(benchmark::State& s) {
-  run<kCollisions>(s, true, CollisionEngine::sort);
+void BM_FlockLineCollisionsFcl(benchmark::State& s) {
+  run<kCollisions>(s, kFlockLine, CollisionEngine::fcl);
 }
-void BM_PlaneStepFcl(benchmark::State& s) { run<kStep>(s, true, CollisionEngine::fcl); }
-void BM_PlaneStepGrid(benchmark::State& s) { run<kStep>(s, true, CollisionEngine::grid); }
+void BM_FlockLineStepSort(benchmark::State& s) { run<kStep>(s, kFlockLine, CollisionEngine::sort); }
+void BM_FlockLineStepFcl(benchmark::State& s) { run<kStep>(s, kFlockLine, CollisionEngine::fcl); }
+void BM_FlockPlaneCollisionsGrid(benchmark::State& s) {
+  run<kCollisions>(s, kFlockPlane, CollisionEngine::grid);
+}
+void BM_FlockPlaneCollisionsFcl(benchmark::State& s) {
+  run<kCollisions>(s, kFlockPlane, CollisionEngine::fcl);
+}
+BENCHMARK(BM_FlockLineDynamics) MFSWARM_SIZES_P;
+BENCHMARK(BM_FlockLineChannel) MFSWARM_SIZES_P;
+BENCHMARK(BM_FlockLineCollisionsSort) MFSWARM_SIZES_P;
+BENCHMARK(BM_FlockLineStepSort) MFSWARM_SIZES_P;
+// FCL lists every pair: ~0.075 N^2 a step; up to where it still finishes.
+#define MFSWARM_SMALL \
+  ->ArgsProduct({{50, 100, 200, 400, 800, 1600, 3200}, {1}})->Unit(benchmark::kMicrosecond)
+BENCHMARK(BM_FlockLineCollisionsFcl) MFSWARM_SMALL;
+BENCHMARK(BM_FlockLineStepFcl) MFSWARM_SMALL;
+BENCHMARK(BM_FlockLineStepSort) MFSWARM_SMALL;
+// The dense plane: ~0.15 N candidates per UAV, so the cost grows like N^2.
+BENCHMARK(BM_FlockPlaneCollisionsGrid)
+    ->ArgsProduct({{1000, 3000, 10000, 30000}, {1, 2}})
+    ->Unit(benchmark::kMillisecond)
+    ->UseRealTime();
+BENCHMARK(BM_FlockPlaneCollisionsFcl)
+    ->ArgsProduct({{1000, 3000, 9000}, {1}})
+    ->Unit(benchmark::kMillisecond);
 
-BENCHMARK(BM_LineDynamics) MFSWARM_SIZES->Threads(1)->Threads(2)->UseRealTime();
-BENCHMARK(BM_LineWindSde) MFSWARM_SIZES;
-BENCHMARK(BM_LineChannel) MFSWARM_SIZES;
-BENCHMARK(BM_LineCollisionsFcl) MFSWARM_SIZES;
-BENCHMARK(BM_LineCollisionsSort) MFSWARM_SIZES;
-BENCHMARK(BM_LineCollisionsGrid) MFSWARM_SIZES;
-BENCHMARK(BM_LineStepFcl) MFSWARM_SIZES->Threads(1)->Threads(2)->UseRealTime();
-BENCHMARK(BM_LineStepSort) MFSWARM_SIZES->Threads(1)->Threads(2)->UseRealTime();
-BENCHMARK(BM_LineStepGrid) MFSWARM_SIZES->Threads(1)->Threads(2)->UseRealTime();
-BENCHMARK(BM_PlaneDynamics) MFSWARM_SIZES->Threads(1)->Threads(2)->UseRealTime();
-BENCHMARK(BM_PlaneCollisionsFcl) MFSWARM_SIZES;
-BENCHMARK(BM_PlaneCollisionsGrid) MFSWARM_SIZES;
-BENCHMARK(BM_PlaneCollisionsSort) MFSWARM_SIZES;
-BENCHMARK(BM_PlaneStepFcl) MFSWARM_SIZES->Threads(1)->Threads(2)->UseRealTime();
-BENCHMARK(BM_PlaneStepGrid) MFSWARM_SIZES->Threads(1)->Threads(2)->UseRealTime();
+// Sparse layouts (not the paper's scenario): the domain grows with N.
+void BM_SparseLineDynamics(benchmark::State& s) {
+  run<kDynamics>(s, kSparseLine, CollisionEngine::sort);
+}
+void BM_SparseLineWindSde(benchmark::State& s) {
+  run<kWind>(s, kSparseLine, CollisionEngine::sort);
+}
+void BM_SparseLineChannel(benchmark::State& s) {
+  run<kChannel>(s, kSparseLine, CollisionEngine::sort);
+}
+void BM_SparseLineCollisionsFcl(benchmark::State& s) {
+  run<kCollisions>(s, kSparseLine, CollisionEngine::fcl);
+}
+void BM_SparseLineCollisionsSort(benchmark::State& s) {
+  run<kCollisions>(s, kSparseLine, CollisionEngine::sort);
+}
+void BM_SparseLineCollisionsGrid(benchmark::State& s) {
+  run<kCollisions>(s, kSparseLine, CollisionEngine::grid);
+}
+void BM_SparseLineStepFcl(benchmark::State& s) { run<kStep>(s, kSparseLine, CollisionEngine::fcl); }
+void BM_SparseLineStepSort(benchmark::State& s) {
+  run<kStep>(s, kSparseLine, CollisionEngine::sort);
+}
+void BM_SparsePlaneDynamics(benchmark::State& s) {
+  run<kDynamics>(s, kSparsePlane, CollisionEngine::grid);
+}
+void BM_SparsePlaneCollisionsFcl(benchmark::State& s) {
+  run<kCollisions>(s, kSparsePlane, CollisionEngine::fcl);
+}
+void BM_SparsePlaneCollisionsGrid(benchmark::State& s) {
+  run<kCollisions>(s, kSparsePlane, CollisionEngine::grid);
+}
+void BM_SparsePlaneStepFcl(benchmark::State& s) {
+  run<kStep>(s, kSparsePlane, CollisionEngine::fcl);
+}
+void BM_SparsePlaneStepGrid(benchmark::State& s) {
+  run<kStep>(s, kSparsePlane, CollisionEngine::grid);
+}
+
+BENCHMARK(BM_SparseLineDynamics) MFSWARM_SIZES->Threads(1)->Threads(2)->UseRealTime();
+BENCHMARK(BM_SparseLineWindSde) MFSWARM_SIZES;
+BENCHMARK(BM_SparseLineChannel) MFSWARM_SIZES;
+BENCHMARK(BM_SparseLineCollisionsFcl) MFSWARM_SIZES;
+BENCHMARK(BM_SparseLineCollisionsSort) MFSWARM_SIZES;
+BENCHMARK(BM_SparseLineCollisionsGrid) MFSWARM_SIZES;
+BENCHMARK(BM_SparseLineStepFcl) MFSWARM_SIZES->Threads(1)->Threads(2)->UseRealTime();
+BENCHMARK(BM_SparseLineStepSort) MFSWARM_SIZES->Threads(1)->Threads(2)->UseRealTime();
+BENCHMARK(BM_SparsePlaneDynamics) MFSWARM_SIZES_P;
+BENCHMARK(BM_SparsePlaneCollisionsFcl) MFSWARM_SIZES;
+BENCHMARK(BM_SparsePlaneCollisionsGrid) MFSWARM_SIZES_P;
+BENCHMARK(BM_SparsePlaneStepFcl) MFSWARM_SIZES->Threads(1)->Threads(2)->UseRealTime();
+BENCHMARK(BM_SparsePlaneStepGrid) MFSWARM_SIZES_P;
 
 }  // namespace
 }  // namespace mfswarm

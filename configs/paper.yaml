@@ -98,7 +98,8 @@ sim:
   control: table          # the MF policy v*(t, x) of Proposition 1, read from the solved table
   local_rate: expected    # control: local only: "own location and channel states" with R-bar
   collision_every: 1      # [steps] not in the paper: the collision fraction at every step
-  collision_engine: fcl   # not in the paper: FCL broadphase, spheres of radius d_s / 2
+  collision_engine: auto  # not in the paper: FCL broadphase (spheres of radius d_s / 2) for N <= 200,
+                          # else the exact counts of sort (line) or grid (plane)
   snapshot_every: 0       # [steps] not in the paper: no position snapshots
 
 output:

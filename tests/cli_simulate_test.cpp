@@ -34,6 +34,21 @@ TEST(Progress, BarShowsShareElapsedAndEta) {
   EXPECT_EQ(cli::Progress::duration(-1.0), "--:--");
 }
 
+TEST(Progress, SimulationLineShowsTimeRateAndEta) {
+  // A quarter of 4 x 801 steps of 1000 UAVs after 2 s: 801000 UAV-steps in 2 s, ETA 6 s.
+  SimProgress p;
+  p.replications_done = 1;
+  p.replications_total = 4;
+  p.steps_done = 801;
+  p.steps_total = 4 * 801;
+  p.num_uavs = 1000;
+  p.time = 12.5;
+  p.horizon = 40.0;
+  EXPECT_EQ(cli::Progress::simulation_line("simulate", p, 2.0, 8),
+            "simulate [##......] rep 2/4  t 12.5/40 s  0.401 M UAV-steps/s  elapsed 0:02  ETA "
+            "0:06");
+}
+
 TEST(CliSimulate, PolicyIsRequiredUnlessControlIsNone) {
   test::TempDir dir;
   const test::CommandResult r =
@@ -95,25 +110,15 @@ TEST(IntegrationSimulate, PolicyOfAnotherScenarioIsRefusedNamingTheKeys) {
   EXPECT_FALSE(fs::exists(out));
 }
 
-// Ctrl-C during a long run: the run stops, exit code 130, and no file (or temporary) is left.
-TEST(IntegrationSimulate, InterruptStopsCleanlyAndWritesNothing) {
-  test::TempDir dir;
-  const std::string out = (dir / "run.h5").string();
-  std::vector<std::string> args{test::mfswarm_binary(),
-                                "simulate",
-                                "--config",
-                                quick(),
-                                "--set",
-                                "sim.control=none",
-                                "--set",
-                                "sim.replications=20000",
-                                "--threads",
-                                "1",
-                                "--quiet",
-                                "-o",
-                                out};
+// Runs mfswarm with `args`, sends SIGINT after `wait_ms`, and returns the exit status and the
+// seconds from SIGINT to the end (the process is killed after 20 s).
+struct Interrupted {
+  int status = 0;
+  double seconds = 0.0;
+};
+Interrupted interrupt_after(std::vector<std::string> args, int wait_ms) {
+  args.insert(args.begin(), test::mfswarm_binary());
   const pid_t pid = fork();
-  ASSERT_GE(pid, 0);
   if (pid == 0) {
     std::vector<char*> argv;
     for (std::string& a : args) argv.push_back(a.data());
@@ -121,22 +126,52 @@ TEST(IntegrationSimulate, InterruptStopsCleanlyAndWritesNothing) {
     execv(argv[0], argv.data());
     _exit(127);
   }
-  std::this_thread::sleep_for(std::chrono::milliseconds(1500));
+  std::this_thread::sleep_for(std::chrono::milliseconds(wait_ms));
   kill(pid, SIGINT);
-  // The run would take about a minute; after Ctrl-C it must end within 20 s, else it is killed.
-  int status = 0;
+  const auto t0 = std::chrono::steady_clock::now();
+  Interrupted r;
   pid_t ended = 0;
-  for (int i = 0; i < 200 && ended == 0; ++i) {
-    ended = waitpid(pid, &status, WNOHANG);
-    if (ended == 0) std::this_thread::sleep_for(std::chrono::milliseconds(100));
+  for (int i = 0; i < 2000 && ended == 0; ++i) {
+    ended = waitpid(pid, &r.status, WNOHANG);
+    if (ended == 0) std::this_thread::sleep_for(std::chrono::milliseconds(10));
   }
+  r.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   if (ended == 0) {
     kill(pid, SIGKILL);
-    waitpid(pid, &status, 0);
-    FAIL() << "simulate did not stop within 20 s of SIGINT";
+    waitpid(pid, &r.status, 0);
+    r.seconds = 1e9;
   }
-  ASSERT_TRUE(WIFEXITED(status)) << "ended by signal " << WTERMSIG(status);
-  EXPECT_EQ(WEXITSTATUS(status), 130);
+  return r;
+}
+
+// Ctrl-C during a long run: the run stops, exit code 130, and no file (or temporary) is left.
+TEST(IntegrationSimulate, InterruptStopsCleanlyAndWritesNothing) {
+  test::TempDir dir;
+  const std::string out = (dir / "run.h5").string();
+  const Interrupted r =
+      interrupt_after({"simulate", "--config", quick(), "--set", "sim.control=none", "--set",
+                       "sim.replications=20000", "--threads", "1", "--quiet", "-o", out},
+                      1500);
+  // The run would take about a minute; after Ctrl-C it must end within 20 s.
+  ASSERT_LT(r.seconds, 20.0) << "simulate did not stop within 20 s of SIGINT";
+  ASSERT_TRUE(WIFEXITED(r.status)) << "ended by signal " << WTERMSIG(r.status);
+  EXPECT_EQ(WEXITSTATUS(r.status), 130);
+  EXPECT_EQ(std::distance(fs::directory_iterator(dir.path()), fs::directory_iterator()), 0);
+}
+
+// Ctrl-C inside one long replication of a large swarm on two threads: it stops between steps
+// (one step takes ~10 ms here; the bound leaves room for a busy machine), exit 130, nothing left.
+TEST(IntegrationSimulate, InterruptInsideOneLongReplication) {
+  test::TempDir dir;
+  const Interrupted r =
+      interrupt_after({"simulate", "--config", quick(), "--set", "sim.control=none", "--set",
+                       "geometry.num_uavs=100000", "--set", "channel.bandwidth_mode=per_uav",
+                       "--set", "sim.replications=1", "--set", "time.horizon=1000", "--threads",
+                       "2", "--quiet", "-o", (dir / "run.h5").string()},
+                      2000);
+  ASSERT_LT(r.seconds, 5.0) << "simulate did not stop within 5 s of SIGINT";
+  ASSERT_TRUE(WIFEXITED(r.status)) << "ended by signal " << WTERMSIG(r.status);
+  EXPECT_EQ(WEXITSTATUS(r.status), 130);
   EXPECT_EQ(std::distance(fs::directory_iterator(dir.path()), fs::directory_iterator()), 0);
 }
 

@@ -79,7 +79,7 @@ TEST(ConfigDefaults, EveryFieldHasThePapersValue) {
       {"sim.control", 0},
       {"sim.local_rate", 0},
       {"sim.collision_every", 1},
-      {"sim.collision_engine", 0},
+      {"sim.collision_engine", 4},
       {"sim.snapshot_every", 0},
       {"output.compression", 4},
       {"output.per_replication", 1},

@@ -68,7 +68,7 @@ TEST(ConfigFields, EnumerationsAreSpelledAsInScenarioHpp) {
   };
   EXPECT_EQ(names("channel.shadowing"), (std::vector<std::string>{"paper", "3gpp"}));
   EXPECT_EQ(names("sim.collision_engine"),
-            (std::vector<std::string>{"fcl", "sort", "brute", "grid"}));
+            (std::vector<std::string>{"fcl", "sort", "brute", "grid", "auto"}));
   EXPECT_EQ(names("mfg.scheme"), (std::vector<std::string>{"upwind", "muscl", "weno5"}));
   Scenario s = paper_defaults();
   find_field("channel.shadowing")->set(s, 1.0);

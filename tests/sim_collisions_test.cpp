@@ -4,7 +4,9 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <limits>
 #include <random>
+#include <stdexcept>
 #include <vector>
 
 #include "mfswarm/sim/collisions.hpp"
@@ -12,8 +14,15 @@
 namespace mfswarm {
 namespace {
 
-constexpr CollisionEngine kEngines[] = {CollisionEngine::fcl, CollisionEngine::sort,
-                                        CollisionEngine::grid};
+// The fast engines of `dims` dimensions (sort counts on the line only); FCL lists every pair, so
+// the large crowds leave it out.
+std::vector<CollisionEngine> engines_for(int dims, bool with_fcl = true) {
+  std::vector<CollisionEngine> e;
+  if (with_fcl) e.push_back(CollisionEngine::fcl);
+  if (dims == 1) e.push_back(CollisionEngine::sort);
+  e.push_back(CollisionEngine::grid);
+  return e;
+}
 
 CollisionDomain domain(int dims, double lx, double ly) {
   CollisionDomain d;
@@ -30,7 +39,7 @@ CollisionDomain domain(int dims, double lx, double ly) {
 // Checks every engine against brute force on `moves` successive layouts: the first is uniform
 // in [lo, hi] per axis, each next one moves every UAV by a normal step of std `jitter`.
 void check_engines(const CollisionDomain& d, int n, double lo, double hi, double jitter, int moves,
-                   unsigned seed) {
+                   unsigned seed, SlabPool* pool = nullptr, bool with_fcl = true) {
   std::mt19937_64 gen(seed);
   std::uniform_real_distribution<double> ux(lo, hi);
   std::normal_distribution<double> step(0.0, jitter);
@@ -40,7 +49,10 @@ void check_engines(const CollisionDomain& d, int n, double lo, double hi, double
     if (d.dims == 2) y[i] = ux(gen);
   }
   std::vector<std::unique_ptr<CollisionCounter>> engines;
-  for (CollisionEngine e : kEngines) engines.push_back(make_collision_counter(e, d, n));
+  for (CollisionEngine e : engines_for(d.dims, with_fcl)) {
+    engines.push_back(make_collision_counter(e, d, n));
+    engines.back()->set_pool(pool);
+  }
   std::vector<std::uint8_t> want(n), got(n);
   std::vector<int> order(n);
   for (int m = 0; m < moves; ++m) {
@@ -51,6 +63,10 @@ void check_engines(const CollisionDomain& d, int n, double lo, double hi, double
       ASSERT_EQ(c.uavs_in_collision, ref.uavs_in_collision) << e->name();
       ASSERT_EQ(got, want) << e->name();
       ASSERT_EQ(c.min_pair_distance, ref.min_pair_distance) << e->name();
+      if (!std::isnan(c.min_distance)) {
+        ASSERT_EQ(c.min_distance, closest_pair_distance(d.dims, n, x.data(), y.data(), order))
+            << e->name();
+      }
     }
     // The closest-pair sweep against the brute-force minimum over all pairs.
     double best = INFINITY;
@@ -86,6 +102,81 @@ TEST(SimCollisions, PositionsOutsideTheDomainStayExact) {
   check_engines(domain(1, 50, 0), 200, -20, 70, 0.5, 4, 8);
 }
 
+// Checks every engine of the layout's dimension against brute force on one fixed layout.
+void check_layout(const CollisionDomain& d, const std::vector<double>& x,
+                  const std::vector<double>& y, bool with_fcl = true) {
+  const int n = static_cast<int>(x.size());
+  std::vector<std::uint8_t> want(n), got(n);
+  const CollisionCount ref = count_pairs_brute(d, n, x.data(), y.data(), want.data());
+  for (CollisionEngine e : engines_for(d.dims, with_fcl)) {
+    auto c = make_collision_counter(e, d, n);
+    const CollisionCount k = c->count(x.data(), y.data(), got.data());
+    EXPECT_EQ(k.pairs, ref.pairs) << c->name();
+    EXPECT_EQ(k.uavs_in_collision, ref.uavs_in_collision) << c->name();
+    EXPECT_EQ(got, want) << c->name();
+    EXPECT_EQ(k.min_pair_distance, ref.min_pair_distance) << c->name();
+  }
+}
+
+TEST(SimCollisions, AllUavsAtOnePoint) {
+  // N (N - 1) / 2 pairs at distance 0, every UAV flagged; also at a domain corner.
+  for (int dims : {1, 2}) {
+    const CollisionDomain d = domain(dims, 100, 100);
+    for (double at : {37.25, 0.0, 100.0}) {
+      const std::vector<double> x(300, at), y(300, dims == 2 ? at : 0.0);
+      check_layout(d, x, y);
+      std::vector<std::uint8_t> f(300);
+      auto c = make_collision_counter(CollisionEngine::automatic, d, 300);
+      const CollisionCount k = c->count(x.data(), y.data(), f.data());
+      EXPECT_EQ(k.pairs, 300 * 299 / 2);
+      EXPECT_EQ(k.min_pair_distance, 0.0);
+    }
+  }
+}
+
+TEST(SimCollisions, TiesAndDomainEdges) {
+  // Clusters of equal positions, UAVs exactly on x_min / x_max (and y), spacing d_s among them.
+  for (int dims : {1, 2}) {
+    const CollisionDomain d = domain(dims, 50, 50);
+    std::vector<double> x, y;
+    for (double v : {0.0, 0.0, 2.5, 5.0, 5.0, 5.0, 25.0, 47.5, 50.0, 50.0, 49.0}) {
+      x.push_back(v);
+      y.push_back(dims == 2 ? 50.0 - v : 0.0);
+      x.push_back(v);
+      y.push_back(dims == 2 ? v : 0.0);
+    }
+    check_layout(d, x, y);
+  }
+}
+
+TEST(SimCollisions, SlabsOnTwoThreadsCountAsOne) {
+  // More UAVs than one slab, counted on a pool of two threads: a crowd as dense as the paper's
+  // flock (~20% of the others within d_s) on the line, and a crowd in the plane.
+  SlabPool pool(2);
+  check_engines(domain(1, 300, 0), kSlabUavs + 17, 200, 225, 0.05, 2, 11, &pool, false);
+  check_engines(domain(2, 300, 300), kSlabUavs + 5, 100, 200, 0.1, 2, 12, &pool, false);
+}
+
+TEST(SimCollisions, NonFinitePositionsCollideWithNothing) {
+  const double nan = std::numeric_limits<double>::quiet_NaN();
+  const double inf = std::numeric_limits<double>::infinity();
+  // (FCL's tree does not take them: the simulator counts them in `nonfinite`.)
+  check_layout(domain(1, 100, 0), {1.0, nan, 2.0, inf, inf, 50.0, -inf, nan},
+               std::vector<double>(8), false);
+  check_layout(domain(2, 100, 100), {1.0, nan, 2.0, 3.0}, {1.0, 1.0, nan, 1.5}, false);
+}
+
+TEST(SimCollisions, AutoKeepsFclForSmallSwarms) {
+  EXPECT_EQ(resolve_collision_engine(CollisionEngine::automatic, 1, 100), CollisionEngine::fcl);
+  EXPECT_EQ(resolve_collision_engine(CollisionEngine::automatic, 1, kAutoFclMaxUavs + 1),
+            CollisionEngine::sort);
+  EXPECT_EQ(resolve_collision_engine(CollisionEngine::automatic, 2, kAutoFclMaxUavs + 1),
+            CollisionEngine::grid);
+  EXPECT_EQ(resolve_collision_engine(CollisionEngine::brute, 2, 5), CollisionEngine::brute);
+  const CollisionDomain d = domain(2, 10, 10);
+  EXPECT_THROW(make_collision_counter(CollisionEngine::sort, d, 3), std::invalid_argument);
+}
+
 TEST(SimCollisions, PairsExactlyAtSafetyDistanceDoNotCollide) {
   // A lattice with spacing exactly d_s = 2.5 (exact in binary), on the line and in the plane, and
   // 3-4-5 triangles of hypotenuse exactly 2.5: no pair collides.
@@ -104,7 +195,7 @@ TEST(SimCollisions, PairsExactlyAtSafetyDistanceDoNotCollide) {
     const int n = static_cast<int>(x.size());
     std::vector<std::uint8_t> f(n);
     EXPECT_EQ(count_pairs_brute(d, n, x.data(), y.data(), f.data()).pairs, 0);
-    for (CollisionEngine e : kEngines) {
+    for (CollisionEngine e : engines_for(d.dims)) {
       auto c = make_collision_counter(e, d, n);
       EXPECT_EQ(c->count(x.data(), y.data(), f.data()).pairs, 0) << c->name();
     }
@@ -115,7 +206,7 @@ TEST(SimCollisions, PairsExactlyAtSafetyDistanceDoNotCollide) {
     }
     const CollisionCount ref = count_pairs_brute(d, n, x.data(), y.data(), f.data());
     EXPECT_GE(ref.pairs, dims == 1 ? 39 : 2 * 40 * 39);
-    for (CollisionEngine e : kEngines) {
+    for (CollisionEngine e : engines_for(d.dims)) {
       auto c = make_collision_counter(e, d, n);
       EXPECT_EQ(c->count(x.data(), y.data(), f.data()).pairs, ref.pairs) << c->name();
     }
@@ -124,7 +215,7 @@ TEST(SimCollisions, PairsExactlyAtSafetyDistanceDoNotCollide) {
   const CollisionDomain d = domain(1, 200, 0);
   const double x[2] = {100.0, std::nextafter(102.5, 0.0)}, y[2] = {0.0, 0.0};
   std::uint8_t f[2];
-  for (CollisionEngine e : kEngines) {
+  for (CollisionEngine e : engines_for(d.dims)) {
     auto c = make_collision_counter(e, d, 2);
     EXPECT_EQ(c->count(x, y, f).pairs, 1) << c->name();
   }
@@ -137,7 +228,7 @@ TEST(SimCollisions, KnownCountsOnTheLine) {
   std::vector<double> x(n), y(n, 0.0);
   for (int i = 0; i < n; ++i) x[i] = 10.0 + 2.0 * i;
   std::vector<std::uint8_t> f(n);
-  for (CollisionEngine e : kEngines) {
+  for (CollisionEngine e : engines_for(d.dims)) {
     auto c = make_collision_counter(e, d, n);
     const CollisionCount k = c->count(x.data(), y.data(), f.data());
     EXPECT_EQ(k.pairs, n - 1) << c->name();

@@ -1,10 +1,12 @@
 #pragma once
 // Scenes shared by the simulator's tests: small scenarios and synthetic policy tables.
 #include <cmath>
+#include <cstdint>
 #include <functional>
 
 #include "mfswarm/config/scenario.hpp"
 #include "mfswarm/policy/policy_table.hpp"
+#include "mfswarm/sim/run_result.hpp"
 
 namespace mfswarm::test {
 
@@ -60,6 +62,30 @@ inline PolicyTable make_table(int dims, UniformAxis time, UniformAxis ax, Unifor
         if (k == 0) t.expected_rate[static_cast<long>(i) * ny + j] = f.rbar ? f.rbar(x, y) : 1e6;
       }
   return t;
+}
+
+// FNV-1a over the bytes of every number a run file holds.
+inline std::uint64_t hash_run(const RunResult& r) {
+  std::uint64_t h = 1469598103934665603ull;
+  auto eat = [&](const void* p, std::size_t n) {
+    const auto* b = static_cast<const unsigned char*>(p);
+    for (std::size_t i = 0; i < n; ++i) h = (h ^ b[i]) * 1099511628211ull;
+  };
+  auto vec = [&](const auto& v) { eat(v.data(), v.size() * sizeof(v[0])); };
+  for (const Series& s : r.series) {
+    vec(s.per_replication);
+    vec(s.mean);
+    vec(s.ci95);
+  }
+  for (const Summary& s : r.summaries) {
+    vec(s.per_replication);
+    eat(&s.mean, sizeof s.mean);
+    eat(&s.ci95, sizeof s.ci95);
+  }
+  for (const Counter& c : r.counters) vec(c.per_replication);
+  vec(r.snapshots);
+  vec(r.collision_fraction_mf);
+  return h;
 }
 
 }  // namespace mfswarm::test

@@ -15,30 +15,6 @@
 namespace mfswarm {
 namespace {
 
-// FNV-1a over the bytes of every number a run file holds.
-std::uint64_t hash_run(const RunResult& r) {
-  std::uint64_t h = 1469598103934665603ull;
-  auto eat = [&](const void* p, std::size_t n) {
-    const auto* b = static_cast<const unsigned char*>(p);
-    for (std::size_t i = 0; i < n; ++i) h = (h ^ b[i]) * 1099511628211ull;
-  };
-  auto vec = [&](const auto& v) { eat(v.data(), v.size() * sizeof(v[0])); };
-  for (const Series& s : r.series) {
-    vec(s.per_replication);
-    vec(s.mean);
-    vec(s.ci95);
-  }
-  for (const Summary& s : r.summaries) {
-    vec(s.per_replication);
-    eat(&s.mean, sizeof s.mean);
-    eat(&s.ci95, sizeof s.ci95);
-  }
-  for (const Counter& c : r.counters) vec(c.per_replication);
-  vec(r.snapshots);
-  vec(r.collision_fraction_mf);
-  return h;
-}
-
 // A table whose velocity pulls every UAV towards x = 150 m, with an MF collision fraction
 // 0.1 + 0.05 t stored on a coarse time axis (0 .. 2 s).
 PolicyTable pulling_table() {
@@ -67,10 +43,10 @@ TEST(SimRun, BitIdenticalForAnyThreadCountAndSeedMatters) {
   one.threads = 1;
   two.threads = 2;
   const RunResult a = simulate(s, &t, one), b = simulate(s, &t, two);
-  EXPECT_EQ(hash_run(a), hash_run(b));
+  EXPECT_EQ(test::hash_run(a), test::hash_run(b));
   Scenario other = s;
   other.sim.seed = s.sim.seed + 1;
-  EXPECT_NE(hash_run(simulate(other, &t, two)), hash_run(a));
+  EXPECT_NE(test::hash_run(simulate(other, &t, two)), test::hash_run(a));
 }
 
 TEST(SimRun, EnginesAgreeBitForBit) {
@@ -85,7 +61,8 @@ TEST(SimRun, EnginesAgreeBitForBit) {
   const Series* want = ref.find_series("collision_fraction");
   ASSERT_NE(want, nullptr);
   EXPECT_GT(want->mean[0], 0.1);
-  for (CollisionEngine e : {CollisionEngine::fcl, CollisionEngine::sort, CollisionEngine::grid}) {
+  for (CollisionEngine e : {CollisionEngine::fcl, CollisionEngine::sort, CollisionEngine::grid,
+                            CollisionEngine::automatic}) {
     s.sim.collision_engine = e;
     const RunResult r = simulate(s, &t);
     for (const char* name : {"collision_fraction", "uavs_in_collision", "min_distance"})
@@ -186,9 +163,10 @@ TEST(SimRun, MfPredictionAndStop) {
   SimOptions o;
   o.stop = &stop;
   int calls = 0;
-  o.progress = [&](int done, int total) {
+  o.progress = [&](const SimProgress& pr) {
     ++calls;
-    EXPECT_LE(done, total);
+    EXPECT_LE(pr.replications_done, pr.replications_total);
+    EXPECT_LE(pr.steps_done, pr.steps_total);
   };
   const RunResult q = simulate(s, &t, o);
   EXPECT_EQ(calls, s.sim.replications);

@@ -82,6 +82,8 @@ void print_run(const h5::Group& g, std::ostream& out) {
   const std::int64_t reps = g.get_int("replications");
   out << "run:       " << reps << " replications of " << g.get_int("num_uavs") << " UAVs, seed "
       << g.get_int("seed") << ", " << fmt("%.3g", g.get_double("seconds")) << " s\n";
+  if (g.has_attribute("collision_engine"))
+    out << "collisions: " << g.get_string("collision_engine") << " engine\n";
   if (!g.has_group("summaries")) return;
   const h5::Group all = g.open_group("summaries");
   for (const std::string& name : all.children()) {

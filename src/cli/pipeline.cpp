@@ -64,10 +64,10 @@ PolicyTable solve_with_progress(const Scenario& s, const CommonOptions& o) {
 
 bool simulate_with_progress(const Scenario& s, const PolicyTable* policy, const CommonOptions& o,
                             RunResult& run) {
-  Progress progress(show_progress(o), "simulate");
+  Progress progress(show_progress(o), "simulate", !o.quiet);
   SimOptions so;
   so.threads = thread_count(o);
-  so.progress = [&](int done, int total) { progress.bar(done, total); };
+  so.progress = [&](const SimProgress& pr) { progress.simulation(pr); };
   {
     const SigintGuard guard;  // Ctrl-C sets interrupt_flag(); the simulator stops early
     so.stop = &interrupt_flag();
@@ -82,6 +82,9 @@ void print_run_summary(const Scenario& s, const RunResult& run, const std::strin
   std::snprintf(buf, sizeof buf, "simulate: %d replications of %d UAVs over %g s in %.2f s",
                 run.replications, run.num_uavs, s.horizon, run.seconds);
   std::cout << buf << " -> " << path << '\n';
+  if (!run.collision_engine.empty())
+    std::cout << "  collision engine: " << run.collision_engine
+              << (s.sim.collision_engine == CollisionEngine::automatic ? " (auto)" : "") << '\n';
   for (const Summary& m : run.summaries) {
     if (m.defined == 0)
       std::snprintf(buf, sizeof buf, "  %-32s undefined in all %d replications", m.name.c_str(),

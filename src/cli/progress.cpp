@@ -10,8 +10,11 @@ namespace mfswarm::cli {
 // Redraw at most this often, so that a fast loop does not flood the terminal [s].
 constexpr double kRedrawInterval = 0.1;
 
-Progress::Progress(bool enabled, std::string label)
-    : enabled_(enabled), label_(std::move(label)), start_(std::chrono::steady_clock::now()) {}
+Progress::Progress(bool enabled, std::string label, bool log_lines)
+    : enabled_(enabled),
+      log_lines_(log_lines && !enabled),
+      label_(std::move(label)),
+      start_(std::chrono::steady_clock::now()) {}
 
 Progress::~Progress() { finish(); }
 
@@ -39,6 +42,36 @@ std::string Progress::bar_line(const std::string& label, long done, long total, 
   return label + " [" + std::string(static_cast<std::size_t>(filled), '#') +
          std::string(static_cast<std::size_t>(width - filled), '.') + "] " + std::to_string(done) +
          "/" + std::to_string(total) + "  elapsed " + duration(elapsed) + "  ETA " + duration(eta);
+}
+
+std::string Progress::simulation_line(const std::string& label, const SimProgress& p,
+                                      double elapsed, int width) {
+  const double share =
+      p.steps_total > 0 ? std::clamp(double(p.steps_done) / double(p.steps_total), 0.0, 1.0) : 0.0;
+  const int filled = static_cast<int>(std::floor(share * width));
+  const double uav_steps = double(p.steps_done) * p.num_uavs;
+  const double rate = elapsed > 0 ? uav_steps / elapsed : 0.0;
+  // ETA: the remaining steps at the pace so far.
+  const double eta =
+      p.steps_done > 0 ? elapsed * double(p.steps_total - p.steps_done) / double(p.steps_done) : -1;
+  char buf[160];
+  std::snprintf(buf, sizeof buf, "] rep %d/%d  t %.1f/%g s  %.3g M UAV-steps/s  elapsed ",
+                std::min(p.replications_done + 1, p.replications_total), p.replications_total,
+                p.time, p.horizon, rate / 1e6);
+  return label + " [" + std::string(static_cast<std::size_t>(filled), '#') +
+         std::string(static_cast<std::size_t>(width - filled), '.') + buf + duration(elapsed) +
+         "  ETA " + duration(eta);
+}
+
+void Progress::simulation(const SimProgress& p) {
+  const double t = elapsed();
+  const bool last = p.replications_done >= p.replications_total;
+  if (enabled_) {
+    draw(simulation_line(label_, p, t), last);
+  } else if (log_lines_ && !last && t - last_log_ >= kLogInterval) {
+    last_log_ = t;
+    std::cerr << simulation_line(label_, p, t) << '\n' << std::flush;
+  }
 }
 
 void Progress::text(const std::string& status) {

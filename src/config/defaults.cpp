@@ -89,7 +89,7 @@ Scenario paper_defaults() {
   m.control = ControlMode::table;
   m.local_rate = LocalRate::expected;
   m.collision_every = 1;
-  m.collision_engine = CollisionEngine::fcl;  // the design card's engine
+  m.collision_engine = CollisionEngine::automatic;  // FCL (the design card's) for small swarms
   m.snapshot_every = 0;
 
   s.output.compression = 4;

@@ -84,7 +84,7 @@ constexpr std::array<std::string_view, 3> kScheme{"upwind", "muscl", "weno5"};
 constexpr std::array<std::string_view, 2> kIteration{"picard", "anderson"};
 constexpr std::array<std::string_view, 3> kControl{"table", "local", "none"};
 constexpr std::array<std::string_view, 3> kLocalRate{"expected", "large_scale", "instantaneous"};
-constexpr std::array<std::string_view, 4> kEngine{"fcl", "sort", "brute", "grid"};
+constexpr std::array<std::string_view, 5> kEngine{"fcl", "sort", "brute", "grid", "auto"};
 constexpr std::array<std::string_view, 2> kBool{"false", "true"};
 
 using S = Scenario;

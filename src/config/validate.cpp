@@ -214,6 +214,10 @@ std::vector<Problem> validate(const Scenario& s, const KeyLocator& where) {
     c.fail({"costs.w_f", "costs.w_e"},
            "costs.w_e and costs.w_f are both 0: no cost term fixes the control (the denominator "
            "of Proposition 1 vanishes)");
+  if (s.sim.collision_engine == CollisionEngine::sort && s.geometry.dims >= 2)
+    c.fail({"sim.collision_engine", "geometry.dims"},
+           "value sort counts pairs on the line only (geometry.dims = 1); in the plane use grid, "
+           "auto, fcl or brute");
   return std::move(c.out);
 }
 

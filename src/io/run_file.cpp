@@ -26,6 +26,7 @@ void write_run(const h5::Group& g, const RunResult& r, const StorageOptions& opt
   g.set_int("num_uavs", r.num_uavs);
   g.set_int("dims", r.dims);
   g.set_double("seconds", r.seconds);
+  if (!r.collision_engine.empty()) g.set_string("collision_engine", r.collision_engine);
 
   const h5::Dataset time = write_axis(g, "time", r.time, "s", "sample times of the series");
   std::vector<std::int64_t> ids(reps);
@@ -90,6 +91,7 @@ RunResult read_run(const h5::Group& g) {
   r.num_uavs = static_cast<int>(g.get_int("num_uavs"));
   r.dims = static_cast<int>(g.get_int("dims"));
   r.seconds = g.get_double("seconds");
+  if (g.has_attribute("collision_engine")) r.collision_engine = g.get_string("collision_engine");
   if (r.replications < 1 || r.num_uavs < 1 || (r.dims != 1 && r.dims != 2))
     throw bad(g,
               "replications, num_uavs and dims must be positive (dims 1 or 2); the file is "

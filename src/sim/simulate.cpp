@@ -7,6 +7,7 @@
 #include <chrono>
 #include <cmath>
 #include <limits>
+#include <memory>
 #include <mutex>
 #include <thread>
 
@@ -153,23 +154,57 @@ RunResult simulate(const Scenario& s, const PolicyTable* policy, const SimOption
   res.snapshots.assign(snap_rep * reps, 0.0f);
   std::vector<RowSummary> row_summary(static_cast<std::size_t>(reps));
 
+  int threads =
+      options.threads > 0 ? options.threads : static_cast<int>(std::thread::hardware_concurrency());
+  threads = std::max(1, threads);
+  const int workers = std::max(1, std::min(threads, reps));
+  // Threads per replication: the cores the replications leave idle, when it has several slabs.
+  const int per_rep = slab_count(n) > 1 ? std::max(1, threads / workers) : 1;
+  {
+    const CollisionEngine e = resolve_collision_engine(s.sim.collision_engine, p.dims, n);
+    res.collision_engine = collision_engine_name(e);
+  }
+
   std::mutex mutex;  // guards the profile merge and the progress callback
   std::atomic<int> next{0};
+  std::atomic<std::int64_t> steps_done{0};
   int done = 0;
+  using Clock = std::chrono::steady_clock;
+  Clock::time_point last_report = Clock::now();
+  auto report = [&](double t, bool force) {  // called with `mutex` held
+    if (!options.progress) return;
+    const Clock::time_point now = Clock::now();
+    if (!force && std::chrono::duration<double>(now - last_report).count() < kProgressInterval)
+      return;
+    last_report = now;
+    SimProgress pr;
+    pr.replications_done = done;
+    pr.replications_total = reps;
+    pr.steps_done = steps_done.load();
+    pr.steps_total = static_cast<std::int64_t>(reps) * nt;
+    pr.num_uavs = n;
+    pr.time = t;
+    pr.horizon = p.steps * p.dt;
+    options.progress(pr);
+  };
   auto worker = [&]() {
     SwarmState st;
     UserLinks users;
     Profile profile;
+    std::unique_ptr<SlabPool> pool;
+    if (per_rep > 1) pool = std::make_unique<SlabPool>(per_rep);
+    Clock::time_point last_check = Clock::now();
     for (int r = next++; r < reps; r = next++) {
       const Rng rng(s.sim.seed, static_cast<std::uint32_t>(r));
       StepScratch sc;  // a fresh collision engine per replication: its tree is built on t_0
+      sc.pool = pool.get();
       sc.allocate(p);
       st.resize(n, p.dims);
       init_swarm(s, rng, st);
       init_users(s, rng, st, users);
       {
         ScopedPhase ph(sc.profile, "channel");
-        channel_phase(p, rng, users, st);
+        channel_phase(p, rng, users, st, sc.pool);
       }
       int k = 0;
       for (; k < nt; ++k) {
@@ -197,6 +232,15 @@ RunResult simulate(const Scenario& s, const PolicyTable* policy, const SimOption
         put(kMeanSpeed, smp.mean_speed);
         put(kMeanX, smp.mean_x);
         put(kVarX, smp.var_x);
+        ++steps_done;
+        if (options.progress) {
+          const Clock::time_point now = Clock::now();
+          if (std::chrono::duration<double>(now - last_check).count() >= kProgressInterval) {
+            last_check = now;
+            std::lock_guard<std::mutex> lock(mutex);
+            report(k * p.dt, false);
+          }
+        }
       }
       res.counters[kOutOfTable].per_replication[r] = st.out_of_table;
       res.counters[kReflections].per_replication[r] = st.reflections;
@@ -210,20 +254,17 @@ RunResult simulate(const Scenario& s, const PolicyTable* policy, const SimOption
       profile.merge(sc.profile);
       std::lock_guard<std::mutex> lock(mutex);
       ++done;
-      if (options.progress) options.progress(done, reps);
+      report(k == nt ? p.steps * p.dt : k * p.dt, true);
     }
     std::lock_guard<std::mutex> lock(mutex);
     res.profile.merge(profile);
   };
 
-  int threads =
-      options.threads > 0 ? options.threads : static_cast<int>(std::thread::hardware_concurrency());
-  threads = std::max(1, std::min(threads, reps));
-  if (threads == 1) {
+  if (workers == 1) {
     worker();
   } else {
     std::vector<std::thread> pool;
-    for (int t = 0; t < threads; ++t) pool.emplace_back(worker);
+    for (int t = 0; t < workers; ++t) pool.emplace_back(worker);
     for (auto& th : pool) th.join();
   }
 

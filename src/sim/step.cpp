@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <array>
+#include <atomic>
 #include <cmath>
 
 #include "mfswarm/core/units.hpp"
@@ -28,15 +29,15 @@ inline int reflect(double& z, double lo, double hi) {
   return 0;
 }
 
+// (k + 1/2) / 2^32: a uniform strictly inside (0, 1).
+inline double unit32(std::uint32_t k) { return (static_cast<double>(k) + 0.5) * 0x1.0p-32; }
+
 inline double d2d_of(const SwarmState& st, const UserLinks& u, int i, bool plane) {
   const double dx = st.x[i] - u.x[i];
   if (!plane) return std::abs(dx);
   const double dy = st.y[i] - u.y[i];
   return std::sqrt(dx * dx + dy * dy);
 }
-
-// (k + 1/2) / 2^32: a uniform strictly inside (0, 1).
-inline double unit32(std::uint32_t k) { return (static_cast<double>(k) + 0.5) * 0x1.0p-32; }
 
 // Linear interpolation of the own-link expected-rate table at d2d [bit/s].
 inline double own_expected(const StepParams& p, double d2d) {
@@ -135,29 +136,27 @@ LinkBudget tabulated_budget(const StepParams& p, double d2d) {
 
 void StepScratch::allocate(const StepParams& p) {
   counter = make_collision_counter(p.scenario->sim.collision_engine, p.domain, p.n);
+  counter->set_pool(pool);
+  sums.assign(static_cast<std::size_t>(slab_count(p.n)), {});
   in_collision.assign(static_cast<std::size_t>(p.n), 0);
   epb.assign(static_cast<std::size_t>(p.n), 0.0);
   order.assign(static_cast<std::size_t>(p.n), 0);
   last_count = {};
 }
 
-void control_phase(const StepParams& p, const UserLinks& users, SwarmState& st) {
-  const int n = st.n;
+namespace {
+
+// Control of the UAVs [i0, i1) (a policy table is present); returns their UAV-steps outside it.
+std::int64_t control_slab(const StepParams& p, const UserLinks& users, SwarmState& st, int i0,
+                          int i1) {
   const bool plane = p.dims == 2;
-  if (!p.policy) {  // `none`: drift with the wind
-    std::fill(st.vx.begin(), st.vx.end(), 0.0);
-    std::fill(st.vy.begin(), st.vy.end(), 0.0);
-    // `table` or `local` without a table: every UAV-step flew without its policy.
-    if (p.scenario->sim.control != ControlMode::none) st.out_of_table += n;
-    return;
-  }
   const PolicyTable& table = *p.policy;
   const PolicySampler sampler(table);
   const double t = st.step * p.dt;
   const bool late = t > p.table_t_end;
   const Sim& sim = p.scenario->sim;
   std::int64_t outside = 0;
-  for (int i = 0; i < n; ++i) {
+  for (int i = i0; i < i1; ++i) {
     const double z[2] = {st.x[i], st.y[i]};
     double v[2] = {0.0, 0.0};
     if (sim.control == ControlMode::table) {
@@ -176,6 +175,22 @@ void control_phase(const StepParams& p, const UserLinks& users, SwarmState& st) 
                     (!plane || (z[1] >= p.table_lo[1] && z[1] <= p.table_hi[1]));
     outside += (!in || late) ? 1 : 0;
   }
+  return outside;
+}
+
+}  // namespace
+
+void control_phase(const StepParams& p, const UserLinks& users, SwarmState& st, SlabPool* pool) {
+  const int n = st.n;
+  if (!p.policy) {  // `none`: drift with the wind
+    std::fill(st.vx.begin(), st.vx.end(), 0.0);
+    std::fill(st.vy.begin(), st.vy.end(), 0.0);
+    // `table` or `local` without a table: every UAV-step flew without its policy.
+    if (p.scenario->sim.control != ControlMode::none) st.out_of_table += n;
+    return;
+  }
+  std::atomic<std::int64_t> outside{0};
+  for_slabs(pool, n, [&](int, int i0, int i1) { outside += control_slab(p, users, st, i0, i1); });
   st.out_of_table += outside;
 }
 
@@ -195,29 +210,42 @@ StepSample stats_phase(const StepParams& p, const SwarmState& st, StepScratch& s
     s.collisions_counted = true;
     s.collision_fraction = 2.0 * static_cast<double>(c.pairs) / (nn * nn);
     s.uavs_in_collision = static_cast<double>(c.uavs_in_collision) / nn;
-    s.min_distance = c.pairs > 0
-                         ? c.min_pair_distance
+    s.min_distance = c.pairs > 0 ? c.min_pair_distance
+                     : !std::isnan(c.min_distance)
+                         ? c.min_distance
                          : closest_pair_distance(p.dims, n, st.x.data(), st.y.data(), sc.order);
   }
-  // Energy e_i = 1/2 a_m |v_i|^2 + P_u + a_e [W]; per bit e_i / R_i [J/bit].
-  double sum_e = 0.0, sum_r = 0.0, sum_epb = 0.0, sum_speed = 0.0, sum_x = 0.0;
-  for (int i = 0; i < n; ++i) {
-    const double v2 = st.vx[i] * st.vx[i] + st.vy[i] * st.vy[i];
-    const double e = 0.5 * p.a_m * v2 + p.power_w;
-    sc.epb[i] = e / st.rate[i];
-    sum_e += e;
-    sum_r += st.rate[i];
-    sum_epb += sc.epb[i];
-    sum_speed += std::sqrt(v2);
-    sum_x += st.x[i];
-  }
-  s.epb_mean = sum_epb / nn;
-  s.epb_swarm = sum_e / sum_r;
-  s.mean_rate = sum_r / nn;
-  s.mean_speed = sum_speed / nn;
-  s.mean_x = sum_x / nn;
+  // Energy e_i = 1/2 a_m |v_i|^2 + P_u + a_e [W]; per bit e_i / R_i [J/bit]. Sums per slab, added
+  // in slab order (the same for any thread count).
+  for_slabs(sc.pool, n, [&](int k, int i0, int i1) {
+    double sum_e = 0.0, sum_r = 0.0, sum_epb = 0.0, sum_speed = 0.0, sum_x = 0.0;
+    for (int i = i0; i < i1; ++i) {
+      const double v2 = st.vx[i] * st.vx[i] + st.vy[i] * st.vy[i];
+      const double e = 0.5 * p.a_m * v2 + p.power_w;
+      sc.epb[i] = e / st.rate[i];
+      sum_e += e;
+      sum_r += st.rate[i];
+      sum_epb += sc.epb[i];
+      sum_speed += std::sqrt(v2);
+      sum_x += st.x[i];
+    }
+    sc.sums[k] = {sum_e, sum_r, sum_epb, sum_speed, sum_x};
+  });
+  std::array<double, 5> sum{};
+  for (const auto& part : sc.sums)
+    for (int j = 0; j < 5; ++j) sum[j] += part[j];
+  s.epb_mean = sum[2] / nn;
+  s.epb_swarm = sum[0] / sum[1];
+  s.mean_rate = sum[1] / nn;
+  s.mean_speed = sum[3] / nn;
+  s.mean_x = sum[4] / nn;
+  for_slabs(sc.pool, n, [&](int k, int i0, int i1) {
+    double sxx = 0.0;
+    for (int i = i0; i < i1; ++i) sxx += (st.x[i] - s.mean_x) * (st.x[i] - s.mean_x);
+    sc.sums[k][0] = sxx;
+  });
   double sxx = 0.0;
-  for (int i = 0; i < n; ++i) sxx += (st.x[i] - s.mean_x) * (st.x[i] - s.mean_x);
+  for (const auto& part : sc.sums) sxx += part[0];
   s.var_x = sxx / nn;
   // Median: the middle order statistic, or the mean of the two middle ones for even N.
   const auto mid = sc.epb.begin() + n / 2;
@@ -226,7 +254,7 @@ StepSample stats_phase(const StepParams& p, const SwarmState& st, StepScratch& s
   return s;
 }
 
-void wind_sde_phase(const StepParams& p, const Rng& rng, SwarmState& st) {
+void wind_sde_phase(const StepParams& p, const Rng& rng, SwarmState& st, SlabPool* pool) {
   const Scenario& s = *p.scenario;
   const Geometry& g = s.geometry;
   const double ax = s.wind.mean_x, ay = s.wind.mean_y;
@@ -236,50 +264,56 @@ void wind_sde_phase(const StepParams& p, const Rng& rng, SwarmState& st) {
   const double cx = p.share_common * c[0], cy = p.share_common * c[1];
   const double dt = p.dt, q = p.noise, own = p.share_own;
   const bool plane = p.dims == 2;
-  std::int64_t refl = 0, bad = 0;
+  std::atomic<std::int64_t> reflected{0}, nonfinite{0};
   // One Box–Muller pair per UAV in the plane (x and y); on the line one pair serves the UAVs
-  // 2m and 2m + 1 (counter m), so no normal is wasted.
-  std::array<double, 2> z{};
-  for (int i = 0; i < st.n; ++i) {
-    if (plane) {
-      z = rng.normal2(static_cast<std::uint32_t>(i), k, Purpose::wind);
-    } else if ((i & 1) == 0) {
-      z = rng.normal2(static_cast<std::uint32_t>(i >> 1), k, Purpose::wind);
-    } else {
-      z[0] = z[1];
-    }
-    const double nx = cx + own * z[0], ny = cy + own * z[1];
-    double x = st.x[i], y = st.y[i];
-    if (p.ou) {  // Euler–Maruyama for z with the current gust, exact OU transition for u
-      x += (st.vx[i] + st.ux[i]) * dt;
-      st.ux[i] = ax + (st.ux[i] - ax) * p.ou_decay + q * nx;
+  // 2m and 2m + 1 (counter m), so no normal is wasted (slabs start at even UAVs).
+  for_slabs(pool, st.n, [&](int, int i0, int i1) {
+    std::int64_t refl = 0, bad = 0;
+    std::array<double, 2> z{};
+    for (int i = i0; i < i1; ++i) {
       if (plane) {
-        y += (st.vy[i] + st.uy[i]) * dt;
-        st.uy[i] = ay + (st.uy[i] - ay) * p.ou_decay + q * ny;
+        z = rng.normal2(static_cast<std::uint32_t>(i), k, Purpose::wind);
+      } else if ((i & 1) == 0) {
+        z = rng.normal2(static_cast<std::uint32_t>(i >> 1), k, Purpose::wind);
+      } else {
+        z[0] = z[1];
       }
-    } else {  // the paper's SDE: dz = (v + A) dt + eta dW
-      x += (st.vx[i] + ax) * dt + q * nx;
-      if (plane) y += (st.vy[i] + ay) * dt + q * ny;
+      const double nx = cx + own * z[0], ny = cy + own * z[1];
+      double x = st.x[i], y = st.y[i];
+      if (p.ou) {  // Euler–Maruyama for z with the current gust, exact OU transition for u
+        x += (st.vx[i] + st.ux[i]) * dt;
+        st.ux[i] = ax + (st.ux[i] - ax) * p.ou_decay + q * nx;
+        if (plane) {
+          y += (st.vy[i] + st.uy[i]) * dt;
+          st.uy[i] = ay + (st.uy[i] - ay) * p.ou_decay + q * ny;
+        }
+      } else {  // the paper's SDE: dz = (v + A) dt + eta dW
+        x += (st.vx[i] + ax) * dt + q * nx;
+        if (plane) y += (st.vy[i] + ay) * dt + q * ny;
+      }
+      bad += std::isfinite(x) && std::isfinite(y) ? 0 : 1;
+      refl += reflect(x, g.x_min, g.x_max);
+      if (plane) refl += reflect(y, g.y_min, g.y_max);
+      st.x[i] = x;
+      st.y[i] = y;
     }
-    bad += std::isfinite(x) && std::isfinite(y) ? 0 : 1;
-    refl += reflect(x, g.x_min, g.x_max);
-    if (plane) refl += reflect(y, g.y_min, g.y_max);
-    st.x[i] = x;
-    st.y[i] = y;
-  }
-  st.reflections += refl;
-  st.nonfinite += bad;
+    reflected += refl;
+    nonfinite += bad;
+  });
+  st.reflections += reflected;
+  st.nonfinite += nonfinite;
   ++st.step;
 }
 
-void channel_phase(const StepParams& p, const Rng& rng, const UserLinks& users, SwarmState& st) {
+void channel_phase(const StepParams& p, const Rng& rng, const UserLinks& users, SwarmState& st,
+                   SlabPool* pool) {
   const auto k = static_cast<std::uint32_t>(st.step);
   const bool plane = p.dims == 2;
   const bool need_ls = p.policy && p.scenario->sim.control == ControlMode::local &&
                        p.scenario->sim.local_rate == LocalRate::large_scale;
-  std::int64_t bad = 0;
+  std::atomic<std::int64_t> nonfinite{0};
   // One link: LOS state, loss PL + S [dB], rate with the fading gain, and the large-scale rate.
-  auto link = [&](int i, double u_los, double u_fade, double zs) {
+  auto link = [&](int i, double u_los, double u_fade, double zs, std::int64_t& bad) {
     const LinkBudget b = tabulated_budget(p, d2d_of(st, users, i, plane));
     st.los[i] = draw_los(b, u_los) ? 1 : 0;
     const double loss = draw_loss_db(b, u_los, zs);
@@ -291,21 +325,25 @@ void channel_phase(const StepParams& p, const Rng& rng, const UserLinks& users, 
   // uniforms (w0, w1) and fading uniforms (w2, w3), and one Box–Muller pair their shadowing
   // normals. A 32-bit uniform (j + 1/2) / 2^32 resolves P_LOS to 2e-10 and keeps g = -ln u > 0.
   const int n = st.n;
-  for (int m = 0; 2 * m < n; ++m) {
-    const auto a = static_cast<std::uint32_t>(m);
-    const auto w = rng.bits(a, k, Purpose::los);
-    const auto z = rng.normal2(a, k, Purpose::shadowing);
-    link(2 * m, unit32(w[0]), unit32(w[2]), z[0]);
-    if (2 * m + 1 < n) link(2 * m + 1, unit32(w[1]), unit32(w[3]), z[1]);
-  }
-  st.nonfinite += bad;
+  for_slabs(pool, n, [&](int, int i0, int i1) {
+    std::int64_t bad = 0;
+    for (int m = i0 / 2; 2 * m < i1; ++m) {
+      const auto a = static_cast<std::uint32_t>(m);
+      const auto w = rng.bits(a, k, Purpose::los);
+      const auto z = rng.normal2(a, k, Purpose::shadowing);
+      link(2 * m, unit32(w[0]), unit32(w[2]), z[0], bad);
+      if (2 * m + 1 < n) link(2 * m + 1, unit32(w[1]), unit32(w[3]), z[1], bad);
+    }
+    nonfinite += bad;
+  });
+  st.nonfinite += nonfinite;
 }
 
 StepSample step(const StepParams& p, const Rng& rng, const UserLinks& users, SwarmState& st,
                 StepScratch& sc) {
   {
     ScopedPhase ph(sc.profile, "control");
-    control_phase(p, users, st);
+    control_phase(p, users, st, sc.pool);
   }
   const int every = std::max(1, p.scenario->sim.collision_every);
   const bool due = st.step % every == 0;
@@ -321,10 +359,10 @@ StepSample step(const StepParams& p, const Rng& rng, const UserLinks& users, Swa
   if (st.step < p.steps) {
     {
       ScopedPhase ph(sc.profile, "wind_sde");
-      wind_sde_phase(p, rng, st);
+      wind_sde_phase(p, rng, st, sc.pool);
     }
     ScopedPhase ph(sc.profile, "channel");
-    channel_phase(p, rng, users, st);
+    channel_phase(p, rng, users, st, sc.pool);
   }
   return s;
 }

@@ -112,7 +112,8 @@ struct Mfg {
 
 enum class ControlMode { table, local, none };
 enum class LocalRate { expected, large_scale, instantaneous };
-enum class CollisionEngine { fcl, sort, brute, grid };  // grid: exact uniform cell list
+// grid: exact uniform cell list; automatic ("auto"): fcl for small swarms, else sort or grid.
+enum class CollisionEngine { fcl, sort, brute, grid, automatic };
 
 struct Sim {
   double dt{};           // Euler–Maruyama step [s]

@@ -3,20 +3,28 @@
 // |z_i - z_j| < d_s (strict: a pair exactly at d_s does not collide). Spheres of radius d_s / 2
 // overlap exactly when their centres are closer than d_s (MODEL.md section 6).
 //
-// Engines (CollisionEngine in scenario.hpp):
+// Engines (CollisionEngine in scenario.hpp). None lists the colliding pairs except FCL and brute:
 //   fcl   — FCL's DynamicAABBTree broadphase, kept across steps (move, computeAABB, update); the
-//           design card's engine and the default.
-//   sort  — sort-and-sweep on x (insertion sort of the previous order: positions barely move
-//           between steps, so the sort is nearly linear); exact on the line and in the plane.
-//   grid  — uniform cell list with cells of side >= d_s and a half 3 x 3 stencil; exact.
+//           design card's engine and the reference. It visits every colliding pair, so its cost
+//           grows like N^2 in a dense flock.
+//   sort  — the line only: a bucket sort of x, then two pointers: the number of pairs, each UAV's
+//           flag (its nearest neighbour in x is closer than d_s) and the minimum distance in
+//           O(N) after the sort, whatever the density.
+//   grid  — a uniform cell list (cells of side >= d_s, structure of arrays in cell order): each UAV
+//           counts its neighbours in the 3 x 3 cells around it with a vectorised loop; pairs are
+//           never listed. The cost grows with the number of UAVs within about d_s of each other.
 //   brute — the O(N^2) twin of all of them.
-// No engine allocates after construction; none is thread-safe (one per worker).
+//   auto  — resolve_collision_engine(): FCL up to kAutoFclMaxUavs UAVs, sort (line) or grid
+//           (plane) above.
+// No engine allocates after construction; none is thread-safe (one per replication), but an
+// engine may split its own work over a SlabPool (set_pool) with results independent of it.
 #include <cstdint>
 #include <limits>
 #include <memory>
 #include <vector>
 
 #include "mfswarm/config/scenario.hpp"
+#include "mfswarm/sim/slab_pool.hpp"
 
 namespace mfswarm {
 
@@ -26,6 +34,10 @@ struct CollisionCount {
   // Smallest centre distance among the counted pairs [m]; +inf when there is none. When pairs > 0
   // it is the swarm's minimum inter-UAV distance (the closest pair is a colliding one).
   double min_pair_distance = std::numeric_limits<double>::infinity();
+  // The smallest centre distance over all pairs [m] when the engine knows it without extra work
+  // (sort: +inf for fewer than 2 UAVs); NaN when it does not (then use closest_pair_distance).
+  double min_distance = std::numeric_limits<double>::quiet_NaN();
+  std::int64_t checks = 0;  // distance tests made (grid: the candidates in the 3 x 3 cells) [-]
 };
 
 // The region the engines may assume positions lie in (the reflecting domain) [m].
@@ -45,9 +57,26 @@ class CollisionCounter {
   // to 1 for a UAV in some pair and 0 otherwise (n entries). n must equal the constructed size.
   virtual CollisionCount count(const double* x, const double* y, std::uint8_t* in_collision) = 0;
   virtual const char* name() const = 0;
+  // Slabs of the count may run on `pool` (null: the caller's thread only); the count is the same.
+  void set_pool(SlabPool* pool) { pool_ = pool; }
+
+ protected:
+  SlabPool* pool_ = nullptr;
 };
 
-// Builds the engine for n UAVs in `domain`; everything is allocated here.
+// Swarms up to this size keep FCL under `auto` (the paper's N = 100 among them); above it the
+// exact engines that do not list pairs run. Measured on the paper's flock (README, Performance):
+// FCL's whole step costs as much as sort's at N ~ 40 and 10x more at N = 1000, so FCL is kept
+// only where its cost is still small in absolute terms (< 0.1 ms a step) [-].
+inline constexpr int kAutoFclMaxUavs = 200;
+
+// The engine that runs for `engine` with n UAVs in `dims` dimensions (auto resolved; others kept).
+CollisionEngine resolve_collision_engine(CollisionEngine engine, int dims, int n);
+// "fcl", "sort", "grid", "brute" or "auto" (as in the config).
+const char* collision_engine_name(CollisionEngine engine);
+
+// Builds the engine for n UAVs in `domain` (auto resolved); everything is allocated here. Throws
+// std::invalid_argument for sort in the plane (validation refuses it before).
 std::unique_ptr<CollisionCounter> make_collision_counter(CollisionEngine engine,
                                                          const CollisionDomain& domain, int n);
 

@@ -45,6 +45,7 @@ struct RunResult {
   int num_uavs = 0;      // N
   int dims = 1;          // 1 or 2
   std::uint32_t seed = 0;
+  std::string collision_engine;  // the engine that ran (sim.collision_engine: auto resolved)
 
   std::vector<Series> series;
   std::vector<Summary> summaries;

@@ -3,6 +3,7 @@
 // model, control from the policy table (or none), channel draws, exact collision counts,
 // statistics. MODEL.md sections 2, 3 and 6.
 #include <atomic>
+#include <cstdint>
 #include <functional>
 
 #include "mfswarm/config/scenario.hpp"
@@ -11,11 +12,22 @@
 
 namespace mfswarm {
 
+// Where a run stands, for a progress display.
+struct SimProgress {
+  int replications_done = 0, replications_total = 0;
+  std::int64_t steps_done = 0, steps_total = 0;  // time steps summed over replications [-]
+  int num_uavs = 0;                              // N [-]
+  double time = 0.0;     // simulated time reached by the replication that reports [s]
+  double horizon = 0.0;  // T [s]
+};
+
 struct SimOptions {
-  int threads = 1;  // replications run in parallel over this many threads; <= 0: all cores
-  // Called now and then (from any worker thread, serialised) with finished replications and the
-  // total; the CLI draws a progress bar.
-  std::function<void(int replications_done, int replications_total)> progress;
+  // Threads: replications run in parallel; when there are fewer replications than threads, each
+  // replication splits its phases over slabs of UAVs on the spare ones. <= 0: all cores.
+  int threads = 1;
+  // Called (from any worker thread, serialised) at least every kProgressInterval of wall time
+  // while steps finish, and after every replication; the CLI draws a progress bar.
+  std::function<void(const SimProgress&)> progress;
   const std::atomic<bool>* stop = nullptr;  // when set to true, the run stops early (interrupted)
 };
 
@@ -23,6 +35,8 @@ struct SimOptions {
 // null only when s.sim.control == ControlMode::none (otherwise the UAVs fly with v = 0 and every
 // UAV-step is counted in the `out_of_table` counter). Results are bit-identical for any `threads`.
 // Throws InputError only from ChannelParams::from (the channel's validity range).
+inline constexpr double kProgressInterval = 0.25;  // [s]
+
 RunResult simulate(const Scenario& s, const PolicyTable* policy, const SimOptions& options = {});
 
 }  // namespace mfswarm

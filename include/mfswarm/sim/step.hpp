@@ -6,7 +6,9 @@
 //   wind_sde   Euler–Maruyama from t_k to t_{k+1} under the wind model, reflecting edges
 //   channel    LOS state, shadowing and fading of every link at t_{k+1}; rate and large-scale rate
 // Everything is allocated before the loop: StepParams is read-only and shared by all threads,
-// SwarmState and StepScratch belong to one replication (one worker).
+// SwarmState and StepScratch belong to one replication (one worker). A phase may split its UAVs
+// into slabs (slab_pool.hpp) over a SlabPool; its results do not depend on the pool.
+#include <array>
 #include <cstdint>
 #include <memory>
 #include <vector>
@@ -17,6 +19,7 @@
 #include "mfswarm/core/rng.hpp"
 #include "mfswarm/policy/policy_table.hpp"
 #include "mfswarm/sim/collisions.hpp"
+#include "mfswarm/sim/slab_pool.hpp"
 #include "mfswarm/sim/swarm_state.hpp"
 
 namespace mfswarm {
@@ -84,22 +87,28 @@ struct StepSample {
 // Per-replication scratch, allocated once.
 struct StepScratch {
   std::unique_ptr<CollisionCounter> counter;
-  std::vector<std::uint8_t> in_collision;  // (N)
-  std::vector<double> epb;                 // e_i / R_i [J/bit] (N)
-  std::vector<int> order;                  // closest-pair sweep (N)
+  std::vector<std::uint8_t> in_collision;   // (N)
+  std::vector<double> epb;                  // e_i / R_i [J/bit] (N)
+  std::vector<int> order;                   // closest-pair sweep (N)
+  std::vector<std::array<double, 5>> sums;  // per-slab partial sums of the stats phase
   CollisionCount last_count;
   Profile profile;
+  SlabPool* pool =
+      nullptr;  // slabs of every phase run here (null: one thread); set before allocate
 
   void allocate(const StepParams& p);
 };
 
 // The phases (also used one by one by the benchmarks and tests).
-void control_phase(const StepParams& p, const UserLinks& users, SwarmState& st);
+void control_phase(const StepParams& p, const UserLinks& users, SwarmState& st,
+                   SlabPool* pool = nullptr);
 CollisionCount collision_phase(const StepParams& p, SwarmState& st, StepScratch& scratch);
 StepSample stats_phase(const StepParams& p, const SwarmState& st, StepScratch& scratch,
                        bool counted);
-void wind_sde_phase(const StepParams& p, const Rng& rng, SwarmState& st);  // t_k -> t_{k+1}
-void channel_phase(const StepParams& p, const Rng& rng, const UserLinks& users, SwarmState& st);
+void wind_sde_phase(const StepParams& p, const Rng& rng, SwarmState& st,
+                    SlabPool* pool = nullptr);  // t_k -> t_{k+1}
+void channel_phase(const StepParams& p, const Rng& rng, const UserLinks& users, SwarmState& st,
+                   SlabPool* pool = nullptr);
 
 // control, collisions (when due), stats at t_k; then, unless k is the last sample, wind_sde and
 // channel to t_{k+1}. Each phase is timed into scratch.profile.

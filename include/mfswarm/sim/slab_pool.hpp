@@ -1,0 +1,67 @@
+#pragma once
+// Both cores for one replication: a small pool of threads that runs the tasks of one phase (slabs
+// of UAVs) and returns when all are done. The slabs are fixed by the swarm's size, never by the
+// thread count, and every reduction over slabs is combined in slab order, so a replication's data
+// is bit-identical for any number of threads.
+#include <algorithm>
+#include <condition_variable>
+#include <cstdint>
+#include <functional>
+#include <mutex>
+#include <thread>
+#include <vector>
+
+namespace mfswarm {
+
+// UAVs per slab: large enough that waking a thread pays off (a slab's phase work is ~50-500 us),
+// even so that the Box–Muller pairs of UAVs (2m, 2m + 1) never straddle two slabs [-].
+inline constexpr int kSlabUavs = 8192;
+static_assert(kSlabUavs % 2 == 0);
+
+inline int slab_count(int n) { return n <= 0 ? 0 : (n + kSlabUavs - 1) / kSlabUavs; }
+
+class SlabPool {
+ public:
+  // `threads` counts the caller: SlabPool(2) starts one helper thread; SlabPool(1) starts none.
+  explicit SlabPool(int threads);
+  ~SlabPool();
+  SlabPool(const SlabPool&) = delete;
+  SlabPool& operator=(const SlabPool&) = delete;
+
+  int threads() const { return static_cast<int>(helpers_.size()) + 1; }
+
+  // Calls task(k) for k in [0, tasks), spread over the pool; the caller works too. Not reentrant.
+  void run(int tasks, const std::function<void(int)>& task);
+
+ private:
+  void help();
+  void work(std::unique_lock<std::mutex>& lock);  // takes tasks until none is left (lock held)
+
+  std::vector<std::thread> helpers_;
+  std::mutex mutex_;
+  std::condition_variable wake_, done_;
+  const std::function<void(int)>* task_ = nullptr;
+  int tasks_ = 0, next_ = 0, busy_ = 0;
+  std::uint64_t generation_ = 0;
+  bool quit_ = false;
+};
+
+// task(k) for every k < tasks: on `pool` when there is one and more than one task, else inline.
+inline void run_slabs(SlabPool* pool, int tasks, const std::function<void(int)>& task) {
+  if (pool && pool->threads() > 1 && tasks > 1) {
+    pool->run(tasks, task);
+  } else {
+    for (int k = 0; k < tasks; ++k) task(k);
+  }
+}
+
+// f(slab, i0, i1) for the slabs [i0, i1) of n UAVs, on `pool` (may be null).
+template <class F>
+void for_slabs(SlabPool* pool, int n, F&& f) {
+  run_slabs(pool, slab_count(n), [&](int k) {
+    const int i0 = k * kSlabUavs;
+    f(k, i0, std::min(n, i0 + kSlabUavs));
+  });
+}
+
+}  // namespace mfswarm
