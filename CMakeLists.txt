@@ -36,6 +36,8 @@ find_package(yaml-cpp QUIET)
 mfswarm_require(yaml-cpp_FOUND "yaml-cpp" libyaml-cpp-dev)
 pkg_check_modules(FFTW3 QUIET IMPORTED_TARGET fftw3)
 mfswarm_require(FFTW3_FOUND "FFTW3" libfftw3-dev)
+pkg_check_modules(SLEEF QUIET IMPORTED_TARGET sleef)
+mfswarm_require(SLEEF_FOUND "SLEEF (vectorised libm)" libsleef-dev)
 find_path(RANDOM123_INCLUDE_DIR Random123/philox.h)
 if(RANDOM123_INCLUDE_DIR)
   set(RANDOM123_FOUND TRUE)
@@ -86,7 +88,8 @@ mfswarm_layer(config DEPS mfswarm_core yaml-cpp)
 mfswarm_layer(channel DEPS mfswarm_core mfswarm_config)
 mfswarm_layer(policy DEPS mfswarm_core)
 mfswarm_layer(mfg DEPS mfswarm_core mfswarm_config mfswarm_channel mfswarm_policy PkgConfig::FFTW3)
-mfswarm_layer(sim DEPS mfswarm_core mfswarm_config mfswarm_channel mfswarm_policy fcl PkgConfig::CCD)
+mfswarm_layer(sim DEPS mfswarm_core mfswarm_config mfswarm_channel mfswarm_policy fcl PkgConfig::CCD
+              PkgConfig::SLEEF)
 # Exact pair predicates must round as brute force does (no FMA contraction); `omp simd` marks the
 # collision kernels' reductions for the vectoriser (no OpenMP runtime).
 target_compile_options(mfswarm_sim PRIVATE -ffp-contract=off -fopenmp-simd)

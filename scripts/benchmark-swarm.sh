@@ -68,3 +68,19 @@ build/release/bench_sim_step --benchmark_filter='Flock|SparsePlaneStepGrid' \
   --benchmark_repetitions=3 --benchmark_report_aggregates_only=true \
   --benchmark_out="$out/bench_sim_step_swarm.json" --benchmark_out_format=json |
   grep -E "median|^-|Benchmark"
+
+echo "== N = 1e5 on the paper line: time-averaged collision fraction against the MF prediction"
+n=100000
+$bin solve --config configs/paper.yaml --set geometry.num_uavs=$n -o "$tmp/p.h5" -q
+$bin simulate --config configs/paper.yaml --set geometry.num_uavs=$n --set sim.replications=4 \
+  --policy "$tmp/p.h5" -o "$tmp/r.h5" -q
+python3 - "$tmp/r.h5" <<'PY' | tee -a "$out/swarm.txt"
+import sys, h5py, numpy as np
+with h5py.File(sys.argv[1]) as f:
+    s = f["summaries/time_avg_collision_fraction"]
+    mf = float(np.mean(f["collision_fraction_mf"][()]))
+    m, ci = s.attrs["mean"], s.attrs["ci95"]
+    print(f"N=1e5, 4 replications, engine {f.attrs.get('collision_engine', '?')}: simulated "
+          f"{m:.5f} +- {ci:.5f} (95% CI), MF prediction {mf:.5f}, difference {m - mf:+.5f}: "
+          + ("within the CI" if abs(m - mf) <= ci else "OUTSIDE the CI"))
+PY

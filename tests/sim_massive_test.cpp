@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdlib>
 #include <vector>
 
 #include "mfswarm/sim/simulate.hpp"
@@ -55,8 +56,11 @@ TEST(SimMassiveSlow, PaperFlockEqualsBruteForceOnSampledSteps) {
   // threads against brute force every 10 steps; at t = 0 the collision fraction is near its
   // mean-field value (N - 1)/N erf(d_s / (2 s)) on the line and 1 - exp(-d_s^2 / (4 s^2)) in the
   // plane (tolerance 0.01: its standard deviation is ~0.003 at this N).
+  // MFSWARM_MASSIVE_N=100000 runs it at the paper's flock of 1e5 (the line only: ~1 min).
+  const char* env = std::getenv("MFSWARM_MASSIVE_N");
+  const int n = env ? std::atoi(env) : 20000;
   for (int dims : {1, 2}) {
-    const int n = 20000;
+    if (env && dims == 2) continue;
     const Scenario s = flock(n, 1.0, dims);
     const StepParams p = StepParams::make(s, nullptr, ChannelParams::from(s));
     SlabPool pool(2);

@@ -7,6 +7,7 @@
 
 #include "mfswarm/core/units.hpp"
 #include "mfswarm/policy/sampler.hpp"
+#include "sim_internal.hpp"
 
 namespace mfswarm {
 namespace {
@@ -28,9 +29,6 @@ inline int reflect(double& z, double lo, double hi) {
   }
   return 0;
 }
-
-// (k + 1/2) / 2^32: a uniform strictly inside (0, 1).
-inline double unit32(std::uint32_t k) { return (static_cast<double>(k) + 0.5) * 0x1.0p-32; }
 
 inline double d2d_of(const SwarmState& st, const UserLinks& u, int i, bool plane) {
   const double dx = st.x[i] - u.x[i];
@@ -307,34 +305,9 @@ void wind_sde_phase(const StepParams& p, const Rng& rng, SwarmState& st, SlabPoo
 
 void channel_phase(const StepParams& p, const Rng& rng, const UserLinks& users, SwarmState& st,
                    SlabPool* pool) {
-  const auto k = static_cast<std::uint32_t>(st.step);
-  const bool plane = p.dims == 2;
-  const bool need_ls = p.policy && p.scenario->sim.control == ControlMode::local &&
-                       p.scenario->sim.local_rate == LocalRate::large_scale;
   std::atomic<std::int64_t> nonfinite{0};
-  // One link: LOS state, loss PL + S [dB], rate with the fading gain, and the large-scale rate.
-  auto link = [&](int i, double u_los, double u_fade, double zs, std::int64_t& bad) {
-    const LinkBudget b = tabulated_budget(p, d2d_of(st, users, i, plane));
-    st.los[i] = draw_los(b, u_los) ? 1 : 0;
-    const double loss = draw_loss_db(b, u_los, zs);
-    st.rate[i] = link_rate(p.channel, loss, fading_gain(p.channel, u_fade));
-    if (need_ls) st.rate_ls[i] = link_rate(p.channel, loss, 1.0);
-    bad += std::isfinite(st.rate[i]) && st.rate[i] > 0.0 ? 0 : 1;
-  };
-  // UAVs 2m and 2m + 1 share two Philox draws (counter m): four 32-bit words give their LOS
-  // uniforms (w0, w1) and fading uniforms (w2, w3), and one Box–Muller pair their shadowing
-  // normals. A 32-bit uniform (j + 1/2) / 2^32 resolves P_LOS to 2e-10 and keeps g = -ln u > 0.
-  const int n = st.n;
-  for_slabs(pool, n, [&](int, int i0, int i1) {
-    std::int64_t bad = 0;
-    for (int m = i0 / 2; 2 * m < i1; ++m) {
-      const auto a = static_cast<std::uint32_t>(m);
-      const auto w = rng.bits(a, k, Purpose::los);
-      const auto z = rng.normal2(a, k, Purpose::shadowing);
-      link(2 * m, unit32(w[0]), unit32(w[2]), z[0], bad);
-      if (2 * m + 1 < n) link(2 * m + 1, unit32(w[1]), unit32(w[3]), z[1], bad);
-    }
-    nonfinite += bad;
+  for_slabs(pool, st.n, [&](int, int i0, int i1) {
+    nonfinite += detail::draw_channel(p, rng, users, st, i0, i1);
   });
   st.nonfinite += nonfinite;
 }
