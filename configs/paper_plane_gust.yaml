@@ -1,0 +1,13 @@
+# configs/paper_gust.yaml's `gust` coupling in the plane: the flocking cost on the actual (gusty)
+# velocities, E|u_i - u_j|^2 = sigma_u^2 / theta per axis. Keys not given keep configs/paper.yaml's
+# value (the plane's domain, users and initial density are there; see configs/paper_plane.yaml).
+geometry:
+  dims: 2
+mfg:
+  dx: 2.0
+wind:
+  model: ou           # "we assume the wind dynamics follows an Ornstein-Uhlenbeck process"
+  theta: 10.0         # [1/s] as configs/paper_gust.yaml
+  sigma_u: 1.0        # [m/s^1.5] sigma_u / theta = eta_A = 0.1
+costs:
+  congestion: gust
