@@ -8,8 +8,10 @@
 #include <chrono>
 #include <filesystem>
 #include <thread>
+#include <tuple>
 
 #include "cli/progress.hpp"
+#include "io_fixtures.hpp"
 #include "mfswarm/io/policy_file.hpp"
 #include "mfswarm/io/run_file.hpp"
 #include "support/test_support.hpp"
@@ -93,6 +95,27 @@ TEST(IntegrationSimulate, PolicyOfAnotherScenarioIsRefusedNamingTheKeys) {
   EXPECT_TRUE(contains(r.err, "wind.eta")) << r.err;
   EXPECT_TRUE(contains(r.err, "0.25")) << r.err;
   EXPECT_FALSE(fs::exists(out));
+}
+
+TEST(CliSimulate, LinePolicyForThePlaneAndTheReverseAreRefusedNamingTheKey) {
+  test::TempDir dir;
+  const std::string line = (dir / "line.h5").string(), plane = (dir / "plane.h5").string();
+  io::save_policy_file(line, test::make_policy(1), {});
+  io::save_policy_file(plane, test::make_policy(2), {});
+  const std::string out = (dir / "run.h5").string();
+  // A plane policy for the line (configs/quick.yaml), then a line policy for the plane.
+  for (const auto& [policy, dims, want] :
+       {std::tuple{plane, "geometry.dims=1", "is a table for the plane (dims: 2)"},
+        std::tuple{line, "geometry.dims=2", "is a table for the line (dims: 1)"}}) {
+    const test::CommandResult r = test::run_mfswarm(
+        {"simulate", "--config", quick(), "--set", dims, "--policy", policy, "-o", out});
+    EXPECT_EQ(r.exit_code, 2) << r.err;
+    EXPECT_TRUE(contains(r.err, "geometry.dims")) << r.err;
+    EXPECT_TRUE(contains(r.err, want)) << r.err;
+    EXPECT_TRUE(contains(r.err, policy)) << r.err;
+    EXPECT_FALSE(fs::exists(out));
+  }
+  EXPECT_EQ(std::distance(fs::directory_iterator(dir.path()), fs::directory_iterator()), 2);
 }
 
 // Ctrl-C during a long run: the run stops, exit code 130, and no file (or temporary) is left.

@@ -10,6 +10,7 @@
 #include "mfswarm/core/error.hpp"
 #include "mfswarm/io/policy_file.hpp"
 #include "mfswarm/io/run_file.hpp"
+#include "mfswarm/policy/storage.hpp"
 #include "support/test_support.hpp"
 
 namespace mfswarm {
@@ -93,13 +94,81 @@ TEST_F(PolicyFile, LineTableRoundTripsExactly) {
 TEST_F(PolicyFile, PlaneTableRoundTripsExactlyWithCompression) {
   const PolicyTable t = test::make_policy(2, 4, 6, 5);
   const std::string path = (dir_ / "p2.h5").string();
-  io::save_policy_file(path, t, {}, 6);
+  io::save_policy_file(path, t, {}, 6, PolicyStorage{false, 1});  // double, every level
   expect_policy_eq(t, io::load_policy_file(path));
   const h5::File f = h5::File::open_read(path);
   EXPECT_EQ(f.open_dataset("velocity").shape(), (std::vector<hsize_t>{4, 6, 5, 2}));
   EXPECT_EQ(f.open_dataset("density").shape(), (std::vector<hsize_t>{4, 6, 5}));
   EXPECT_EQ(f.open_dataset("expected_rate").shape(), (std::vector<hsize_t>{6, 5}));
   EXPECT_EQ(f.open_dataset("density").get_string("units"), "1/m^2");
+}
+
+TEST_F(PolicyFile, PlaneTableIsStoredInSinglePrecisionAndReadsBackAsStored) {
+  // The default storage of a (small) plane table: float32, every level. What the file gives back
+  // equals as_stored() to the bit, and differs from the doubles by float rounding only.
+  const PolicyTable t = test::make_policy(2, 9, 6, 5);
+  const PolicyStorage st = storage_for(t);
+  EXPECT_TRUE(st.single_precision);
+  EXPECT_EQ(st.time_stride, 1);
+  const std::string path = (dir_ / "p2.h5").string();
+  io::save_policy_file(path, t, {}, 4);
+  const PolicyTable back = io::load_policy_file(path);
+  expect_policy_eq(as_stored(t, st), back);
+  double worst = 0.0;
+  for (std::size_t i = 0; i < t.velocity.size(); ++i)
+    worst = std::max(worst, std::abs(back.velocity[i] - t.velocity[i]) / std::abs(t.velocity[i]));
+  EXPECT_GT(worst, 0.0);
+  EXPECT_LE(worst, 0x1.0p-24);                     // round to nearest float: half an ulp
+  EXPECT_EQ(back.expected_rate, t.expected_rate);  // small fields stay double
+  const h5::File f = h5::File::open_read(path);
+  for (const char* name : {"velocity", "grad_psi", "flock_q", "flock_s", "density", "value"}) {
+    h5::Id type(H5Dget_type(f.open_dataset(name).id()), H5Tclose);
+    EXPECT_EQ(H5Tget_size(type.get()), 4u) << name;
+  }
+  // The line stays exact: double, every level.
+  EXPECT_FALSE(storage_for(test::make_policy(1)).single_precision);
+}
+
+TEST_F(PolicyFile, TimeSubsampledTableKeepsEveryKthLevel) {
+  const PolicyTable t = test::make_policy(2, 9, 6, 5);
+  const std::string path = (dir_ / "p2.h5").string();
+  io::save_policy_file(path, t, {}, 0, PolicyStorage{true, 4});
+  const PolicyTable back = io::load_policy_file(path);
+  EXPECT_EQ(back.time.size, 3);
+  EXPECT_EQ(back.time.step, 4 * t.time.step);
+  EXPECT_EQ(back.time.back(), t.time.back());
+  expect_policy_eq(as_stored(t, PolicyStorage{true, 4}), back);
+  // Level 2 of the file is level 8 of the table.
+  const std::size_t level = static_cast<std::size_t>(t.cells()) * 2;
+  EXPECT_EQ(back.velocity[2 * level + 3],
+            static_cast<double>(static_cast<float>(t.velocity[8 * level + 3])));
+  const h5::File f = h5::File::open_read(path);
+  EXPECT_EQ(f.get_int("time_stride"), 4);
+  EXPECT_EQ(f.get_double("solver_time_step"), t.time.step);
+  // A stride that does not divide the 8 steps is refused before anything is written.
+  EXPECT_THROW(io::save_policy_file((dir_ / "bad.h5").string(), t, {}, 0, PolicyStorage{true, 3}),
+               h5::WriteError);
+  EXPECT_FALSE(std::filesystem::exists(dir_ / "bad.h5"));
+}
+
+TEST(PolicyStorageRule, PaperPlaneFitsTheBudgetWithTheFinestStride) {
+  // The paper plane: 300 m x 300 m, T = 40 s at dt = 0.05 s (801 levels). Axes suffice for the
+  // size rule. dx = 2 m: every 4th level (0.2 s); dx = 1 m: every 16th (0.8 s); both within
+  // 190 MB of fields, and the next finer divisor of 800 would not fit.
+  for (auto [dx, stride] : {std::pair{2.0, 4}, std::pair{1.0, 16}}) {
+    PolicyTable t;
+    t.dims = 2;
+    t.time = UniformAxis::nodes(0.0, 40.0, 801);
+    const int n = static_cast<int>(300 / dx);
+    t.space = {UniformAxis::cells(0, 300, n), UniformAxis::cells(0, 300, n)};
+    const PolicyStorage s = storage_for(t);
+    EXPECT_TRUE(s.single_precision);
+    EXPECT_EQ(s.time_stride, stride) << dx;
+    EXPECT_LE(stored_field_bytes(t, s), kPolicyFieldBudget);
+    int finer = stride - 1;
+    while (800 % finer != 0) --finer;
+    EXPECT_GT(stored_field_bytes(t, {true, finer}), kPolicyFieldBudget) << dx;
+  }
 }
 
 TEST_F(PolicyFile, EveryDatasetHasUnits) {

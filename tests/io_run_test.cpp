@@ -82,6 +82,8 @@ TEST(RunFile, RoundTripsEveryField) {
   EXPECT_EQ(f.get_string("kind"), "run");
   EXPECT_EQ(f.get_string("config"), "sim:\n  seed: 1\n");
   EXPECT_EQ(f.get_int("seed"), 4000000000);
+  // The MF prediction carries the factor that turns it into E[(1/N^2) sum_i sum_{j != i}].
+  EXPECT_EQ(f.open_dataset("collision_fraction_mf").get_double("finite_n_factor"), 0.75);  // N = 4
 }
 
 TEST(RunFile, PlaneRunWithoutPerReplicationSeriesAndWithCompression) {

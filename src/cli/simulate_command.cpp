@@ -23,6 +23,8 @@ struct SimulateOptions {
 // Refuses a policy solved for another scenario, naming every differing key with both values.
 void check_policy_fits(const PolicyTable& policy, const Scenario& s, const SimulateOptions& o) {
   const SourceLocation policy_file{o.policy, 0, 0};
+  io::check_policy_dims(policy.dims, s.geometry.dims, o.policy,
+                        o.common.config.empty() ? "defaults and --set" : o.common.config);
   if (policy.config_yaml.empty())
     throw InputError("--policy",
                      "'" + o.policy +

@@ -1,9 +1,12 @@
 // Writer and reader of the policy layout (policy_file.hpp).
 #include "mfswarm/io/policy_file.hpp"
 
+#include <algorithm>
+
 #include "mfswarm/core/error.hpp"
 #include "mfswarm/io/atomic.hpp"
 #include "mfswarm/io/layout.hpp"
+#include "mfswarm/policy/storage.hpp"
 
 namespace mfswarm::io {
 namespace {
@@ -30,9 +33,32 @@ SolveStatus parse_status(const h5::Group& g, const std::string& text) {
                    SourceLocation{g.file(), 0, 0});
 }
 
+// The levels 0, k, 2k, ... of a per-level field (`level` values each), converted to T.
+template <class T>
+std::vector<T> every_kth_level(const std::vector<double>& v, int k, std::size_t level,
+                               std::size_t kept_levels) {
+  std::vector<T> out(kept_levels * level);
+  for (std::size_t j = 0; j < kept_levels; ++j) {
+    const double* src = v.data() + j * static_cast<std::size_t>(k) * level;
+    std::transform(src, src + level, out.begin() + static_cast<std::ptrdiff_t>(j * level),
+                   [](double x) { return static_cast<T>(x); });
+  }
+  return out;
+}
+
 }  // namespace
 
 void write_policy(const h5::Group& g, const PolicyTable& t, int compression) {
+  write_policy(g, t, compression, storage_for(t));
+}
+
+void write_policy(const h5::Group& g, const PolicyTable& t, int compression,
+                  const PolicyStorage& storage) {
+  const int stride = std::max(1, storage.time_stride);
+  if ((t.time.size - 1) % stride != 0)
+    g.fail("time_stride " + std::to_string(stride) + " does not divide the " +
+           std::to_string(t.time.size - 1) + " time steps of the table");
+  const UniformAxis kept{t.time.origin, t.time.step * stride, (t.time.size - 1) / stride + 1};
   const std::string density_units = t.dims == 2 ? "1/m^2" : "1/m";
   g.set_int("dims", t.dims);
   g.set_string("status", to_string(t.report.status));
@@ -41,42 +67,69 @@ void write_policy(const h5::Group& g, const PolicyTable& t, int compression) {
   g.set_double("a_m", t.a_m);
   g.set_double("w_e", t.w_e);
   g.set_double("rate_unit", t.rate_unit);
+  g.set_int("time_stride", stride);
+  g.set_double("solver_time_step", t.time.step);
   g.set_string("description",
                "mean-field policy table; Proposition 1 with a UAV's own rate R [bit/s]: "
                "v = (flock_q - grad_psi) / (a_m * w_e * rate_unit / R + flock_s); "
-               "a_m [kg], w_e [-], rate_unit [bit/s]");
+               "a_m [kg], w_e [-], rate_unit [bit/s]; the fields are stored on every "
+               "time_stride-th level of the solver's time step solver_time_step [s] and are "
+               "interpolated linearly in time between them");
 
-  const h5::Dataset time = write_axis(g, "time", t.time, "s", "time levels of the table");
+  const h5::Dataset time = write_axis(g, "time", kept, "s", "time levels of the table");
   std::vector<h5::Dataset> space_scales;
   space_scales.push_back(write_axis(g, "x", t.space[0], "m", "cell centres along x"));
   if (t.dims == 2)
     space_scales.push_back(write_axis(g, "y", t.space[1], "m", "cell centres along y"));
-  const Shapes sh = shapes_of(t.dims, t.time, t.space[0], t.space[1]);
+  const Shapes sh = shapes_of(t.dims, kept, t.space[0], t.space[1]);
   const char* comp = t.dims == 2 ? "; last dimension: components (x, y)" : "";
 
-  // A field over (t, space...) gets time on dimension 0 and the space scales after it.
+  // A field over (t, space...): the kept levels, in single precision where the storage asks for
+  // it and every value fits; time on dimension 0 and the space scales after it.
+  const std::size_t cells = static_cast<std::size_t>(t.cells());
   auto field = [&](const char* name, const std::vector<hsize_t>& shape,
-                   const std::vector<double>& v, const std::string& units,
-                   const std::string& description, bool timed) {
-    const h5::Dataset d = g.write(name, shape, v, {units, description, compression});
+                   const std::vector<double>& v, std::size_t per_cell, const std::string& units,
+                   const std::string& description) {
+    const std::size_t level = cells * per_cell;
+    if (v.size() != static_cast<std::size_t>(t.time.size) * level)
+      g.fail(name, "holds " + std::to_string(v.size()) + " values, the table's axes need " +
+                       std::to_string(static_cast<std::size_t>(t.time.size) * level));
+    const bool single = storage.single_precision && fits_float(v);
+    const h5::DatasetOptions options{units, description, compression};
+    const std::size_t kept_levels = static_cast<std::size_t>(kept.size);
+    const h5::Dataset d =
+        single
+            ? g.write(name, shape, every_kth_level<float>(v, stride, level, kept_levels), options)
+        : stride == 1
+            ? g.write(name, shape, v, options)
+            : g.write(name, shape, every_kth_level<double>(v, stride, level, kept_levels), options);
     unsigned dim = 0;
-    if (timed) d.attach_scale(time, dim++);
+    d.attach_scale(time, dim++);
     for (const h5::Dataset& s : space_scales) d.attach_scale(s, dim++);
   };
-  field("velocity", sh.vector_field, t.velocity, "m/s",
-        std::string("equilibrium control v*(t, z)") + comp, true);
-  field("grad_psi", sh.vector_field, t.grad_psi, "cost/m",
-        std::string("gradient of the value function") + comp, true);
-  field("flock_q", sh.vector_field, t.flock_q, "cost*s/m",
-        std::string("2 w_f Q(t, z), Q = int m(y) v(y) / K(z - y) dy") + comp, true);
-  field("flock_s", sh.scalar_field, t.flock_s, "cost*s^2/m^2",
-        "2 w_f S(t, z), S = int m(y) / K(z - y) dy", true);
-  field("density", sh.scalar_field, t.density, density_units,
-        "mean-field density m(t, z), integrates to 1", true);
-  field("value", sh.scalar_field, t.value, "cost*s", "value function psi(t, z)", true);
-  field("expected_rate", sh.space, t.expected_rate, "bit/s",
-        "expected rate over users, LOS state, shadowing and fading", false);
-  g.write("collision_fraction", sh.time, t.collision_fraction,
+  const std::size_t d = static_cast<std::size_t>(t.dims);
+  field("velocity", sh.vector_field, t.velocity, d, "m/s",
+        std::string("equilibrium control v*(t, z)") + comp);
+  field("grad_psi", sh.vector_field, t.grad_psi, d, "cost/m",
+        std::string("gradient of the value function") + comp);
+  field("flock_q", sh.vector_field, t.flock_q, d, "cost*s/m",
+        std::string("2 w_f Q(t, z), Q = int m(y) v(y) / K(z - y) dy") + comp);
+  field("flock_s", sh.scalar_field, t.flock_s, 1, "cost*s^2/m^2",
+        "2 w_f S(t, z), S = int m(y) / K(z - y) dy");
+  field("density", sh.scalar_field, t.density, 1, density_units,
+        "mean-field density m(t, z), integrates to 1");
+  field("value", sh.scalar_field, t.value, 1, "cost*s", "value function psi(t, z)");
+  const h5::Dataset rate =
+      g.write("expected_rate", sh.space, t.expected_rate,
+              {"bit/s", "expected rate over users, LOS state, shadowing and fading", compression});
+  for (unsigned k = 0; k < space_scales.size(); ++k) rate.attach_scale(space_scales[k], k);
+  if (t.collision_fraction.size() != static_cast<std::size_t>(t.time.size))
+    g.fail("collision_fraction holds " + std::to_string(t.collision_fraction.size()) +
+           " values, the table has " + std::to_string(t.time.size) + " time levels");
+  std::vector<double> collision(static_cast<std::size_t>(kept.size));
+  for (std::size_t k = 0; k < collision.size(); ++k)
+    collision[k] = t.collision_fraction[k * static_cast<std::size_t>(stride)];
+  g.write("collision_fraction", sh.time, collision,
           {"1", "mean-field collision fraction int int m m 1(|z - y| < d_s)", compression})
       .attach_scale(time, 0);
 
@@ -142,11 +195,16 @@ PolicyTable read_policy(const h5::Group& g) {
 
 void save_policy_file(const std::string& path, const PolicyTable& table,
                       const Provenance& provenance, int compression) {
+  save_policy_file(path, table, provenance, compression, storage_for(table));
+}
+
+void save_policy_file(const std::string& path, const PolicyTable& table,
+                      const Provenance& provenance, int compression, const PolicyStorage& storage) {
   write_file_atomically(path, [&](h5::File& f) {
     Provenance p = provenance;
     p.config_yaml.clear();  // the policy group writes the table's own `config`
     write_provenance(f, "policy", p);
-    write_policy(f, table, compression);
+    write_policy(f, table, compression, storage);
   });
 }
 

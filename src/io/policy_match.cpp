@@ -52,6 +52,20 @@ bool affects_policy(const std::string& key) {
   return key == "time.horizon";
 }
 
+void check_policy_dims(int policy_dims, int scenario_dims, const std::string& policy_file,
+                       const std::string& config) {
+  if (policy_dims == scenario_dims) return;
+  auto name = [](int d) {
+    return d == 2 ? std::string("the plane (dims: 2)") : "the line (dims: 1)";
+  };
+  throw InputError("geometry.dims",
+                   "the policy '" + policy_file + "' is a table for " + name(policy_dims) +
+                       ", the scenario flies " + name(scenario_dims) +
+                       "; solve the scenario with `mfswarm solve`, or give a policy solved for " +
+                       name(scenario_dims),
+                   SourceLocation{config, 0, 0});
+}
+
 std::vector<KeyDifference> policy_key_differences(const std::string& policy_yaml,
                                                   const std::string& current_yaml) {
   const Flat a = parse(policy_yaml, "policy's");

@@ -50,10 +50,17 @@ void write_run(const h5::Group& g, const RunResult& r, const StorageOptions& opt
       d.attach_scale(time, 1);
     }
   }
-  if (!r.collision_fraction_mf.empty())
-    g.write("collision_fraction_mf", {nt}, r.collision_fraction_mf,
-            {"1", "mean-field prediction of the collision fraction", z})
-        .attach_scale(time, 0);
+  if (!r.collision_fraction_mf.empty()) {
+    const h5::Dataset mf =
+        g.write("collision_fraction_mf", {nt}, r.collision_fraction_mf,
+                {"1",
+                 "mean-field prediction of the collision fraction int int m m 1(|z - z'| < d_s); "
+                 "times finite_n_factor it is the expectation of the simulated "
+                 "(1/N^2) sum_i sum_{j != i} for i.i.d. positions",
+                 z});
+    mf.attach_scale(time, 0);
+    mf.set_double("finite_n_factor", (r.num_uavs - 1.0) / r.num_uavs);
+  }
 
   for (const Summary& s : r.summaries) {
     const h5::Dataset d =

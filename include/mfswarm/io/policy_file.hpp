@@ -2,10 +2,13 @@
 // policy.h5: the PolicyTable on its (t, x[, y]) grid, readable without the C++ code.
 //
 // Layout of a policy group (the root of a policy file, or `policy` in a run file):
-//   attributes  dims, status, iterations, config (YAML), a_m [kg], w_e [-], rate_unit [bit/s]
+//   attributes  dims, status, iterations, config (YAML), a_m [kg], w_e [-], rate_unit [bit/s],
+//               time_stride [-] and solver_time_step [s] (the kept levels: every time_stride-th)
 //   time (nt) [s], x (nx) [m], y (ny) [m, plane only]      dimension scales
 //   velocity, grad_psi, flock_q   (nt, nx) line; (nt, nx, ny, 2) plane, components (x, y) last
 //   flock_s, density, value       (nt, nx[, ny])
+//     these six per-level fields are float64 on the line and float32 in the plane (storage.hpp);
+//     the reader accepts either and returns doubles
 //   expected_rate (nx[, ny]) [bit/s];  collision_fraction (nt) [1]
 //   solver/residual_density, solver/residual_velocity (iterations) [1];
 //   solver attributes initial_guess, seconds, status, iterations
@@ -16,11 +19,15 @@
 #include "mfswarm/io/h5.hpp"
 #include "mfswarm/io/provenance.hpp"
 #include "mfswarm/policy/policy_table.hpp"
+#include "mfswarm/policy/storage.hpp"
 
 namespace mfswarm::io {
 
-// Writes `table` into group `g` (which should be empty). Throws h5::WriteError.
+// Writes `table` into group `g` (which should be empty), stored as storage_for(table) says, or as
+// `storage` says. Throws h5::WriteError (also for a time_stride that does not divide nt - 1).
 void write_policy(const h5::Group& g, const PolicyTable& table, int compression = 0);
+void write_policy(const h5::Group& g, const PolicyTable& table, int compression,
+                  const PolicyStorage& storage);
 
 // Reads a policy from group `g` and validates shapes, axes and finiteness (check()). Throws
 // InputError naming the file, the dataset and what to do.
@@ -30,6 +37,8 @@ PolicyTable read_policy(const h5::Group& g);
 // the policy at the root. `provenance.config_yaml` is ignored: the table carries its own config.
 void save_policy_file(const std::string& path, const PolicyTable& table,
                       const Provenance& provenance, int compression = 0);
+void save_policy_file(const std::string& path, const PolicyTable& table,
+                      const Provenance& provenance, int compression, const PolicyStorage& storage);
 
 // Reads the policy of a policy file, or of a run file that embeds one in group `policy`.
 // Throws InputError for a missing, non-HDF5, truncated, corrupt or incomplete file.

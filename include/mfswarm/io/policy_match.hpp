@@ -18,6 +18,13 @@ struct KeyDifference {
 // differ between solving and simulating.
 bool affects_policy(const std::string& key);
 
+// A policy table of `policy_dims` dimensions for a scenario of `scenario_dims`: throws InputError
+// on the key geometry.dims, naming the policy file and both values, when they differ (a line
+// policy cannot fly the plane, nor a plane policy the line). `config` is where the scenario came
+// from.
+void check_policy_dims(int policy_dims, int scenario_dims, const std::string& policy_file,
+                       const std::string& config);
+
 // The keys that affect the policy and differ between the two YAML texts, in the order of
 // `policy_yaml` (then keys only in `current_yaml`). Throws InputError when a text is not YAML.
 std::vector<KeyDifference> policy_key_differences(const std::string& policy_yaml,
