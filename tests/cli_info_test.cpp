@@ -29,6 +29,13 @@ TEST(CliInfo, PolicyFile) {
   EXPECT_TRUE(contains(r.out, "kind:      policy")) << r.out;
   EXPECT_TRUE(contains(r.out, "not_converged, 3 iterations")) << r.out;
   EXPECT_TRUE(contains(r.out, "grid 5 x 7")) << r.out;
+  EXPECT_TRUE(contains(r.out, "stored:    float64, every time level (0.25 s")) << r.out;
+  // A plane table stored in single precision on every 2nd level.
+  io::save_policy_file(path, test::make_policy(2), {}, 0, PolicyStorage{true, 2});
+  const test::CommandResult p = test::run_mfswarm({"info", path});
+  EXPECT_TRUE(contains(
+      p.out, "stored:    float32, one in 2 time levels (0.5 s; the solver's step is 0.25 s)"))
+      << p.out;
   EXPECT_TRUE(contains(r.out, "N = 20, gamma = 10 1/m^2, congestion = gust, w_e = 1, horizon = 10"))
       << r.out;
 }

@@ -76,6 +76,16 @@ void print_policy(const h5::Group& g, std::ostream& out) {
   }
   out << "policy:    " << g.get_string("status") << ", " << g.get_int("iterations") << " iterations"
       << residuals << ", grid " << grid << " (" << axes << "), " << fmt("%.3g", seconds) << " s\n";
+  // How the per-level fields are stored (policy_file.hpp): precision and the kept time levels.
+  const h5::Id type(H5Dget_type(g.open_dataset("velocity").id()), H5Tclose);
+  out << "stored:    " << (H5Tget_size(type.get()) == 4 ? "float32" : "float64");
+  if (g.has_attribute("time_stride")) {
+    const std::int64_t k = g.get_int("time_stride");
+    const double dt = g.get_double("solver_time_step");
+    out << (k == 1 ? ", every time level" : ", one in " + std::to_string(k) + " time levels")
+        << " (" << fmt("%.3g", k * dt) << " s; the solver's step is " << fmt("%.3g", dt) << " s)";
+  }
+  out << '\n';
 }
 
 void print_run(const h5::Group& g, std::ostream& out) {
