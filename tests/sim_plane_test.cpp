@@ -1,6 +1,7 @@
 // The plane (geometry.dims = 2) with a policy: the sampler against a brute-force trilinear
 // evaluation, `table` and `local` control, the mean-field collision prediction against the
-// agents, and the stored (float32, time-subsampled) table against the full-resolution one.
+// agents, and the stored (float32, time-subsampled) table against the full-resolution one (the
+// last two are Slow: seconds here, tens of seconds under the sanitizers).
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -164,7 +165,7 @@ struct Spreading {
   }
 };
 
-TEST(SimPlane, TableControlSpreadsTheSwarmAsTheMeanFieldPredicts) {
+TEST(SimPlaneSlow, TableControlSpreadsTheSwarmAsTheMeanFieldPredicts) {
   // N = 100, 50 replications, seed fixed. E c(t) = (N - 1)/N c_MF(t) for i.i.d. positions; the
   // run stores c_MF beside the simulated c. Tolerance: pointwise 95% CIs, at most 15% of the
   // samples outside (5% expected), none beyond 3 CIs.
@@ -213,7 +214,7 @@ PolicyTable travelling_bump(const Scenario& s, double dx, double dt) {
                           UniformAxis::cells(110, 190, ny), {v, {}, {}, {}, {}});
 }
 
-TEST(SimPlane, StoredTableFliesLikeTheFullResolutionOne) {
+TEST(SimPlaneSlow, StoredTableFliesLikeTheFullResolutionOne) {
   // The plane's storage: float32 and every 16th level (0.8 s of the solver's 0.05 s: what the
   // paper plane at dx = 1 m is stored with). Interpolation error measured against the
   // full-resolution table at random (t, z); the time-averaged collision fraction flying the stored
