@@ -90,6 +90,8 @@ mfg:
                           #     about 0.1" converged) whenever the residual grows
   control_tolerance: 1.0e-12  # [-] not in the paper: residual of the Proposition 1 control solve
   control_max_iterations: 500  # [-] not in the paper
+  table_every: 1          # [steps] not in the paper: the policy table keeps every time level (the
+                          #         plane at dx = 1 m needs 4 to stay within 4 GB of memory)
 
 sim:
   dt: 0.05                # [s] not in the paper: the solver's step

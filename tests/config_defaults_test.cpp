@@ -73,6 +73,7 @@ TEST(ConfigDefaults, EveryFieldHasThePapersValue) {
       {"mfg.anderson_mixing", 1.0},
       {"mfg.control_tolerance", 1e-12},
       {"mfg.control_max_iterations", 500},
+      {"mfg.table_every", 1},
       {"sim.dt", 0.05},
       {"sim.replications", 50},
       {"sim.seed", 1},

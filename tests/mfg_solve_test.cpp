@@ -242,8 +242,9 @@ TEST(MfgSolve, StatusesAndInputChecks) {
   rate[100] = std::numeric_limits<double>::quiet_NaN();
   t = solve_mfg_on_grid(s, g, rate);
   EXPECT_EQ(t.report.status, SolveStatus::diverged);
-  s.geometry.dims = 2;
-  EXPECT_THROW(solve_mfg(s), InputError);
+  s.costs.w_e = 0.0;
+  s.costs.w_f = 0.0;
+  EXPECT_THROW(solve_mfg(s), InputError);  // nothing prices the control
 }
 
 TEST(MfgSolve, OuWindUsesItsLongTimeDiffusion) {

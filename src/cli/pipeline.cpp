@@ -24,9 +24,10 @@ std::string describe_solve(const PolicyTable& t) {
 
 PolicyTable solve_checked(const Scenario& s,
                           const std::function<void(int, double, double)>& progress,
-                          const std::function<void(const std::string&)>& warn) {
+                          const std::function<void(const std::string&)>& warn, int threads) {
   SolveOptions options;
   options.progress = progress;
+  options.threads = threads;
   PolicyTable table = solve_mfg(s, options);
   table.config_yaml = dump_yaml(s);
   switch (table.report.status) {
@@ -56,7 +57,7 @@ PolicyTable solve_with_progress(const Scenario& s, const CommonOptions& o) {
                       iteration, rm, rv, s.mfg.tolerance);
         progress.text(buf);
       },
-      [&](const std::string& w) { warning = w; });
+      [&](const std::string& w) { warning = w; }, thread_count(o));
   progress.finish();
   if (!warning.empty()) std::cerr << "warning: " << warning << '\n';
   return table;

@@ -24,7 +24,7 @@ class SolverDiverged : public std::runtime_error {
 // (may be empty) receives (iteration, residual of m, residual of v) after every iteration.
 PolicyTable solve_checked(const Scenario& s,
                           const std::function<void(int, double, double)>& progress,
-                          const std::function<void(const std::string&)>& warn);
+                          const std::function<void(const std::string&)>& warn, int threads = 1);
 
 // solve_checked with a progress line on a terminal; the non-convergence warning goes to stderr.
 PolicyTable solve_with_progress(const Scenario& s, const CommonOptions& o);

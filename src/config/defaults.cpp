@@ -81,6 +81,7 @@ Scenario paper_defaults() {
                             // whenever the residual grows: 8 iterations instead of 11
   f.control_tolerance = 1e-12;
   f.control_max_iterations = 500;
+  f.table_every = 1;  // every level: the table is the solution
 
   Sim& m = s.sim;
   m.dt = 0.05;  // the solver's step

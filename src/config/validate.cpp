@@ -209,6 +209,14 @@ std::vector<Problem> validate(const Scenario& s, const KeyLocator& where) {
   check_channel(s, c);
   check_grid(s, c);
   check_step(s, c, "mfg.dt", s.mfg.dt);
+  if (s.mfg.dt > 0.0 && s.horizon > 0.0 && s.mfg.table_every >= 1 && whole(s.horizon / s.mfg.dt)) {
+    const long steps = std::lround(s.horizon / s.mfg.dt);
+    if (steps % s.mfg.table_every != 0)
+      c.fail({"mfg.table_every", "mfg.dt", "time.horizon"},
+             "value " + std::to_string(s.mfg.table_every) + " does not divide the " +
+                 std::to_string(steps) +
+                 " solver steps (time.horizon / mfg.dt); the table's levels must include T");
+  }
   check_step(s, c, "sim.dt", s.sim.dt);
   if (s.costs.w_e == 0.0 && s.costs.w_f == 0.0)
     c.fail({"costs.w_f", "costs.w_e"},

@@ -41,14 +41,16 @@ std::vector<double> from_primitive(int n, double dx, Primitive prim) {
   return w;
 }
 
+// 5-point Gauss-Legendre on [-1, 1].
+constexpr double kGaussX[5] = {-0.9061798459386640, -0.5384693101056831, 0.0, 0.5384693101056831,
+                               0.9061798459386640};
+constexpr double kGaussW[5] = {0.2369268850561891, 0.4786286704993665, 0.5688888888888889,
+                               0.4786286704993665, 0.2369268850561891};
+
 }  // namespace
 
 std::vector<double> quadrature_weights(int n, double dx, const std::function<double(double)>& f) {
   // 5-point Gauss-Legendre on 16 sub-intervals near the peak, on 2 sub-intervals elsewhere.
-  static const double xg[5] = {-0.9061798459386640, -0.5384693101056831, 0.0, 0.5384693101056831,
-                               0.9061798459386640};
-  static const double wg[5] = {0.2369268850561891, 0.4786286704993665, 0.5688888888888889,
-                               0.4786286704993665, 0.2369268850561891};
   std::vector<double> w(2 * n - 1);
   for (int k = 0; k < n; ++k) {
     const int sub = k <= 4 ? 16 : 2;
@@ -56,11 +58,49 @@ std::vector<double> quadrature_weights(int n, double dx, const std::function<dou
     double sum = 0.0;
     for (int s = 0; s < sub; ++s) {
       const double c = (k - 0.5) * dx + (s + 0.5) * h;
-      for (int q = 0; q < 5; ++q) sum += 0.5 * h * wg[q] * f(c + 0.5 * h * xg[q]);
+      for (int q = 0; q < 5; ++q) sum += 0.5 * h * kGaussW[q] * f(c + 0.5 * h * kGaussX[q]);
     }
     w[n - 1 + k] = sum;
     w[n - 1 - k] = sum;
   }
+  return w;
+}
+
+std::vector<double> quadrature_weights(int nx, int ny, double dx, double dy,
+                                       const std::function<double(double)>& f) {
+  // The same rule per axis (16 sub-intervals within 4 cells of the peak on both axes, else 2);
+  // the kernel is even in each axis, so one quadrant is computed and mirrored.
+  const int wy = 2 * ny - 1;
+  std::vector<double> w(static_cast<size_t>(2 * nx - 1) * wy);
+  std::vector<double> px, py;  // quadrature points and weights along each axis of one cell
+  std::vector<double> wx, wyv;
+  auto rule = [](int k, double h0, int sub, std::vector<double>& pts, std::vector<double>& wts) {
+    pts.clear();
+    wts.clear();
+    const double h = h0 / sub;
+    for (int s = 0; s < sub; ++s) {
+      const double c = (k - 0.5) * h0 + (s + 0.5) * h;
+      for (int q = 0; q < 5; ++q) {
+        pts.push_back(c + 0.5 * h * kGaussX[q]);
+        wts.push_back(0.5 * h * kGaussW[q]);
+      }
+    }
+  };
+  for (int k = 0; k < nx; ++k)
+    for (int l = 0; l < ny; ++l) {
+      const int sub = (k <= 4 && l <= 4) ? 16 : 2;
+      rule(k, dx, sub, px, wx);
+      rule(l, dy, sub, py, wyv);
+      double sum = 0.0;
+      for (size_t a = 0; a < px.size(); ++a) {
+        double inner = 0.0;
+        for (size_t b = 0; b < py.size(); ++b) inner += wyv[b] * f(std::hypot(px[a], py[b]));
+        sum += wx[a] * inner;
+      }
+      for (int sx : {-1, 1})
+        for (int sy : {-1, 1})
+          w[static_cast<size_t>(nx - 1 + sx * k) * wy + (ny - 1 + sy * l)] = sum;
+    }
   return w;
 }
 
@@ -81,26 +121,63 @@ std::vector<double> gaussian_weights(int n, double dx, double width) {
   return from_primitive(n, dx, [c, s](double d) { return c * std::erf(d * s); });
 }
 
-void direct_convolution(const std::vector<double>& w, const double* in, double* out, int n) {
-  for (int i = 0; i < n; ++i) {
-    double sum = 0.0;
-    for (int j = 0; j < n; ++j) sum += w[i - j + n - 1] * in[j];
-    out[i] = sum;
-  }
+std::vector<double> interaction_weights(int nx, int ny, double dx, double dy, double gamma,
+                                        double beta) {
+  const double eps = 1.0 / gamma;
+  if (beta == 0.5)
+    return quadrature_weights(nx, ny, dx, dy,
+                              [eps](double d) { return 1.0 / std::sqrt(eps + d * d); });
+  return quadrature_weights(nx, ny, dx, dy,
+                            [eps, beta](double d) { return std::pow(eps + d * d, -beta); });
 }
 
-FftConvolution::FftConvolution(int n) : n_(n), len_(good_fft_size(2 * n - 1)) {
-  const int nc = len_ / 2 + 1;
-  real_ = fftw_alloc_real(len_);
-  out_ = fftw_alloc_real(len_);
-  spec_ = reinterpret_cast<std::complex<double>*>(fftw_alloc_complex(nc));
-  work_ = reinterpret_cast<std::complex<double>*>(fftw_alloc_complex(nc));
+std::vector<double> gaussian_weights(int nx, int ny, double dx, double dy, double width) {
+  // exp(-|z|^2 / (2 w^2)) is the product of the axes' Gaussians: its cell integrals are products.
+  const std::vector<double> gx = gaussian_weights(nx, dx, width),
+                            gy = gaussian_weights(ny, dy, width);
+  std::vector<double> w(gx.size() * gy.size());
+  for (size_t k = 0; k < gx.size(); ++k)
+    for (size_t l = 0; l < gy.size(); ++l) w[k * gy.size() + l] = gx[k] * gy[l];
+  return w;
+}
+
+void direct_convolution(const std::vector<double>& w, const double* in, double* out, int nx,
+                        int ny) {
+  const int wy = 2 * ny - 1;
+  for (int i = 0; i < nx; ++i)
+    for (int j = 0; j < ny; ++j) {
+      double sum = 0.0;
+      for (int a = 0; a < nx; ++a)
+        for (int b = 0; b < ny; ++b)
+          sum += w[static_cast<size_t>(i - a + nx - 1) * wy + (j - b + ny - 1)] * in[a * ny + b];
+      out[i * ny + j] = sum;
+    }
+}
+
+FftConvolution::FftConvolution(int nx, int ny)
+    : nx_(nx),
+      ny_(ny),
+      lx_(good_fft_size(2 * nx - 1)),
+      ly_(ny > 1 ? good_fft_size(2 * ny - 1) : 1),
+      nc_(ny > 1 ? lx_ * (ly_ / 2 + 1) : lx_ / 2 + 1) {
+  const int len = lx_ * ly_;
+  real_ = fftw_alloc_real(len);
+  out_ = fftw_alloc_real(len);
+  spec_ = reinterpret_cast<std::complex<double>*>(fftw_alloc_complex(nc_));
+  work_ = reinterpret_cast<std::complex<double>*>(fftw_alloc_complex(nc_));
+  auto* spec = reinterpret_cast<fftw_complex*>(spec_);
+  auto* work = reinterpret_cast<fftw_complex*>(work_);
+  // FFTW_ESTIMATE plans are a function of the sizes alone, so every object of one size computes
+  // the same bits (which a solve's threads rely on).
   const std::lock_guard<std::mutex> lock(planner_mutex());
-  plan_forward_ =
-      fftw_plan_dft_r2c_1d(len_, real_, reinterpret_cast<fftw_complex*>(spec_), FFTW_ESTIMATE);
-  plan_inverse_ =
-      fftw_plan_dft_c2r_1d(len_, reinterpret_cast<fftw_complex*>(work_), out_, FFTW_ESTIMATE);
-  std::fill(real_, real_ + len_, 0.0);
+  if (ny_ > 1) {
+    plan_forward_ = fftw_plan_dft_r2c_2d(lx_, ly_, real_, spec, FFTW_ESTIMATE);
+    plan_inverse_ = fftw_plan_dft_c2r_2d(lx_, ly_, work, out_, FFTW_ESTIMATE);
+  } else {
+    plan_forward_ = fftw_plan_dft_r2c_1d(lx_, real_, spec, FFTW_ESTIMATE);
+    plan_inverse_ = fftw_plan_dft_c2r_1d(lx_, work, out_, FFTW_ESTIMATE);
+  }
+  std::fill(real_, real_ + len, 0.0);
 }
 
 FftConvolution::~FftConvolution() {
@@ -114,31 +191,45 @@ FftConvolution::~FftConvolution() {
 }
 
 int FftConvolution::add_kernel(const std::vector<double>& w) {
-  // Circular layout: offset k at index k mod L. Output i = sum_j w_(i-j) in_j needs the kernel
-  // at offsets -(n-1) .. n-1, all distinct mod L because L >= 2n - 1.
-  std::fill(real_, real_ + len_, 0.0);
-  for (int k = -(n_ - 1); k <= n_ - 1; ++k) real_[(k + len_) % len_] = w[k + n_ - 1];
+  // Circular layout: offset (k, l) at index (k mod lx, l mod ly). Output i = sum_j w_(i-j) in_j
+  // needs the kernel at offsets -(n-1) .. n-1 per axis, all distinct because L >= 2n - 1.
+  const int len = lx_ * ly_, wy = 2 * ny_ - 1;
+  std::fill(real_, real_ + len, 0.0);
+  for (int k = -(nx_ - 1); k <= nx_ - 1; ++k)
+    for (int l = -(ny_ - 1); l <= ny_ - 1; ++l)
+      real_[((k + lx_) % lx_) * ly_ + (l + ly_) % ly_] =
+          w[static_cast<size_t>(k + nx_ - 1) * wy + (l + ny_ - 1)];
   fftw_execute(static_cast<fftw_plan>(plan_forward_));
-  std::fill(real_, real_ + len_, 0.0);  // the zero padding that forward() relies on
-  const int nc = len_ / 2 + 1;
-  std::vector<std::complex<double>> spec(spec_, spec_ + nc);
-  for (auto& c : spec) c /= static_cast<double>(len_);  // FFTW's c2r is unnormalised
+  std::fill(real_, real_ + len, 0.0);  // the zero padding that forward() relies on
+  std::vector<std::complex<double>> spec(spec_, spec_ + nc_);
+  for (auto& c : spec) c /= static_cast<double>(len);  // FFTW's c2r is unnormalised
   kernels_.push_back(std::move(spec));
   return static_cast<int>(kernels_.size()) - 1;
 }
 
 void FftConvolution::forward(const double* in) {
-  // real_[n, L) stays zero: the out-of-place r2c transform preserves its input.
-  std::memcpy(real_, in, sizeof(double) * n_);
+  // The padding stays zero: the out-of-place r2c transform preserves its input.
+  if (ny_ == 1) {
+    std::memcpy(real_, in, sizeof(double) * nx_);
+  } else {
+    for (int i = 0; i < nx_; ++i)
+      std::memcpy(real_ + static_cast<size_t>(i) * ly_, in + static_cast<size_t>(i) * ny_,
+                  sizeof(double) * ny_);
+  }
   fftw_execute(static_cast<fftw_plan>(plan_forward_));
 }
 
 void FftConvolution::inverse(int id, double* out) {
-  const int nc = len_ / 2 + 1;
   const std::complex<double>* k = kernels_[id].data();
-  for (int i = 0; i < nc; ++i) work_[i] = spec_[i] * k[i];
+  for (int i = 0; i < nc_; ++i) work_[i] = spec_[i] * k[i];
   fftw_execute(static_cast<fftw_plan>(plan_inverse_));
-  std::memcpy(out, out_, sizeof(double) * n_);
+  if (ny_ == 1) {
+    std::memcpy(out, out_, sizeof(double) * nx_);
+  } else {
+    for (int i = 0; i < nx_; ++i)
+      std::memcpy(out + static_cast<size_t>(i) * ny_, out_ + static_cast<size_t>(i) * ly_,
+                  sizeof(double) * ny_);
+  }
 }
 
 }  // namespace mfswarm

@@ -1,8 +1,10 @@
 #include <algorithm>
 #include <cmath>
+#include <functional>
 
 #include "denormals.hpp"
 #include "mfswarm/mfg/transport.hpp"
+#include "mfswarm/mfg/workers.hpp"
 #include "reconstruct.hpp"
 
 namespace mfswarm {
@@ -10,35 +12,47 @@ namespace {
 constexpr double kTailCut = 1e-30;  // [-], relative to the peak density
 }  // namespace
 
-FpkStepper::FpkStepper(FpkScheme scheme, int n, double dx, double nu)
+FpkStepper::FpkStepper(FpkScheme scheme, int nx, int ny, double dx, double dy, double nu)
     : scheme_(scheme),
-      n_(n),
+      nx_(nx),
+      ny_(ny),
+      dims_(ny > 1 ? 2 : 1),
       dx_(dx),
+      dy_(dy),
       nu_(nu),
-      pad_(n + 6),
-      flux_(n + 1),
-      keep_(n),
-      lo_(n),
-      hi_(n),
-      b_(n),
-      u1_(n),
-      u2_(n),
-      u3_(n) {}
+      fx_(static_cast<size_t>(ny) * (nx + 1)),
+      fy_(dims_ == 2 ? static_cast<size_t>(nx) * (ny + 1) : 0),
+      keep_(static_cast<size_t>(nx) * ny),
+      b_(static_cast<size_t>(dims_) * nx * ny),
+      u1_(static_cast<size_t>(nx) * ny),
+      u2_(static_cast<size_t>(nx) * ny),
+      u3_(static_cast<size_t>(nx) * ny) {
+  set_workers(nullptr);
+}
 
-void FpkStepper::euler(const double* m, const double* b, double dt, double* out) {
-  const int n = n_;
-  double* f = flux_.data();
-  const double dnu = nu_ / dx_;
+void FpkStepper::set_workers(Workers* w) {
+  workers_ = w;
+  const int L = std::max(nx_, ny_);
+  lines_.resize(w ? w->size() : 1);
+  for (Line& s : lines_) {
+    s.m.resize(L);
+    s.b.resize(L);
+    s.pad.resize(L + 6);
+    s.lo.resize(L);
+    s.hi.resize(L);
+  }
+}
+
+void FpkStepper::line_fluxes(const double* m, const double* b, int n, double h, double* f,
+                             Line& s) const {
+  const double dnu = nu_ / h;
   // Only faces near the occupied cells carry flux: face k sees cells k-3 .. k+2, so with
   // m = 0 outside [first, last] every other face flux is exactly zero (walls included).
   int first = 0, last = n - 1;
   while (first < n && m[first] == 0.0) ++first;
   while (last >= 0 && m[last] == 0.0) --last;
   std::fill(f, f + n + 1, 0.0);
-  if (first > last) {  // empty domain
-    std::copy(m, m + n, out);
-    return;
-  }
+  if (first > last) return;  // an empty line
   const int k0 = std::max(1, first - 2), k1 = std::min(n - 1, last + 3);
   if (scheme_ == FpkScheme::upwind) {
     // Donor cell with cell-centre drift: F = b_(f-1)^+ m_(f-1) + b_f^- m_f, the transpose of the
@@ -46,58 +60,136 @@ void FpkStepper::euler(const double* m, const double* b, double dt, double* out)
     for (int k = k0; k <= k1; ++k)
       f[k] =
           std::max(b[k - 1], 0.0) * m[k - 1] + std::min(b[k], 0.0) * m[k] - dnu * (m[k] - m[k - 1]);
+    return;
+  }
+  double* p = s.pad.data();
+  for (int i = 0; i < n; ++i) p[i + 3] = m[i];
+  for (int g = 0; g < 3; ++g) {  // mirror ghosts: the wall reflects
+    p[2 - g] = m[g];
+    p[n + 3 + g] = m[n - 1 - g];
+  }
+  // p[k + 3] = m_k; face k lies between m_(k-1) = p[k + 2] and m_k = p[k + 3].
+  // Upwind states from each cell's window (branch-free, so the loop vectorises): lo[j] is
+  // the value at the left face of cell j seen from j, hi[j] the value at its right face.
+  double* lo = s.lo.data();
+  double* hi = s.hi.data();
+  const int j0 = k0 - 1, j1 = k1;  // cells whose states faces k0 .. k1 use
+  if (scheme_ == FpkScheme::weno5) {
+    for (int j = j0; j <= j1; ++j)
+      detail::weno5_pair(p[j + 1], p[j + 2], p[j + 3], p[j + 4], p[j + 5], hi[j], lo[j]);
   } else {
-    double* p = pad_.data();
-    for (int i = 0; i < n; ++i) p[i + 3] = m[i];
-    for (int g = 0; g < 3; ++g) {  // mirror ghosts: the wall reflects
-      p[2 - g] = m[g];
-      p[n + 3 + g] = m[n - 1 - g];
+    for (int j = j0; j <= j1; ++j) {
+      hi[j] = detail::muscl(p[j + 2], p[j + 3], p[j + 4]);
+      lo[j] = detail::muscl(p[j + 4], p[j + 3], p[j + 2]);
     }
-    // p[k + 3] = m_k; face k lies between m_(k-1) = p[k + 2] and m_k = p[k + 3].
-    // Upwind states from each cell's window (branch-free, so the loop vectorises): lo_[j] is
-    // the value at the left face of cell j seen from j, hi_[j] the value at its right face.
-    double* lo = lo_.data();
-    double* hi = hi_.data();
-    const int j0 = k0 - 1, j1 = k1;  // cells whose states faces k0 .. k1 use
-    if (scheme_ == FpkScheme::weno5) {
-      for (int j = j0; j <= j1; ++j)
-        detail::weno5_pair(p[j + 1], p[j + 2], p[j + 3], p[j + 4], p[j + 5], hi[j], lo[j]);
-    } else {
-      for (int j = j0; j <= j1; ++j) {
-        hi[j] = detail::muscl(p[j + 2], p[j + 3], p[j + 4]);
-        lo[j] = detail::muscl(p[j + 4], p[j + 3], p[j + 2]);
+  }
+  for (int k = k0; k <= k1; ++k) {
+    // Face drift, fourth-order interpolation inside, second-order next to the walls.
+    const double bf = (k >= 2 && k <= n - 2)
+                          ? (9.0 * (b[k - 1] + b[k]) - b[k - 2] - b[k + 1]) / 16.0
+                          : 0.5 * (b[k - 1] + b[k]);
+    const double mf = bf >= 0.0 ? hi[k - 1] : lo[k];
+    f[k] = bf * mf - dnu * (p[k + 3] - p[k + 2]);
+  }
+}
+
+void FpkStepper::euler(const double* m, const double* b, double dt, double* out) {
+  const int nx = nx_, ny = ny_, n = nx * ny;
+  double* fx = fx_.data();
+  // Positivity: a cell gives away at most what it holds, sum over faces of dt/h * outflow <= m_i;
+  // the factor 1 - 1e-12 keeps the rounding of m_i - outflow from going below zero.
+  const double rx = dt / dx_;
+  if (dims_ == 1) {
+    double* f = fx;
+    line_fluxes(m, b, n, dx_, f, lines_[0]);
+    for (int i = 0; i < n; ++i) {
+      const double out_flow = rx * (std::max(f[i + 1], 0.0) + std::max(-f[i], 0.0));
+      keep_[i] = out_flow > m[i] ? (1.0 - 1e-12) * std::max(m[i], 0.0) / out_flow : 1.0;
+    }
+    for (int k = 1; k < n; ++k) f[k] *= f[k] > 0.0 ? keep_[k - 1] : keep_[k];
+    for (int i = 0; i < n; ++i) out[i] = m[i] - rx * (f[i + 1] - f[i]);
+    return;
+  }
+  double* fy = fy_.data();
+  const double ry = dt / dy_;
+  auto run = [&](int count, const std::function<void(int, int, int)>& f) {
+    if (workers_)
+      workers_->range(count, f);
+    else
+      f(0, count, 0);
+  };
+  // x faces along every column j (gathered: stride ny), y faces along every row i (contiguous).
+  run(ny, [&](int j0, int j1, int t) {
+    Line& s = lines_[t];
+    for (int j = j0; j < j1; ++j) {
+      bool any = false;
+      for (int i = 0; i < nx; ++i) {
+        s.m[i] = m[static_cast<size_t>(i) * ny + j];
+        s.b[i] = b[static_cast<size_t>(i) * ny + j];
+        any = any || s.m[i] != 0.0;
       }
+      double* f = fx + static_cast<size_t>(j) * (nx + 1);
+      if (any)
+        line_fluxes(s.m.data(), s.b.data(), nx, dx_, f, s);
+      else
+        std::fill(f, f + nx + 1, 0.0);
     }
-    for (int k = k0; k <= k1; ++k) {
-      // Face drift, fourth-order interpolation inside, second-order next to the walls.
-      const double bf = (k >= 2 && k <= n - 2)
-                            ? (9.0 * (b[k - 1] + b[k]) - b[k - 2] - b[k + 1]) / 16.0
-                            : 0.5 * (b[k - 1] + b[k]);
-      const double mf = bf >= 0.0 ? hi[k - 1] : lo[k];
-      f[k] = bf * mf - dnu * (p[k + 3] - p[k + 2]);
+  });
+  run(nx, [&](int i0, int i1, int t) {
+    for (int i = i0; i < i1; ++i)
+      line_fluxes(m + static_cast<size_t>(i) * ny, b + n + static_cast<size_t>(i) * ny, ny, dy_,
+                  fy + static_cast<size_t>(i) * (ny + 1), lines_[t]);
+  });
+  for (int i = 0; i < nx; ++i)
+    for (int j = 0; j < ny; ++j) {
+      const size_t c = static_cast<size_t>(i) * ny + j;
+      const double* fxj = fx + static_cast<size_t>(j) * (nx + 1);
+      const double* fyi = fy + static_cast<size_t>(i) * (ny + 1);
+      const double out_flow = rx * (std::max(fxj[i + 1], 0.0) + std::max(-fxj[i], 0.0)) +
+                              ry * (std::max(fyi[j + 1], 0.0) + std::max(-fyi[j], 0.0));
+      keep_[c] = out_flow > m[c] ? (1.0 - 1e-12) * std::max(m[c], 0.0) / out_flow : 1.0;
     }
+  for (int j = 0; j < ny; ++j) {
+    double* f = fx + static_cast<size_t>(j) * (nx + 1);
+    for (int k = 1; k < nx; ++k)
+      f[k] *= f[k] > 0.0 ? keep_[static_cast<size_t>(k - 1) * ny + j]
+                         : keep_[static_cast<size_t>(k) * ny + j];
   }
-  // Positivity: a cell gives away at most what it holds, dt/dx * outflow_i <= m_i; the factor
-  // 1 - 1e-12 keeps the rounding of m_i - dt/dx * outflow_i from going below zero.
-  const double r = dt / dx_;
-  for (int i = 0; i < n; ++i) {
-    const double out_flow = r * (std::max(f[i + 1], 0.0) + std::max(-f[i], 0.0));
-    keep_[i] = out_flow > m[i] ? (1.0 - 1e-12) * std::max(m[i], 0.0) / out_flow : 1.0;
+  for (int i = 0; i < nx; ++i) {
+    double* f = fy + static_cast<size_t>(i) * (ny + 1);
+    const double* kp = keep_.data() + static_cast<size_t>(i) * ny;
+    for (int k = 1; k < ny; ++k) f[k] *= f[k] > 0.0 ? kp[k - 1] : kp[k];
   }
-  for (int k = 1; k < n; ++k) f[k] *= f[k] > 0.0 ? keep_[k - 1] : keep_[k];
-  for (int i = 0; i < n; ++i) out[i] = m[i] - r * (f[i + 1] - f[i]);
+  for (int i = 0; i < nx; ++i)
+    for (int j = 0; j < ny; ++j) {
+      const size_t c = static_cast<size_t>(i) * ny + j;
+      const double* fxj = fx + static_cast<size_t>(j) * (nx + 1);
+      const double* fyi = fy + static_cast<size_t>(i) * (ny + 1);
+      out[c] = m[c] - rx * (fxj[i + 1] - fxj[i]) - ry * (fyi[j + 1] - fyi[j]);
+    }
 }
 
 int FpkStepper::step(double* m, const double* b0, const double* b1, double dt) {
   const detail::FlushDenormals flush;
-  const int n = n_;
-  double bmax = 0.0;
-  for (int i = 0; i < n; ++i) bmax = std::max({bmax, std::abs(b0[i]), std::abs(b1[i])});
-  const double cfl = bmax * dt / dx_ + 2.0 * nu_ * dt / (dx_ * dx_);
+  const int n = nx_ * ny_;
+  double cfl = 0.0;
+  if (dims_ == 1) {
+    double bmax = 0.0;
+    for (int i = 0; i < n; ++i) bmax = std::max({bmax, std::abs(b0[i]), std::abs(b1[i])});
+    cfl = bmax * dt / dx_ + 2.0 * nu_ * dt / (dx_ * dx_);
+  } else {
+    double bx = 0.0, by = 0.0;
+    for (int i = 0; i < n; ++i) {
+      bx = std::max({bx, std::abs(b0[i]), std::abs(b1[i])});
+      by = std::max({by, std::abs(b0[n + i]), std::abs(b1[n + i])});
+    }
+    cfl = bx * dt / dx_ + by * dt / dy_ + 2.0 * nu_ * dt * (1.0 / (dx_ * dx_) + 1.0 / (dy_ * dy_));
+  }
   const int sub = std::max(1, static_cast<int>(std::ceil(cfl / max_cfl)));
   const double h = dt / sub;
+  const int nb = dims_ * n;
   auto drift_at = [&](double s) {  // s in [0, 1] over the whole step
-    for (int i = 0; i < n; ++i) b_[i] = b0[i] + s * (b1[i] - b0[i]);
+    for (int i = 0; i < nb; ++i) b_[i] = b0[i] + s * (b1[i] - b0[i]);
     return b_.data();
   };
   for (int q = 0; q < sub; ++q) {
@@ -115,8 +207,8 @@ int FpkStepper::step(double* m, const double* b0, const double* b1, double dt) {
     for (int i = 0; i < n; ++i) m[i] = m[i] / 3.0 + 2.0 / 3.0 * u3_[i];
   }
   // Tails below 1e-30 of the peak are set to zero: WENO's stencil would otherwise spread values
-  // near 1e-300 over the whole line and every step would work on all cells. The mass removed is
-  // at most n * 1e-30 of the peak's, fourteen orders below the rounding of the mass itself.
+  // near 1e-300 over the whole domain and every step would work on all cells. The mass removed
+  // is at most n * 1e-30 of the peak's, far below the rounding of the mass itself.
   double peak = 0.0;
   for (int i = 0; i < n; ++i) peak = std::max(peak, m[i]);
   const double cut = kTailCut * peak;

@@ -1,8 +1,10 @@
 #include <algorithm>
 #include <cmath>
+#include <functional>
 
 #include "denormals.hpp"
 #include "mfswarm/mfg/transport.hpp"
+#include "mfswarm/mfg/workers.hpp"
 #include "reconstruct.hpp"
 
 namespace mfswarm {
@@ -14,43 +16,59 @@ inline double minmod(double a, double b) {
 
 }  // namespace
 
-HjbStepper::HjbStepper(FpkScheme scheme, int n, double dx, double nu, double wind)
+HjbStepper::HjbStepper(FpkScheme scheme, int nx, int ny, double dx, double dy, double nu,
+                       double wind_x, double wind_y)
     : scheme_(scheme),
-      n_(n),
+      nx_(nx),
+      ny_(ny),
+      dims_(ny > 1 ? 2 : 1),
       dx_(dx),
+      dy_(dy),
       nu_(nu),
-      wind_(wind),
-      pad_(n + 6),
-      diff_(n + 5),
-      c_(n),
-      M_(n),
-      G_(n),
-      u1_(n),
-      u2_(n),
-      u3_(n),
-      pm_(n + 1),
-      pp_(n + 1) {}
+      wind_x_(wind_x),
+      wind_y_(wind_y),
+      acc_(static_cast<size_t>(nx) * ny),
+      c_(static_cast<size_t>(nx) * ny),
+      M_(static_cast<size_t>(nx) * ny),
+      G_(static_cast<size_t>(dims_) * nx * ny),
+      u1_(static_cast<size_t>(nx) * ny),
+      u2_(static_cast<size_t>(nx) * ny),
+      u3_(static_cast<size_t>(nx) * ny) {
+  set_workers(nullptr);
+}
+
+void HjbStepper::set_workers(Workers* w) {
+  workers_ = w;
+  const int L = std::max(nx_, ny_);
+  lines_.resize(w ? w->size() : 1);
+  for (Line& s : lines_) {
+    for (auto* v : {&s.psi, &s.c, &s.M, &s.G, &s.acc, &s.p}) v->resize(L);
+    s.pad.resize(L + 6);
+    s.diff.resize(L + 5);
+    s.pm.resize(L + 1);
+    s.pp.resize(L + 1);
+  }
+}
 
 // In backward time tau = T - t the HJB reads psi_tau + Hc(psi_x) = nu psi_xx with the convex
 // Hc(p) = -H(p) = -c - A p + (p - G)^2 / (2M), minimal at pbar = G + A M. Godunov's flux for a
 // convex Hamiltonian: Hc_G(p-, p+) = max(Hc(max(p-, pbar)), Hc(min(p+, pbar))). Since
 // Hc'(p) = -(A + v*(p)) = -b, it takes the backward difference p- where b < 0: psi at x looks
 // downstream, where a UAV at x is carried.
-void HjbStepper::euler(const double* psi, const double* c, const double* M, const double* G,
-                       double dt, double* out, double* p) {
-  const int n = n_;
-  double* q = pad_.data();
+void HjbStepper::line(const double* psi, const double* c, const double* M, const double* G,
+                      double A, int n, double h, double* acc, double* p, Line& s) const {
+  double* q = s.pad.data();
   for (int i = 0; i < n; ++i) q[i + 3] = psi[i];
   for (int g = 0; g < 3; ++g) {  // mirror ghosts: psi_x = 0 at the walls (reflection)
     q[2 - g] = psi[g];
     q[n + 3 + g] = psi[n - 1 - g];
   }
-  double* d = diff_.data();  // d[j] = (q[j+1] - q[j]) / dx; backward difference at cell i: d[i+2]
-  const double inv = 1.0 / dx_;
+  double* d = s.diff.data();  // d[j] = (q[j+1] - q[j]) / h; backward difference at cell i: d[i+2]
+  const double inv = 1.0 / h;
   for (int j = 0; j < n + 5; ++j) d[j] = (q[j + 1] - q[j]) * inv;
   // One-sided derivatives p- and p+ at every cell, in branch-free loops.
-  double* pm = pm_.data();
-  double* pp = pp_.data();
+  double* pm = s.pm.data();
+  double* pp = s.pp.data();
   switch (scheme_) {
     case FpkScheme::upwind:
       for (int i = 0; i < n; ++i) {
@@ -75,19 +93,64 @@ void HjbStepper::euler(const double* psi, const double* c, const double* M, cons
       break;
   }
   const int shift = scheme_ == FpkScheme::weno5 ? 1 : 0;
-  const double A = wind_;
   for (int i = 0; i < n; ++i) {
     const double pmi = pm[i], ppi = pp[i + shift];
     const double half_inv_m = 0.5 / M[i];
     const double pbar = G[i] + A * M[i];
     const double pl = std::max(pmi, pbar), pr = std::min(ppi, pbar);
-    const double hl = -c[i] - A * pl + (pl - G[i]) * (pl - G[i]) * half_inv_m;
-    const double hr = -c[i] - A * pr + (pr - G[i]) * (pr - G[i]) * half_inv_m;
+    const double ci = c ? c[i] : 0.0;
+    const double hl = -ci - A * pl + (pl - G[i]) * (pl - G[i]) * half_inv_m;
+    const double hr = -ci - A * pr + (pr - G[i]) * (pr - G[i]) * half_inv_m;
     const double hg = hl >= hr ? hl : hr;
     if (p) p[i] = hl >= hr ? pl : pr;
     const double lap = (d[i + 3] - d[i + 2]) * inv;
-    out[i] = psi[i] + dt * (nu_ * lap - hg);
+    acc[i] = nu_ * lap - hg;
   }
+}
+
+void HjbStepper::euler(const double* psi, const double* c, const double* M, const double* G,
+                       double dt, double* out, double* p) {
+  const int nx = nx_, ny = ny_, n = nx * ny;
+  if (dims_ == 1) {
+    line(psi, c, M, G, wind_x_, n, dx_, acc_.data(), p, lines_[0]);
+    for (int i = 0; i < n; ++i) out[i] = psi[i] + dt * acc_[i];
+    return;
+  }
+  auto run = [&](int count, const std::function<void(int, int, int)>& f) {
+    if (workers_)
+      workers_->range(count, f);
+    else
+      f(0, count, 0);
+  };
+  // x: along every column (gathered, stride ny), with the running cost; y: along every row.
+  run(ny, [&](int j0, int j1, int t) {
+    Line& s = lines_[t];
+    for (int j = j0; j < j1; ++j) {
+      for (int i = 0; i < nx; ++i) {
+        const size_t k = static_cast<size_t>(i) * ny + j;
+        s.psi[i] = psi[k];
+        s.c[i] = c[k];
+        s.M[i] = M[k];
+        s.G[i] = G[k];
+      }
+      line(s.psi.data(), s.c.data(), s.M.data(), s.G.data(), wind_x_, nx, dx_, s.acc.data(),
+           p ? s.p.data() : nullptr, s);
+      for (int i = 0; i < nx; ++i) {
+        const size_t k = static_cast<size_t>(i) * ny + j;
+        acc_[k] = s.acc[i];
+        if (p) p[k] = s.p[i];
+      }
+    }
+  });
+  run(nx, [&](int i0, int i1, int t) {
+    Line& s = lines_[t];
+    for (int i = i0; i < i1; ++i) {
+      const size_t o = static_cast<size_t>(i) * ny;
+      line(psi + o, nullptr, M + o, G + n + o, wind_y_, ny, dy_, s.acc.data(),
+           p ? p + n + o : nullptr, s);
+      for (int j = 0; j < ny; ++j) out[o + j] = psi[o + j] + dt * (acc_[o + j] + s.acc[j]);
+    }
+  });
 }
 
 void HjbStepper::gradient(const double* psi, const HamiltonianLevel& at, double* p) {
@@ -98,17 +161,37 @@ void HjbStepper::gradient(const double* psi, const HamiltonianLevel& at, double*
 int HjbStepper::step(double* psi, const HamiltonianLevel& late, const HamiltonianLevel& early,
                      double dt, double* p_late) {
   const detail::FlushDenormals flush;
-  const int n = n_;
+  const int nx = nx_, ny = ny_, n = nx * ny;
   // Substeps from the drift |A + v*| with the central gradient of psi and the larger of the levels.
-  double bmax = 0.0;
-  for (int i = 0; i < n; ++i) {
-    const double pc = (psi[std::min(i + 1, n - 1)] - psi[std::max(i - 1, 0)]) / (2.0 * dx_);
-    for (const HamiltonianLevel* h : {&late, &early})
-      bmax = std::max(bmax, std::abs(wind_ + (h->G[i] - pc) / h->M[i]));
+  double cfl = 0.0;
+  if (dims_ == 1) {
+    double bmax = 0.0;
+    for (int i = 0; i < n; ++i) {
+      const double pc = (psi[std::min(i + 1, n - 1)] - psi[std::max(i - 1, 0)]) / (2.0 * dx_);
+      for (const HamiltonianLevel* h : {&late, &early})
+        bmax = std::max(bmax, std::abs(wind_x_ + (h->G[i] - pc) / h->M[i]));
+    }
+    cfl = bmax * dt / dx_ + 2.0 * nu_ * dt / (dx_ * dx_);
+  } else {
+    double bx = 0.0, by = 0.0;
+    for (int i = 0; i < nx; ++i)
+      for (int j = 0; j < ny; ++j) {
+        const size_t k = static_cast<size_t>(i) * ny + j;
+        const double px = (psi[static_cast<size_t>(std::min(i + 1, nx - 1)) * ny + j] -
+                           psi[static_cast<size_t>(std::max(i - 1, 0)) * ny + j]) /
+                          (2.0 * dx_);
+        const double py =
+            (psi[k - j + std::min(j + 1, ny - 1)] - psi[k - j + std::max(j - 1, 0)]) / (2.0 * dy_);
+        for (const HamiltonianLevel* h : {&late, &early}) {
+          bx = std::max(bx, std::abs(wind_x_ + (h->G[k] - px) / h->M[k]));
+          by = std::max(by, std::abs(wind_y_ + (h->G[n + k] - py) / h->M[k]));
+        }
+      }
+    cfl = bx * dt / dx_ + by * dt / dy_ + 2.0 * nu_ * dt * (1.0 / (dx_ * dx_) + 1.0 / (dy_ * dy_));
   }
-  const double cfl = bmax * dt / dx_ + 2.0 * nu_ * dt / (dx_ * dx_);
   const int sub = std::max(1, static_cast<int>(std::ceil(cfl / max_cfl)));
   const double h = dt / sub;
+  const int ng = dims_ * n;
   // s = 0 at t + dt (late), s = 1 at t (early).
   // Coefficients at fraction s of the step; the levels themselves are used without a copy.
   struct Coeffs {
@@ -120,8 +203,8 @@ int HjbStepper::step(double* psi, const HamiltonianLevel& late, const Hamiltonia
     for (int i = 0; i < n; ++i) {
       c_[i] = late.c[i] + s * (early.c[i] - late.c[i]);
       M_[i] = late.M[i] + s * (early.M[i] - late.M[i]);
-      G_[i] = late.G[i] + s * (early.G[i] - late.G[i]);
     }
+    for (int i = 0; i < ng; ++i) G_[i] = late.G[i] + s * (early.G[i] - late.G[i]);
     return {c_.data(), M_.data(), G_.data()};
   };
   for (int q = 0; q < sub; ++q) {

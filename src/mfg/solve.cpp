@@ -11,10 +11,6 @@ namespace mfswarm {
 
 PolicyTable solve_mfg(const Scenario& s, const SolveOptions& options) {
   // Input checks the solver needs beyond the config's own validation.
-  if (s.geometry.dims != 1)
-    throw InputError("geometry.dims",
-                     "dims: " + std::to_string(s.geometry.dims) +
-                         ": the solver handles the line (dims: 1); the plane is the next step");
   if (s.costs.w_e == 0.0 && s.costs.w_f == 0.0)
     throw InputError("costs.w_f",
                      "w_e = 0 and w_f = 0 leave the control unpriced; set one of them > 0");
@@ -24,8 +20,9 @@ PolicyTable solve_mfg(const Scenario& s, const SolveOptions& options) {
   const auto t0 = std::chrono::steady_clock::now();
   const UserAveragedRate rbar(s);
   std::vector<double> rate(g.cells());
+  const int ny = g.dims == 2 ? g.space[1].size : 1;
   for (int i = 0; i < g.cells(); ++i) {
-    const double z[2] = {g.space[0].at(i), 0.0};
+    const double z[2] = {g.space[0].at(i / ny), g.dims == 2 ? g.space[1].at(i % ny) : 0.0};
     rate[i] = rbar(z);
   }
   const double rate_seconds =

@@ -108,6 +108,7 @@ struct Mfg {
                                  // when the residual grows [-]
   double control_tolerance{};    // relative residual of the per-time control solve [-]
   int control_max_iterations{};  // [-]
+  int table_every{};             // the policy table keeps every k-th time level [steps]
 };
 
 enum class ControlMode { table, local, none };

@@ -1,9 +1,14 @@
 #pragma once
-// Nonlocal terms on the line: out_i = sum_j w_(i-j) in_j for an even kernel sampled as cell
-// integrals, w_k = int over cell k of f(x_i - y) dy (so that a cell-average density m gives
-// S_i = int m(y) f(x_i - y) dy exactly for piecewise-constant m). The kernel is never truncated:
-// the FFT is zero-padded to L >= 2n - 1 points, so the circular product is the linear one.
-// FFTW plans and buffers are made once per object and reused; an object is not thread-safe.
+// Nonlocal terms on the line and in the plane: out_i = sum_j w_(i-j) in_j for an even kernel
+// sampled as cell integrals, w_k = int over cell k of f(x_i - y) dy (so that a cell-average density
+// m gives S_i = int m(y) f(x_i - y) dy exactly for piecewise-constant m). The kernel is never
+// truncated: the FFT is zero-padded to L >= 2n - 1 points per axis, so the circular product is the
+// linear one. FFTW plans and buffers are made once per object and reused; an object is not
+// thread-safe (a solve gives each thread its own).
+//
+// Plane layout: fields are row-major over (x, y), cell (i, j) at i * ny + j; a kernel has
+// (2 nx - 1) x (2 ny - 1) weights, offset (k, l) at (k + nx - 1) * (2 ny - 1) + (l + ny - 1). With
+// ny = 1 both are the line's layout.
 #include <complex>
 #include <functional>
 #include <vector>
@@ -21,41 +26,51 @@ std::vector<double> gaussian_weights(int n, double dx, double width);
 // Cell integrals of any even function f by quadrature (the reference for the closed forms).
 std::vector<double> quadrature_weights(int n, double dx, const std::function<double(double)>& f);
 
-// O(n^2) direct sum, the twin of FftConvolution.
-void direct_convolution(const std::vector<double>& weights, const double* in, double* out, int n);
+// Plane: cell integrals over the dx x dy cells of f(|z|) (tensor Gauss-Legendre, finer near the
+// peak), for 1/K and, separably, for the Gaussian phi.
+std::vector<double> quadrature_weights(int nx, int ny, double dx, double dy,
+                                       const std::function<double(double)>& f);
+std::vector<double> interaction_weights(int nx, int ny, double dx, double dy, double gamma,
+                                        double beta);
+std::vector<double> gaussian_weights(int nx, int ny, double dx, double dy, double width);
+
+// O(n^2) direct sum, the twin of FftConvolution (ny = 1: the line).
+void direct_convolution(const std::vector<double>& weights, const double* in, double* out, int nx,
+                        int ny = 1);
 
 class FftConvolution {
  public:
-  explicit FftConvolution(int n);
+  explicit FftConvolution(int nx, int ny = 1);
   ~FftConvolution();
   FftConvolution(const FftConvolution&) = delete;
   FftConvolution& operator=(const FftConvolution&) = delete;
 
-  // Registers a kernel (2n - 1 weights as above); returns its id. Call it before forward():
-  // it uses the same scratch spectrum.
+  // Registers a kernel ((2nx - 1)(2ny - 1) weights as above); returns its id. Call it before
+  // forward(): it uses the same scratch spectrum.
   int add_kernel(const std::vector<double>& weights);
-  // Transforms `in` (n values); the spectrum stays until the next call.
+  // Transforms `in` (nx ny values); the spectrum stays until the next call.
   void forward(const double* in);
-  // out (n values) = kernel `id` convolved with the last forward() input.
+  // out (nx ny values) = kernel `id` convolved with the last forward() input.
   void inverse(int id, double* out);
   // Both in one: out = kernel `id` * in.
   void apply(int id, const double* in, double* out) {
     forward(in);
     inverse(id, out);
   }
-  int size() const { return n_; }
-  int padded_size() const { return len_; }
+  int size() const { return nx_ * ny_; }
+  int padded_size() const { return lx_ * ly_; }
 
  private:
-  int n_ = 0;
-  int len_ = 0;                           // FFT length L >= 2n - 1, a product of 2, 3, 5, 7
-  double* real_ = nullptr;                // FFTW input buffer, zero beyond n (L)
-  double* out_ = nullptr;                 // FFTW output buffer of the inverse (L)
-  std::complex<double>* spec_ = nullptr;  // spectrum of the input (L/2 + 1)
-  std::complex<double>* work_ = nullptr;  // product buffer (L/2 + 1)
+  int nx_ = 0, ny_ = 1;
+  int lx_ = 0, ly_ = 1;  // FFT lengths L >= 2n - 1 per axis (ly = 1 on the line), 2-3-5-7 numbers
+  int nc_ = 0;           // complex spectrum length lx (ly / 2 + 1), or lx / 2 + 1 on the line
+  double* real_ = nullptr;                // FFTW input buffer, zero outside the data (lx ly)
+  double* out_ = nullptr;                 // FFTW output buffer of the inverse (lx ly)
+  std::complex<double>* spec_ = nullptr;  // spectrum of the input (nc)
+  std::complex<double>* work_ = nullptr;  // product buffer (nc)
   void* plan_forward_ = nullptr;          // fftw_plan, r2c real_ -> spec_
   void* plan_inverse_ = nullptr;          // fftw_plan, c2r work_ -> out_
-  std::vector<std::vector<std::complex<double>>> kernels_;  // kernel spectra / L (L/2 + 1 each)
+  std::vector<std::vector<std::complex<double>>> kernels_;  // kernel spectra / (lx ly) (nc each)
 };
 
 }  // namespace mfswarm

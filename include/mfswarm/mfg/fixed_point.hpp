@@ -12,9 +12,10 @@
 //      one Jacobi sweep of the control equation with its constant-mode correction -> F(v)
 // The outer iteration (damped Picard or Anderson on v) makes the control converge jointly with
 // the fixed point, so no inner solve runs per level per iteration. At the end the control
-// equation is solved at every level of the last evaluation (its m, psi_x, S) by deflated CG to
+// equation is solved at every level of the last evaluation (its m, grad psi, S) by deflated CG to
 // mfg.control_tolerance and its residual is reported; the table holds that v and the Q it
-// implies.
+// implies, at every mfg.table_every-th level. In the plane v is a vector field; the control
+// equation acts on each component alone (same operator, right-hand side -psi_x or -psi_y).
 #include <vector>
 
 #include "mfswarm/config/scenario.hpp"
@@ -31,7 +32,7 @@ inline constexpr double kFlockLimitWe = 1e-6;
 // Cell averages of the initial Gaussian on the grid, normalised to mass 1 on the domain (n).
 std::vector<double> initial_density(const Scenario& s, const Grid& g);
 
-// `rate` (g.cells()) is Rbar at the cell centres [bit/s]. Line only (g.dims == 1).
+// `rate` (g.cells()) is Rbar at the cell centres [bit/s]; the line or the plane.
 PolicyTable solve_mfg_on_grid(const Scenario& s, const Grid& g, const std::vector<double>& rate,
                               const SolveOptions& options = {});
 

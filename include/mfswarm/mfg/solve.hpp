@@ -11,6 +11,12 @@ namespace mfswarm {
 struct SolveOptions {
   // Called after every fixed-point iteration with the residuals; the CLI draws a progress line.
   std::function<void(int iteration, double residual_density, double residual_velocity)> progress;
+  // Threads of one solve (lines, convolutions and control components split between them);
+  // results are bit-identical for any count.
+  int threads = 1;
+  // Time stride of what Anderson mixes (fixed_point.cpp): 0 = automatic (1, the whole control
+  // field, on the line; in the plane the smallest stride whose history fits in 1 GB).
+  int anderson_stride = 0;
 };
 
 // Solves the game for `s` (validated) and returns the policy table; the outcome (converged,

@@ -1,12 +1,20 @@
 #pragma once
-// The two transport equations on the line, finite volumes on the cell-centred grid, no-flux walls.
+// The two transport equations on the line or the plane, finite volumes on the cell-centred grid,
+// no-flux walls.
 //
-// FPK (forward):  m_t + (b m)_x - nu m_xx = 0, b = A + v [m/s], m the cell averages [1/m].
-// HJB (backward): -psi_t - nu psi_xx = H(x, psi_x), psi [cost*s], with the completed square
-//                 H(x, p) = c + A p - (p - G)^2 / (2 M): c the running cost [cost], M > 0 the
+// FPK (forward):  m_t + div(b m) - nu Lap m = 0, b = A + v [m/s], m the cell averages [1/m^dims].
+// HJB (backward): -psi_t - nu Lap psi = H(z, grad psi), psi [cost*s], with the completed square
+//                 H(z, p) = c + A.p - |p - G|^2 / (2 M): c the running cost [cost], M > 0 the
 //                 control's quadratic weight [cost*s^2/m^2], G = 2 w_f Q [cost*s/m].
 //                 Its minimiser is v*(p) = (G - p) / M, so dH/dp = A + v*: psi is carried back
 //                 along the same drift b that carries m forward.
+//
+// The plane is done dimension by dimension: the FPK's face fluxes are the line's along every
+// row and every column, and since H separates into a sum over the axes of convex functions of
+// p_x and p_y (plus c), its Godunov Hamiltonian is the sum of the axes' 1-D Godunov terms. Plane
+// fields are row-major over (x, y), cell (i, j) at i * ny + j; a vector field (drift, G, the
+// gradient) stores its x component for all cells, then its y component. Lines are independent,
+// so they are split over the Workers' threads with results independent of the thread count.
 //
 // Schemes (mfg.scheme):
 //  upwind: first-order donor cell, forward Euler. The FPK step is the exact transpose of the HJB
@@ -26,60 +34,90 @@
 
 namespace mfswarm {
 
+class Workers;
+
 class FpkStepper {
  public:
-  FpkStepper(FpkScheme scheme, int n, double dx, double nu);
-  // Advances m (n) over dt [s]; the drift (n, cell centres) [m/s] varies linearly from b0 at the
-  // start to b1 at the end. Returns the number of substeps used.
+  FpkStepper(FpkScheme scheme, int n, double dx, double nu)
+      : FpkStepper(scheme, n, 1, dx, dx, nu) {}
+  // The plane when ny > 1 (nx x ny cells of dx x dy [m]).
+  FpkStepper(FpkScheme scheme, int nx, int ny, double dx, double dy, double nu);
+  // Lines run on these threads (nullptr: on the caller); one Line scratch per thread.
+  void set_workers(Workers* w);
+  // Advances m (n) over dt [s]; the drift (dims x n, cell centres) [m/s] varies linearly from b0
+  // at the start to b1 at the end. Returns the number of substeps used.
   int step(double* m, const double* b0, const double* b1, double dt);
   // One forward-Euler stage out = m + dt L_b m (n each) at a frozen drift b; what step() uses.
   void euler(const double* m, const double* b, double dt, double* out);
 
-  double max_cfl = 0.9;  // |b| dt/dx + 2 nu dt/dx^2 per substep [-]
+  double max_cfl = 0.9;  // sum over axes of |b| dt/dx + 2 nu dt/dx^2 per substep [-]
 
  private:
+  struct Line {                  // one thread's scratch for one line of at most L cells
+    std::vector<double> m, b;    // the line's density and drift component, gathered (L)
+    std::vector<double> pad;     // m with 3 mirrored ghosts per side (L + 6)
+    std::vector<double> lo, hi;  // reconstructed values at a cell's left and right faces (L)
+  };
+  // Face fluxes f (n + 1) of one contiguous line of n cells of width h, walls f_0 = f_n = 0.
+  void line_fluxes(const double* m, const double* b, int n, double h, double* f, Line& s) const;
   FpkScheme scheme_;
-  int n_;
-  double dx_, nu_;
-  std::vector<double> pad_;      // m with 3 mirrored ghosts per side (n + 6)
-  std::vector<double> flux_;     // face fluxes, face f between cells f-1 and f (n + 1) [1/s]
-  std::vector<double> keep_;     // outflow scaling per cell (n) [-]
-  std::vector<double> lo_, hi_;  // reconstructed values at a cell's left and right faces (n)
-  std::vector<double> b_, u1_, u2_, u3_;  // drift at a stage time, stage states (n)
+  int nx_, ny_, dims_;
+  double dx_, dy_, nu_;
+  Workers* workers_ = nullptr;
+  std::vector<Line> lines_;
+  std::vector<double> fx_;    // x-face fluxes, column j's faces at j (nx + 1) (ny (nx + 1)) [1/s]
+  std::vector<double> fy_;    // y-face fluxes, row i's faces at i (ny + 1) (plane only)
+  std::vector<double> keep_;  // outflow scaling per cell (n) [-]
+  std::vector<double> b_, u1_, u2_, u3_;  // drift at a stage time (dims n), stage states (n)
 };
 
-// Hamiltonian data at one time level (n values each, cell centres).
+// Hamiltonian data at one time level (cell centres).
 struct HamiltonianLevel {
-  const double* c = nullptr;  // running cost [cost]
-  const double* M = nullptr;  // control weight a_m w_e / Rbar + 2 w_f S [cost*s^2/m^2], > 0
-  const double* G = nullptr;  // 2 w_f Q [cost*s/m]
+  const double* c = nullptr;  // running cost [cost] (n)
+  const double* M = nullptr;  // control weight a_m w_e / Rbar + 2 w_f S [cost*s^2/m^2], > 0 (n)
+  const double* G = nullptr;  // 2 w_f Q [cost*s/m] (dims x n)
 };
 
 class HjbStepper {
  public:
-  HjbStepper(FpkScheme scheme, int n, double dx, double nu, double wind);
+  HjbStepper(FpkScheme scheme, int n, double dx, double nu, double wind)
+      : HjbStepper(scheme, n, 1, dx, dx, nu, wind, 0.0) {}
+  // The plane when ny > 1, mean wind (wind_x, wind_y) [m/s].
+  HjbStepper(FpkScheme scheme, int nx, int ny, double dx, double dy, double nu, double wind_x,
+             double wind_y);
+  void set_workers(Workers* w);
   // psi (n) at t + dt -> psi at t. `late` holds the coefficients at t + dt, `early` at t; they are
   // interpolated linearly in between. If p_late is given it receives gradient(psi, late) of the
   // incoming psi (a by-product of the first stage). Returns the number of substeps used.
   int step(double* psi, const HamiltonianLevel& late, const HamiltonianLevel& early, double dt,
            double* p_late = nullptr);
-  // The gradient the Godunov Hamiltonian selects at each cell (n): the p of the optimal feedback
-  // v* = (G - p) / M that the step used.
+  // The gradient the Godunov Hamiltonian selects at each cell (dims x n): the p of the optimal
+  // feedback v* = (G - p) / M that the step used.
   void gradient(const double* psi, const HamiltonianLevel& at, double* p);
 
   double max_cfl = 0.9;
 
  private:
-  // out = psi + dt (nu psi_xx + H_Godunov); when p != nullptr also stores the selected gradient.
+  struct Line {  // one thread's scratch for one line of at most L cells
+    std::vector<double> psi, c, M, G, acc, p;  // gathered inputs and outputs (L)
+    std::vector<double> pad, diff;             // psi with 3 ghosts (L + 6), differences (L + 5)
+    std::vector<double> pm, pp;                // one-sided derivatives p-, p+ (L + 1)
+  };
+  // Along one contiguous line of n cells of width h with wind A: acc_i = nu psi'' - H_i, H_i the
+  // axis' Godunov term (with -c when c != nullptr), and the selected gradient p (if wanted).
+  void line(const double* psi, const double* c, const double* M, const double* G, double A, int n,
+            double h, double* acc, double* p, Line& s) const;
+  // out = psi + dt (nu Lap psi + H_Godunov); when p != nullptr also stores the selected gradient.
   void euler(const double* psi, const double* c, const double* M, const double* G, double dt,
              double* out, double* p);
   FpkScheme scheme_;
-  int n_;
-  double dx_, nu_, wind_;
-  std::vector<double> pad_, diff_;    // psi with 3 ghosts (n + 6), differences (n + 5)
-  std::vector<double> c_, M_, G_;     // coefficients at a stage time (n)
+  int nx_, ny_, dims_;
+  double dx_, dy_, nu_, wind_x_, wind_y_;
+  Workers* workers_ = nullptr;
+  std::vector<Line> lines_;
+  std::vector<double> acc_;           // nu Lap psi - H (n)
+  std::vector<double> c_, M_, G_;     // coefficients at a stage time (n, n, dims n)
   std::vector<double> u1_, u2_, u3_;  // stage states (n)
-  std::vector<double> pm_, pp_;       // one-sided derivatives p-, p+ (n + 1)
 };
 
 }  // namespace mfswarm

@@ -1,0 +1,216 @@
+#include "mfg_state.hpp"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+
+#include "mfswarm/core/units.hpp"
+#include "mfswarm/mfg/fixed_point.hpp"
+
+namespace mfswarm::detail {
+namespace {
+
+double now() {
+  return std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch()).count();
+}
+
+std::vector<double> kernel_weights(const Scenario& s, const Grid& g) {
+  if (g.dims == 1) return interaction_weights(g.space[0].size, g.dx(), s.mfg.gamma, s.mfg.beta);
+  return interaction_weights(g.space[0].size, g.space[1].size, g.dx(), g.space[1].step, s.mfg.gamma,
+                             s.mfg.beta);
+}
+
+}  // namespace
+
+void PhaseClock::begin() { start = now(); }
+void PhaseClock::end() {
+  seconds += now() - start;
+  ++calls;
+}
+
+MfgState::MfgState(const Scenario& s, const Grid& g, const std::vector<double>& rate, int threads)
+    : n(g.cells()),
+      nt(g.time.size),
+      dims(g.dims),
+      nx(g.space[0].size),
+      ny(g.dims == 2 ? g.space[1].size : 1),
+      workers(threads),
+      fpk(s.mfg.scheme, nx, ny, g.dx(), g.dims == 2 ? g.space[1].step : g.dx(),
+          position_diffusion(s)),
+      hjb(s.mfg.scheme, nx, ny, g.dx(), g.dims == 2 ? g.space[1].step : g.dx(),
+          position_diffusion(s), s.wind.mean_x, g.dims == 2 ? s.wind.mean_y : 0.0) {
+  const Costs& k = s.costs;
+  const bool flock_limit = k.w_e == 0.0 && k.baseline == BaselineSelection::flock;
+  w_e = flock_limit ? kFlockLimitWe : k.w_e;
+  dt = g.dt();
+  wind[0] = s.wind.mean_x;
+  wind[1] = dims == 2 ? s.wind.mean_y : 0.0;
+  w_f = k.w_f;
+  w_c = k.congestion == Congestion::collision ? k.w_c : 0.0;
+  // gust: independent OU gusts give E|u_i - u_j|^2 = 2 Var(u) = sigma_u^2 / theta per axis, less
+  // the shared part of the noise.
+  gust = k.congestion == Congestion::gust ? dims * k.w_f * s.wind.sigma_u * s.wind.sigma_u /
+                                                s.wind.theta * (1.0 - s.wind.common_share)
+                                          : 0.0;
+  const double power = dbm_to_watt(s.channel.tx_power_dbm) + k.a_e;  // [W]
+  energy.resize(n);
+  a.resize(n);
+  for (int i = 0; i < n; ++i) {
+    const double r = rate[i] / k.rate_unit;  // Rbar in rate units
+    energy[i] = w_e * power / r;
+    a[i] = k.a_m * w_e / r;
+  }
+  const std::vector<double> wk = kernel_weights(s, g);
+  std::vector<double> wphi;
+  if (w_c != 0.0)
+    wphi = dims == 1 ? gaussian_weights(nx, g.dx(), k.collision_width)
+                     : gaussian_weights(nx, ny, g.dx(), g.space[1].step, k.collision_width);
+  for (int t = 0; t < workers.size(); ++t) {
+    conv.push_back(std::make_unique<FftConvolution>(nx, ny));
+    kernel = conv.back()->add_kernel(wk);
+    if (w_c != 0.0) phi_kernel = conv.back()->add_kernel(wphi);
+    control.push_back(std::make_unique<ControlSolver>(*conv.back(), kernel, k.w_f));
+  }
+  fpk.set_workers(&workers);
+  hjb.set_workers(&workers);
+  for (LevelSlot& sl : slot) {
+    for (auto* f : {&sl.c, &sl.M, &sl.s2, &sl.psi}) f->assign(n, 0.0);
+    for (auto* f : {&sl.q2, &sl.p, &sl.g}) f->assign(static_cast<size_t>(dims) * n, 0.0);
+  }
+  b0.assign(static_cast<size_t>(dims) * n, 0.0);
+  b1 = b0;
+  for (auto* f : {&mnew, &work[0], &work[1], &out[0], &out[1], &S, &C, &phi}) f->assign(n, 0.0);
+}
+
+void MfgState::fpk_sweep(double& dm, double& nm) {
+  t_fpk.begin();
+  auto drift = [&](int k, std::vector<double>& b) {
+    const double* vk = v_at(k);
+    for (int d = 0; d < dims; ++d)
+      for (int i = 0; i < n; ++i) b[d * n + i] = wind[d] + vk[d * n + i];
+  };
+  auto account = [&](const double* fresh, double* stored) {
+    for (int i = 0; i < n; ++i) {
+      dm += std::abs(fresh[i] - stored[i]);
+      nm += std::abs(fresh[i]);
+    }
+    std::copy(fresh, fresh + n, stored);
+  };
+  account(m0.data(), m_at(0));
+  drift(0, b1);
+  for (int k = 0; k + 1 < nt; ++k) {
+    std::swap(b0, b1);
+    drift(k + 1, b1);
+    std::copy(m_at(k), m_at(k) + n, mnew.begin());
+    fpk.step(mnew.data(), b0.data(), b1.data(), dt);
+    account(mnew.data(), m_at(k + 1));
+  }
+  t_fpk.end();
+}
+
+// S, Q, C and the Hamiltonian coefficients of level k from m and v. Two tasks, each on its own
+// convolution: S, phi, C = K^-1 * (m |v|^2) on one, Q = K^-1 * (m v) per component on the other.
+void MfgState::coefficients(int k, LevelSlot& sl) {
+  t_conv.begin();
+  const double* mk = m_at(k);
+  const double* vk = v_at(k);
+  auto task = [&](int t, FftConvolution& cv) {
+    if (t == 0) {
+      cv.forward(mk);
+      cv.inverse(kernel, S.data());
+      if (phi_kernel >= 0) cv.inverse(phi_kernel, phi.data());
+      double* w = work[0].data();
+      if (dims == 1) {
+        for (int i = 0; i < n; ++i) w[i] = mk[i] * vk[i] * vk[i];
+      } else {
+        for (int i = 0; i < n; ++i) w[i] = mk[i] * (vk[i] * vk[i] + vk[n + i] * vk[n + i]);
+      }
+      cv.forward(w);
+      cv.inverse(kernel, C.data());
+    } else {
+      double* w = work[1].data();
+      for (int d = 0; d < dims; ++d) {
+        for (int i = 0; i < n; ++i) w[i] = mk[i] * vk[d * n + i];
+        cv.forward(w);
+        cv.inverse(kernel, sl.q2.data() + static_cast<size_t>(d) * n);
+      }
+    }
+  };
+  if (workers.size() >= 2)
+    workers.each([&](int t) {
+      if (t < 2) task(t, *conv[t]);
+    });
+  else {
+    task(0, *conv[0]);
+    task(1, *conv[0]);
+  }
+  for (int i = 0; i < n; ++i) {
+    const double Si = S[i];
+    sl.c[i] = energy[i] + w_f * C[i] + gust * Si + (phi_kernel >= 0 ? w_c * phi[i] : 0.0);
+    sl.s2[i] = 2.0 * w_f * Si;
+    sl.M[i] = a[i] + sl.s2[i];
+  }
+  for (int i = 0; i < dims * n; ++i) sl.q2[i] *= 2.0 * w_f;
+  t_conv.end();
+}
+
+void MfgState::control_level(int k, LevelSlot& sl, bool exact, double tol, int max_it,
+                             ControlResult* worst) {
+  t_control.begin();
+  ControlResult r[2];
+  auto component = [&](int d, ControlSolver& cs) {
+    const size_t o = static_cast<size_t>(d) * n;
+    const ControlLevel lev{m_at(k), a.data(), sl.s2.data(), sl.p.data() + o};
+    cs.jacobi(lev, sl.q2.data() + o, sl.g.data() + o);
+    if (exact) r[d] = cs.solve(lev, sl.g.data() + o, sl.q2.data() + o, tol, max_it);
+  };
+  if (dims == 2 && workers.size() >= 2)
+    workers.each([&](int t) {
+      if (t < 2) component(t, *control[t]);
+    });
+  else
+    for (int d = 0; d < dims; ++d) component(d, *control[0]);
+  if (exact && worst)
+    for (int d = 0; d < dims; ++d) {
+      worst->iterations = std::max(worst->iterations, r[d].iterations);
+      worst->residual = std::max(worst->residual, r[d].residual);
+      worst->converged = worst->converged && r[d].converged;
+    }
+  t_control.end();
+}
+
+void MfgState::hjb_sweep(const std::function<void(int, LevelSlot&)>& on_level, bool exact,
+                         double tol, int max_it, ControlResult* worst) {
+  // The control of level k needs p_k, which the step from k to k - 1 yields as a by-product; so
+  // level k's control runs one step later (level 0's after an explicit gradient()). In the exact
+  // pass the CG overwrites q2 of level k + 1 only after the step that used it.
+  for (int k = nt - 1; k >= 0; --k) {
+    LevelSlot& cur = slot[k % 2];
+    LevelSlot& late = slot[(k + 1) % 2];
+    coefficients(k, cur);
+    const HamiltonianLevel early_h{cur.c.data(), cur.M.data(), cur.q2.data()};
+    if (k == nt - 1) {
+      std::fill(cur.psi.begin(), cur.psi.end(), 0.0);  // psi(T) = 0
+      if (nt == 1) {
+        hjb.gradient(cur.psi.data(), early_h, cur.p.data());
+        control_level(0, cur, exact, tol, max_it, worst);
+        on_level(0, cur);
+      }
+      continue;
+    }
+    t_hjb.begin();
+    const HamiltonianLevel late_h{late.c.data(), late.M.data(), late.q2.data()};
+    std::copy(late.psi.begin(), late.psi.end(), cur.psi.begin());
+    hjb.step(cur.psi.data(), late_h, early_h, dt, late.p.data());
+    if (k == 0) hjb.gradient(cur.psi.data(), early_h, cur.p.data());
+    t_hjb.end();
+    control_level(k + 1, late, exact, tol, max_it, worst);
+    on_level(k + 1, late);
+    if (k == 0) {
+      control_level(0, cur, exact, tol, max_it, worst);
+      on_level(0, cur);
+    }
+  }
+}
+
+}  // namespace mfswarm::detail
