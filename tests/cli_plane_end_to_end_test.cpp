@@ -13,6 +13,7 @@
 #include "mfswarm/policy/sampler.hpp"
 #include "mfswarm/policy/storage.hpp"
 #include "mfswarm/sim/simulate.hpp"
+#include "sim_stored.hpp"
 #include "support/test_support.hpp"
 
 namespace mfswarm {
@@ -92,15 +93,7 @@ TEST(IntegrationPlaneSlow, StoredTableFliesLikeTheFullResolutionOne) {
       "rms %.3g m/s, max |v| %.3g m/s over %ld (t, z)\n",
       storage.time_stride, max_err, std::sqrt(sum2 / n), max_v, n);
 
-  SimOptions o;
-  o.threads = 2;
-  const RunResult rf = simulate(s, &full, o);
-  const RunResult rs = simulate(s, &stored, o);
-  const Summary& cf = *rf.find_summary("time_avg_collision_fraction");
-  const Summary& cs = *rs.find_summary("time_avg_collision_fraction");
-  std::printf("time-averaged collision fraction: full %.5f +- %.5f, stored %.5f +- %.5f\n", cf.mean,
-              cf.ci95, cs.mean, cs.ci95);
-  EXPECT_NEAR(cs.mean, cf.mean, cf.ci95);
+  test::fly_full_and_stored(s, full, stored);
 }
 
 }  // namespace

@@ -14,6 +14,7 @@
 #include "mfswarm/sim/simulate.hpp"
 #include "mfswarm/sim/step.hpp"
 #include "sim_fixtures.hpp"
+#include "sim_stored.hpp"
 
 namespace mfswarm {
 namespace {
@@ -252,15 +253,7 @@ TEST(SimPlaneSlow, StoredTableFliesLikeTheFullResolutionOne) {
   EXPECT_LT(max_err, 0.1 * max_v);
   EXPECT_GT(max_err, 1e-4 * max_v);  // the subsampling is real, not a copy
 
-  SimOptions o;
-  o.threads = 2;
-  const RunResult rf = simulate(s, &full, o);
-  const RunResult rs = simulate(s, &stored, o);
-  const Summary& cf = *rf.find_summary("time_avg_collision_fraction");
-  const Summary& cs = *rs.find_summary("time_avg_collision_fraction");
-  std::printf("time-averaged collision fraction: full %.5f +- %.5f, stored %.5f +- %.5f\n", cf.mean,
-              cf.ci95, cs.mean, cs.ci95);
-  EXPECT_NEAR(cs.mean, cf.mean, cf.ci95);
+  const auto [rf, rs] = test::fly_full_and_stored(s, full, stored);
   const Series& c0 = *rf.find_series("collision_fraction");
   EXPECT_LT(c0.mean.back(), 0.7 * c0.mean.front());  // the bump spreads the swarm
   const Series& c1 = *rs.find_series("collision_fraction");
