@@ -244,8 +244,9 @@ TEST(MfgSolve, StatusesAndInputChecks) {
   t = solve_mfg_on_grid(s, g, rate);
   EXPECT_EQ(t.report.status, SolveStatus::diverged);
   EXPECT_NE(t.report.failure.find("not finite"), std::string::npos) << t.report.failure;
-  s.geometry.dims = 2;
-  EXPECT_THROW(solve_mfg(s), InputError);
+  s.costs.w_e = 0.0;
+  s.costs.w_f = 0.0;
+  EXPECT_THROW(solve_mfg(s), InputError);  // nothing prices the control
 }
 
 // A NaN or inf in any stored field, whatever put it there, turns the outcome into `diverged` and

@@ -25,6 +25,8 @@ struct SimulateOptions {
 std::string check_policy_fits(const PolicyTable& policy, const Scenario& s,
                               const SimulateOptions& o) {
   const SourceLocation policy_file{o.policy, 0, 0};
+  io::check_policy_dims(policy.dims, s.geometry.dims, o.policy,
+                        o.common.config.empty() ? "defaults and --set" : o.common.config);
   if (policy.config_yaml.empty())
     throw InputError("--policy",
                      "'" + o.policy +
