@@ -108,4 +108,33 @@ TEST(UserAveragedRate, DiscMatchesMonteCarlo) {
   EXPECT_NEAR(point.at(180.0, 190.0), er, 1e-12 * er);
 }
 
+// Plane: the polar rule against a fine midpoint sum in (r^2, theta), uniform in area (400 x 200
+// points: second order in r^2, spectral in the periodic theta; error about 1e-8 relative), and the
+// symmetry it relies on: R-bar depends on the distance to the disc's centre alone.
+TEST(UserAveragedRate, DiscMatchesFinePolarSumAndIsRotationallySymmetric) {
+  Scenario s = paper_defaults();
+  s.geometry.dims = 2;
+  const UserAveragedRate rbar(s);
+  const ChannelParams c = ChannelParams::from(s);
+  const double rho = 0.5 * s.users.extent;
+  for (double q : {0.0, 12.0, 60.0, 150.0}) {
+    const int mr = 400, mt = 200;
+    double sum = 0.0;
+    for (int a = 0; a < mr; ++a) {
+      const double r = rho * std::sqrt((a + 0.5) / mr);
+      for (int b = 0; b < mt; ++b) {
+        const double th = 2.0 * kPi * (b + 0.5) / mt;
+        sum += expected_rate(c, std::hypot(q - r * std::cos(th), r * std::sin(th)));
+      }
+    }
+    const double want = sum / (static_cast<double>(mr) * mt);
+    EXPECT_NEAR(rbar.at_distance(q), want, 1e-7 * want) << q;
+    // The same distance in four directions gives the same value; at() is at_distance().
+    EXPECT_EQ(rbar.at(150.0 + q, 150.0), rbar.at_distance(q));
+    EXPECT_NEAR(rbar.at(150.0, 150.0 - q), rbar.at_distance(q), 1e-12 * want);
+    EXPECT_NEAR(rbar.at(150.0 + q / std::sqrt(2.0), 150.0 + q / std::sqrt(2.0)),
+                rbar.at_distance(q), 1e-12 * want);
+  }
+}
+
 }  // namespace mfswarm

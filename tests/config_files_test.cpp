@@ -1,6 +1,7 @@
 // The shipped configs: paper.yaml is exactly the built-in defaults, quick.yaml is valid and small.
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <initializer_list>
 #include <sstream>
 #include <string>
@@ -36,6 +37,24 @@ TEST(ConfigFiles, PaperYamlNamesAndExplainsEveryKey) {
     const std::string line = text.substr(at + 1, text.find('\n', at + 1) - at - 1);
     EXPECT_NE(line.find('#'), std::string::npos) << line;
   }
+}
+
+// The plane configs: valid, in the plane, and each what its name says.
+TEST(ConfigFiles, PlaneConfigsAreValid) {
+  for (const char* name : {"paper_plane.yaml", "paper_plane_gust.yaml",
+                           "paper_plane_collision.yaml", "paper_plane_variance.yaml"}) {
+    const Scenario s = load_scenario_file(config(name));
+    EXPECT_TRUE(validate(s).empty()) << name;
+    EXPECT_EQ(s.geometry.dims, 2) << name;
+    EXPECT_EQ(s.geometry.y_max - s.geometry.y_min, 300.0) << name;
+    EXPECT_EQ(s.users.center_y, 150.0) << name;
+    EXPECT_EQ(s.initial.mean_y, 150.0) << name;
+  }
+  EXPECT_EQ(load_scenario_file(config("paper_plane_gust.yaml")).costs.congestion, Congestion::gust);
+  EXPECT_EQ(load_scenario_file(config("paper_plane_collision.yaml")).costs.congestion,
+            Congestion::collision);
+  EXPECT_DOUBLE_EQ(load_scenario_file(config("paper_plane_variance.yaml")).initial.std,
+                   std::pow(30.0, 0.25));
 }
 
 TEST(ConfigFiles, QuickYamlIsValidAndSmall) {

@@ -188,6 +188,16 @@ TEST(ConfigLoad, InconsistentCombinations) {
             "control (the denominator of Proposition 1 vanishes)");
   EXPECT_EQ(only(problems_of("time:\n  horizon: 10\nusers:\n  height: 400\n")),
             "t.yaml:4:11: users.height: value 400 must be below geometry.altitude = 300 [m]");
+  // The plane: inconsistent y extents, a user disc that leaves the domain in y, a table stride
+  // that does not divide the steps.
+  EXPECT_EQ(only(problems_of("geometry:\n  dims: 2\n  y_min: 300\n  y_max: 0\n")),
+            "t.yaml:4:10: geometry.y_max: value 0 must be > geometry.y_min = 300 [m]");
+  EXPECT_EQ(only(problems_of("geometry:\n  dims: 2\nusers:\n  center_y: 20\n")),
+            "t.yaml:4:13: users.center_y: the user area spans y in [-10, 50] m (users.center_y "
+            "-/+ users.extent / 2); it must lie inside the domain [0, 300] m");
+  EXPECT_EQ(only(problems_of("mfg:\n  table_every: 7\n")),
+            "t.yaml:2:16: mfg.table_every: value 7 does not divide the 800 solver steps "
+            "(time.horizon / mfg.dt); the table's levels must include T");
 }
 
 TEST(ConfigLoad, SyntaxErrorHasItsPosition) {

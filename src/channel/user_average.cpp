@@ -52,7 +52,12 @@ double UserAveragedRate::at(double x, double y) const {
     for (int i = 0; i < n; ++i) sum += w_[i] * expected_rate(params_, std::abs(x - pos_[i]));
     return sum;
   }
-  const double q = std::hypot(x - cx_, y - cy_);
+  return at_distance(std::hypot(x - cx_, y - cy_));
+}
+
+double UserAveragedRate::at_distance(double q) const {
+  const int n = static_cast<int>(w_.size());
+  double sum = 0.0;
   for (int i = 0; i < n; ++i) {
     const double r = pos_[i];
     const double d2 = q * q + r * r - 2.0 * q * r * cos_[i];

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <vector>
 
 namespace mfswarm {
 namespace {
@@ -65,9 +66,10 @@ double collision_fraction_direct(const double* m, int n, double dx, double ds) {
 
 PlanePairWeights collision_pair_weights(double dx, double dy, double ds) {
   // W(k, l) = int int T_x(s) T_y(u) 1((k dx + s)^2 + (l dy + u)^2 < ds^2) ds du with the tents of
-  // the two axes. For fixed s the u-integral is exact (the indicator is an interval of u); the
-  // s-integral is composite 5-point Gauss-Legendre on 256 pieces per side of the tent's kink,
-  // enough for its square-root ends (relative error below 1e-6 of the largest weight).
+  // the two axes. For fixed s the u-integral is exact (the indicator is an interval of u). The
+  // s-integrand vanishes outside |k dx + s| < ds and behaves as a square root at those ends; it is
+  // split there and at the tent's kink s = 0, and an end where it has its square root is removed
+  // by s = end -/+ t^2; each piece then takes composite 5-point Gauss-Legendre (smooth integrand).
   static const double xg[5] = {-0.9061798459386640, -0.5384693101056831, 0.0, 0.5384693101056831,
                                0.9061798459386640};
   static const double wg[5] = {0.2369268850561891, 0.4786286704993665, 0.5688888888888889,
@@ -77,23 +79,46 @@ PlanePairWeights collision_pair_weights(double dx, double dy, double ds) {
   out.ky = static_cast<int>(std::ceil(ds / dy)) + 1;
   const int wy = 2 * out.ky + 1;
   out.w.assign(static_cast<size_t>(2 * out.kx + 1) * wy, 0.0);
-  constexpr int pieces = 256;
+  constexpr int pieces = 32;
   for (int k = 0; k <= out.kx; ++k)
     for (int l = 0; l <= out.ky; ++l) {
+      auto g = [&](double s) {
+        const double x = k * dx + s, r2 = ds * ds - x * x;
+        if (r2 <= 0.0) return 0.0;
+        const double r = std::sqrt(r2);
+        return (dx - std::abs(s)) *
+               (tent_primitive(r - l * dy, dy) - tent_primitive(-r - l * dy, dy));
+      };
+      const double lo = std::max(-dx, -ds - k * dx), hi = std::min(dx, ds - k * dx);
+      if (!(hi > lo)) continue;
+      std::vector<double> cuts = {lo};
+      if (lo < 0.0 && hi > 0.0) cuts.push_back(0.0);
+      cuts.push_back(hi);
       double sum = 0.0;
-      for (int side = -1; side <= 1; side += 2)  // s in [-dx, 0] and [0, dx]
-        for (int piece = 0; piece < pieces; ++piece) {
-          const double a = side < 0 ? -dx + dx * piece / pieces : dx * piece / pieces;
-          const double h = dx / pieces;
-          for (int q = 0; q < 5; ++q) {
-            const double s = a + 0.5 * h * (1.0 + xg[q]);
-            const double x = k * dx + s, r2 = ds * ds - x * x;
-            if (r2 <= 0.0) continue;
-            const double r = std::sqrt(r2);
-            const double inner = tent_primitive(r - l * dy, dy) - tent_primitive(-r - l * dy, dy);
-            sum += 0.5 * h * wg[q] * (dx - std::abs(s)) * inner;
-          }
+      for (size_t c = 0; c + 1 < cuts.size(); ++c) {
+        const double a = cuts[c], b = cuts[c + 1];
+        const bool root_a = a == -ds - k * dx, root_b = b == ds - k * dx;
+        // Halves, each with at most one square-root end at its outer side.
+        const double mid = 0.5 * (a + b);
+        const double ends[2][2] = {{a, mid}, {mid, b}};
+        for (int h = 0; h < 2; ++h) {
+          const double p = ends[h][0], q = ends[h][1];
+          const bool root = h == 0 ? root_a : root_b;
+          const double len = root ? std::sqrt(q - p) : q - p;
+          const double step = len / pieces;
+          for (int piece = 0; piece < pieces; ++piece)
+            for (int j = 0; j < 5; ++j) {
+              const double t = step * (piece + 0.5 * (1.0 + xg[j]));
+              const double w = 0.5 * step * wg[j];
+              if (!root)
+                sum += w * g(p + t);
+              else if (h == 0)
+                sum += w * 2.0 * t * g(p + t * t);  // s = a + t^2
+              else
+                sum += w * 2.0 * t * g(q - t * t);  // s = b - t^2
+            }
         }
+      }
       for (int sx : {-1, 1})
         for (int sy : {-1, 1})
           out.w[static_cast<size_t>(out.kx + sx * k) * wy + (out.ky + sy * l)] = sum;

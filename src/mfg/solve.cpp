@@ -1,6 +1,9 @@
 #include "mfswarm/mfg/solve.hpp"
 
+#include <algorithm>
 #include <chrono>
+#include <cmath>
+#include <utility>
 
 #include "mfswarm/channel/channel.hpp"
 #include "mfswarm/core/error.hpp"
@@ -20,10 +23,29 @@ PolicyTable solve_mfg(const Scenario& s, const SolveOptions& options) {
   const auto t0 = std::chrono::steady_clock::now();
   const UserAveragedRate rbar(s);
   std::vector<double> rate(g.cells());
-  const int ny = g.dims == 2 ? g.space[1].size : 1;
-  for (int i = 0; i < g.cells(); ++i) {
-    const double z[2] = {g.space[0].at(i / ny), g.dims == 2 ? g.space[1].at(i % ny) : 0.0};
-    rate[i] = rbar(z);
+  if (g.dims == 1) {
+    for (int i = 0; i < g.cells(); ++i) {
+      const double z[2] = {g.space[0].at(i), 0.0};
+      rate[i] = rbar(z);
+    }
+  } else {
+    // The disc average depends on the distance q to the disc's centre alone: each distinct q of
+    // the cell centres is evaluated once (on a square grid about the centre, 8 cells share one).
+    const int ny = g.space[1].size;
+    std::vector<std::pair<double, int>> by_q(g.cells());
+    for (int i = 0; i < g.cells(); ++i)
+      by_q[i] = {std::hypot(g.space[0].at(i / ny) - s.users.center_x,
+                            g.space[1].at(i % ny) - s.users.center_y),
+                 i};
+    std::sort(by_q.begin(), by_q.end());
+    double last_q = -1.0, last_rate = 0.0;
+    for (const auto& [q, i] : by_q) {
+      if (q != last_q) {
+        last_q = q;
+        last_rate = rbar.at_distance(q);
+      }
+      rate[i] = last_rate;
+    }
   }
   const double rate_seconds =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();

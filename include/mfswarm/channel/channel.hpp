@@ -98,6 +98,9 @@ class UserAveragedRate {
   double operator()(const double* z) const;
   // The same at (x, y); y is ignored on the line [bit/s].
   double at(double x, double y = 0.0) const;
+  // Plane: R-bar at horizontal distance q from the disc's centre, on which alone it depends
+  // [bit/s].
+  double at_distance(double q) const;
   const ChannelParams& params() const { return params_; }
   int nodes() const { return static_cast<int>(w_.size()); }  // user quadrature points [-]
 

@@ -1,0 +1,69 @@
+// The paper plane (configs/paper_plane.yaml: 300 m square, users on a 60 m disc, wind (-3, 0))
+// solved to 1e-6 with dt = 0.05 s, T = 40 s on both cores. The targets: <= 30 s at
+// dx = 2 m and <= 120 s at dx = 1 m; `gust` at dx = 1 m <= 5 min. Counters: iterations, seconds
+// per iteration and per phase, cells, and the time per level and iteration (how it grows with the
+// number of cells). Arguments: dx in mm, horizon in s, threads, coupling (0 none, 1 gust,
+// 2 collision). Run with --benchmark_filter and --benchmark_repetitions=3 for a median.
+#include <benchmark/benchmark.h>
+
+#include "mfswarm/config/scenario.hpp"
+#include "mfswarm/mfg/solve.hpp"
+
+namespace mfswarm {
+namespace {
+
+Scenario paper_plane() {
+  Scenario s = paper_defaults();
+  s.geometry.dims = 2;
+  return s;
+}
+
+void BM_PaperPlane(benchmark::State& state) {
+  Scenario s = paper_plane();
+  s.mfg.dx = state.range(0) * 1e-3;
+  s.horizon = static_cast<double>(state.range(1));
+  s.costs.congestion = static_cast<Congestion>(state.range(3));
+  if (s.costs.congestion == Congestion::gust) {  // configs/paper_plane_gust.yaml
+    s.wind.model = WindModel::ou;
+    s.wind.theta = 10.0;
+    s.wind.sigma_u = 1.0;
+  }
+  // The table at every 4th level above 40 000 cells (dx < 1.5 m): 4 GB otherwise.
+  const double cells = (300.0 / s.mfg.dx) * (300.0 / s.mfg.dx);
+  s.mfg.table_every = cells > 40000 ? 4 : 1;
+  SolveOptions o;
+  o.threads = static_cast<int>(state.range(2));
+  PolicyTable t;
+  for (auto _ : state) {
+    t = solve_mfg(s, o);
+    benchmark::DoNotOptimize(t.velocity.data());
+  }
+  const SolveReport& r = t.report;
+  const double levels = t.time.size * s.mfg.table_every - (s.mfg.table_every - 1);
+  state.counters["iterations"] = r.iterations;
+  state.counters["converged"] = r.status == SolveStatus::converged ? 1 : 0;
+  state.counters["cells"] = t.cells();
+  state.counters["s_per_iteration"] = (r.seconds - r.profile.seconds("rate")) / (r.iterations + 1);
+  state.counters["us_per_level_iteration"] =
+      1e6 * (r.seconds - r.profile.seconds("rate")) / ((r.iterations + 1) * levels);
+  for (const char* phase : {"hjb", "fpk", "control", "convolution", "rate"})
+    state.counters[std::string("s_") + phase] = r.profile.seconds(phase);
+  state.counters["cf_T"] = t.collision_fraction.back();
+}
+// Short horizons for the growth with cells; the cases at T = 40 s.
+BENCHMARK(BM_PaperPlane)
+    ->Args({5000, 5, 2, 0})
+    ->Args({3000, 5, 2, 0})
+    ->Args({2000, 5, 2, 0})
+    ->Args({1000, 5, 2, 0})
+    ->Args({2000, 5, 1, 0})
+    ->Args({2000, 40, 2, 0})
+    ->Args({1000, 40, 2, 0})
+    ->Args({1000, 40, 2, 1})
+    ->Unit(benchmark::kMillisecond)
+    ->Iterations(1);
+
+}  // namespace
+}  // namespace mfswarm
+
+BENCHMARK_MAIN();
