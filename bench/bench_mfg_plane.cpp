@@ -49,8 +49,28 @@ void BM_PaperPlane(benchmark::State& state) {
   for (const char* phase : {"hjb", "fpk", "control", "convolution", "rate"})
     state.counters[std::string("s_") + phase] = r.profile.seconds(phase);
   state.counters["cf_T"] = t.collision_fraction.back();
+  // Time averages (trapezoid over the table's levels) of the MF collision fraction and of the MF
+  // energy per bit, int m (a_m |v|^2 / 2 + P_u + a_e) / int m Rbar [J/bit].
+  const int n = t.cells(), nt = t.time.size;
+  const double power = 0.19952623149688797 + s.costs.a_e;  // 23 dBm [W]
+  double cf = 0.0, epb = 0.0;
+  for (int k = 0; k < nt; ++k) {
+    double e = 0.0, r = 0.0;
+    for (int i = 0; i < n; ++i) {
+      const size_t c = static_cast<size_t>(k) * n + i;
+      const double vx = t.velocity[2 * c], vy = t.velocity[2 * c + 1];
+      e += t.density[c] * (0.5 * s.costs.a_m * (vx * vx + vy * vy) + power);
+      r += t.density[c] * t.expected_rate[i];
+    }
+    const double w = (k == 0 || k == nt - 1) ? 0.5 : 1.0;
+    cf += w * t.collision_fraction[k];
+    epb += w * e / r;
+  }
+  state.counters["cf_avg"] = cf / (nt - 1);
+  state.counters["epb_avg"] = epb / (nt - 1);
 }
-// Short horizons for the growth with cells; the cases at T = 40 s.
+// Short horizons for the growth with cells; the cases at T = 40 s; dx = 0.5 m at T = 40 s
+// needs about 12 GB (v alone is 4.6 GB), more than this shared machine can spare.
 BENCHMARK(BM_PaperPlane)
     ->Args({5000, 5, 2, 0})
     ->Args({3000, 5, 2, 0})
@@ -60,6 +80,9 @@ BENCHMARK(BM_PaperPlane)
     ->Args({2000, 40, 2, 0})
     ->Args({1000, 40, 2, 0})
     ->Args({1000, 40, 2, 1})
+    ->Args({2000, 10, 2, 0})  // the resolution study at T = 10 s, down to dx = 0.5 m
+    ->Args({1000, 10, 2, 0})
+    ->Args({500, 10, 2, 0})
     ->Unit(benchmark::kMillisecond)
     ->Iterations(1);
 
