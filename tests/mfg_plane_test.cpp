@@ -180,16 +180,15 @@ PlaneDrift drift_diffusion_plane(int threads, double dx, double half_width) {
 
 // At dx = 1 m. The collision fraction against the closed form of the piecewise-constant density
 // (s^2 + dx^2 / 6) to 0.05%; against the point Gaussian's it is 0.55% off by that dx^2 / 6 alone,
-// which the slow test's dx = 0.5 m brings within the 0.5%.
-TEST(MfgPlaneFpk, DriftDiffusionStaysGaussianAndThreadsAgree) {
-  const PlaneDrift one = drift_diffusion_plane(1, 1.0, 50.0);
-  EXPECT_LT(one.var_error[0], 2e-3);  // std within 0.1%
-  EXPECT_LT(one.var_error[1], 2e-3);
-  EXPECT_LT(one.collision_error, 5e-4);
-  EXPECT_LT(one.mass_error, 1e-12);
-  EXPECT_GE(one.min_m, 0.0);
-  const PlaneDrift two = drift_diffusion_plane(2, 1.0, 50.0);
-  EXPECT_TRUE(one.m == two.m);  // bit-identical
+// which the slow test's dx = 0.5 m brings within the 0.5%. (Threads: the whole solve's
+// 1 vs 2 threads test below covers the FPK's lines.)
+TEST(MfgPlaneFpk, DriftDiffusionStaysGaussian) {
+  const PlaneDrift d = drift_diffusion_plane(2, 1.0, 50.0);
+  EXPECT_LT(d.var_error[0], 2e-3);  // std within 0.1%
+  EXPECT_LT(d.var_error[1], 2e-3);
+  EXPECT_LT(d.collision_error, 5e-4);
+  EXPECT_LT(d.mass_error, 1e-12);
+  EXPECT_GE(d.min_m, 0.0);
 }
 
 TEST(MfgPlaneSlow, DriftDiffusionCollisionFractionWithinHalfAPercent) {
