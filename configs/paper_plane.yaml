@@ -8,5 +8,8 @@
 geometry:
   dims: 2                 # [-] the plane (x, y)
 mfg:
-  dx: 2.0                 # [m] cell side on both axes: the time-averaged MF collision fraction
-                          #     changes by <= 1% from 2 m to 1 m (README, "Plane solver")
+  dx: 1.0                 # [m] cell side on both axes: the time-averaged MF collision fraction
+                          #     changes by 2.0% from 2 m to 1 m and by <= 1% below (README,
+                          #     "Plane solver")
+  table_every: 4          # [steps] the table keeps every 4th level (0.2 s): the whole table at
+                          #         1 m would be 5.2 GB; the solve stays within 4 GB

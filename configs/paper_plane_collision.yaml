@@ -4,7 +4,8 @@
 geometry:
   dims: 2
 mfg:
-  dx: 2.0
+  dx: 1.0             # [m] as configs/paper_plane.yaml
+  table_every: 4
 costs:
   congestion: collision
   w_c: 1.0

@@ -4,7 +4,8 @@
 geometry:
   dims: 2
 mfg:
-  dx: 2.0
+  dx: 1.0             # [m] as configs/paper_plane.yaml
+  table_every: 4
 wind:
   model: ou           # "we assume the wind dynamics follows an Ornstein-Uhlenbeck process"
   theta: 10.0         # [1/s] as configs/paper_gust.yaml
