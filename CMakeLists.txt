@@ -49,6 +49,22 @@ if(MFSWARM_BENCHMARKS)
   mfswarm_require(benchmark_FOUND "Google Benchmark" libbenchmark-dev)
 endif()
 
+# MPI (OpenMPI from Debian: libopenmpi-dev, openmpi-bin) is optional: without it mfswarm runs as
+# one process, and `mpirun` is not needed. AUTO uses it when found.
+set(MFSWARM_MPI AUTO CACHE STRING "Build with MPI: AUTO (when found), ON (required) or OFF")
+set_property(CACHE MFSWARM_MPI PROPERTY STRINGS AUTO ON OFF)
+set(MFSWARM_WITH_MPI OFF)
+if(NOT MFSWARM_MPI STREQUAL "OFF")
+  find_package(MPI QUIET COMPONENTS C)
+  if(MFSWARM_MPI STREQUAL "ON")
+    mfswarm_require(MPI_C_FOUND "MPI (with -DMFSWARM_MPI=ON)" libopenmpi-dev)
+  endif()
+  if(MPI_C_FOUND)
+    set(MFSWARM_WITH_MPI ON)
+  endif()
+endif()
+message(STATUS "mfswarm: MPI ${MFSWARM_WITH_MPI}")
+
 # --- compile flags ---------------------------------------------------------------------------
 add_library(mfswarm_flags INTERFACE)
 target_compile_options(mfswarm_flags INTERFACE -Wall -Wextra -Wpedantic)
@@ -103,6 +119,12 @@ mfswarm_layer(cli DEPS mfswarm_core mfswarm_config mfswarm_channel mfswarm_polic
               mfswarm_sim mfswarm_io CLI11::CLI11)
 get_target_property(cli_sources mfswarm_cli SOURCES)
 list(FILTER cli_sources EXCLUDE REGEX ".*/main\\.cpp$")
+if(MFSWARM_WITH_MPI)  # the ranks of an MPI job (src/cli/ranks.hpp), or one rank
+  list(FILTER cli_sources EXCLUDE REGEX ".*/ranks_serial\\.cpp$")
+  target_link_libraries(mfswarm_cli PUBLIC MPI::MPI_C)
+else()
+  list(FILTER cli_sources EXCLUDE REGEX ".*/ranks_mpi\\.cpp$")
+endif()
 set_property(TARGET mfswarm_cli PROPERTY SOURCES ${cli_sources})
 target_include_directories(mfswarm_cli PUBLIC ${PROJECT_SOURCE_DIR}/src)
 add_library(mfswarm_lib INTERFACE)
@@ -122,7 +144,8 @@ foreach(layer core config channel policy mfg sim io cli)
     target_link_libraries(test_${layer} PRIVATE mfswarm_${layer} GTest::gtest_main)
     target_compile_definitions(test_${layer} PRIVATE
       MFSWARM_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
-      MFSWARM_BINARY="$<TARGET_FILE:mfswarm>")
+      MFSWARM_BINARY="$<TARGET_FILE:mfswarm>"
+      MFSWARM_MPIEXEC="$<$<BOOL:${MFSWARM_WITH_MPI}>:${MPIEXEC_EXECUTABLE}>")
     if(layer STREQUAL "cli")
       add_dependencies(test_${layer} mfswarm)  # the CLI tests run the executable
     endif()

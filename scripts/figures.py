@@ -118,11 +118,28 @@ class Point:
             self.tm = p["time"][()]
 
 
+def load_folder(path, f):
+    """The points of a sweep index (one file per point in its points folder; the folder is the
+    truth, the index's links may lag behind it after a kill)."""
+    folder = os.path.join(os.path.dirname(os.path.abspath(path)), text(f.attrs["points_folder"]))
+    points = []
+    for name in (text(n) for n in f["point_names"][()]) if "point_names" in f else []:
+        file = os.path.join(folder, name + ".h5")
+        if os.path.exists(file):
+            with h5py.File(file, "r") as g:
+                if int(g.attrs.get("complete", 0)) == 1:
+                    points.append(Point(name, g))
+    return points
+
+
 def load(path):
     with h5py.File(path, "r") as f:
         if text(f.attrs.get("kind", "")) != "sweep":
             sys.exit(f"figures.py: {path} is not an mfswarm sweep file (root attribute kind != 'sweep')")
-        points = [Point(n, g) for n, g in f["points"].items() if int(g.attrs.get("complete", 0)) == 1]
+        if text(f.attrs.get("layout", "")) == "folder":
+            points = load_folder(path, f)
+        else:  # the older single-file layout: one group per point
+            points = [Point(n, g) for n, g in f["points"].items() if int(g.attrs.get("complete", 0)) == 1]
         key = text(f.attrs.get("sweep_key", "mfg.gamma"))
     if not points:
         sys.exit(f"figures.py: {path} holds no complete sweep point")

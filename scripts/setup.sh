@@ -8,7 +8,7 @@ packages=(
   build-essential cmake pkg-config git
   libeigen3-dev libfcl-dev libccd-dev libhdf5-dev hdf5-tools
   libcli11-dev libyaml-cpp-dev libgtest-dev libgmock-dev libbenchmark-dev
-  libfftw3-dev librandom123-dev
+  libfftw3-dev librandom123-dev libopenmpi-dev openmpi-bin
   python3 python3-numpy python3-h5py python3-matplotlib
 )
 

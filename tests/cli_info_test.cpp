@@ -46,20 +46,19 @@ TEST(CliInfo, RunFileWithEmbeddedPolicyShowsSummaries) {
   EXPECT_TRUE(contains(r.out, "(2 of 3 replications)")) << r.out;
 }
 
-TEST(CliInfo, SweepFileListsPointsWithOverridesAndCompletion) {
+// The older single-file layout: one group per point below points/, marked complete.
+TEST(CliInfo, SingleFileSweepListsPointsWithOverridesAndCompletion) {
   test::TempDir dir;
   const std::string path = (dir / "sweep.h5").string();
-  auto init = [](h5::File& f) {
+  {
+    h5::File f = h5::File::create(path);
     io::write_provenance(f, "sweep", {kConfig, "mfswarm sweep"});
     f.set_string("sweep_key", "mfg.gamma");
-  };
-  for (const char* v : {"1", "10"})
-    io::append_group_atomically(
-        path, std::string("points/g") + v,
-        [&](h5::Group& g) { g.set_string("overrides", std::string("mfg.gamma=") + v); }, init);
-  {
-    h5::File f = h5::File::open_write(path);
-    f.create_group("points/g100").set_string("overrides", "mfg.gamma=100");  // never finished
+    for (const char* v : {"1", "10", "100"}) {
+      const h5::Group g = f.create_group(std::string("points/g") + v);
+      g.set_string("overrides", std::string("mfg.gamma=") + v);
+      if (std::string(v) != "100") g.set_int("complete", 1);  // g100 was never finished
+    }
     f.close();
   }
   const test::CommandResult r = test::run_mfswarm({"info", path});

@@ -11,53 +11,17 @@
 #include <cstring>
 #include <thread>
 
-#include "mfswarm/io/atomic.hpp"
-#include "mfswarm/io/run_file.hpp"
-#include "support/test_support.hpp"
+#include "cli_sweep_support.hpp"
 
 namespace mfswarm {
 namespace {
 
+using test::points_in;
+using test::quick;
 using test::run_mfswarm;
+using test::sweep_numbers;
 using test::TempDir;
-
-std::string quick() { return (test::source_dir() / "configs/quick.yaml").string(); }
-
-// A 2-gamma x 2-variant sweep on quick.yaml with few replications, as a sweep: block.
-std::string write_sweep_config(const TempDir& dir) {
-  const std::string text = test::read_file(quick()) +
-                           "\nsweep:\n"
-                           "  key: mfg.gamma\n"
-                           "  values: [1, 10]\n"
-                           "  variants:\n"
-                           "    - name: mf\n"
-                           "    - name: baseline\n"
-                           "      set: {costs.w_e: 0}\n";
-  const auto path = dir / "sweep.yaml";
-  test::write_file(path, text);
-  return path.string();
-}
-
-// The bit patterns of all numbers of every complete point (the run's series and summaries), for
-// comparing files bit for bit (NaN, e.g. a never collision-free time, compares equal to itself).
-std::vector<std::uint64_t> sweep_numbers(const std::string& path) {
-  std::vector<double> all;
-  h5::File f = h5::File::open_read(path);
-  for (const std::string& name : io::list_complete_groups(path, "points")) {
-    const RunResult r = io::read_run(f.open_group("points/" + name + "/run"));
-    for (const Series& s : r.series) {
-      all.insert(all.end(), s.mean.begin(), s.mean.end());
-      all.insert(all.end(), s.per_replication.begin(), s.per_replication.end());
-    }
-    for (const Summary& s : r.summaries) {
-      all.push_back(s.mean);
-      all.insert(all.end(), s.per_replication.begin(), s.per_replication.end());
-    }
-  }
-  std::vector<std::uint64_t> bits(all.size());
-  std::memcpy(bits.data(), all.data(), all.size() * sizeof(double));
-  return bits;
-}
+using test::write_sweep_config;
 
 // Starts `mfswarm sweep --config cfg -o out --quiet --jobs 1` in a child process and waits until
 // its first point is complete (or 30 s pass); returns the child's pid.
@@ -69,7 +33,7 @@ pid_t start_sweep_and_wait_for_a_point(const std::string& cfg, const std::string
           "--jobs", "1", static_cast<char*>(nullptr));
     _exit(127);
   }
-  for (int i = 0; pid > 0 && i < 600 && io::list_complete_groups(out, "points").empty(); ++i)
+  for (int i = 0; pid > 0 && i < 600 && points_in(out).empty(); ++i)
     std::this_thread::sleep_for(std::chrono::milliseconds(50));
   return pid;
 }
@@ -110,16 +74,17 @@ TEST(IntegrationSweep, RunsEveryPointAndResumesWithoutRedoingThem) {
   const auto out = (dir / "s.h5").string();
   const auto r = run_mfswarm({"sweep", "--config", cfg, "-o", out});
   ASSERT_EQ(r.exit_code, 0) << r.err;
-  const auto names = io::list_complete_groups(out, "points");
+  const auto names = points_in(out);
   ASSERT_EQ(names.size(), 4u);
   EXPECT_EQ(names[0], "000_mf_mfg.gamma=1");
   EXPECT_EQ(names[3], "003_baseline_mfg.gamma=10");
 
-  const auto before = std::filesystem::last_write_time(out);
+  const auto point = io::point_path(out, names[0]);
+  const auto before = std::filesystem::last_write_time(point);
   const auto again = run_mfswarm({"sweep", "--config", cfg, "-o", out});
   ASSERT_EQ(again.exit_code, 0) << again.err;
   EXPECT_NE(again.err.find("4 already complete"), std::string::npos) << again.err;
-  EXPECT_EQ(std::filesystem::last_write_time(out), before);  // nothing was rewritten
+  EXPECT_EQ(std::filesystem::last_write_time(point), before);  // no point was redone
 
   const auto info = run_mfswarm({"info", out});
   EXPECT_EQ(info.exit_code, 0) << info.err;
@@ -154,13 +119,13 @@ TEST(IntegrationSweep, ResumeAfterAKillEqualsAnUninterruptedSweep) {
   kill(pid, SIGKILL);
   int status = 0;
   waitpid(pid, &status, 0);
-  const auto kept = io::list_complete_groups(cut, "points");
+  const auto kept = points_in(cut);
   ASSERT_GE(kept.size(), 1u);
 
   const auto resumed = run_mfswarm({"sweep", "--config", cfg, "-o", cut, "--jobs", "1"});
   ASSERT_EQ(resumed.exit_code, 0) << resumed.err;
   EXPECT_NE(resumed.err.find("already complete"), std::string::npos) << resumed.err;
-  EXPECT_EQ(io::list_complete_groups(cut, "points").size(), 4u);
+  EXPECT_EQ(points_in(cut).size(), 4u);
   EXPECT_EQ(sweep_numbers(cut), sweep_numbers(full));
 }
 
@@ -178,7 +143,7 @@ TEST(IntegrationSweep, SigintStopsCleanlyAndTheNextRunResumes) {
   EXPECT_TRUE(code == 130 || code == 0) << code;  // 0 when it had already finished
   const auto resumed = run_mfswarm({"sweep", "--config", cfg, "-o", out});
   EXPECT_EQ(resumed.exit_code, 0) << resumed.err;
-  EXPECT_EQ(io::list_complete_groups(out, "points").size(), 4u);
+  EXPECT_EQ(points_in(out).size(), 4u);
 }
 
 TEST(IntegrationSweep, AnotherSweepIntoTheSameFileIsRefused) {
@@ -200,11 +165,44 @@ TEST(IntegrationSweep, AnEnumKeyCanBeSwept) {
   const auto r = run_mfswarm({"sweep", "--config", quick(), "--key", "costs.congestion", "--values",
                               "none,gust", "--set", "sim.replications=2", "-o", out, "--quiet"});
   ASSERT_EQ(r.exit_code, 0) << r.err;
-  const auto names = io::list_complete_groups(out, "points");
+  const auto names = points_in(out);
   ASSERT_EQ(names.size(), 2u);
   EXPECT_EQ(names[1], "001_default_costs.congestion=gust");
   h5::File f = h5::File::open_read(out);
   EXPECT_EQ(f.open_group("points/" + names[1]).get_string("value_text"), "gust");
+}
+
+// By default a point keeps only its policy's density overview, which cannot steer a simulation;
+// --keep-policies keeps the full table, which can.
+TEST(IntegrationSweep, KeepPoliciesStoresTheFullTable) {
+  TempDir dir;
+  const std::vector<std::string> args{
+      "sweep", "--config",           quick(),  "--key", "mfg.gamma", "--values", "10",
+      "--set", "sim.replications=2", "--quiet"};
+  auto lean = args, full = args;
+  lean.insert(lean.end(), {"-o", (dir / "lean.h5").string()});
+  full.insert(full.end(), {"--keep-policies", "-o", (dir / "full.h5").string()});
+  ASSERT_EQ(run_mfswarm(lean).exit_code, 0);
+  ASSERT_EQ(run_mfswarm(full).exit_code, 0);
+  const std::string name = "000_default_mfg.gamma=10";
+  const std::string lean_point = io::point_path((dir / "lean.h5").string(), name);
+  const std::string full_point = io::point_path((dir / "full.h5").string(), name);
+  {
+    const h5::File f = h5::File::open_read(lean_point);
+    EXPECT_FALSE(f.has_dataset("policy/velocity"));
+    EXPECT_EQ(f.open_group("policy").get_int("overview"), 1);
+    EXPECT_EQ(f.open_dataset("policy/density").shape().at(0), 201u);  // the 201 levels, stride 1
+  }
+  EXPECT_TRUE(h5::File::open_read(full_point).has_dataset("policy/velocity"));
+  EXPECT_LT(std::filesystem::file_size(lean_point), std::filesystem::file_size(full_point));
+
+  const auto refused = run_mfswarm({"simulate", "--config", quick(), "--set", "mfg.gamma=10",
+                                    "--policy", lean_point, "-o", (dir / "r.h5").string()});
+  EXPECT_EQ(refused.exit_code, 2);
+  EXPECT_NE(refused.err.find("--keep-policies"), std::string::npos) << refused.err;
+  const auto info = run_mfswarm({"info", lean_point});
+  EXPECT_EQ(info.exit_code, 0) << info.err;
+  EXPECT_NE(info.out.find("density overview only"), std::string::npos) << info.out;
 }
 
 TEST(Sweep, UnwritableOutputFolderFailsBeforeAnyComputing) {

@@ -109,54 +109,5 @@ TEST(AtomicWrite, UnwritableFolderThrowsAndLeavesNothing) {
                h5::WriteError);
 }
 
-TEST(AppendGroup, GroupsAccumulateAndOnlyCompleteOnesAreListed) {
-  test::TempDir dir;
-  const std::string path = (dir / "sweep.h5").string();
-  EXPECT_TRUE(io::list_complete_groups(path, "points").empty());  // no file yet
-  int inits = 0;
-  auto init = [&](h5::File& f) {
-    ++inits;
-    f.set_string("kind", "sweep");
-  };
-  auto point = [](double v) {
-    return [v](h5::Group& g) {
-      g.set_string("overrides", "mfg.gamma=" + std::to_string(v));
-      g.write("value", {1}, std::vector<double>{v}, {"1", "", 0});
-    };
-  };
-  io::append_group_atomically(path, "points/0000", point(0.1), init);
-  io::append_group_atomically(path, "points/0001", point(1.0), init);
-  EXPECT_EQ(inits, 1);  // the root is written once, when the file is new
-  // A group written without the final `complete` mark (e.g. by an older writer) is not complete.
-  {
-    h5::File f = h5::File::open_write(path);
-    f.create_group("points/0002").set_string("overrides", "mfg.gamma=10");
-    f.close();
-  }
-  EXPECT_EQ(io::list_complete_groups(path, "points"), (std::vector<std::string>{"0000", "0001"}));
-  // A failing writer leaves the file as it was: still two complete points, and no temporary.
-  EXPECT_THROW(io::append_group_atomically(path, "points/0003",
-                                           [](h5::Group&) { throw std::runtime_error("stop"); }),
-               std::runtime_error);
-  EXPECT_EQ(io::list_complete_groups(path, "points").size(), 2u);
-  EXPECT_EQ(folder_listing(dir.path()), std::vector<std::string>{"sweep.h5"});
-  // Rewriting a group replaces it.
-  io::append_group_atomically(path, "points/0002", point(10.0));
-  EXPECT_EQ(io::list_complete_groups(path, "points").size(), 3u);
-  const h5::File f = h5::File::open_read(path);
-  EXPECT_EQ(f.get_string("kind"), "sweep");
-  EXPECT_EQ(f.open_dataset("points/0002/value").read_double().at(0), 10.0);
-  EXPECT_TRUE(io::list_complete_groups(path, "nothing_here").empty());
-}
-
-TEST(AppendGroup, ACorruptPreviousFileIsAnInputError) {
-  test::TempDir dir;
-  const std::string path = (dir / "sweep.h5").string();
-  test::write_file(path, "garbage");
-  EXPECT_THROW(io::append_group_atomically(path, "points/0000", [](h5::Group&) {}), InputError);
-  EXPECT_THROW(io::list_complete_groups(path, "points"), InputError);
-  EXPECT_EQ(test::read_file(path), "garbage");
-}
-
 }  // namespace
 }  // namespace mfswarm

@@ -2,9 +2,11 @@
 
 #include <unistd.h>
 
+#include <algorithm>
 #include <filesystem>
 #include <thread>
 
+#include "cli/ranks.hpp"
 #include "mfswarm/config/load.hpp"
 #include "mfswarm/core/error.hpp"
 
@@ -37,7 +39,8 @@ Scenario load_scenario(const CommonOptions& opts) {
 int thread_count(const CommonOptions& opts) {
   if (opts.threads > 0) return opts.threads;
   const unsigned n = std::thread::hardware_concurrency();
-  return n == 0 ? 1 : static_cast<int>(n);
+  // The ranks of an MPI job on one machine share its cores.
+  return n == 0 ? 1 : std::max(1, static_cast<int>(n) / ranks::local_size());
 }
 
 bool show_progress(const CommonOptions& opts) { return !opts.quiet && isatty(STDERR_FILENO) == 1; }

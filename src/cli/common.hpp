@@ -24,7 +24,7 @@ struct CommonOptions {
   std::string config;                 // --config FILE; empty: the paper's defaults
   std::vector<std::string> sets;      // --set key=value, in order
   std::optional<std::uint32_t> seed;  // --seed overrides sim.seed
-  int threads = 0;                    // --threads; 0: all cores
+  int threads = 0;                    // --threads; 0: all cores (over the ranks on the machine)
   std::string output;                 // -o FILE
   bool quiet = false;                 // --quiet: no progress output
 };
@@ -39,7 +39,7 @@ std::vector<std::string> scenario_overrides(const CommonOptions& opts);
 // Throws InputError listing every problem.
 Scenario load_scenario(const CommonOptions& opts);
 
-// Number of worker threads: --threads, or all cores when 0.
+// Number of worker threads: --threads, or when 0 all cores (shared by the MPI ranks on a machine).
 int thread_count(const CommonOptions& opts);
 
 // True when progress lines should be drawn: stderr is a terminal and --quiet is off.

@@ -3,6 +3,7 @@
 
 #include <algorithm>
 #include <cstdio>
+#include <filesystem>
 #include <iostream>
 #include <memory>
 
@@ -10,6 +11,7 @@
 #include "mfswarm/core/error.hpp"
 #include "mfswarm/io/h5.hpp"
 #include "mfswarm/io/provenance.hpp"
+#include "mfswarm/io/sweep_store.hpp"
 
 namespace mfswarm::cli {
 namespace {
@@ -117,6 +119,57 @@ std::string point_summaries(const h5::Group& p) {
   return out;
 }
 
+// One line of a sweep listing: a point's name, state and what it is.
+struct PointLine {
+  std::string name, state, what;
+};
+
+// "overrides  summary=mean ..." of a point group (or a point file's root).
+std::string point_text(const h5::Group& p, bool done) {
+  std::string what;
+  if (p.has_attribute("overrides"))
+    what = one_line(p.get_string("overrides"));
+  else
+    for (const std::string& a : p.attribute_names())
+      if (a != "complete" && a != "config") what += a + "=" + attribute_text(p, a) + " ";
+  return what + (done ? point_summaries(p) : "");
+}
+
+void print_point_lines(const std::string& key, const std::vector<PointLine>& lines, int complete,
+                       std::ostream& out) {
+  std::size_t width = 0;
+  for (const PointLine& l : lines) width = std::max(width, l.name.size());
+  out << "sweep:     key " << key << ", " << lines.size() << " points (" << complete
+      << " complete)\n";
+  for (const PointLine& l : lines)
+    out << "  " << l.name << std::string(width - l.name.size() + 2, ' ') << l.state
+        << std::string(10 - std::min<std::size_t>(l.state.size(), 9), ' ') << l.what << '\n';
+}
+
+// The folder layout (io/sweep_store.hpp): every point of the sweep, complete when its file is.
+void print_sweep_folder(const std::string& path, const h5::File& f, std::ostream& out) {
+  const std::string key = f.has_attribute("sweep_key") ? f.get_string("sweep_key") : "?";
+  out << "points:    " << io::points_folder(path) << '\n';
+  std::vector<std::string> names;
+  if (f.has_dataset("point_names")) names = f.open_dataset("point_names").read_strings();
+  std::vector<PointLine> lines;
+  int complete = 0;
+  for (const std::string& name : names) {
+    const std::string file = io::point_path(path, name);
+    std::error_code ec;
+    if (!std::filesystem::exists(file, ec)) {
+      lines.push_back({name, "pending", ""});
+      continue;
+    }
+    const h5::File p = h5::File::open_read(file);
+    const bool done = p.has_attribute("complete") && p.get_int("complete") == 1;
+    complete += done;
+    lines.push_back({name, done ? "complete" : "partial", point_text(p, done)});
+  }
+  print_point_lines(key, lines, complete, out);
+}
+
+// The older single-file layout: points/<name> groups marked complete.
 void print_sweep(const h5::File& f, std::ostream& out) {
   const std::string key = f.has_attribute("sweep_key") ? f.get_string("sweep_key") : "?";
   if (!f.has_group("points")) {
@@ -124,11 +177,7 @@ void print_sweep(const h5::File& f, std::ostream& out) {
     return;
   }
   const h5::Group points = f.open_group("points");
-  struct Line {
-    std::string name, state, what;
-  };
-  std::vector<Line> lines;
-  std::size_t width = 0;
+  std::vector<PointLine> lines;
   int complete = 0;
   for (const std::string& name : points.children()) {
     if (!points.has_group(name)) continue;
@@ -137,20 +186,9 @@ void print_sweep(const h5::File& f, std::ostream& out) {
                       p.attribute_kind("complete") == h5::Kind::integer &&
                       p.get_int("complete") == 1;
     complete += done;
-    std::string what;
-    if (p.has_attribute("overrides"))
-      what = one_line(p.get_string("overrides"));
-    else
-      for (const std::string& a : p.attribute_names())
-        if (a != "complete" && a != "config") what += a + "=" + attribute_text(p, a) + " ";
-    lines.push_back({name, done ? "complete" : "partial", what + (done ? point_summaries(p) : "")});
-    width = std::max(width, name.size());
+    lines.push_back({name, done ? "complete" : "partial", point_text(p, done)});
   }
-  out << "sweep:     key " << key << ", " << lines.size() << " points (" << complete
-      << " complete)\n";
-  for (const Line& l : lines)
-    out << "  " << l.name << std::string(width - l.name.size() + 2, ' ') << l.state
-        << std::string(10 - l.state.size(), ' ') << l.what << '\n';
+  print_point_lines(key, lines, complete, out);
 }
 
 int run_info(const std::string& path) {
@@ -168,12 +206,22 @@ int run_info(const std::string& path) {
   if (kind == "policy") print_policy(f, out);
   if (embedded) print_policy(f.open_group("policy"), out);
   if (kind == "run") print_run(f, out);
-  if (kind == "sweep") print_sweep(f, out);
-  if (kind != "policy" && kind != "run" && kind != "sweep")
+  if (kind == "sweep" && io::is_sweep_index(f)) print_sweep_folder(path, f, out);
+  if (kind == "sweep" && !io::is_sweep_index(f)) print_sweep(f, out);
+  if (kind == "sweep_point") {
+    print_point_lines(
+        f.has_attribute("sweep_key") ? f.get_string("sweep_key") : "?",
+        {{std::filesystem::path(path).stem().string(), "complete", point_text(f, true)}}, 1, out);
+    if (f.has_group("policy") && f.open_group("policy").has_attribute("overview"))
+      out << "policy:    density overview only (the sweep ran without --keep-policies)\n";
+    else if (f.has_group("policy"))
+      print_policy(f.open_group("policy"), out);
+  }
+  if (kind != "policy" && kind != "run" && kind != "sweep" && kind != "sweep_point")
     throw InputError("/",
                      "has an unknown kind '" + kind +
-                         "'; this mfswarm reads policy, run and "
-                         "sweep files",
+                         "'; this mfswarm reads policy, run, "
+                         "sweep and sweep point files",
                      SourceLocation{path, 0, 0});
   return kOk;
 }

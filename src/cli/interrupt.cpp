@@ -15,8 +15,12 @@ SigintGuard::SigintGuard() {
   sa.sa_flags = SA_RESETHAND;
   sigemptyset(&sa.sa_mask);
   sigaction(SIGINT, &sa, &old_);
+  sigaction(SIGTERM, &sa, &old_term_);  // mpirun turns Ctrl-C into SIGTERM for every rank
 }
 
-SigintGuard::~SigintGuard() { sigaction(SIGINT, &old_, nullptr); }
+SigintGuard::~SigintGuard() {
+  sigaction(SIGINT, &old_, nullptr);
+  sigaction(SIGTERM, &old_term_, nullptr);
+}
 
 }  // namespace mfswarm::cli

@@ -1,5 +1,6 @@
 #pragma once
-// Ctrl-C handling for long commands: while a SigintGuard lives, SIGINT sets a flag that the
+// Ctrl-C handling for long commands: while a SigintGuard lives, SIGINT (and SIGTERM, which
+// mpirun sends every rank on Ctrl-C) sets a flag that the
 // solver loop, the simulator (SimOptions::stop) and the sweep check; finished work is kept and the
 // command exits with 130. A second Ctrl-C ends the process at once (SA_RESETHAND).
 #include <atomic>
@@ -19,6 +20,7 @@ class SigintGuard {
 
  private:
   struct sigaction old_ {};
+  struct sigaction old_term_ {};
 };
 
 }  // namespace mfswarm::cli

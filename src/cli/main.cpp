@@ -3,12 +3,13 @@
 #include <iostream>
 
 #include "cli/common.hpp"
-#include "cli/pipeline.hpp"
-#include "mfswarm/core/error.hpp"
+#include "cli/failure.hpp"
+#include "cli/ranks.hpp"
 #include "mfswarm/core/version.hpp"
 
 int main(int argc, char** argv) {
   using namespace mfswarm;
+  const cli::ranks::Session mpi(argc, argv);  // MPI under mpirun / srun; nothing otherwise
   CLI::App app{"mfswarm: mean-field game control of massive UAV swarms (Kim, Park, Bennis, Kim)",
                "mfswarm"};
   app.set_version_flag("--version", std::string("mfswarm ") + kVersion);
@@ -27,18 +28,17 @@ int main(int argc, char** argv) {
   } catch (const CLI::Success& e) {
     return app.exit(e);  // --help, --version
   } catch (const CLI::ParseError& e) {
-    app.exit(e);  // prints the message and the usage hint
+    if (cli::ranks::rank() == 0) app.exit(e);  // prints the message and the usage hint
     return cli::kBadInput;
-  } catch (const InputError& e) {
-    for (const Problem& p : e.problems()) std::cerr << "error: " << p.str() << '\n';
-    std::cerr << "mfswarm: " << e.problems().size() << " problem(s); nothing was written\n";
-    return cli::kBadInput;
-  } catch (const cli::SolverDiverged& e) {
-    std::cerr << "error: " << e.what() << '\n';
-    return cli::kDiverged;
-  } catch (const std::exception& e) {
-    std::cerr << "error: " << e.what() << '\n';
-    return cli::kFailure;
+  } catch (const cli::ranks::RankFailure& e) {
+    // A failure the ranks of an MPI job agreed on before any work: printed once, by rank 0.
+    if (cli::ranks::rank() == 0) std::cerr << e.text;
+    return e.code;
+  } catch (...) {
+    std::string text;
+    const int code = cli::describe_failure(std::current_exception(), text);
+    std::cerr << text;
+    return code;
   }
   return exit_code;
 }

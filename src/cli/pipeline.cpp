@@ -6,6 +6,7 @@
 
 #include "cli/interrupt.hpp"
 #include "cli/progress.hpp"
+#include "cli/ranks.hpp"
 #include "mfswarm/config/load.hpp"
 #include "mfswarm/mfg/solve.hpp"
 #include "mfswarm/sim/simulate.hpp"
@@ -64,17 +65,28 @@ PolicyTable solve_with_progress(const Scenario& s, const CommonOptions& o) {
 
 bool simulate_with_progress(const Scenario& s, const PolicyTable* policy, const CommonOptions& o,
                             RunResult& run) {
-  Progress progress(show_progress(o), "simulate");
+  Progress progress(show_progress(o) && ranks::rank() == 0, "simulate");
   SimOptions so;
   so.threads = thread_count(o);
   so.progress = [&](int done, int total) { progress.bar(done, total); };
+  int first = 0, count = 0;  // this rank's block of replications (all of them on one rank)
+  ranks::replication_block(s.sim.replications, first, count);
+  if (ranks::size() > 1) {
+    so.first_replication = first;
+    so.replication_count = count;
+  }
   {
     const SigintGuard guard;  // Ctrl-C sets interrupt_flag(); the simulator stops early
     so.stop = &interrupt_flag();
     run = simulate(s, policy, so);
   }
   progress.finish();
-  return !interrupt_flag().load();
+  if (ranks::max_over_ranks(interrupt_flag().load() ? kInterrupted : kOk) != kOk) return false;
+  if (ranks::size() > 1) {  // rank 0 gathers every block; the statistics are those of one rank
+    ranks::gather_replications(run, first, count);
+    if (ranks::rank() == 0) compute_statistics(run);
+  }
+  return true;
 }
 
 void print_run_summary(const Scenario& s, const RunResult& run, const std::string& path) {

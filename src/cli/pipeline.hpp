@@ -30,7 +30,9 @@ PolicyTable solve_checked(const Scenario& s,
 PolicyTable solve_with_progress(const Scenario& s, const CommonOptions& o);
 
 // Flies the swarm with a progress bar on a terminal; Ctrl-C stops it early. Returns false when
-// interrupted (the result is then incomplete and must not be written).
+// interrupted on any rank (the result is then incomplete and must not be written). Under MPI the
+// ranks fly contiguous blocks of the replications and `run` is complete on rank 0 only, which
+// alone writes it.
 bool simulate_with_progress(const Scenario& s, const PolicyTable* policy, const CommonOptions& o,
                             RunResult& run);
 

@@ -5,8 +5,10 @@
 #include <memory>
 
 #include "cli/common.hpp"
+#include "cli/failure.hpp"
 #include "cli/interrupt.hpp"
 #include "cli/pipeline.hpp"
+#include "cli/ranks.hpp"
 #include "mfswarm/config/load.hpp"
 #include "mfswarm/io/policy_file.hpp"
 #include "mfswarm/io/run_file.hpp"
@@ -20,23 +22,34 @@ struct RunOptions {
 };
 
 int run_run(const RunOptions& o) {
-  const Scenario s = load_scenario(o.common);
-  check_writable(o.common.output, "-o");
-  if (!o.keep_policy.empty()) check_writable(o.keep_policy, "--keep-policy");
+  Scenario s;
+  ranks::agree_on_setup(
+      [&] {
+        s = load_scenario(o.common);
+        check_writable(o.common.output, "-o");
+        if (!o.keep_policy.empty()) check_writable(o.keep_policy, "--keep-policy");
+      },
+      describe_failure);
   const std::string yaml = dump_yaml(s);
+  const bool root = ranks::rank() == 0;
   const SigintGuard guard;
 
-  const PolicyTable policy = solve_with_progress(s, o.common);
-  if (!o.common.quiet) std::cout << "solve: " << describe_solve(policy) << '\n';
-  if (interrupt_flag().load()) {
-    std::cerr << "run: interrupted; nothing was written\n";
+  // Under MPI every rank solves (deterministic, so all hold the same table), then the ranks share
+  // the replications.
+  CommonOptions solve_options = o.common;
+  solve_options.quiet = o.common.quiet || !root;
+  const PolicyTable policy = solve_with_progress(s, solve_options);
+  if (!solve_options.quiet) std::cout << "solve: " << describe_solve(policy) << '\n';
+  if (ranks::max_over_ranks(interrupt_flag().load() ? kInterrupted : kOk) != kOk) {
+    if (root) std::cerr << "run: interrupted; nothing was written\n";
     return kInterrupted;
   }
   RunResult run;
   if (!simulate_with_progress(s, &policy, o.common, run)) {
-    std::cerr << "run: interrupted; nothing was written\n";
+    if (root) std::cerr << "run: interrupted; nothing was written\n";
     return kInterrupted;
   }
+  if (!root) return kOk;  // rank 0 holds every replication and writes the files
 
   const io::StorageOptions store{s.output.compression, s.output.per_replication};
   if (!o.keep_policy.empty())

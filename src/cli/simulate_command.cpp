@@ -5,7 +5,9 @@
 #include <optional>
 
 #include "cli/common.hpp"
+#include "cli/failure.hpp"
 #include "cli/pipeline.hpp"
+#include "cli/ranks.hpp"
 #include "mfswarm/config/load.hpp"
 #include "mfswarm/core/error.hpp"
 #include "mfswarm/io/policy_file.hpp"
@@ -48,25 +50,32 @@ void check_policy_fits(const PolicyTable& policy, const Scenario& s, const Simul
 }
 
 int run_simulate(const SimulateOptions& o) {
-  // Every input is checked before any work: scenario, output path, policy and its fit.
-  const Scenario s = load_scenario(o.common);
-  check_writable(o.common.output, "-o");
+  // Every input is checked before any work, on every rank: scenario, output path, policy and its
+  // fit.
+  Scenario s;
   std::optional<PolicyTable> policy;
-  if (o.policy.empty()) {
-    if (s.sim.control != ControlMode::none)
-      throw InputError("--policy",
-                       "is required unless sim.control = none; write one with "
-                       "`mfswarm solve`, or add --set sim.control=none");
-  } else {
-    policy = io::load_policy_file(o.policy);
-    check_policy_fits(*policy, s, o);
-  }
+  ranks::agree_on_setup(
+      [&] {
+        s = load_scenario(o.common);
+        check_writable(o.common.output, "-o");
+        if (o.policy.empty()) {
+          if (s.sim.control != ControlMode::none)
+            throw InputError("--policy",
+                             "is required unless sim.control = none; write one with "
+                             "`mfswarm solve`, or add --set sim.control=none");
+        } else {
+          policy = io::load_policy_file(o.policy);
+          check_policy_fits(*policy, s, o);
+        }
+      },
+      describe_failure);
 
   RunResult run;
   if (!simulate_with_progress(s, policy ? &*policy : nullptr, o.common, run)) {
-    std::cerr << "simulate: interrupted; nothing was written\n";
+    if (ranks::rank() == 0) std::cerr << "simulate: interrupted; nothing was written\n";
     return kInterrupted;
   }
+  if (ranks::rank() != 0) return kOk;  // rank 0 holds every replication and writes the file
 
   io::save_run_file(o.common.output, run, {dump_yaml(s), "mfswarm simulate"}, nullptr,
                     {s.output.compression, s.output.per_replication});

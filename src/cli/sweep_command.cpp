@@ -1,23 +1,23 @@
 // mfswarm sweep: one config key over a list of values, crossed with named variants; every point is
-// solved and simulated, and lands in its own group points/<name> of one HDF5 file. Each group is
-// added atomically and marked complete last, so an interrupted sweep (Ctrl-C, a kill, a full disk)
-// leaves a valid file, and re-running the same command skips the finished points.
+// solved and simulated, and lands in its own file of the sweep folder (io/sweep_store.hpp), written
+// atomically, so an interrupted sweep (Ctrl-C, a kill, a full disk) keeps every finished point and
+// re-running the same command skips them. Under MPI, rank 0 hands the points out one at a time to
+// the threads of every rank as they finish (ranks.hpp); each rank writes the points it computes.
+#include <algorithm>
 #include <iostream>
-#include <limits>
 #include <mutex>
 #include <thread>
 
 #include "cli/common.hpp"
+#include "cli/failure.hpp"
 #include "cli/interrupt.hpp"
 #include "cli/pipeline.hpp"
+#include "cli/ranks.hpp"
+#include "cli/sweep_point.hpp"
 #include "cli/sweep_spec.hpp"
 #include "cli/value_list.hpp"
 #include "mfswarm/config/load.hpp"
-#include "mfswarm/io/atomic.hpp"
-#include "mfswarm/io/policy_file.hpp"
-#include "mfswarm/io/provenance.hpp"
-#include "mfswarm/io/run_file.hpp"
-#include "mfswarm/sim/simulate.hpp"
+#include "mfswarm/io/sweep_store.hpp"
 
 namespace mfswarm::cli {
 namespace {
@@ -28,13 +28,8 @@ struct SweepOptions {
   std::string values;
   std::vector<std::string> variants;
   int jobs = 0;
+  bool keep_policies = false;
 };
-
-std::string join_overrides(const std::vector<std::string>& overrides) {
-  std::string s;
-  for (const std::string& o : overrides) s += o + "\n";
-  return s;
-}
 
 // The base scenario and the sweep, from --config (with or without a sweep: block) and the flags.
 void load_sweep(const SweepOptions& o, Scenario& base, SweepSpec& spec) {
@@ -64,110 +59,85 @@ void load_sweep(const SweepOptions& o, Scenario& base, SweepSpec& spec) {
       throw InputError("--values", "no values for variant '" + v.name + "'");
 }
 
-// A sweep file written by another base config or sweep cannot be resumed into.
-void check_resumable(const std::string& path, const std::string& config, const std::string& sweep) {
-  std::error_code ec;
-  if (!std::filesystem::exists(path, ec)) return;
-  h5::File f = h5::File::open_read(path);
-  if (io::read_kind(f) != "sweep")
-    throw InputError("-o", "'" + path + "' exists and is not a sweep file; choose another path");
-  if (f.get_string("config") != config || f.get_string("sweep") != sweep)
-    throw InputError("-o", "'" + path +
-                               "' holds a sweep with another base config or sweep "
-                               "definition; choose another path or remove it to start over");
-}
-
-void write_point(const h5::Group& g, const SweepPoint& p, const PolicyTable& policy,
-                 const RunResult& run, const io::StorageOptions& store) {
-  g.set_string("variant", p.variant);
-  g.set_string("model", p.model);
-  g.set_int("baseline", p.baseline ? 1 : 0);
-  g.set_string("key", p.key);
-  g.set_string("value_text", p.value);
-  // The swept value as a number for plotting; NaN for a non-numeric key such as an enum name.
-  double value = std::numeric_limits<double>::quiet_NaN();
-  try {
-    value = parse_number("--values", p.value);
-  } catch (const InputError&) {
-  }
-  g.set_double("value", value);
-  g.set_string("overrides", join_overrides(p.overrides));
-  g.set_string("config", dump_yaml(p.scenario));
-  io::write_policy(g.create_group("policy"), policy, store.compression);
-  io::write_run(g.create_group("run"), run, store);
-}
-
 int run_sweep(const SweepOptions& o) {
+  // Every rank loads and checks the same input; they agree before any work (ranks.hpp).
   Scenario base;
   SweepSpec spec;
-  load_sweep(o, base, spec);
-  const std::vector<SweepPoint> points = expand(spec, base);
+  std::vector<SweepPoint> points;
+  io::SweepIdentity id;
+  std::vector<std::string> complete;
   const std::string& out = o.common.output;
-  check_writable(out, "-o");
-  const std::string base_yaml = dump_yaml(base), sweep_yaml = spec.yaml();
-  check_resumable(out, base_yaml, sweep_yaml);
+  ranks::agree_on_setup(
+      [&] {
+        load_sweep(o, base, spec);
+        points = expand(spec, base);
+        check_writable(out, "-o");
+        id = {dump_yaml(base), spec.yaml(), spec.key};
+        io::check_sweep_output(out, id);
+        complete = io::complete_points(out, id);
+      },
+      describe_failure);
 
-  std::vector<char> done(points.size(), 0);
-  int skipped = 0;
-  for (const std::string& name : io::list_complete_groups(out, "points"))
-    for (size_t i = 0; i < points.size(); ++i)
-      if (points[i].name == name) done[i] = 1, ++skipped;
+  std::vector<std::string> names;
+  for (const SweepPoint& p : points) names.push_back(p.name);
+  std::vector<int> todo;
+  for (size_t i = 0; i < points.size(); ++i)
+    if (!std::binary_search(complete.begin(), complete.end(), points[i].name))
+      todo.push_back(static_cast<int>(i));
+  const int skipped = static_cast<int>(points.size() - todo.size());
 
-  const bool verbose = !o.common.quiet;
+  const bool root = ranks::rank() == 0;
+  const bool verbose = !o.common.quiet && root;
   const bool progress = show_progress(o.common);
   const int threads = thread_count(o.common);
-  const int remaining = static_cast<int>(points.size()) - skipped;
   // Points run in parallel; each point's Monte Carlo gets the cores its job leaves free.
-  const int jobs = std::max(1, std::min(o.jobs > 0 ? o.jobs : threads, remaining));
+  const int jobs =
+      std::max(1, std::min(o.jobs > 0 ? o.jobs : threads,
+                           static_cast<int>(todo.size() + ranks::size() - 1) / ranks::size()));
   const int sim_threads = std::max(1, threads / jobs);
+  const io::Provenance prov{id.config_yaml, "mfswarm sweep"};
+  const PointStorage store{{base.output.compression, base.output.per_replication}, o.keep_policies};
+  if (root) {  // claims the output: a different sweep into it is refused from now on
+    io::remove_stale_temporaries(out);
+    io::write_sweep_index(out, id, prov, names, complete);
+  }
   if (verbose)
     std::cerr << "sweep: " << points.size() << " points (" << skipped << " already complete), "
-              << jobs << " at a time -> " << out << "\n";
+              << jobs << " at a time" << (ranks::size() > 1 ? " on each of " : "")
+              << (ranks::size() > 1 ? std::to_string(ranks::size()) + " ranks" : "") << " -> "
+              << out << " (points in " << io::points_folder(out) << ")\n";
 
   const SigintGuard guard;
-  std::atomic<bool>& g_interrupted = interrupt_flag();
-
-  std::mutex write_mutex;  // one writer at a time: each point is an atomic copy-and-rename
-  std::atomic<size_t> next{0};
+  std::atomic<bool>& interrupted = interrupt_flag();
+  std::mutex mutex;  // guards `failure` and the output lines
   std::atomic<int> finished{0};
   std::exception_ptr failure;
-  const io::StorageOptions store{base.output.compression, base.output.per_replication};
-  const io::Provenance prov{base_yaml, "mfswarm sweep"};
+  ranks::PointQueue queue(todo);
+  const std::string who = ranks::size() > 1 ? "rank " + std::to_string(ranks::rank()) + ": " : "";
   auto worker = [&] {
-    for (size_t i = next++; i < points.size(); i = next++) {
-      if (done[i] || g_interrupted.load()) continue;
-      {
-        std::lock_guard<std::mutex> lock(write_mutex);
-        if (failure) return;
-      }
+    for (int i = queue.next(); i >= 0 && !interrupted.load(); i = queue.next()) {
       try {
-        const SweepPoint& p = points[i];
-        const PolicyTable policy = solve_checked(p.scenario, {}, [&](const std::string& w) {
-          std::lock_guard<std::mutex> lock(write_mutex);
-          std::cerr << "warning: " << p.name << ": " << w << "\n";
-        });
-        if (g_interrupted.load()) return;
-        SimOptions so;
-        so.threads = sim_threads;
-        so.stop = &g_interrupted;
-        const RunResult run = simulate(p.scenario, &policy, so);
-        if (g_interrupted.load()) return;  // an interrupted run is incomplete: not written
-        std::lock_guard<std::mutex> lock(write_mutex);
-        io::append_group_atomically(
-            out, "points/" + p.name, [&](h5::Group& g) { write_point(g, p, policy, run, store); },
-            [&](h5::File& f) {
-              io::write_provenance(f, "sweep", prov);
-              f.set_string("sweep", sweep_yaml);
-              f.set_string("sweep_key", spec.key);
-            });
+        const SweepPoint& p = points[static_cast<size_t>(i)];
+        PointResult r;
+        if (!evaluate_point(
+                p, sim_threads, &interrupted,
+                [&](const std::string& w) {
+                  std::lock_guard<std::mutex> lock(mutex);
+                  std::cerr << "warning: " << p.name << ": " << w << "\n";
+                },
+                r))
+          break;
+        save_point(out, id, prov, p, r, store);
         const int n = ++finished;
-        if (progress || verbose)
-          std::cerr << "[" << n + skipped << "/" << points.size() << "] " << p.name << ": "
-                    << describe_solve(policy) << "; run " << run.seconds << " s\n";
+        std::lock_guard<std::mutex> lock(mutex);
+        if (progress || !o.common.quiet)
+          std::cerr << who << "[" << n << " new, " << skipped << " before, of " << points.size()
+                    << "] " << p.name << ": " << describe_solve(r.policy) << "; run "
+                    << r.run.seconds << " s\n";
       } catch (...) {
-        std::lock_guard<std::mutex> lock(write_mutex);
+        std::lock_guard<std::mutex> lock(mutex);
         if (!failure) failure = std::current_exception();
-        g_interrupted.store(true);  // stop the other jobs
+        queue.stop();  // no more points, here or (through rank 0) anywhere
         return;
       }
     }
@@ -176,11 +146,23 @@ int run_sweep(const SweepOptions& o) {
   for (int j = 0; j < jobs; ++j) pool.emplace_back(worker);
   for (std::thread& t : pool) t.join();
 
+  // The index lists every point complete so far, before waiting for the other ranks (which a
+  // killed rank would make wait forever), and again once all are done.
+  if (root) io::write_sweep_index(out, id, prov, names, io::complete_points(out, id));
+  queue.finish();
+  const int status = ranks::max_over_ranks(failure              ? kFailure
+                                           : interrupted.load() ? kInterrupted
+                                                                : kOk);
+  const std::vector<std::string> now = io::complete_points(out, id);
+  if (root) io::write_sweep_index(out, id, prov, names, now);
+
   if (failure) std::rethrow_exception(failure);
-  if (g_interrupted.load()) {
-    std::cerr << "sweep: interrupted; " << finished + skipped << " of " << points.size()
-              << " points are complete in " << out << "; run the same command to resume\n";
-    return kInterrupted;
+  if (status == kInterrupted || status == kFailure) {
+    if (root)
+      std::cerr << "sweep: " << (status == kInterrupted ? "interrupted" : "stopped by a failure")
+                << "; " << now.size() << " of " << points.size() << " points are complete in "
+                << out << "; run the same command to resume\n";
+    return status == kInterrupted ? kInterrupted : kFailure;
   }
   if (verbose) std::cerr << "sweep: all " << points.size() << " points complete in " << out << "\n";
   return kOk;
@@ -200,11 +182,15 @@ void register_sweep(CLI::App& app, int& exit_code) {
                   "e.g. baseline:costs.w_e=0");
   cmd->add_option("--jobs", opts->jobs, "Points run at the same time; 0 = one per thread")
       ->check(CLI::Range(0, 256));
+  cmd->add_flag("--keep-policies", opts->keep_policies,
+                "Store every point's full policy table (by default only its density overview)");
   cmd->footer(
       "Examples:\n"
       "  mfswarm sweep --config configs/paper.yaml --key mfg.gamma --values 0.1,1,10 \\\n"
       "      --variant mf --variant baseline:costs.w_e=0 -o gamma.h5\n"
       "  mfswarm sweep --config configs/study_paper.yaml -o out/paper/study.h5\n"
+      "  mpirun -n 4 mfswarm sweep --config configs/study_paper.yaml -o out/paper/study.h5\n"
+      "Each point is a file in <output without .h5>.points/, indexed by the output file.\n"
       "Re-running the same command resumes: complete points are kept. Ctrl-C stops cleanly.");
   cmd->callback([opts, &exit_code] { exit_code = run_sweep(*opts); });
 }

@@ -83,6 +83,15 @@ void Group::remove(const std::string& name) const {
   if (H5Ldelete(id(), name.c_str(), H5P_DEFAULT) < 0) fail(child_path(name), "cannot remove");
 }
 
+void Group::link_external(const std::string& name, const std::string& target_file,
+                          const std::string& target_object) const {
+  Id lcpl(H5Pcreate(H5P_LINK_CREATE), H5Pclose);
+  H5Pset_create_intermediate_group(lcpl.get(), 1);
+  if (H5Lcreate_external(target_file.c_str(), target_object.c_str(), id(), name.c_str(), lcpl.get(),
+                         H5P_DEFAULT) < 0)
+    fail(child_path(name), "cannot create the external link to '" + target_file + "'");
+}
+
 Dataset Group::open_dataset(const std::string& name) const {
   if (!has_dataset(name))
     fail(child_path(name), "dataset is missing; the file is not a complete mfswarm file");

@@ -1,6 +1,8 @@
 // Writer and reader of the policy layout (policy_file.hpp).
 #include "mfswarm/io/policy_file.hpp"
 
+#include <algorithm>
+
 #include "mfswarm/core/error.hpp"
 #include "mfswarm/io/atomic.hpp"
 #include "mfswarm/io/layout.hpp"
@@ -32,8 +34,10 @@ SolveStatus parse_status(const h5::Group& g, const std::string& text) {
 
 }  // namespace
 
-void write_policy(const h5::Group& g, const PolicyTable& t, int compression) {
-  const std::string density_units = t.dims == 2 ? "1/m^2" : "1/m";
+namespace {
+
+// The attributes shared by the full table and its overview.
+void write_policy_attributes(const h5::Group& g, const PolicyTable& t) {
   g.set_int("dims", t.dims);
   g.set_string("status", to_string(t.report.status));
   g.set_int("iterations", t.report.iterations);
@@ -45,12 +49,36 @@ void write_policy(const h5::Group& g, const PolicyTable& t, int compression) {
                "mean-field policy table; Proposition 1 with a UAV's own rate R [bit/s]: "
                "v = (flock_q - grad_psi) / (a_m * w_e * rate_unit / R + flock_s); "
                "a_m [kg], w_e [-], rate_unit [bit/s]");
+}
+
+void write_solver(const h5::Group& g, const PolicyTable& t, int compression) {
+  const h5::Group solver = g.create_group("solver");
+  solver.set_string("status", to_string(t.report.status));
+  solver.set_int("iterations", t.report.iterations);
+  solver.set_string("initial_guess", t.report.initial_guess);
+  solver.set_double("seconds", t.report.seconds);
+  solver.write("residual_density", {t.report.residual_density.size()}, t.report.residual_density,
+               {"1", "relative change of m per fixed-point iteration", compression});
+  solver.write("residual_velocity", {t.report.residual_velocity.size()}, t.report.residual_velocity,
+               {"1", "relative change of v per fixed-point iteration", compression});
+  write_profile(g, t.report.profile, compression);
+}
+
+std::vector<h5::Dataset> write_space_axes(const h5::Group& g, const PolicyTable& t) {
+  std::vector<h5::Dataset> scales;
+  scales.push_back(write_axis(g, "x", t.space[0], "m", "cell centres along x"));
+  if (t.dims == 2) scales.push_back(write_axis(g, "y", t.space[1], "m", "cell centres along y"));
+  return scales;
+}
+
+}  // namespace
+
+void write_policy(const h5::Group& g, const PolicyTable& t, int compression) {
+  const std::string density_units = t.dims == 2 ? "1/m^2" : "1/m";
+  write_policy_attributes(g, t);
 
   const h5::Dataset time = write_axis(g, "time", t.time, "s", "time levels of the table");
-  std::vector<h5::Dataset> space_scales;
-  space_scales.push_back(write_axis(g, "x", t.space[0], "m", "cell centres along x"));
-  if (t.dims == 2)
-    space_scales.push_back(write_axis(g, "y", t.space[1], "m", "cell centres along y"));
+  const std::vector<h5::Dataset> space_scales = write_space_axes(g, t);
   const Shapes sh = shapes_of(t.dims, t.time, t.space[0], t.space[1]);
   const char* comp = t.dims == 2 ? "; last dimension: components (x, y)" : "";
 
@@ -79,20 +107,50 @@ void write_policy(const h5::Group& g, const PolicyTable& t, int compression) {
   g.write("collision_fraction", sh.time, t.collision_fraction,
           {"1", "mean-field collision fraction int int m m 1(|z - y| < d_s)", compression})
       .attach_scale(time, 0);
+  write_solver(g, t, compression);
+}
 
-  const h5::Group solver = g.create_group("solver");
-  solver.set_string("status", to_string(t.report.status));
-  solver.set_int("iterations", t.report.iterations);
-  solver.set_string("initial_guess", t.report.initial_guess);
-  solver.set_double("seconds", t.report.seconds);
-  solver.write("residual_density", {t.report.residual_density.size()}, t.report.residual_density,
-               {"1", "relative change of m per fixed-point iteration", compression});
-  solver.write("residual_velocity", {t.report.residual_velocity.size()}, t.report.residual_velocity,
-               {"1", "relative change of v per fixed-point iteration", compression});
-  write_profile(g, t.report.profile, compression);
+void write_policy_overview(const h5::Group& g, const PolicyTable& t, int compression,
+                           int max_time_levels) {
+  write_policy_attributes(g, t);
+  const int nt = t.time.size;
+  const int stride = std::max(1, (nt - 1 + max_time_levels - 2) / std::max(1, max_time_levels - 1));
+  const int levels = (nt - 1) / stride + 1;
+  g.set_int("overview", 1);
+  g.set_int("time_stride", stride);
+  const UniformAxis coarse{t.time.origin, t.time.step * stride, levels};
+  const h5::Dataset time =
+      write_axis(g, "time", coarse, "s", "every time_stride-th time level of the solved table");
+  const std::vector<h5::Dataset> space_scales = write_space_axes(g, t);
+  const std::size_t cells = t.density.size() / static_cast<std::size_t>(std::max(nt, 1));
+  std::vector<double> density, collision;
+  for (int k = 0; k < levels; ++k) {
+    const std::size_t row = static_cast<std::size_t>(k) * stride;
+    density.insert(density.end(), t.density.begin() + static_cast<std::ptrdiff_t>(row * cells),
+                   t.density.begin() + static_cast<std::ptrdiff_t>((row + 1) * cells));
+    collision.push_back(t.collision_fraction[row]);
+  }
+  const Shapes sh = shapes_of(t.dims, coarse, t.space[0], t.space[1]);
+  const h5::Dataset d = g.write(
+      "density", sh.scalar_field, density,
+      {t.dims == 2 ? "1/m^2" : "1/m",
+       "mean-field density m(t, z) at every time_stride-th level, integrates to 1", compression});
+  d.attach_scale(time, 0);
+  for (unsigned i = 0; i < space_scales.size(); ++i) d.attach_scale(space_scales[i], i + 1);
+  g.write("expected_rate", sh.space, t.expected_rate,
+          {"bit/s", "expected rate over users, LOS state, shadowing and fading", compression});
+  g.write("collision_fraction", sh.time, collision,
+          {"1", "mean-field collision fraction int int m m 1(|z - y| < d_s)", compression})
+      .attach_scale(time, 0);
+  write_solver(g, t, compression);
 }
 
 PolicyTable read_policy(const h5::Group& g) {
+  if (g.has_attribute("overview"))
+    throw InputError(g.path(),
+                     "holds only the density overview of a sweep point's policy, not the table; "
+                     "run the sweep with --keep-policies to keep the full tables",
+                     SourceLocation{g.file(), 0, 0});
   PolicyTable t;
   t.dims = static_cast<int>(g.get_int("dims"));
   if (t.dims != 1 && t.dims != 2)

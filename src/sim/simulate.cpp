@@ -151,7 +151,9 @@ RunResult simulate(const Scenario& s, const PolicyTable* policy, const SimOption
   for (int k = 0; k < ns; ++k) res.snapshot_times.push_back(k * every * p.dt);
   const std::size_t snap_rep = static_cast<std::size_t>(ns) * n * p.dims;  // floats per replication
   res.snapshots.assign(snap_rep * reps, 0.0f);
-  std::vector<RowSummary> row_summary(static_cast<std::size_t>(reps));
+  const bool whole = options.replication_count < 0;
+  const int first = whole ? 0 : std::clamp(options.first_replication, 0, reps);
+  const int last = whole ? reps : std::clamp(first + options.replication_count, first, reps);
 
   std::mutex mutex;  // guards the profile merge and the progress callback
   std::atomic<int> next{0};
@@ -160,7 +162,7 @@ RunResult simulate(const Scenario& s, const PolicyTable* policy, const SimOption
     SwarmState st;
     UserLinks users;
     Profile profile;
-    for (int r = next++; r < reps; r = next++) {
+    for (int r = first + next++; r < last; r = first + next++) {
       const Rng rng(s.sim.seed, static_cast<std::uint32_t>(r));
       StepScratch sc;  // a fresh collision engine per replication: its tree is built on t_0
       sc.allocate(p);
@@ -202,15 +204,10 @@ RunResult simulate(const Scenario& s, const PolicyTable* policy, const SimOption
       res.counters[kReflections].per_replication[r] = st.reflections;
       res.counters[kNonfinite].per_replication[r] = st.nonfinite;
       res.counters[kCompletedSteps].per_replication[r] = k;
-      if (k == nt) {  // summaries only of complete replications
-        const std::size_t row = static_cast<std::size_t>(r) * nt;
-        row_summary[r] = summarise(res.time, res.series[kCollision].per_replication.data() + row,
-                                   res.series[kEpbSwarm].per_replication.data() + row);
-      }
       profile.merge(sc.profile);
       std::lock_guard<std::mutex> lock(mutex);
       ++done;
-      if (options.progress) options.progress(done, reps);
+      if (options.progress) options.progress(done, last - first);
     }
     std::lock_guard<std::mutex> lock(mutex);
     res.profile.merge(profile);
@@ -218,7 +215,7 @@ RunResult simulate(const Scenario& s, const PolicyTable* policy, const SimOption
 
   int threads =
       options.threads > 0 ? options.threads : static_cast<int>(std::thread::hardware_concurrency());
-  threads = std::max(1, std::min(threads, reps));
+  threads = std::max(1, std::min(threads, last - first));
   if (threads == 1) {
     worker();
   } else {
@@ -227,7 +224,25 @@ RunResult simulate(const Scenario& s, const PolicyTable* policy, const SimOption
     for (auto& th : pool) th.join();
   }
 
+  res.collision_fraction_mf = mf_prediction(p.policy ? p.policy : policy, res.time);
+  if (whole) compute_statistics(res);
+  res.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall0).count();
+  return res;
+}
+
+void compute_statistics(RunResult& res) {
+  const int reps = res.replications;
+  const int nt = res.time.size;
+  // Summaries only of complete replications.
+  std::vector<RowSummary> row_summary(static_cast<std::size_t>(reps));
+  for (int r = 0; r < reps; ++r) {
+    if (res.counters[kCompletedSteps].per_replication[r] != nt) continue;
+    const std::size_t row = static_cast<std::size_t>(r) * nt;
+    row_summary[r] = summarise(res.time, res.series[kCollision].per_replication.data() + row,
+                               res.series[kEpbSwarm].per_replication.data() + row);
+  }
   // Mean and 95% CI (Student t) over replications at every sample time.
+  res.summaries.clear();
   for (Series& sr : res.series) {
     sr.mean.resize(static_cast<std::size_t>(nt));
     sr.ci95.resize(static_cast<std::size_t>(nt));
@@ -265,9 +280,6 @@ RunResult simulate(const Scenario& s, const PolicyTable* policy, const SimOption
     sm.defined = m.defined;
     res.summaries.push_back(std::move(sm));
   }
-  res.collision_fraction_mf = mf_prediction(p.policy ? p.policy : policy, res.time);
-  res.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall0).count();
-  return res;
 }
 
 }  // namespace mfswarm

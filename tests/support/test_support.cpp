@@ -35,6 +35,10 @@ TempDir::~TempDir() {
 }
 
 CommandResult run_mfswarm(const std::vector<std::string>& args) {
+  return run_program(mfswarm_binary(), args);
+}
+
+CommandResult run_program(const std::string& program, const std::vector<std::string>& args) {
   TempDir tmp;
   const fs::path out = tmp / "stdout", err = tmp / "stderr";
   const pid_t pid = fork();
@@ -46,7 +50,7 @@ CommandResult run_mfswarm(const std::vector<std::string>& args) {
     dup2(in, 0);
     dup2(o, 1);
     dup2(e, 2);
-    std::vector<std::string> all{mfswarm_binary()};
+    std::vector<std::string> all{program};
     all.insert(all.end(), args.begin(), args.end());
     std::vector<char*> argv;
     for (std::string& a : all) argv.push_back(a.data());

@@ -35,6 +35,8 @@ struct CommandResult {
 
 // Runs mfswarm with `args` (no shell), stdin closed, and captures both streams.
 CommandResult run_mfswarm(const std::vector<std::string>& args);
+// The same for any program (an absolute path), e.g. mpirun.
+CommandResult run_program(const std::string& program, const std::vector<std::string>& args);
 
 // Concatenation by append (GCC 12 warns falsely, -Wrestrict, on "literal" + std::string).
 inline std::string cat(std::initializer_list<std::string_view> parts) {

@@ -126,6 +126,10 @@ class Group : public Node {
   bool has_dataset(const std::string& name) const;
   std::vector<std::string> children() const;  // link names, in name order
   void remove(const std::string& name) const;
+  // An external link `name` -> object `target_object` of the file `target_file` (a path relative
+  // to this file's folder, or absolute). The target need not exist yet.
+  void link_external(const std::string& name, const std::string& target_file,
+                     const std::string& target_object) const;
 
   // Datasets of shape `shape` (row-major data, product(shape) values).
   Dataset write(const std::string& name, const std::vector<hsize_t>& shape, const double* data,

@@ -26,6 +26,14 @@ void write_policy(const h5::Group& g, const PolicyTable& table, int compression 
 // InputError naming the file, the dataset and what to do.
 PolicyTable read_policy(const h5::Group& g);
 
+// What a sweep point keeps of its policy by default: the attributes and solver group of
+// write_policy, `x` (and `y`), `expected_rate`, and `density` and `collision_fraction` on a coarse
+// `time` axis of at most `max_time_levels` levels (every k-th level of the table, the last one
+// included when it falls on the stride). The group carries `overview = 1` and `time_stride = k`;
+// read_policy refuses it (it cannot steer a simulation).
+void write_policy_overview(const h5::Group& g, const PolicyTable& table, int compression,
+                           int max_time_levels = 201);
+
 // Atomically writes a policy file: provenance (kind "policy"; config from table.config_yaml) and
 // the policy at the root. `provenance.config_yaml` is ignored: the table carries its own config.
 void save_policy_file(const std::string& path, const PolicyTable& table,

@@ -17,6 +17,11 @@ struct SimOptions {
   // total; the CLI draws a progress bar.
   std::function<void(int replications_done, int replications_total)> progress;
   const std::atomic<bool>* stop = nullptr;  // when set to true, the run stops early (interrupted)
+  // Only replications [first_replication, first_replication + replication_count) are flown (the
+  // rows of the others stay NaN / 0), and the statistics are left to compute_statistics, once the
+  // other blocks are merged in. replication_count < 0: every replication, statistics included.
+  int first_replication = 0;
+  int replication_count = -1;
 };
 
 // Flies s.sim.replications replications of s.geometry.num_uavs UAVs over s.horizon. `policy` may be
@@ -24,5 +29,9 @@ struct SimOptions {
 // UAV-step is counted in the `out_of_table` counter). Results are bit-identical for any `threads`.
 // Throws InputError only from ChannelParams::from (the channel's validity range).
 RunResult simulate(const Scenario& s, const PolicyTable* policy, const SimOptions& options = {});
+
+// Means, 95% CIs and the run summaries from the per-replication rows and counters of `run`
+// (a replication's summaries only when it completed every step). simulate() calls it.
+void compute_statistics(RunResult& run);
 
 }  // namespace mfswarm

@@ -1,0 +1,68 @@
+#pragma once
+// Where a sweep's results live: one HDF5 file per point in a folder, plus an index file.
+//
+//   study.h5               the index: root provenance (kind "sweep"), attributes `sweep` (the
+//                          canonical sweep definition), `sweep_key`, `layout` = "folder",
+//                          `points_folder` (relative to the index), `num_points`; dataset
+//                          `point_names` (every point of the sweep, in order); and group `points/`
+//                          with one external link `points/<name>` -> `<folder>/<name>.h5:/` per
+//                          point that was complete when the index was last written
+//   study.points/<name>.h5 one point (kind "sweep_point"), written atomically; its root carries
+//                          the point's attributes and `complete = 1`, and groups `run` and `policy`
+//
+// Each point costs one file written once, so a sweep's I/O is linear in its number of points.
+// The folder is the truth: a point is complete when its file exists (a file appears only by an
+// atomic rename). The index is rewritten atomically at the start and the end of every run, so it
+// may lag behind the folder after a kill; readers that want every point list the folder
+// (complete_points). With h5py, `h5py.File("study.h5")["points"][name]` opens a point through its
+// link.
+#include <functional>
+#include <string>
+#include <vector>
+
+#include "mfswarm/io/h5.hpp"
+#include "mfswarm/io/provenance.hpp"
+
+namespace mfswarm::io {
+
+// What makes two sweeps the same: the effective base config and the canonical sweep text.
+struct SweepIdentity {
+  std::string config_yaml;
+  std::string sweep_yaml;
+  std::string sweep_key;
+};
+
+// The points folder of the index `index_path`: "study.h5" -> "study.points" (beside it).
+std::string points_folder(const std::string& index_path);
+
+// The file of point `name`: "<folder>/<name>.h5".
+std::string point_path(const std::string& index_path, const std::string& name);
+
+// Refuses (InputError on -o) an index or points folder written by another sweep, an index that
+// is not a sweep file, and a sweep file of the older single-file layout. Returns normally when
+// neither exists yet or both belong to `id`.
+void check_sweep_output(const std::string& index_path, const SweepIdentity& id);
+
+// Names of the points whose files are complete and belong to `id`, in name order. A point file of
+// another sweep (another `sweep` attribute) is refused with InputError; temporary files are
+// skipped.
+std::vector<std::string> complete_points(const std::string& index_path, const SweepIdentity& id);
+
+// Removes temporary point files left by a killed writer ("<name>.h5.tmp.<pid>").
+void remove_stale_temporaries(const std::string& index_path);
+
+// Atomically writes point `name`'s file: root provenance (kind "sweep_point", `prov`), the
+// attribute `sweep` of `id`, whatever `writer` adds, then `complete = 1`. Creates the folder.
+void write_point_file(const std::string& index_path, const std::string& name,
+                      const SweepIdentity& id, const Provenance& prov,
+                      const std::function<void(h5::File&)>& writer);
+
+// Atomically (re)writes the index with links to the points named in `complete`.
+void write_sweep_index(const std::string& index_path, const SweepIdentity& id,
+                       const Provenance& prov, const std::vector<std::string>& all_points,
+                       const std::vector<std::string>& complete);
+
+// True when the file at `path` is an index of the folder layout (root attribute layout = folder).
+bool is_sweep_index(const h5::File& file);
+
+}  // namespace mfswarm::io

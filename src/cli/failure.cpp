@@ -1,0 +1,27 @@
+#include "cli/failure.hpp"
+
+#include "cli/common.hpp"
+#include "cli/pipeline.hpp"
+#include "mfswarm/core/error.hpp"
+
+namespace mfswarm::cli {
+
+int describe_failure(std::exception_ptr e, std::string& text) {
+  try {
+    std::rethrow_exception(e);
+  } catch (const InputError& err) {
+    text.clear();
+    for (const Problem& p : err.problems()) text += "error: " + p.str() + '\n';
+    text +=
+        "mfswarm: " + std::to_string(err.problems().size()) + " problem(s); nothing was written\n";
+    return kBadInput;
+  } catch (const SolverDiverged& err) {
+    text = std::string("error: ") + err.what() + '\n';
+    return kDiverged;
+  } catch (const std::exception& err) {
+    text = std::string("error: ") + err.what() + '\n';
+    return kFailure;
+  }
+}
+
+}  // namespace mfswarm::cli
