@@ -67,8 +67,7 @@ pid_t start_mpirun(const std::vector<std::string>& mfswarm_args, const std::stri
 pid_t start_sweep_and_wait_for_a_point(const std::string& cfg, const std::string& out,
                                        const std::string& log) {
   const pid_t pid = start_mpirun(
-      {"sweep", "--config", cfg, "-o", out, "--threads", "1", "--set", "sim.replications=40"},
-      log);
+      {"sweep", "--config", cfg, "-o", out, "--threads", "1", "--set", "sim.replications=40"}, log);
   for (int i = 0; i < 1200 && points_in(out).empty(); ++i)
     std::this_thread::sleep_for(std::chrono::milliseconds(25));
   return pid;
@@ -216,6 +215,9 @@ TEST(IntegrationMpi, CtrlCToMpirunLeavesNothingHalfWritten) {
   // OpenMPI's mpirun itself exits 1 after Ctrl-C; the ranks' own status is 130 (or 0 when the
   // sweep had just finished).
   EXPECT_TRUE(WIFEXITED(status)) << log;
+  // Rank 0 stopped through its interrupt path (which also rewrote the index) unless it was done.
+  EXPECT_TRUE(log.find("sweep: interrupted;") != std::string::npos || points_in(out).size() == 4)
+      << log;
   for (const std::string& name : points_in(out))
     EXPECT_EQ(h5::File::open_read(io::point_path(out, name)).get_int("complete"), 1) << name;
   const auto resumed =

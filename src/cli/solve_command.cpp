@@ -3,7 +3,9 @@
 #include <memory>
 
 #include "cli/common.hpp"
+#include "cli/failure.hpp"
 #include "cli/pipeline.hpp"
+#include "cli/ranks.hpp"
 #include "mfswarm/config/load.hpp"
 #include "mfswarm/io/policy_file.hpp"
 
@@ -11,9 +13,16 @@ namespace mfswarm::cli {
 namespace {
 
 int run_solve(const CommonOptions& o) {
-  // Every input is checked before any work: the scenario, then the output path.
-  const Scenario s = load_scenario(o);
-  check_writable(o.output, "-o");
+  // Every input is checked before any work (on every rank of an MPI job): the scenario, then the
+  // output path.
+  Scenario s;
+  ranks::agree_on_setup(
+      [&] {
+        s = load_scenario(o);
+        check_writable(o.output, "-o");
+      },
+      describe_failure);
+  if (ranks::rank() != 0) return kOk;  // one solve is not split: rank 0 solves and writes
 
   // Divergence throws SolverDiverged: main() prints it and exits 3, and nothing is written.
   const PolicyTable table = solve_with_progress(s, o);

@@ -153,8 +153,11 @@ int run_sweep(const SweepOptions& o) {
   const int status = ranks::max_over_ranks(failure              ? kFailure
                                            : interrupted.load() ? kInterrupted
                                                                 : kOk);
-  const std::vector<std::string> now = io::complete_points(out, id);
-  if (root) io::write_sweep_index(out, id, prov, names, now);
+  std::vector<std::string> now;
+  if (root) {
+    now = io::complete_points(out, id);
+    io::write_sweep_index(out, id, prov, names, now);
+  }
 
   if (failure) std::rethrow_exception(failure);
   if (status == kInterrupted || status == kFailure) {
