@@ -10,6 +10,9 @@ sim:
   replications: 50    # Monte Carlo replications per point; 95% CIs in every figure
   snapshot_every: 20  # positions every 20 steps (1 s) for the empirical heat maps of Fig. 2
   seed: 1
+output:
+  per_replication: false  # means, CIs and per-replication summaries suffice for the figures; the
+                          # R x nt series would make each point's file 3 MB (paper.yaml keeps them)
 
 sweep:
   key: mfg.gamma

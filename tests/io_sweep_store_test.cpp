@@ -102,7 +102,8 @@ TEST(PolicyOverview, KeepsEveryKthTimeLevelOfTheDensity) {
   const std::vector<double> d = g.open_dataset("density").read_double();
   ASSERT_EQ(g.open_dataset("density").shape(), (std::vector<hsize_t>{5, 7}));
   for (int k = 0; k < 5; ++k)
-    for (int i = 0; i < 7; ++i) EXPECT_EQ(d[k * 7 + i], t.density[(2 * k) * 7 + i]);
+    for (int i = 0; i < 7; ++i)
+      EXPECT_EQ(d[k * 7 + i], static_cast<float>(t.density[(2 * k) * 7 + i]));
   const std::vector<double> c = g.open_dataset("collision_fraction").read_double();
   ASSERT_EQ(c.size(), 5u);
   EXPECT_EQ(c[4], t.collision_fraction[8]);

@@ -123,11 +123,12 @@ void write_policy_overview(const h5::Group& g, const PolicyTable& t, int compres
       write_axis(g, "time", coarse, "s", "every time_stride-th time level of the solved table");
   const std::vector<h5::Dataset> space_scales = write_space_axes(g, t);
   const std::size_t cells = t.density.size() / static_cast<std::size_t>(std::max(nt, 1));
-  std::vector<double> density, collision;
+  std::vector<float> density;  // for the eye: single precision halves the file
+  std::vector<double> collision;
   for (int k = 0; k < levels; ++k) {
     const std::size_t row = static_cast<std::size_t>(k) * stride;
-    density.insert(density.end(), t.density.begin() + static_cast<std::ptrdiff_t>(row * cells),
-                   t.density.begin() + static_cast<std::ptrdiff_t>((row + 1) * cells));
+    for (std::size_t i = row * cells; i < (row + 1) * cells; ++i)
+      density.push_back(static_cast<float>(t.density[i]));
     collision.push_back(t.collision_fraction[row]);
   }
   const Shapes sh = shapes_of(t.dims, coarse, t.space[0], t.space[1]);
