@@ -177,7 +177,8 @@ void register_sweep(CLI::App& app, int& exit_code) {
   auto opts = std::make_shared<SweepOptions>();
   CLI::App* cmd =
       app.add_subcommand("sweep", "Solve and simulate every point of a parameter sweep");
-  add_common_options(*cmd, opts->common, "Sweep file (HDF5, one group per point)");
+  add_common_options(*cmd, opts->common,
+                     "Sweep index (HDF5); the points go to one file each in <name>.points/");
   cmd->add_option("--key", opts->key, "Config key to sweep, e.g. mfg.gamma");
   cmd->add_option("--values", opts->values, "Values: a list 0.1,1,10 or a range start:stop:step");
   cmd->add_option("--variant", opts->variants,
