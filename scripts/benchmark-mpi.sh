@@ -17,7 +17,7 @@ median_of_3() {
   shift
   local times=()
   for i in 1 2 3; do
-    rm -rf "$tmp"/study.*
+    rm -rf "$tmp/study.h5" "$tmp/study.points"
     local t0 t1
     t0=$(date +%s.%N)
     "$@" >/dev/null 2>&1
@@ -27,7 +27,7 @@ median_of_3() {
   printf '%-44s median %.1f s  (runs: %s)\n' "$label" \
     "$(printf '%s\n' "${times[@]}" | sort -g | sed -n 2p)" "${times[*]}"
 }
-study=(sweep --config configs/study_paper.yaml -o "$tmp/study.h5" --quiet)
+study=(sweep --config configs/study_paper.yaml --quiet -o "$tmp/study.h5")
 {
   echo "== configs/study_paper.yaml, $(nproc) cores"
   median_of_3 "one process (2 threads)" "$bin" "${study[@]}"
@@ -35,6 +35,7 @@ study=(sweep --config configs/study_paper.yaml -o "$tmp/study.h5" --quiet)
   median_of_3 "mpirun -n 2 (1 thread per rank)" mpirun -n 2 "$bin" "${study[@]}"
   echo "output: $(du -sb "$tmp/study.h5" "$tmp/study.points" | awk '{s += $1} END {printf "%.1f MB", s / 1e6}') " \
     "(index $(du -b "$tmp/study.h5" | cut -f1) B, $(ls "$tmp/study.points" | wc -l) point files)"
-  "$bin" "${study[@]}" --keep-policies -o "$tmp/full.h5" >/dev/null 2>&1
+  "$bin" sweep --config configs/study_paper.yaml --quiet --keep-policies -o "$tmp/full.h5" \
+    >/dev/null 2>&1
   echo "with --keep-policies: $(du -sb "$tmp/full.h5" "$tmp/full.points" | awk '{s += $1} END {printf "%.1f MB", s / 1e6}')"
 } | tee "$out/mpi_study.txt"
