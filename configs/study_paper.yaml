@@ -3,7 +3,10 @@
 # upwind artefact, and the two collision-aware couplings, each with its w_e = 0 baseline.
 # The baselines sweep more settings than the MF points, so that each MF point's time-averaged
 # collision fraction is bracketed and the saving "under the same target collision probability"
-# can be read off by interpolation (scripts/figures.py).
+# can be read off by interpolation (scripts/figures.py). The `*_matched` variants make that
+# comparison directly: each is the baseline family with its key tuned (`mfswarm tune`'s search)
+# until its mean-field time-averaged collision fraction equals that of one MF point; claim 4 is
+# reported from them.
 geometry:
   num_uavs: 100       # "one hundred UAVs"
 sim:
@@ -31,3 +34,12 @@ sweep:
       set: {costs.congestion: collision, costs.w_e: 0}
       key: costs.w_c
       values: [0.03, 0.1, 0.2, 0.3, 0.5, 1]   # brackets the MF points; w_c >= 3 does not converge in 300 iterations
+    - name: gust_matched               # gust_baseline with gamma tuned to each gust point's MF
+      set: {costs.congestion: gust, wind.model: ou, wind.theta: 10, wind.sigma_u: 1, costs.w_e: 0}
+      match: gust                      #   time-averaged collision fraction
+      range: 0.01:1000
+    - name: collision_matched          # collision_baseline with w_c tuned to each collision point's
+      set: {costs.congestion: collision, costs.w_e: 0}
+      match: collision
+      key: costs.w_c
+      range: 0.01:1                    # the baselines above converge up to w_c = 1

@@ -10,10 +10,15 @@ Reads only the HDF5 file (layout in README.md, "Output files") and writes into O
                              95% CI bands, MF prediction dotted;
   fig4_energy.{png,pdf}      swarm energy per bit (sum e / sum R) over time; the paper's heavy-tailed
                              mean over UAVs of e_i/R_i in a second row;
+  fig5_pareto.{png,pdf}      time-averaged energy per bit against the time-averaged collision
+                             fraction, one curve per policy family (MF points, grid baselines,
+                             matched baselines), 95% CIs;
   claims.txt                 each of the paper's four claims, per model, with our numbers;
   summary.md, summary.csv    per point: time-averaged collision fraction, time to fall below the
                              threshold, time-averaged energy per bit, saving against the same
-                             model's baseline at the same gamma and at an equal collision fraction.
+                             model's baseline at the same gamma and at an equal collision fraction
+                             (interpolated between grid baselines, and against the matched baseline
+                             of a `match:` variant, from which claim 4 is reported).
 Needs numpy, h5py and matplotlib; when the running Python lacks them it re-runs itself with
 Debian's /usr/bin/python3 (apt-get install python3-numpy python3-h5py python3-matplotlib).
 """
@@ -108,6 +113,9 @@ class Point:
             self.snap_t = run["snapshots"]["time"][()]
             self.snap = run["snapshots"]["positions"][()]  # (R, ns, N, dims)
         self.config = parse_dump(text(a["config"])) if "config" in a else {}
+        # an equal-reliability baseline (`match:` in the sweep): the point it matches, its tuned value
+        self.matched_to = text(a["matched_to"]) if "matched_to" in a else ""
+        self.tuned = (text(a["tuned_key"]), float(a["tuned_value"]), text(a["match_status"])) if self.matched_to else None
         self.converged = True
         self.density = self.x = self.tm = None
         if "policy" in g:
@@ -139,7 +147,14 @@ def mf_points(points, model):
 
 
 def baselines(points, model):
-    return sorted([p for p in points if p.model == model and p.baseline], key=lambda p: p.value)
+    """The w_e = 0 baselines of the hand-picked grid (without the matched ones)."""
+    return sorted([p for p in points if p.model == model and p.baseline and not p.matched_to],
+                  key=lambda p: p.value)
+
+
+def matched(points, model):
+    """The equal-reliability baselines of a model, by the name of the MF point each matches."""
+    return {p.matched_to: p for p in points if p.model == model and p.matched_to}
 
 
 def short(key):
@@ -254,6 +269,46 @@ def fig4_energy(points, key, outdir):
     save(fig, outdir, "fig4_energy")
 
 
+def pareto_families(points, model):
+    """The policy families of a model for the Pareto figure: (label, points in curve order)."""
+    fams = []
+    mf = mf_points(points, model)
+    for k in sorted({p.key for p in mf}):
+        fams.append((f"{model}, {short(k)} varied", [p for p in mf if p.key == k]))
+    base = baselines(points, model)
+    for k in sorted({p.key for p in base}):
+        fams.append((f"{model} baseline w_e=0, {short(k)} varied", [p for p in base if p.key == k]))
+    tuned = sorted(matched(points, model).values(), key=lambda p: p.tuned[1])
+    if tuned:
+        fams.append((f"{model} baseline w_e=0, {short(tuned[0].tuned[0])} tuned to each MF point", tuned))
+    return fams
+
+
+def fig5_pareto(points, outdir):
+    """Energy per bit against the time-averaged collision fraction (both simulated, 95% CIs), one
+    curve per policy family; a point below and left of another is better in both."""
+    models = [m for m in models_in(points) if pareto_families(points, m)]
+    if not models:
+        return
+    fig, axes = plt.subplots(1, len(models), figsize=(4.8 * len(models), 4.0), squeeze=False)
+    for ax, m in zip(axes[0], models):
+        for label, fam in pareto_families(points, m):
+            c = np.array([[p.summaries["time_avg_collision_fraction"][i] for i in (0, 1)] for p in fam])
+            e = np.array([[p.summaries["time_avg_energy_per_bit"][i] for i in (0, 1)] for p in fam])
+            style = dict(marker="s", linestyle=":", color="gray") if "baseline" in label and "tuned" not in label \
+                else dict(marker="D", linestyle="none", color="k", markerfacecolor="none") if "tuned" in label \
+                else dict(marker="o", linestyle="-")
+            ax.errorbar(c[:, 0], e[:, 0], xerr=c[:, 1], yerr=e[:, 1], capsize=2, markersize=4,
+                        linewidth=1, label=label, **style)
+        ax.set_title(MODEL_TITLES.get(m, m), fontsize=9)
+        ax.set_xlabel("time-averaged collision fraction [-]")
+        ax.set_ylabel("time-averaged energy per bit  sum e / sum R [J/bit]", fontsize=8)
+        ax.legend(fontsize=6)
+    fig.suptitle("Pareto: energy per bit against reliability, per policy family (simulated, 95% CIs)")
+    fig.tight_layout()
+    save(fig, outdir, "fig5_pareto")
+
+
 def time_below(p, threshold):
     mean, _ = p.series["collision_fraction"]
     above = np.nonzero(mean >= threshold)[0]
@@ -264,11 +319,42 @@ def time_below(p, threshold):
     return float(p.t[above[-1] + 1])
 
 
+def ratio_saving(e, e_ci, b, b_ci):
+    """The saving 1 - e/b and its 95% CI half-width (delta method for the ratio of independent
+    means)."""
+    r = e / b
+    return 1.0 - r, abs(r) * np.hypot(e_ci / e, b_ci / b)
+
+
+def interpolated_baseline_energy(base, c_mean, c_ci):
+    """The baselines' time-averaged energy per bit interpolated (linear) at the time-averaged
+    collision fraction c_mean along the converged grid baselines, with a 95% CI from the two
+    bracketing baselines' CIs and from c_mean's own CI through the slope; NaN, NaN where the
+    baselines do not bracket c_mean."""
+    ok = [b for b in base if b.converged]  # a non-converged baseline is no reference
+    if len(ok) < 2:
+        return float("nan"), float("nan")
+    bc = np.array([b.summaries["time_avg_collision_fraction"][0] for b in ok])
+    be = np.array([b.summaries["time_avg_energy_per_bit"][0] for b in ok])
+    bci = np.array([b.summaries["time_avg_energy_per_bit"][1] for b in ok])
+    if not bc.min() <= c_mean <= bc.max():
+        return float("nan"), float("nan")
+    order = np.argsort(bc)
+    bc, be, bci = bc[order], be[order], bci[order]
+    j = int(np.clip(np.searchsorted(bc, c_mean), 1, len(bc) - 1))
+    span = bc[j] - bc[j - 1]
+    w = (c_mean - bc[j - 1]) / span if span > 0 else 0.0
+    slope = (be[j] - be[j - 1]) / span if span > 0 else 0.0
+    e_at = (1.0 - w) * be[j - 1] + w * be[j]
+    return e_at, float(np.hypot(np.hypot((1.0 - w) * bci[j - 1], w * bci[j]), slope * c_ci))
+
+
 def summary(points, key, outdir, threshold):
     rows = []
     for m in models_in(points):
         base = baselines(points, m)
-        for p in mf_points(points, m) + base:
+        by_ref = matched(points, m)
+        for p in mf_points(points, m) + base + sorted(by_ref.values(), key=lambda b: b.name):
             c_mean, c_ci, _ = p.summaries["time_avg_collision_fraction"]
             e_mean, e_ci, e_reps = p.summaries["time_avg_energy_per_bit"]
             row = {"point": p.name, "model": m, "baseline": int(p.baseline), key: p.value,
@@ -276,7 +362,12 @@ def summary(points, key, outdir, threshold):
                    f"time_below_{threshold:g}_s": time_below(p, threshold),
                    "energy_per_bit_time_avg_J_per_bit": e_mean, "energy_per_bit_ci95": e_ci,
                    "saving_same_setting": float("nan"), "saving_same_setting_ci95": float("nan"),
-                   "saving_equal_collision": float("nan")}
+                   "saving_equal_collision": float("nan"), "saving_equal_collision_ci95": float("nan"),
+                   "saving_matched": float("nan"), "saving_matched_ci95": float("nan"),
+                   "matched_key": "", "matched_value": float("nan"), "matched_collision_time_avg": float("nan"),
+                   "matched_collision_ci95": float("nan")}
+            if p.tuned is not None:
+                row[key] = p.tuned[1]
             if not p.baseline:
                 same = [b for b in base if same_but_energy_weight(p.config, b.config)]
                 if same:
@@ -287,13 +378,18 @@ def summary(points, key, outdir, threshold):
                     row["saving_same_setting_ci95"] = abs(r) * np.hypot(e_ci / e_mean, b_ci / b_mean)
                 # equal time-averaged collision fraction: interpolate the baseline's energy at
                 # this point's collision level, along the baseline settings (must bracket it)
-                ok = [b for b in base if b.converged]  # a non-converged baseline is no reference
-                bc = np.array([b.summaries["time_avg_collision_fraction"][0] for b in ok])
-                be = np.array([b.summaries["time_avg_energy_per_bit"][0] for b in ok])
-                if len(ok) >= 2 and bc.min() <= c_mean <= bc.max():
-                    order = np.argsort(bc)
-                    e_at = np.interp(c_mean, bc[order], be[order])
-                    row["saving_equal_collision"] = 1.0 - e_mean / e_at
+                e_at, e_at_ci = interpolated_baseline_energy(base, c_mean, c_ci)
+                if np.isfinite(e_at):
+                    row["saving_equal_collision"], row["saving_equal_collision_ci95"] = \
+                        ratio_saving(e_mean, e_ci, e_at, e_at_ci)
+                # the matched baseline: tuned to this point's mean-field collision level
+                b = by_ref.get(p.name)
+                if b is not None and b.tuned[2] == "found":
+                    b_mean, b_ci, _ = b.summaries["time_avg_energy_per_bit"]
+                    row["saving_matched"], row["saving_matched_ci95"] = ratio_saving(e_mean, e_ci, b_mean, b_ci)
+                    row["matched_key"], row["matched_value"] = short(b.tuned[0]), b.tuned[1]
+                    row["matched_collision_time_avg"], row["matched_collision_ci95"], _ = \
+                        b.summaries["time_avg_collision_fraction"]
             rows.append(row)
     with open(os.path.join(outdir, "summary.csv"), "w", newline="") as f:
         w = csv.DictWriter(f, fieldnames=list(rows[0].keys()))
@@ -308,7 +404,11 @@ def summary(points, key, outdir, threshold):
                 "`saving_same_setting` compares with the w_e = 0 baseline at the same setting; "
                 "`saving_equal_collision` with the baseline interpolated to the same time-averaged collision "
                 "fraction (NaN where the baselines do not bracket it): that is the paper's "
-                "\"under the same target collision probability\".\n")
+                "\"under the same target collision probability\". `saving_matched` compares with the "
+                "baseline whose key (`matched_value`) was tuned until its mean-field time-averaged "
+                "collision fraction equals this point's (a `match:` variant of the sweep); "
+                "`matched_collision_time_avg` is that baseline's simulated value. CIs are 95%, by the "
+                "delta method.\n")
     return rows
 
 
@@ -329,6 +429,41 @@ def drift_then_spread(c):
     more than 0.01, peaks after t = 0, then falls by more than 0.01."""
     k = int(np.nanargmax(c))
     return k > 0 and c[k] > c[0] + 0.01 and c[-1] < c[k] - 0.01, k
+
+
+def percent(x, ci=None):
+    return "n/a" if not np.isfinite(x) else f"{100 * x:.1f}%" + ("" if ci is None else f" +- {100 * ci:.1f}")
+
+
+def claim4(top, mf_rows, key):
+    """The paper's claim 4 for one model: the saving against the w_e = 0 baseline at an equal
+    time-averaged collision fraction, from the matched baseline when the sweep has one (else from
+    the interpolation between the grid baselines), with the same-setting saving beside it; one line
+    per MF point comparing the matched saving with the interpolated one where the grid brackets it."""
+    same = percent(top["saving_same_setting"], top["saving_same_setting_ci95"])
+    interp = percent(top["saving_equal_collision"], top["saving_equal_collision_ci95"])
+    head = f"4. 55% energy saving against the w_e = 0 baseline at {short(key)}={top[key]:g}: "
+    if not np.isfinite(top["saving_matched"]):
+        return [head + f"at the same setting {same}; at an equal time-averaged collision fraction "
+                f"{interp} (interpolated between the grid baselines; summary.md; n/a: no baseline or "
+                "the baselines do not bracket it)"]
+    lines = [head + f"at an equal time-averaged collision fraction "
+             f"{percent(top['saving_matched'], top['saving_matched_ci95'])} (matched baseline, "
+             f"tuned to the MF prediction); at the same setting {same} (summary.md)"]
+    for row in mf_rows:
+        if not np.isfinite(row["saving_matched"]):
+            continue
+        ok = ""
+        if np.isfinite(row["saving_equal_collision"]):
+            d = abs(row["saving_matched"] - row["saving_equal_collision"])
+            ok = "; agree within the CIs" if d <= np.hypot(row["saving_matched_ci95"],
+                                                           row["saving_equal_collision_ci95"]) \
+                else "; DIFFER beyond the CIs"
+        lines.append(f"     {short(key)}={row[key]:g}: matched {percent(row['saving_matched'], row['saving_matched_ci95'])} "
+                     f"(baseline {row['matched_key']}={row['matched_value']:.4g}; simulated c {row['collision_time_avg']:.4f} +- "
+                     f"{row['collision_time_avg_ci95']:.4f}, baseline {row['matched_collision_time_avg']:.4f} +- "
+                     f"{row['matched_collision_ci95']:.4f}); interpolated {percent(row['saving_equal_collision'], row['saving_equal_collision_ci95'])}{ok}")
+    return lines
 
 
 def claims(points, key, rows, threshold):
@@ -372,13 +507,7 @@ def claims(points, key, rows, threshold):
         r = [row for row in rows if row["model"] == m and not row["baseline"]]
         top = max(r, key=lambda row: row[key]) if r else None
         if top is not None:
-            same, eq = top["saving_same_setting"], top["saving_equal_collision"]
-            fmt = lambda x, ci=None: "n/a" if not np.isfinite(x) else (
-                f"{100 * x:.1f}%" + ("" if ci is None else f" +- {100 * ci:.1f}"))
-            out.append(f"4. 55% energy saving against the w_e = 0 baseline at {short(key)}={top[key]:g}: "
-                       f"at the same setting {fmt(same, top['saving_same_setting_ci95'])}; at an equal "
-                       f"time-averaged collision fraction {fmt(eq)} (summary.md; n/a: no baseline or "
-                       "the baselines do not bracket it)")
+            out += claim4(top, r, key)
     return "\n".join(out) + "\n"
 
 
@@ -395,6 +524,7 @@ def main():
     fig2_density(points, key, args.outdir)
     fig3_collisions(points, key, args.outdir)
     fig4_energy(points, key, args.outdir)
+    fig5_pareto(points, args.outdir)
     rows = summary(points, key, args.outdir, args.threshold)
     report = claims(points, key, rows, args.threshold)
     with open(os.path.join(args.outdir, "claims.txt"), "w") as f:

@@ -17,6 +17,7 @@ enum Exit : int {
   kFailure = 1,       // a runtime failure: I/O, a file that cannot be written
   kBadInput = 2,      // a bad config, flag or input file; nothing was written
   kDiverged = 3,      // the solver diverged (NaN); nothing was written
+  kUnreachable = 4,   // `tune`: the target cannot be met in the range; nothing was written
   kInterrupted = 130  // SIGINT; finished work is kept
 };
 
@@ -57,6 +58,7 @@ void register_solve(CLI::App& app, int& exit_code);
 void register_simulate(CLI::App& app, int& exit_code);
 void register_run(CLI::App& app, int& exit_code);
 void register_sweep(CLI::App& app, int& exit_code);
+void register_tune(CLI::App& app, int& exit_code);
 void register_info(CLI::App& app, int& exit_code);
 
 // Registers every subcommand (commands.cpp).

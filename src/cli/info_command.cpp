@@ -153,6 +153,19 @@ void print_sweep(const h5::File& f, std::ostream& out) {
         << std::string(10 - l.state.size(), ' ') << l.what << '\n';
 }
 
+void print_tune(const h5::File& f, std::ostream& out) {
+  const std::string metric = f.get_string("metric");
+  out << "tune:      " << f.get_string("key") << " = " << f.get_string("value_text") << ": MF "
+      << metric << " " << fmt("%.6g", f.get_double("mf_metric")) << " (target "
+      << fmt("%.6g", f.get_double("target")) << "), simulated "
+      << fmt("%.6g", f.get_double("sim_metric")) << " +- "
+      << fmt("%.2g", f.get_double("sim_metric_ci95")) << ", "
+      << (f.get_int("verified") == 1 ? "within" : "OUTSIDE") << " its 95% CI; "
+      << f.open_dataset("history/value").size() << " solves\n";
+  print_policy(f.open_group("policy"), out);
+  print_run(f.open_group("run"), out);
+}
+
 int run_info(const std::string& path) {
   const h5::File f = h5::File::open_read(path);
   const std::string kind = io::read_kind(f);
@@ -169,11 +182,12 @@ int run_info(const std::string& path) {
   if (embedded) print_policy(f.open_group("policy"), out);
   if (kind == "run") print_run(f, out);
   if (kind == "sweep") print_sweep(f, out);
-  if (kind != "policy" && kind != "run" && kind != "sweep")
+  if (kind == "tune") print_tune(f, out);
+  if (kind != "policy" && kind != "run" && kind != "sweep" && kind != "tune")
     throw InputError("/",
                      "has an unknown kind '" + kind +
-                         "'; this mfswarm reads policy, run and "
-                         "sweep files",
+                         "'; this mfswarm reads policy, run, "
+                         "sweep and tune files",
                      SourceLocation{path, 0, 0});
   return kOk;
 }

@@ -19,7 +19,8 @@ int main(int argc, char** argv) {
       "  mfswarm channel --height 300 --d2d 0:300:50\n"
       "  mfswarm solve --config configs/paper.yaml -o policy.h5\n"
       "  mfswarm simulate --config configs/paper.yaml --policy policy.h5 -o run.h5\n"
-      "Exit codes: 0 ok, 1 runtime failure, 2 bad input, 3 solver diverged, 130 interrupted.");
+      "Exit codes: 0 ok, 1 runtime failure, 2 bad input, 3 solver diverged, 4 tune target\n"
+      "unreachable, 130 interrupted.");
   int exit_code = cli::kOk;
   cli::register_all(app, exit_code);
   try {

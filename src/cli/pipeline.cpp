@@ -27,6 +27,11 @@ PolicyTable solve_checked(const Scenario& s,
                           const std::function<void(const std::string&)>& warn) {
   SolveOptions options;
   options.progress = progress;
+  return solve_with_options(s, options, warn);
+}
+
+PolicyTable solve_with_options(const Scenario& s, const SolveOptions& options,
+                               const std::function<void(const std::string&)>& warn) {
   PolicyTable table = solve_mfg(s, options);
   table.config_yaml = dump_yaml(s);
   switch (table.report.status) {

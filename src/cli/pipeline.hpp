@@ -8,6 +8,7 @@
 
 #include "cli/common.hpp"
 #include "mfswarm/config/scenario.hpp"
+#include "mfswarm/mfg/solve.hpp"
 #include "mfswarm/policy/policy_table.hpp"
 #include "mfswarm/sim/run_result.hpp"
 
@@ -25,6 +26,9 @@ class SolverDiverged : public std::runtime_error {
 PolicyTable solve_checked(const Scenario& s,
                           const std::function<void(int, double, double)>& progress,
                           const std::function<void(const std::string&)>& warn);
+// The same with the solver's options (a warm start, a progress callback).
+PolicyTable solve_with_options(const Scenario& s, const SolveOptions& options,
+                               const std::function<void(const std::string&)>& warn);
 
 // solve_checked with a progress line on a terminal; the non-convergence warning goes to stderr.
 PolicyTable solve_with_progress(const Scenario& s, const CommonOptions& o);

@@ -10,6 +10,7 @@
 #include "cli/common.hpp"
 #include "cli/interrupt.hpp"
 #include "cli/pipeline.hpp"
+#include "cli/sweep_point.hpp"
 #include "cli/sweep_spec.hpp"
 #include "cli/value_list.hpp"
 #include "mfswarm/config/load.hpp"
@@ -142,19 +143,24 @@ int run_sweep(const SweepOptions& o) {
       }
       try {
         const SweepPoint& p = points[i];
-        const PolicyTable policy = solve_checked(p.scenario, {}, [&](const std::string& w) {
-          std::lock_guard<std::mutex> lock(write_mutex);
-          std::cerr << "warning: " << p.name << ": " << w << "\n";
-        });
-        if (g_interrupted.load()) return;
-        SimOptions so;
-        so.threads = sim_threads;
-        so.stop = &g_interrupted;
-        const RunResult run = simulate(p.scenario, &policy, so);
-        if (g_interrupted.load()) return;  // an interrupted run is incomplete: not written
+        PointResult res;
+        const bool complete = evaluate_point(
+            p, sim_threads, &g_interrupted,
+            [&](const std::string& w) {
+              std::lock_guard<std::mutex> lock(write_mutex);
+              std::cerr << "warning: " << p.name << ": " << w << "\n";
+            },
+            res);
+        if (!complete) return;  // an interrupted point is incomplete: not written
+        const PolicyTable& policy = res.policy;
+        const RunResult& run = res.run;
         std::lock_guard<std::mutex> lock(write_mutex);
         io::append_group_atomically(
-            out, "points/" + p.name, [&](h5::Group& g) { write_point(g, p, policy, run, store); },
+            out, "points/" + p.name,
+            [&](h5::Group& g) {
+              write_point(g, res.point, policy, run, store);
+              write_match(g, res);
+            },
             [&](h5::File& f) {
               io::write_provenance(f, "sweep", prov);
               f.set_string("sweep", sweep_yaml);

@@ -5,6 +5,7 @@
 #include <cstdio>
 #include <sstream>
 
+#include "cli/value_list.hpp"
 #include "mfswarm/config/load.hpp"
 
 namespace mfswarm::cli {
@@ -40,6 +41,42 @@ std::vector<std::string> scalar_list(const YAML::Node& n, const std::string& key
   return out;
 }
 
+// The matching keys of a variant: range lo:hi with 0 < lo < hi, a known metric, a positive
+// tolerance, and no values of its own (its points are the matched variant's).
+void check_match(const SweepVariant& v, const std::string& where, const SourceLocation& loc,
+                 std::vector<Problem>& bad) {
+  if (v.match.empty()) {
+    if (!v.range.empty() || !v.metric.empty() || !v.tolerance.empty())
+      bad.push_back({where, "range, metric and tolerance go with match: NAME", loc});
+    return;
+  }
+  if (!v.values.empty())
+    bad.push_back({where + ".values",
+                   "a variant with match takes the matched variant's points; drop values", loc});
+  try {
+    const size_t colon = v.range.find(':');
+    if (colon == std::string::npos) throw InputError(where + ".range", "");
+    const double lo = parse_number(where + ".range", v.range.substr(0, colon));
+    const double hi = parse_number(where + ".range", v.range.substr(colon + 1));
+    if (!(lo > 0.0 && lo < hi)) throw InputError(where + ".range", "");
+  } catch (const InputError&) {
+    bad.push_back({where + ".range",
+                   "'" + v.range + "': required with match: lo:hi with 0 < lo < hi, e.g. 0.01:1000",
+                   loc});
+  }
+  if (!v.metric.empty()) try {
+      (void)parse_metric(where + ".metric", v.metric);
+    } catch (const InputError& e) {
+      for (const Problem& p : e.problems()) bad.push_back({p.key, p.message, loc});
+    }
+  if (!v.tolerance.empty()) try {
+      if (!(parse_number(where + ".tolerance", v.tolerance) > 0.0))
+        throw InputError(where + ".tolerance", "");
+    } catch (const InputError&) {
+      bad.push_back({where + ".tolerance", "'" + v.tolerance + "': must be a number > 0", loc});
+    }
+}
+
 }  // namespace
 
 std::string SweepSpec::yaml() const {
@@ -64,6 +101,10 @@ std::string SweepSpec::yaml() const {
       for (size_t i = 0; i < v.values.size(); ++i) o << (i ? ", " : "") << v.values[i];
       o << "]\n";
     }
+    if (!v.match.empty())
+      o << "    match: " << v.match << "\n    range: " << v.range
+        << "\n    metric: " << (v.metric.empty() ? "time_avg_collision_fraction" : v.metric)
+        << "\n    tolerance: " << (v.tolerance.empty() ? "1e-4" : v.tolerance) << "\n";
   }
   return o.str();
 }
@@ -144,17 +185,36 @@ SweepSpec parse_sweep_block(const std::string& text, const std::string& source) 
           var.values = scalar_list(kv.second, where + ".values", source, bad);
         } else if (k == "key" && kv.second.IsScalar()) {
           var.key = kv.second.Scalar();
+        } else if ((k == "match" || k == "range" || k == "metric" || k == "tolerance") &&
+                   kv.second.IsScalar()) {
+          (k == "match"    ? var.match
+           : k == "range"  ? var.range
+           : k == "metric" ? var.metric
+                           : var.tolerance) = kv.second.Scalar();
         } else {
-          bad.push_back({where + "." + k, "unknown key; allowed: name, set, values, key",
+          bad.push_back({where + "." + k,
+                         "unknown key; allowed: name, set, values, key, match, range, metric, "
+                         "tolerance",
                          at(source, kv.first)});
         }
       }
+      check_match(var, where, at(source, v), bad);
       spec.variants.push_back(std::move(var));
     }
   }
   if (spec.variants.empty()) spec.variants.push_back({"default", {}, {}, {}});
+  for (const SweepVariant& v : spec.variants) {
+    if (v.match.empty()) continue;
+    const SweepVariant* ref = nullptr;
+    for (const SweepVariant& w : spec.variants)
+      if (w.name == v.match) ref = &w;
+    if (ref == nullptr || !ref->match.empty() || ref == &v)
+      bad.push_back({"sweep.variants." + v.name + ".match",
+                     "'" + v.match + "' is not the name of another variant without match",
+                     at(source, sw)});
+  }
   for (const SweepVariant& v : spec.variants)
-    if (v.values.empty() && spec.values.empty())
+    if (v.match.empty() && v.values.empty() && spec.values.empty())
       bad.push_back({"sweep.values", "variant '" + v.name + "' has no values: give sweep.values",
                      at(source, sw)});
   if (!bad.empty()) throw InputError(bad);
@@ -183,19 +243,50 @@ SweepVariant parse_variant_flag(const std::string& text) {
 std::vector<SweepPoint> expand(const SweepSpec& spec, const Scenario& base) {
   std::vector<SweepPoint> points;
   std::vector<Problem> bad;
+  auto variant_named = [&](const std::string& name) -> const SweepVariant& {
+    for (const SweepVariant& v : spec.variants)
+      if (v.name == name) return v;
+    throw InputError("sweep.variants", "no variant named '" + name + "'");
+  };
+  auto values_of = [&](const SweepVariant& v) -> const std::vector<std::string>& {
+    const SweepVariant& own = v.match.empty() ? v : variant_named(v.match);
+    return own.values.empty() ? spec.values : own.values;
+  };
   for (const SweepVariant& var : spec.variants) {
-    for (const std::string& value : var.values.empty() ? spec.values : var.values) {
+    for (const std::string& value : values_of(var)) {
       SweepPoint p;
       char idx[16];
       std::snprintf(idx, sizeof idx, "%03zu", points.size());
-      p.key = var.key.empty() ? spec.key : var.key;
+      const SweepVariant& own = var.match.empty() ? var : variant_named(var.match);
+      p.key = own.key.empty() ? spec.key : own.key;
       p.name = std::string(idx) + "_" + var.name + "_" + p.key + "=" + value;
       p.variant = var.name;
       p.value = value;
       p.overrides = var.overrides;
-      p.overrides.push_back(p.key + "=" + value);
+      if (var.match.empty()) {
+        p.overrides.push_back(p.key + "=" + value);
+      } else {
+        SweepPoint::Match m;
+        m.reference = var.match + "_" + p.key + "=" + value;  // completed with its index below
+        try {
+          std::vector<std::string> ref = own.overrides;
+          ref.push_back(p.key + "=" + value);
+          m.reference_scenario = apply_overrides(base, ref);
+        } catch (const InputError&) {
+          continue;  // reported at the matched variant's own point
+        }
+        TuneRequest& r = m.request;
+        r.key = var.key.empty() ? spec.key : var.key;
+        const size_t colon = var.range.find(':');
+        r.lo = parse_number("range", var.range.substr(0, colon));
+        r.hi = parse_number("range", var.range.substr(colon + 1));
+        if (!var.metric.empty()) r.metric.metric = parse_metric("metric", var.metric);
+        if (!var.tolerance.empty()) r.tolerance = parse_number("tolerance", var.tolerance);
+        p.match = std::move(m);
+      }
       try {
         p.scenario = apply_overrides(base, p.overrides);
+        if (p.match) check_tune_request(p.scenario, p.match->request);
       } catch (const InputError& e) {
         for (Problem q : e.problems()) {
           q.message += " (sweep point " + p.name + ")";
@@ -220,6 +311,12 @@ std::vector<SweepPoint> expand(const SweepSpec& spec, const Scenario& base) {
     }
   }
   if (!bad.empty()) throw InputError(bad);
+  // A matched point names the point it matches, index included.
+  for (SweepPoint& p : points)
+    if (p.match)
+      for (const SweepPoint& q : points)
+        if (!q.match && q.name.size() > 4 && q.name.substr(4) == p.match->reference)
+          p.match->reference = q.name;
   return points;
 }
 

@@ -12,11 +12,22 @@
 //         set: {costs.w_e: 0}
 //         values: [0.01, 0.1, 1, 10]   # optional: this variant's own values
 //         key: costs.w_c               # optional: this variant's own key
+//       - name: literal_matched        # equal-reliability baseline: one point per point of
+//         set: {costs.w_e: 0}          #   variant `literal`, its `key` tuned over `range` so
+//         match: literal               #   that its mean-field metric equals that point's
+//         key: mfg.gamma               # optional: the tuned key (default: the sweep's)
+//         range: 0.01:1000             # required with match: the search range (log scale)
+//         metric: time_avg_collision_fraction   # optional (default); or final_collision_fraction
+//         tolerance: 1e-4              # optional: accepted |MF metric - target|
 //
-// Every point is (variant, value); its overrides are the variant's, then `key=value`.
+// Every point is (variant, value); its overrides are the variant's, then `key=value`. A matched
+// point takes its matched point's key and value (and name); its own key is found by the search
+// (cli/tune.hpp) when it is evaluated.
+#include <optional>
 #include <string>
 #include <vector>
 
+#include "cli/tune.hpp"
 #include "mfswarm/config/scenario.hpp"
 #include "mfswarm/core/error.hpp"
 
@@ -27,6 +38,11 @@ struct SweepVariant {
   std::vector<std::string> overrides;  // "a.b=value", in order
   std::vector<std::string> values;     // this variant's own values; empty: the sweep's
   std::string key;                     // this variant's own swept key; empty: the sweep's
+  // Equal-reliability matching (see above); empty `match`: an ordinary variant.
+  std::string match{};      // the name of the matched variant
+  std::string range{};      // "lo:hi"
+  std::string metric{};     // empty: time_avg_collision_fraction
+  std::string tolerance{};  // empty: 1e-4
 };
 
 struct SweepSpec {
@@ -46,6 +62,14 @@ struct SweepPoint {
   Scenario scenario;                   // effective, validated
   std::string model;                   // "literal", "upwind", "gust" or "collision"
   bool baseline = false;               // costs.w_e == 0
+  // A matched point: `scenario` is the one whose `request.key` is tuned so that its MF metric
+  // equals that of `reference_scenario` (the point `reference`).
+  struct Match {
+    std::string reference;
+    Scenario reference_scenario;
+    TuneRequest request;  // target: set when the point is evaluated
+  };
+  std::optional<Match> match;
 };
 
 // Splits a config file's text into the scenario part and its `sweep:` block. The block's lines are

@@ -218,6 +218,15 @@ PolicyTable solve_mfg_on_grid(const Scenario& s, const Grid& g, const std::vecto
   rep.initial_guess =
       "v = 0 at every (t, x): the swarm drifts with the wind; m = the FPK "
       "solution of that drift";
+  if (const std::vector<double>* warm = options.initial_velocity) {
+    if (warm->size() == total && all_finite(*warm)) {
+      st.v = *warm;
+      rep.initial_guess =
+          "warm start: v = the control of a previous solve (SolveOptions::initial_velocity)";
+    } else {
+      rep.initial_guess += " (the warm start did not match the grid and was not used)";
+    }
+  }
   if (flock_limit)
     rep.initial_guess +=
         "; w_e = 0 with baseline flock is solved as the limit w_e -> 0+ at w_e = " +

@@ -94,8 +94,9 @@ RowSummary summarise(const UniformAxis& time, const double* coll, const double* 
   return r;
 }
 
-// The MF prediction on the run's sample times: linear in time, held at the table's ends.
-std::vector<double> mf_prediction(const PolicyTable* t, const UniformAxis& time) {
+}  // namespace
+
+std::vector<double> mf_collision_prediction(const PolicyTable* t, const UniformAxis& time) {
   std::vector<double> out;
   if (!t || t->collision_fraction.empty() || t->time.size < 1) return out;
   const auto& f = t->collision_fraction;
@@ -115,8 +116,6 @@ std::vector<double> mf_prediction(const PolicyTable* t, const UniformAxis& time)
   }
   return out;
 }
-
-}  // namespace
 
 RunResult simulate(const Scenario& s, const PolicyTable* policy, const SimOptions& options) {
   const auto wall0 = std::chrono::steady_clock::now();
@@ -265,7 +264,7 @@ RunResult simulate(const Scenario& s, const PolicyTable* policy, const SimOption
     sm.defined = m.defined;
     res.summaries.push_back(std::move(sm));
   }
-  res.collision_fraction_mf = mf_prediction(p.policy ? p.policy : policy, res.time);
+  res.collision_fraction_mf = mf_collision_prediction(p.policy ? p.policy : policy, res.time);
   res.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall0).count();
   return res;
 }

@@ -4,6 +4,7 @@
 // statistics. MODEL.md sections 2, 3 and 6.
 #include <atomic>
 #include <functional>
+#include <vector>
 
 #include "mfswarm/config/scenario.hpp"
 #include "mfswarm/policy/policy_table.hpp"
@@ -24,5 +25,10 @@ struct SimOptions {
 // UAV-step is counted in the `out_of_table` counter). Results are bit-identical for any `threads`.
 // Throws InputError only from ChannelParams::from (the channel's validity range).
 RunResult simulate(const Scenario& s, const PolicyTable* policy, const SimOptions& options = {});
+
+// The mean-field prediction of the collision fraction (policy->collision_fraction) on `time`:
+// linear in time between the table's levels, held at its ends; empty when `policy` is null or
+// has none. A run's collision_fraction_mf is this on its sample times.
+std::vector<double> mf_collision_prediction(const PolicyTable* policy, const UniformAxis& time);
 
 }  // namespace mfswarm
