@@ -23,3 +23,7 @@ sweep:
     - name: gust_baseline
       set: {costs.congestion: gust, wind.model: ou, wind.theta: 10, wind.sigma_u: 1, costs.w_e: 0}
       values: [0.1, 1, 10, 100]
+    - name: gust_matched             # gust_baseline with gamma tuned to each gust point's MF
+      set: {costs.congestion: gust, wind.model: ou, wind.theta: 10, wind.sigma_u: 1, costs.w_e: 0}
+      match: gust                    #   time-averaged collision fraction (claim 4)
+      range: 0.01:1000

@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdlib>
 #include <filesystem>
 #include <limits>
 
@@ -212,6 +213,20 @@ TEST(SweepMatch, ExpandsOnePointPerMatchedPoint) {
       << spec.yaml();
 }
 
+TEST(SweepMatch, TakesTheMatchedVariantsOwnValues) {
+  const cli::SweepSpec spec = cli::parse_sweep_block(
+      "sweep:\n  key: mfg.gamma\n  variants:\n    - name: a\n      values: [2, 3]\n"
+      "    - name: b\n      set: {costs.w_e: 0}\n      match: a\n      key: costs.w_f\n"
+      "      range: 0.1:10\n      metric: time_below\n",
+      "s.yaml");
+  const std::vector<cli::SweepPoint> points = cli::expand(spec, paper_defaults());
+  ASSERT_EQ(points.size(), 4u);
+  EXPECT_EQ(points[3].name, "003_b_mfg.gamma=3");
+  EXPECT_EQ(points[3].match->reference, "001_a_mfg.gamma=3");
+  EXPECT_EQ(points[3].match->request.key, "costs.w_f");
+  EXPECT_EQ(points[3].match->request.metric.metric, cli::Metric::time_below);
+}
+
 TEST(SweepMatch, BadMatchesNameTheVariant) {
   auto problems = [](const std::string& block) {
     try {
@@ -263,6 +278,18 @@ TEST(IntegrationSweepMatch, TunesEachBaselineToItsPointsMeanFieldMetric) {
               std::string::npos);
     EXPECT_TRUE(b.has_dataset("tune/history/value"));
   }
+  // The figures script reports claim 4 from the matched baselines and draws the Pareto figure.
+  if (std::system("/usr/bin/python3 -c 'import numpy, h5py, matplotlib' 2>/dev/null") != 0)
+    GTEST_SKIP() << "Debian's python3-numpy, python3-h5py, python3-matplotlib are not installed";
+  const std::string cmd = "python3 " + (test::source_dir() / "scripts/figures.py").string() + " " +
+                          out + " " + (dir / "fig").string() + " > " + (dir / "log").string() +
+                          " 2>&1";
+  ASSERT_EQ(std::system(cmd.c_str()), 0) << test::read_file(dir / "log");
+  EXPECT_GT(test::read_file(dir / "fig" / "fig5_pareto.png").size(), 10000u);
+  const std::string claims = test::read_file(dir / "fig" / "claims.txt");
+  EXPECT_NE(claims.find("(matched baseline, tuned to the MF prediction)"), std::string::npos)
+      << claims;
+  EXPECT_NE(test::read_file(dir / "fig" / "summary.md").find("saving_matched"), std::string::npos);
 }
 
 }  // namespace

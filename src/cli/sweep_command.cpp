@@ -61,7 +61,7 @@ void load_sweep(const SweepOptions& o, Scenario& base, SweepSpec& spec) {
                      "or a sweep: block in the config");
   if (spec.variants.empty()) spec.variants.push_back({"default", {}, {}, {}});
   for (const SweepVariant& v : spec.variants)
-    if (v.values.empty() && spec.values.empty())
+    if (v.match.empty() && v.values.empty() && spec.values.empty())
       throw InputError("--values", "no values for variant '" + v.name + "'");
 }
 

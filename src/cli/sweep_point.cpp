@@ -16,7 +16,14 @@ bool evaluate_point(const SweepPoint& p, int sim_threads, const std::atomic<bool
     t.request = m.request;
     t.request.target = mf_metric(reference, m.reference_scenario, m.request.metric);
     if (stop && stop->load()) return false;
-    t.outcome = tune(p.scenario, t.request, warn);
+    struct Stopped {};  // Ctrl-C between two solves of the search
+    try {
+      t.outcome = tune(p.scenario, t.request, warn, [&](const TuneStep&) {
+        if (stop && stop->load()) throw Stopped{};
+      });
+    } catch (const Stopped&) {
+      return false;
+    }
     if (t.outcome.status != TargetStatus::found) warn(describe_miss(t.request, t.outcome));
     out.point.scenario = t.outcome.scenario;
     out.point.overrides.push_back(tune_override(t.request.key, t.outcome.value));
