@@ -120,6 +120,41 @@ TEST(IntegrationMpi, SweepOverTwoRanksEqualsOneProcess) {
   EXPECT_NE(info.out.find("4 points (4 complete)"), std::string::npos) << info.out;
 }
 
+// A matched point (match:) tunes itself to its reference point's MF metric, which it computes
+// itself: wherever the ranks run it, its data and matching record are those of one process.
+TEST(IntegrationMpi, MatchedSweepOverTwoRanksEqualsOneProcess) {
+  SKIP_WITHOUT_MPI();
+  TempDir dir;
+  const auto cfg = dir / "m.yaml";
+  write_file(cfg, read_file(quick()) +
+                      "wind:\n  model: ou\n  theta: 10\n  sigma_u: 1\n"
+                      "costs:\n  congestion: gust\n"
+                      "sweep:\n  key: mfg.gamma\n  values: [1, 10]\n  variants:\n"
+                      "    - name: gust\n    - name: gust_matched\n"
+                      "      set: {costs.w_e: 0}\n      match: gust\n      range: 0.01:1000\n");
+  const auto serial = (dir / "serial.h5").string(), ranks = (dir / "ranks.h5").string();
+  const std::vector<std::string> set{"--set", "sim.replications=4", "--quiet"};
+  auto args = [&](const std::string& out) {
+    std::vector<std::string> a{"sweep", "--config", cfg.string(), "-o", out, "--threads", "1"};
+    a.insert(a.end(), set.begin(), set.end());
+    return a;
+  };
+  ASSERT_EQ(run_mfswarm(args(serial)).exit_code, 0);
+  const auto r = mpirun(args(ranks));
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  ASSERT_EQ(points_in(ranks).size(), 4u);
+  EXPECT_EQ(sweep_numbers(ranks), sweep_numbers(serial));
+  for (const char* name : {"002_gust_matched_mfg.gamma=1", "003_gust_matched_mfg.gamma=10"}) {
+    const h5::File a = h5::File::open_read(serial), b = h5::File::open_read(ranks);
+    const h5::Group pa = a.open_group(std::string("points/") + name);
+    const h5::Group pb = b.open_group(std::string("points/") + name);
+    EXPECT_EQ(pb.get_string("matched_to"), pa.get_string("matched_to"));
+    EXPECT_EQ(pb.get_double("tuned_value"), pa.get_double("tuned_value"));
+    EXPECT_EQ(pb.get_double("match_target"), pa.get_double("match_target"));
+    EXPECT_TRUE(pb.has_dataset("tune/history/value"));
+  }
+}
+
 TEST(IntegrationMpi, RunAndSimulateSpreadTheReplicationsWithTheSameData) {
   SKIP_WITHOUT_MPI();
   TempDir dir;

@@ -132,6 +132,8 @@ std::string point_text(const h5::Group& p, bool done) {
   else
     for (const std::string& a : p.attribute_names())
       if (a != "complete" && a != "config") what += a + "=" + attribute_text(p, a) + " ";
+  if (p.has_attribute("matched_to"))  // a matched point (sweep_point.hpp)
+    what += "matched to " + p.get_string("matched_to") + " (" + p.get_string("match_status") + ") ";
   return what + (done ? point_summaries(p) : "");
 }
 
@@ -191,6 +193,19 @@ void print_sweep(const h5::File& f, std::ostream& out) {
   print_point_lines(key, lines, complete, out);
 }
 
+void print_tune(const h5::File& f, std::ostream& out) {
+  const std::string metric = f.get_string("metric");
+  out << "tune:      " << f.get_string("key") << " = " << f.get_string("value_text") << ": MF "
+      << metric << " " << fmt("%.6g", f.get_double("mf_metric")) << " (target "
+      << fmt("%.6g", f.get_double("target")) << "), simulated "
+      << fmt("%.6g", f.get_double("sim_metric")) << " +- "
+      << fmt("%.2g", f.get_double("sim_metric_ci95")) << ", "
+      << (f.get_int("verified") == 1 ? "within" : "OUTSIDE") << " its 95% CI; "
+      << f.open_dataset("history/value").size() << " solves\n";
+  print_policy(f.open_group("policy"), out);
+  print_run(f.open_group("run"), out);
+}
+
 int run_info(const std::string& path) {
   const h5::File f = h5::File::open_read(path);
   const std::string kind = io::read_kind(f);
@@ -217,11 +232,13 @@ int run_info(const std::string& path) {
     else if (f.has_group("policy"))
       print_policy(f.open_group("policy"), out);
   }
-  if (kind != "policy" && kind != "run" && kind != "sweep" && kind != "sweep_point")
+  if (kind == "tune") print_tune(f, out);
+  if (kind != "policy" && kind != "run" && kind != "sweep" && kind != "sweep_point" &&
+      kind != "tune")
     throw InputError("/",
                      "has an unknown kind '" + kind +
                          "'; this mfswarm reads policy, run, "
-                         "sweep and sweep point files",
+                         "sweep, sweep point and tune files",
                      SourceLocation{path, 0, 0});
   return kOk;
 }

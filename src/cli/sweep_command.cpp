@@ -55,7 +55,7 @@ void load_sweep(const SweepOptions& o, Scenario& base, SweepSpec& spec) {
                      "or a sweep: block in the config");
   if (spec.variants.empty()) spec.variants.push_back({"default", {}, {}, {}});
   for (const SweepVariant& v : spec.variants)
-    if (v.values.empty() && spec.values.empty())
+    if (v.match.empty() && v.values.empty() && spec.values.empty())
       throw InputError("--values", "no values for variant '" + v.name + "'");
 }
 
@@ -127,7 +127,7 @@ int run_sweep(const SweepOptions& o) {
                 },
                 r))
           break;
-        save_point(out, id, prov, p, r, store);
+        save_point(out, id, prov, r, store);
         const int n = ++finished;
         std::lock_guard<std::mutex> lock(mutex);
         if (progress || !o.common.quiet)

@@ -4,6 +4,7 @@
 // statistics. MODEL.md sections 2, 3 and 6.
 #include <atomic>
 #include <functional>
+#include <vector>
 
 #include "mfswarm/config/scenario.hpp"
 #include "mfswarm/policy/policy_table.hpp"
@@ -33,5 +34,10 @@ RunResult simulate(const Scenario& s, const PolicyTable* policy, const SimOption
 // Means, 95% CIs and the run summaries from the per-replication rows and counters of `run`
 // (a replication's summaries only when it completed every step). simulate() calls it.
 void compute_statistics(RunResult& run);
+
+// The mean-field prediction of the collision fraction (policy->collision_fraction) on `time`:
+// linear in time between the table's levels, held at its ends; empty when `policy` is null or
+// has none. A run's collision_fraction_mf is this on its sample times.
+std::vector<double> mf_collision_prediction(const PolicyTable* policy, const UniformAxis& time);
 
 }  // namespace mfswarm
