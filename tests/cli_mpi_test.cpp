@@ -155,6 +155,44 @@ TEST(IntegrationMpi, MatchedSweepOverTwoRanksEqualsOneProcess) {
   }
 }
 
+// `tune` under MPI: every rank searches, the verifying run's replications are shared, and rank 0
+// writes the file of one process.
+TEST(IntegrationMpi, TuneOverTwoRanksWritesTheFileOfOneProcess) {
+  SKIP_WITHOUT_MPI();
+  TempDir dir;
+  const auto cfg = dir / "g.yaml";
+  write_file(cfg, read_file(quick()) +
+                      "wind:\n  model: ou\n  theta: 10\n  sigma_u: 1\n"
+                      "costs:\n  congestion: gust\n");
+  const auto serial = (dir / "serial.h5").string(), ranks = (dir / "ranks.h5").string();
+  auto args = [&](const std::string& out) {
+    return std::vector<std::string>{"tune",
+                                    "--config",
+                                    cfg.string(),
+                                    "--key",
+                                    "mfg.gamma",
+                                    "--range",
+                                    "0.01:1000",
+                                    "--target",
+                                    "time_avg_collision_fraction=0.24",
+                                    "--set",
+                                    "sim.replications=4",
+                                    "-o",
+                                    out,
+                                    "--quiet"};
+  };
+  ASSERT_EQ(run_mfswarm(args(serial)).exit_code, 0);
+  const auto r = mpirun(args(ranks));
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const h5::File a = h5::File::open_read(serial), b = h5::File::open_read(ranks);
+  EXPECT_EQ(b.get_double("value"), a.get_double("value"));
+  EXPECT_EQ(b.get_double("sim_metric"), a.get_double("sim_metric"));
+  std::vector<std::uint64_t> bits_a, bits_b;
+  append_run_numbers(io::read_run(a.open_group("run")), bits_a);
+  append_run_numbers(io::read_run(b.open_group("run")), bits_b);
+  EXPECT_EQ(bits_b, bits_a);
+}
+
 TEST(IntegrationMpi, RunAndSimulateSpreadTheReplicationsWithTheSameData) {
   SKIP_WITHOUT_MPI();
   TempDir dir;

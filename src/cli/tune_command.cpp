@@ -9,8 +9,10 @@
 #include <memory>
 
 #include "cli/common.hpp"
+#include "cli/failure.hpp"
 #include "cli/interrupt.hpp"
 #include "cli/pipeline.hpp"
+#include "cli/ranks.hpp"
 #include "cli/tune.hpp"
 #include "cli/value_list.hpp"
 #include "mfswarm/config/load.hpp"
@@ -56,18 +58,32 @@ TuneRequest parse_request(const TuneOptions& o) {
 }
 
 int run_tune(const TuneOptions& o) {
-  const Scenario base = load_scenario(o.common);
-  const TuneRequest r = parse_request(o);
-  check_writable(o.common.output, "-o");
-  check_tune_request(base, r);
-  const bool verbose = !o.common.quiet;
+  // Every input is checked before any work (on every rank of an MPI job, which agree on it).
+  Scenario base;
+  TuneRequest r;
+  ranks::agree_on_setup(
+      [&] {
+        base = load_scenario(o.common);
+        r = parse_request(o);
+        check_writable(o.common.output, "-o");
+        check_tune_request(base, r);
+      },
+      describe_failure);
+  // Under MPI every rank searches (deterministic, so all find the same value), then the ranks
+  // share the verifying run's replications and rank 0 writes the file.
+  const bool root = ranks::rank() == 0;
+  const bool verbose = !o.common.quiet && root;
   const std::string metric = to_string(r.metric.metric);
   const SigintGuard guard;
 
   TuneOutcome t;
+  bool stopped = false;
   try {
     t = tune(
-        base, r, [](const std::string& w) { std::cerr << "warning: " << w << '\n'; },
+        base, r,
+        [root](const std::string& w) {
+          if (root) std::cerr << "warning: " << w << '\n';
+        },
         [&](const TuneStep& s) {
           if (verbose)
             std::cerr << "tune: " << r.key << " = " << g6(s.value) << " -> " << metric << " "
@@ -77,11 +93,14 @@ int run_tune(const TuneOptions& o) {
           if (interrupt_flag().load()) throw Interrupted{};
         });
   } catch (const Interrupted&) {
-    std::cerr << "tune: interrupted; nothing was written\n";
+    stopped = true;
+  }
+  if (ranks::max_over_ranks(stopped ? kInterrupted : kOk) != kOk) {
+    if (root) std::cerr << "tune: interrupted; nothing was written\n";
     return kInterrupted;
   }
   if (t.status != TargetStatus::found) {
-    std::cerr << "error: " << describe_miss(r, t) << "; nothing was written\n";
+    if (root) std::cerr << "error: " << describe_miss(r, t) << "; nothing was written\n";
     return kUnreachable;
   }
   if (verbose)
@@ -92,9 +111,10 @@ int run_tune(const TuneOptions& o) {
   // Verification: fly the swarm with the chosen policy.
   RunResult run;
   if (!simulate_with_progress(t.scenario, &t.policy, o.common, run)) {
-    std::cerr << "tune: interrupted; nothing was written\n";
+    if (root) std::cerr << "tune: interrupted; nothing was written\n";
     return kInterrupted;
   }
+  if (!root) return kOk;  // rank 0 holds every replication and writes the file
   const MeanCi sim = simulated_metric(run, r.metric);
   const bool agrees = std::abs(sim.mean - t.metric) <= sim.ci95;
 
