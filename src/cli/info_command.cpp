@@ -133,7 +133,8 @@ std::string point_text(const h5::Group& p, bool done) {
     for (const std::string& a : p.attribute_names())
       if (a != "complete" && a != "config") what += a + "=" + attribute_text(p, a) + " ";
   if (p.has_attribute("matched_to"))  // a matched point (sweep_point.hpp)
-    what += "matched to " + p.get_string("matched_to") + " (" + p.get_string("match_status") + ") ";
+    what += (what.empty() || what.back() == ' ' ? "" : " ") + std::string("matched to ") +
+            p.get_string("matched_to") + " (" + p.get_string("match_status") + ") ";
   return what + (done ? point_summaries(p) : "");
 }
 
