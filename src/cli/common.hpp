@@ -17,6 +17,7 @@ enum Exit : int {
   kFailure = 1,       // a runtime failure: I/O, a file that cannot be written
   kBadInput = 2,      // a bad config, flag or input file; nothing was written
   kDiverged = 3,      // the solver diverged (NaN); nothing was written
+  kUnreachable = 4,   // `tune`: the target cannot be met in the range; nothing was written
   kInterrupted = 130  // SIGINT; finished work is kept
 };
 
@@ -24,7 +25,7 @@ struct CommonOptions {
   std::string config;                 // --config FILE; empty: the paper's defaults
   std::vector<std::string> sets;      // --set key=value, in order
   std::optional<std::uint32_t> seed;  // --seed overrides sim.seed
-  int threads = 0;                    // --threads; 0: all cores
+  int threads = 0;                    // --threads; 0: all cores (over the ranks on the machine)
   std::string output;                 // -o FILE
   bool quiet = false;                 // --quiet: no progress output
 };
@@ -39,7 +40,7 @@ std::vector<std::string> scenario_overrides(const CommonOptions& opts);
 // Throws InputError listing every problem.
 Scenario load_scenario(const CommonOptions& opts);
 
-// Number of worker threads: --threads, or all cores when 0.
+// Number of worker threads: --threads, or when 0 all cores (shared by the MPI ranks on a machine).
 int thread_count(const CommonOptions& opts);
 
 // True when progress lines should be drawn: stderr is a terminal and --quiet is off.
@@ -57,6 +58,7 @@ void register_solve(CLI::App& app, int& exit_code);
 void register_simulate(CLI::App& app, int& exit_code);
 void register_run(CLI::App& app, int& exit_code);
 void register_sweep(CLI::App& app, int& exit_code);
+void register_tune(CLI::App& app, int& exit_code);
 void register_info(CLI::App& app, int& exit_code);
 
 // Registers every subcommand (commands.cpp).

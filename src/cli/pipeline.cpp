@@ -1,11 +1,13 @@
 #include "cli/pipeline.hpp"
 
+#include <algorithm>
 #include <cstdint>
 #include <cstdio>
 #include <iostream>
 
 #include "cli/interrupt.hpp"
 #include "cli/progress.hpp"
+#include "cli/ranks.hpp"
 #include "mfswarm/config/load.hpp"
 #include "mfswarm/mfg/solve.hpp"
 #include "mfswarm/sim/simulate.hpp"
@@ -27,7 +29,13 @@ PolicyTable solve_checked(const Scenario& s,
                           const std::function<void(const std::string&)>& warn, int threads) {
   SolveOptions options;
   options.progress = progress;
-  options.threads = threads;
+  return solve_with_options(s, options, warn, threads);
+}
+
+PolicyTable solve_with_options(const Scenario& s, const SolveOptions& given,
+                               const std::function<void(const std::string&)>& warn, int threads) {
+  SolveOptions options = given;
+  options.threads = std::max(options.threads, threads);
   PolicyTable table = solve_mfg(s, options);
   mark_non_finite_diverged(table);  // whatever solver path ran, no non-finite table goes on
   table.config_yaml = dump_yaml(s);
@@ -70,17 +78,29 @@ PolicyTable solve_with_progress(const Scenario& s, const CommonOptions& o) {
 
 bool simulate_with_progress(const Scenario& s, const PolicyTable* policy, const CommonOptions& o,
                             RunResult& run) {
-  Progress progress(show_progress(o), "simulate", !o.quiet);
+  Progress progress(show_progress(o) && ranks::rank() == 0, "simulate",
+                    !o.quiet && ranks::rank() == 0);
   SimOptions so;
   so.threads = thread_count(o);
   so.progress = [&](const SimProgress& pr) { progress.simulation(pr); };
+  int first = 0, count = 0;  // this rank's block of replications (all of them on one rank)
+  ranks::replication_block(s.sim.replications, first, count);
+  if (ranks::size() > 1) {
+    so.first_replication = first;
+    so.replication_count = count;
+  }
   {
     const SigintGuard guard;  // Ctrl-C sets interrupt_flag(); the simulator stops early
     so.stop = &interrupt_flag();
     run = simulate(s, policy, so);
   }
   progress.finish();
-  return !interrupt_flag().load();
+  if (ranks::max_over_ranks(interrupt_flag().load() ? kInterrupted : kOk) != kOk) return false;
+  if (ranks::size() > 1) {  // rank 0 gathers every block; the statistics are those of one rank
+    ranks::gather_replications(run, first, count);
+    if (ranks::rank() == 0) compute_statistics(run);
+  }
+  return true;
 }
 
 void print_run_summary(const Scenario& s, const RunResult& run, const std::string& path) {

@@ -8,6 +8,7 @@
 
 #include "cli/common.hpp"
 #include "mfswarm/config/scenario.hpp"
+#include "mfswarm/mfg/solve.hpp"
 #include "mfswarm/policy/policy_table.hpp"
 #include "mfswarm/sim/run_result.hpp"
 
@@ -25,12 +26,18 @@ class SolverDiverged : public std::runtime_error {
 PolicyTable solve_checked(const Scenario& s,
                           const std::function<void(int, double, double)>& progress,
                           const std::function<void(const std::string&)>& warn, int threads = 1);
+// The same with the solver's options (a warm start, a progress callback).
+PolicyTable solve_with_options(const Scenario& s, const SolveOptions& options,
+                               const std::function<void(const std::string&)>& warn,
+                               int threads = 1);
 
 // solve_checked with a progress line on a terminal; the non-convergence warning goes to stderr.
 PolicyTable solve_with_progress(const Scenario& s, const CommonOptions& o);
 
 // Flies the swarm with a progress bar on a terminal; Ctrl-C stops it early. Returns false when
-// interrupted (the result is then incomplete and must not be written).
+// interrupted on any rank (the result is then incomplete and must not be written). Under MPI the
+// ranks fly contiguous blocks of the replications and `run` is complete on rank 0 only, which
+// alone writes it.
 bool simulate_with_progress(const Scenario& s, const PolicyTable* policy, const CommonOptions& o,
                             RunResult& run);
 

@@ -48,6 +48,47 @@ std::vector<T> every_kth_level(const std::vector<double>& v, int k, std::size_t 
 
 }  // namespace
 
+namespace {
+
+// The attributes shared by the full table and its overview; `stored` says how the fields are kept.
+void write_policy_attributes(const h5::Group& g, const PolicyTable& t, const std::string& stored) {
+  g.set_int("dims", t.dims);
+  g.set_string("status", to_string(t.report.status));
+  g.set_int("iterations", t.report.iterations);
+  g.set_string("config", t.config_yaml);
+  g.set_double("a_m", t.a_m);
+  g.set_double("w_e", t.w_e);
+  g.set_double("rate_unit", t.rate_unit);
+  g.set_double("solver_time_step", t.time.step);
+  g.set_string("description",
+               "mean-field policy table; Proposition 1 with a UAV's own rate R [bit/s]: "
+               "v = (flock_q - grad_psi) / (a_m * w_e * rate_unit / R + flock_s); "
+               "a_m [kg], w_e [-], rate_unit [bit/s]; " +
+                   stored);
+}
+
+void write_solver(const h5::Group& g, const PolicyTable& t, int compression) {
+  const h5::Group solver = g.create_group("solver");
+  solver.set_string("status", to_string(t.report.status));
+  solver.set_int("iterations", t.report.iterations);
+  solver.set_string("initial_guess", t.report.initial_guess);
+  solver.set_double("seconds", t.report.seconds);
+  solver.write("residual_density", {t.report.residual_density.size()}, t.report.residual_density,
+               {"1", "relative change of m per fixed-point iteration", compression});
+  solver.write("residual_velocity", {t.report.residual_velocity.size()}, t.report.residual_velocity,
+               {"1", "relative change of v per fixed-point iteration", compression});
+  write_profile(g, t.report.profile, compression);
+}
+
+std::vector<h5::Dataset> write_space_axes(const h5::Group& g, const PolicyTable& t) {
+  std::vector<h5::Dataset> scales;
+  scales.push_back(write_axis(g, "x", t.space[0], "m", "cell centres along x"));
+  if (t.dims == 2) scales.push_back(write_axis(g, "y", t.space[1], "m", "cell centres along y"));
+  return scales;
+}
+
+}  // namespace
+
 void write_policy(const h5::Group& g, const PolicyTable& t, int compression) {
   write_policy(g, t, compression, storage_for(t));
 }
@@ -60,27 +101,14 @@ void write_policy(const h5::Group& g, const PolicyTable& t, int compression,
            std::to_string(t.time.size - 1) + " time steps of the table");
   const UniformAxis kept{t.time.origin, t.time.step * stride, (t.time.size - 1) / stride + 1};
   const std::string density_units = t.dims == 2 ? "1/m^2" : "1/m";
-  g.set_int("dims", t.dims);
-  g.set_string("status", to_string(t.report.status));
-  g.set_int("iterations", t.report.iterations);
-  g.set_string("config", t.config_yaml);
-  g.set_double("a_m", t.a_m);
-  g.set_double("w_e", t.w_e);
-  g.set_double("rate_unit", t.rate_unit);
+  write_policy_attributes(g, t,
+                          "the fields are stored on every time_stride-th level of the solver's "
+                          "time step solver_time_step [s] and are interpolated linearly in time "
+                          "between them");
   g.set_int("time_stride", stride);
-  g.set_double("solver_time_step", t.time.step);
-  g.set_string("description",
-               "mean-field policy table; Proposition 1 with a UAV's own rate R [bit/s]: "
-               "v = (flock_q - grad_psi) / (a_m * w_e * rate_unit / R + flock_s); "
-               "a_m [kg], w_e [-], rate_unit [bit/s]; the fields are stored on every "
-               "time_stride-th level of the solver's time step solver_time_step [s] and are "
-               "interpolated linearly in time between them");
 
   const h5::Dataset time = write_axis(g, "time", kept, "s", "time levels of the table");
-  std::vector<h5::Dataset> space_scales;
-  space_scales.push_back(write_axis(g, "x", t.space[0], "m", "cell centres along x"));
-  if (t.dims == 2)
-    space_scales.push_back(write_axis(g, "y", t.space[1], "m", "cell centres along y"));
+  const std::vector<h5::Dataset> space_scales = write_space_axes(g, t);
   const Shapes sh = shapes_of(t.dims, kept, t.space[0], t.space[1]);
   const char* comp = t.dims == 2 ? "; last dimension: components (x, y)" : "";
 
@@ -132,20 +160,51 @@ void write_policy(const h5::Group& g, const PolicyTable& t, int compression,
   g.write("collision_fraction", sh.time, collision,
           {"1", "mean-field collision fraction int int m m 1(|z - y| < d_s)", compression})
       .attach_scale(time, 0);
+  write_solver(g, t, compression);
+}
 
-  const h5::Group solver = g.create_group("solver");
-  solver.set_string("status", to_string(t.report.status));
-  solver.set_int("iterations", t.report.iterations);
-  solver.set_string("initial_guess", t.report.initial_guess);
-  solver.set_double("seconds", t.report.seconds);
-  solver.write("residual_density", {t.report.residual_density.size()}, t.report.residual_density,
-               {"1", "relative change of m per fixed-point iteration", compression});
-  solver.write("residual_velocity", {t.report.residual_velocity.size()}, t.report.residual_velocity,
-               {"1", "relative change of v per fixed-point iteration", compression});
-  write_profile(g, t.report.profile, compression);
+void write_policy_overview(const h5::Group& g, const PolicyTable& t, int compression,
+                           int max_time_levels) {
+  write_policy_attributes(g, t, "an overview: only the density, at every time_stride-th level");
+  const int nt = t.time.size;
+  const int stride = std::max(1, (nt - 1 + max_time_levels - 2) / std::max(1, max_time_levels - 1));
+  const int levels = (nt - 1) / stride + 1;
+  g.set_int("overview", 1);
+  g.set_int("time_stride", stride);
+  const UniformAxis coarse{t.time.origin, t.time.step * stride, levels};
+  const h5::Dataset time =
+      write_axis(g, "time", coarse, "s", "every time_stride-th time level of the solved table");
+  const std::vector<h5::Dataset> space_scales = write_space_axes(g, t);
+  const std::size_t cells = t.density.size() / static_cast<std::size_t>(std::max(nt, 1));
+  std::vector<float> density;  // for the eye: single precision halves the file
+  std::vector<double> collision;
+  for (int k = 0; k < levels; ++k) {
+    const std::size_t row = static_cast<std::size_t>(k) * stride;
+    for (std::size_t i = row * cells; i < (row + 1) * cells; ++i)
+      density.push_back(static_cast<float>(t.density[i]));
+    collision.push_back(t.collision_fraction[row]);
+  }
+  const Shapes sh = shapes_of(t.dims, coarse, t.space[0], t.space[1]);
+  const h5::Dataset d = g.write(
+      "density", sh.scalar_field, density,
+      {t.dims == 2 ? "1/m^2" : "1/m",
+       "mean-field density m(t, z) at every time_stride-th level, integrates to 1", compression});
+  d.attach_scale(time, 0);
+  for (unsigned i = 0; i < space_scales.size(); ++i) d.attach_scale(space_scales[i], i + 1);
+  g.write("expected_rate", sh.space, t.expected_rate,
+          {"bit/s", "expected rate over users, LOS state, shadowing and fading", compression});
+  g.write("collision_fraction", sh.time, collision,
+          {"1", "mean-field collision fraction int int m m 1(|z - y| < d_s)", compression})
+      .attach_scale(time, 0);
+  write_solver(g, t, compression);
 }
 
 PolicyTable read_policy(const h5::Group& g) {
+  if (g.has_attribute("overview"))
+    throw InputError(g.path(),
+                     "holds only the density overview of a sweep point's policy, not the table; "
+                     "run the sweep with --keep-policies to keep the full tables",
+                     SourceLocation{g.file(), 0, 0});
   PolicyTable t;
   t.dims = static_cast<int>(g.get_int("dims"));
   if (t.dims != 1 && t.dims != 2)

@@ -16,7 +16,8 @@ using Clock = std::chrono::steady_clock;
 using detail::LevelSlot;
 using detail::MfgState;
 
-constexpr double kMinMixing = 0.1;  // smallest adapted Anderson mixing [-] (docs/model.md section 10)
+constexpr double kMinMixing =
+    0.1;  // smallest adapted Anderson mixing [-] (docs/model.md section 10)
 // Memory the reduced Anderson history may take in the plane [bytes] (see anderson_stride()).
 constexpr double kAndersonBudget = 1024.0 * 1024.0 * 1024.0;
 
@@ -104,6 +105,17 @@ PolicyTable solve_mfg_on_grid(const Scenario& s, const Grid& g, const std::vecto
   rep.initial_guess =
       "v = 0 at every (t, z): the swarm drifts with the wind; m = the FPK "
       "solution of that drift";
+  if (const std::vector<double>* warm = options.initial_velocity) {
+    // The table stores a level's components innermost, the plane's state component-major, so
+    // a warm start is taken on the line only.
+    if (dims == 1 && warm->size() == total && all_finite(*warm)) {
+      st.v = *warm;
+      rep.initial_guess =
+          "warm start: v = the control of a previous solve (SolveOptions::initial_velocity)";
+    } else {
+      rep.initial_guess += " (the warm start did not match the grid and was not used)";
+    }
+  }
   if (flock_limit)
     rep.initial_guess +=
         "; w_e = 0 with baseline flock is solved as the limit w_e -> 0+ at w_e = " +
@@ -121,8 +133,8 @@ PolicyTable solve_mfg_on_grid(const Scenario& s, const Grid& g, const std::vecto
   for (size_t c = 0; c < coarse.size(); ++c) coarse_of[coarse[c]] = static_cast<int>(c);
   // Anderson's mixing starts at mfg.anderson_mixing and is halved (with the history cleared)
   // whenever the velocity residual grows, down to 0.1: full steps where they work, the small
-  // steps that docs/model.md section 12 found to converge where the couplings make the map stiff. A start at or
-  // below 0.1 is kept fixed.
+  // steps that docs/model.md section 12 found to converge where the couplings make the map stiff. A
+  // start at or below 0.1 is kept fixed.
   const bool adapt = anderson;
   double res_v_prev = 0.0;
   const double floor = 1e-12 * std::sqrt(static_cast<double>(total));  // [m/s], for v = 0 cases
@@ -175,7 +187,8 @@ PolicyTable solve_mfg_on_grid(const Scenario& s, const Grid& g, const std::vecto
     }
     if (full && it == s.mfg.max_iterations) break;  // the table is F of the last evaluated v
     if (adapt && it > 1 && res_v > res_v_prev && mixer->mixing() > kMinMixing) {
-      // The step overshot: halve it (not below 0.1, docs/model.md section 10) and forget the history.
+      // The step overshot: halve it (not below 0.1, docs/model.md section 10) and forget the
+      // history.
       mixer->set_mixing(std::max(0.5 * mixer->mixing(), kMinMixing));
       mixer->restart();
     }

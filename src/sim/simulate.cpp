@@ -95,8 +95,9 @@ RowSummary summarise(const UniformAxis& time, const double* coll, const double* 
   return r;
 }
 
-// The MF prediction on the run's sample times: linear in time, held at the table's ends.
-std::vector<double> mf_prediction(const PolicyTable* t, const UniformAxis& time) {
+}  // namespace
+
+std::vector<double> mf_collision_prediction(const PolicyTable* t, const UniformAxis& time) {
   std::vector<double> out;
   if (!t || t->collision_fraction.empty() || t->time.size < 1) return out;
   const auto& f = t->collision_fraction;
@@ -116,8 +117,6 @@ std::vector<double> mf_prediction(const PolicyTable* t, const UniformAxis& time)
   }
   return out;
 }
-
-}  // namespace
 
 RunResult simulate(const Scenario& s, const PolicyTable* policy, const SimOptions& options) {
   const auto wall0 = std::chrono::steady_clock::now();
@@ -152,12 +151,14 @@ RunResult simulate(const Scenario& s, const PolicyTable* policy, const SimOption
   for (int k = 0; k < ns; ++k) res.snapshot_times.push_back(k * every * p.dt);
   const std::size_t snap_rep = static_cast<std::size_t>(ns) * n * p.dims;  // floats per replication
   res.snapshots.assign(snap_rep * reps, 0.0f);
-  std::vector<RowSummary> row_summary(static_cast<std::size_t>(reps));
+  const bool whole = options.replication_count < 0;
+  const int first = whole ? 0 : std::clamp(options.first_replication, 0, reps);
+  const int last = whole ? reps : std::clamp(first + options.replication_count, first, reps);
 
   int threads =
       options.threads > 0 ? options.threads : static_cast<int>(std::thread::hardware_concurrency());
   threads = std::max(1, threads);
-  const int workers = std::max(1, std::min(threads, reps));
+  const int workers = std::max(1, std::min(threads, last - first));
   // Threads per replication: the cores the replications leave idle, when it has several slabs.
   const int per_rep = slab_count(n) > 1 ? std::max(1, threads / workers) : 1;
   {
@@ -179,9 +180,9 @@ RunResult simulate(const Scenario& s, const PolicyTable* policy, const SimOption
     last_report = now;
     SimProgress pr;
     pr.replications_done = done;
-    pr.replications_total = reps;
+    pr.replications_total = last - first;
     pr.steps_done = steps_done.load();
-    pr.steps_total = static_cast<std::int64_t>(reps) * nt;
+    pr.steps_total = static_cast<std::int64_t>(last - first) * nt;
     pr.num_uavs = n;
     pr.time = t;
     pr.horizon = p.steps * p.dt;
@@ -194,7 +195,7 @@ RunResult simulate(const Scenario& s, const PolicyTable* policy, const SimOption
     std::unique_ptr<SlabPool> pool;
     if (per_rep > 1) pool = std::make_unique<SlabPool>(per_rep);
     Clock::time_point last_check = Clock::now();
-    for (int r = next++; r < reps; r = next++) {
+    for (int r = first + next++; r < last; r = first + next++) {
       const Rng rng(s.sim.seed, static_cast<std::uint32_t>(r));
       StepScratch sc;  // a fresh collision engine per replication: its tree is built on t_0
       sc.pool = pool.get();
@@ -246,11 +247,6 @@ RunResult simulate(const Scenario& s, const PolicyTable* policy, const SimOption
       res.counters[kReflections].per_replication[r] = st.reflections;
       res.counters[kNonfinite].per_replication[r] = st.nonfinite;
       res.counters[kCompletedSteps].per_replication[r] = k;
-      if (k == nt) {  // summaries only of complete replications
-        const std::size_t row = static_cast<std::size_t>(r) * nt;
-        row_summary[r] = summarise(res.time, res.series[kCollision].per_replication.data() + row,
-                                   res.series[kEpbSwarm].per_replication.data() + row);
-      }
       profile.merge(sc.profile);
       std::lock_guard<std::mutex> lock(mutex);
       ++done;
@@ -268,7 +264,25 @@ RunResult simulate(const Scenario& s, const PolicyTable* policy, const SimOption
     for (auto& th : pool) th.join();
   }
 
+  res.collision_fraction_mf = mf_collision_prediction(p.policy ? p.policy : policy, res.time);
+  if (whole) compute_statistics(res);
+  res.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall0).count();
+  return res;
+}
+
+void compute_statistics(RunResult& res) {
+  const int reps = res.replications;
+  const int nt = res.time.size;
+  // Summaries only of complete replications.
+  std::vector<RowSummary> row_summary(static_cast<std::size_t>(reps));
+  for (int r = 0; r < reps; ++r) {
+    if (res.counters[kCompletedSteps].per_replication[r] != nt) continue;
+    const std::size_t row = static_cast<std::size_t>(r) * nt;
+    row_summary[r] = summarise(res.time, res.series[kCollision].per_replication.data() + row,
+                               res.series[kEpbSwarm].per_replication.data() + row);
+  }
   // Mean and 95% CI (Student t) over replications at every sample time.
+  res.summaries.clear();
   for (Series& sr : res.series) {
     sr.mean.resize(static_cast<std::size_t>(nt));
     sr.ci95.resize(static_cast<std::size_t>(nt));
@@ -306,9 +320,6 @@ RunResult simulate(const Scenario& s, const PolicyTable* policy, const SimOption
     sm.defined = m.defined;
     res.summaries.push_back(std::move(sm));
   }
-  res.collision_fraction_mf = mf_prediction(p.policy ? p.policy : policy, res.time);
-  res.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall0).count();
-  return res;
 }
 
 }  // namespace mfswarm

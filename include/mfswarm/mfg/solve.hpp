@@ -2,6 +2,7 @@
 // The mean-field game solver: backward HJB and forward FPK to their fixed point, with the
 // Proposition 1 control at equilibrium. docs/model.md sections 6, 7 and 10.
 #include <functional>
+#include <vector>
 
 #include "mfswarm/config/scenario.hpp"
 #include "mfswarm/policy/policy_table.hpp"
@@ -17,6 +18,10 @@ struct SolveOptions {
   // Time stride of what Anderson mixes (fixed_point.cpp): 0 = automatic (1, the whole control
   // field, on the line; in the plane the smallest stride whose history fits in 1 GB).
   int anderson_stride = 0;
+  // Warm start: the control field v (nt x cells x dims, e.g. PolicyTable::velocity of a solve of a
+  // nearby scenario on the same grid) the fixed point starts from instead of v = 0. Ignored (cold
+  // start, noted in report.initial_guess) when its size does not match the grid.
+  const std::vector<double>* initial_velocity = nullptr;
 };
 
 // Solves the game for `s` (validated) and returns the policy table; the outcome (converged,

@@ -5,6 +5,7 @@
 #include <atomic>
 #include <cstdint>
 #include <functional>
+#include <vector>
 
 #include "mfswarm/config/scenario.hpp"
 #include "mfswarm/policy/policy_table.hpp"
@@ -29,6 +30,11 @@ struct SimOptions {
   // while steps finish, and after every replication; the CLI draws a progress bar.
   std::function<void(const SimProgress&)> progress;
   const std::atomic<bool>* stop = nullptr;  // when set to true, the run stops early (interrupted)
+  // Only replications [first_replication, first_replication + replication_count) are flown (the
+  // rows of the others stay NaN / 0), and the statistics are left to compute_statistics, once the
+  // other blocks are merged in. replication_count < 0: every replication, statistics included.
+  int first_replication = 0;
+  int replication_count = -1;
 };
 
 // Flies s.sim.replications replications of s.geometry.num_uavs UAVs over s.horizon. `policy` may be
@@ -38,5 +44,14 @@ struct SimOptions {
 inline constexpr double kProgressInterval = 0.25;  // [s]
 
 RunResult simulate(const Scenario& s, const PolicyTable* policy, const SimOptions& options = {});
+
+// Means, 95% CIs and the run summaries from the per-replication rows and counters of `run`
+// (a replication's summaries only when it completed every step). simulate() calls it.
+void compute_statistics(RunResult& run);
+
+// The mean-field prediction of the collision fraction (policy->collision_fraction) on `time`:
+// linear in time between the table's levels, held at its ends; empty when `policy` is null or
+// has none. A run's collision_fraction_mf is this on its sample times.
+std::vector<double> mf_collision_prediction(const PolicyTable* policy, const UniformAxis& time);
 
 }  // namespace mfswarm
