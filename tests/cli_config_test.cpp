@@ -90,7 +90,7 @@ TEST(CliConfig, SweepFilePrintsTheBaseAndEveryPoint) {
   ASSERT_EQ(r.exit_code, 0) << r.err;
   EXPECT_TRUE(contains(r.out, "  num_uavs: 20")) << r.out;
   EXPECT_TRUE(contains(r.out, "\nsweep:\n  key: mfg.gamma\n  values: [1, 10]\n")) << r.out;
-  EXPECT_TRUE(contains(r.out, "# 6 points")) << r.out;
+  EXPECT_TRUE(contains(r.out, "# 8 points")) << r.out;
   EXPECT_TRUE(contains(r.out, "#   000_gust_mfg.gamma=1: costs.congestion=gust")) << r.out;
   EXPECT_TRUE(contains(r.out, "#   005_gust_baseline_mfg.gamma=100: ")) << r.out;
   EXPECT_TRUE(contains(r.out, "costs.w_e=0 mfg.gamma=100\n")) << r.out;
