@@ -12,8 +12,9 @@ function(mfswarm_fuzzer name)
 endfunction()
 
 # The YAML scenario loader, with the sweep: block of a config file.
-mfswarm_fuzzer(fuzz_config_yaml SOURCES ${PROJECT_SOURCE_DIR}/src/cli/sweep_spec.cpp
-               DEPS mfswarm_config)
+# The sweep spec lives in the cli layer: a variant's match: block is checked as a tune request
+# (cli/tune.hpp), so the target links the whole cli layer.
+mfswarm_fuzzer(fuzz_config_yaml DEPS mfswarm_cli)
 # --set key=value overrides, one per line of the input.
 mfswarm_fuzzer(fuzz_set_override DEPS mfswarm_config)
 # The value-list parser of --values, --height and --d2d.

@@ -227,6 +227,14 @@ TEST(SweepMatch, TakesTheMatchedVariantsOwnValues) {
   EXPECT_EQ(points[3].match->request.metric.metric, cli::Metric::time_below);
 }
 
+// Found by fuzz_config_yaml: `sweep:#...` is a scalar, whose ["sweep"] threw a yaml-cpp error
+// instead of an InputError.
+TEST(SweepSpec, ASweepLineThatIsAScalarIsAnInputError) {
+  EXPECT_THROW(cli::parse_sweep_block("sweep:# a comment without its space\n", "s.yaml"),
+               InputError);
+  EXPECT_THROW(cli::parse_sweep_block("- sweep\n", "s.yaml"), InputError);
+}
+
 TEST(SweepMatch, BadMatchesNameTheVariant) {
   auto problems = [](const std::string& block) {
     try {

@@ -137,6 +137,12 @@ SweepSpec parse_sweep_block(const std::string& text, const std::string& source) 
   } catch (const YAML::Exception& e) {
     throw InputError("sweep", e.msg, {source, e.mark.line + 1, e.mark.column + 1});
   }
+  // `sweep:#note` (no space before '#') is one plain scalar, not a key: refuse every non-map.
+  if (!root.IsMap())
+    throw InputError("sweep",
+                     "expected `sweep:` followed by a map with key, values, variants (a comment "
+                     "after `sweep:` needs a space before '#')",
+                     at(source, root));
   const YAML::Node sw = root["sweep"];
   std::vector<Problem> bad;
   SweepSpec spec;
