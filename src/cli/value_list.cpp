@@ -34,11 +34,10 @@ void expand_range(const std::string& flag, const std::string& token, std::size_t
   if ((stop - start) / step > kMaxValues)
     throw InputError(
         flag, "range '" + token + "' has more than " + std::to_string(kMaxValues) + " values");
-  for (long k = 0;; ++k) {
-    const double v = start + static_cast<double>(k) * step;
-    if (v > stop + 1e-9 * step) break;
-    out.push_back(format15(v));
-  }
+  // The count comes first: stepping v until it passes stop never ends where start + step rounds
+  // back to start (e.g. 2:2:1e-62, found by fuzz_value_list).
+  const long n = static_cast<long>(std::floor((stop - start) / step + 1e-9));
+  for (long k = 0; k <= n; ++k) out.push_back(format15(start + static_cast<double>(k) * step));
 }
 
 }  // namespace
