@@ -59,11 +59,12 @@ run_one() {
   local t=$1 c
   c=$(corpus_of "$t")
   mkdir -p "$dir/corpus/$t"
-  # -timeout: one input over 10 s is a hang; -rss_limit_mb: more is a memory blow-up. The outer
+  # -seed: the same mutations every run (MFSWARM_FUZZ_SEED picks others), so that a CI failure
+  # can be replayed; -timeout: one input over 10 s is a hang; -rss_limit_mb: more is a memory blow-up. The outer
   # timeout ends a fuzzer whose own hang report stalls (its alarm handler can deadlock in the
   # allocator), so the script itself never hangs.
   ASAN_OPTIONS=detect_leaks=1:allocator_may_return_null=0 UBSAN_OPTIONS=print_stacktrace=1 \
-    timeout -k 10 $((seconds + 120)) "$dir/fuzz/$t" -max_total_time="$seconds" -timeout=10 -rss_limit_mb=2048 -print_final_stats=1 \
+    timeout -k 10 $((seconds + 120)) "$dir/fuzz/$t" -max_total_time="$seconds" -seed="${MFSWARM_FUZZ_SEED:-1}" -timeout=10 -rss_limit_mb=2048 -print_final_stats=1 \
     -artifact_prefix="$dir/findings/$t-" "$dir/corpus/$t" "$seeds/$c" >"$dir/$t.log" 2>&1
 }
 
