@@ -58,7 +58,7 @@ int max_over_ranks(int code);
 // threads take points from it directly. Collective to construct and to finish().
 class PointQueue {
  public:
-  explicit PointQueue(std::vector<int> todo);
+  explicit PointQueue(std::vector<int> pending);
   ~PointQueue();
   PointQueue(const PointQueue&) = delete;
   PointQueue& operator=(const PointQueue&) = delete;

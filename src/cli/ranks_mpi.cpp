@@ -160,15 +160,15 @@ int max_over_ranks(int code) {
 
 struct PointQueue::Impl {
   std::mutex mutex;  // the queue (rank 0) and `stopped`
-  std::vector<int> todo;
+  std::vector<int> pending;
   std::size_t next = 0;
   bool stopped = false;
   std::thread service;  // rank 0 of several: answers the other ranks
 
   int take() {
     std::lock_guard<std::mutex> lock(mutex);
-    if (stopped || next >= todo.size()) return -1;
-    return todo[next++];
+    if (stopped || next >= pending.size()) return -1;
+    return pending[next++];
   }
 
   // Rank 0: answers requests until every other rank has said it is finished.
@@ -205,8 +205,8 @@ struct PointQueue::Impl {
   }
 };
 
-PointQueue::PointQueue(std::vector<int> todo) : impl_(std::make_unique<Impl>()) {
-  if (g_rank == 0) impl_->todo = std::move(todo);
+PointQueue::PointQueue(std::vector<int> pending) : impl_(std::make_unique<Impl>()) {
+  if (g_rank == 0) impl_->pending = std::move(pending);
   if (g_rank == 0 && g_size > 1) impl_->service = std::thread([this] { impl_->serve(); });
 }
 

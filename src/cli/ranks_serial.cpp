@@ -22,20 +22,20 @@ int max_over_ranks(int code) { return code; }
 
 struct PointQueue::Impl {
   std::mutex mutex;
-  std::vector<int> todo;
+  std::vector<int> pending;
   std::size_t next = 0;
   bool stopped = false;
 };
 
-PointQueue::PointQueue(std::vector<int> todo) : impl_(std::make_unique<Impl>()) {
-  impl_->todo = std::move(todo);
+PointQueue::PointQueue(std::vector<int> pending) : impl_(std::make_unique<Impl>()) {
+  impl_->pending = std::move(pending);
 }
 PointQueue::~PointQueue() = default;
 
 int PointQueue::next() {
   std::lock_guard<std::mutex> lock(impl_->mutex);
-  if (impl_->stopped || impl_->next >= impl_->todo.size()) return -1;
-  return impl_->todo[impl_->next++];
+  if (impl_->stopped || impl_->next >= impl_->pending.size()) return -1;
+  return impl_->pending[impl_->next++];
 }
 
 void PointQueue::stop() {

@@ -80,11 +80,11 @@ int run_sweep(const SweepOptions& o) {
 
   std::vector<std::string> names;
   for (const SweepPoint& p : points) names.push_back(p.name);
-  std::vector<int> todo;
+  std::vector<int> pending;
   for (size_t i = 0; i < points.size(); ++i)
     if (!std::binary_search(complete.begin(), complete.end(), points[i].name))
-      todo.push_back(static_cast<int>(i));
-  const int skipped = static_cast<int>(points.size() - todo.size());
+      pending.push_back(static_cast<int>(i));
+  const int skipped = static_cast<int>(points.size() - pending.size());
 
   const bool root = ranks::rank() == 0;
   const bool verbose = !o.common.quiet && root;
@@ -93,7 +93,7 @@ int run_sweep(const SweepOptions& o) {
   // Points run in parallel; each point's Monte Carlo gets the cores its job leaves free.
   const int jobs =
       std::max(1, std::min(o.jobs > 0 ? o.jobs : threads,
-                           static_cast<int>(todo.size() + ranks::size() - 1) / ranks::size()));
+                           static_cast<int>(pending.size() + ranks::size() - 1) / ranks::size()));
   const int sim_threads = std::max(1, threads / jobs);
   const io::Provenance prov{id.config_yaml, "mfswarm sweep"};
   const PointStorage store{{base.output.compression, base.output.per_replication}, o.keep_policies};
@@ -112,7 +112,7 @@ int run_sweep(const SweepOptions& o) {
   std::mutex mutex;  // guards `failure` and the output lines
   std::atomic<int> finished{0};
   std::exception_ptr failure;
-  ranks::PointQueue queue(todo);
+  ranks::PointQueue queue(pending);
   const std::string who = ranks::size() > 1 ? "rank " + std::to_string(ranks::rank()) + ": " : "";
   auto worker = [&] {
     for (int i = queue.next(); i >= 0 && !interrupted.load(); i = queue.next()) {

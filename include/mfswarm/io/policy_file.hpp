@@ -35,9 +35,9 @@ PolicyTable read_policy(const h5::Group& g);
 
 // What a sweep point keeps of its policy by default: the attributes and solver group of
 // write_policy, `x` (and `y`), `expected_rate`, and `density` (single precision) and
-// `collision_fraction` on a coarse `time` axis of at most `max_time_levels` levels (every k-th level of the table, the last one
-// included when it falls on the stride). The group carries `overview = 1` and `time_stride = k`;
-// read_policy refuses it (it cannot steer a simulation).
+// `collision_fraction` on a coarse `time` axis of at most `max_time_levels` levels (every k-th
+// level of the table, the last one included when it falls on the stride). The group carries
+// `overview = 1` and `time_stride = k`; read_policy refuses it (it cannot steer a simulation).
 void write_policy_overview(const h5::Group& g, const PolicyTable& table, int compression,
                            int max_time_levels = 201);
 
