@@ -80,16 +80,20 @@ if(MFSWARM_SANITIZE)
   target_link_options(mfswarm_flags INTERFACE -fsanitize=address,undefined -fno-sanitize-recover=all)
 endif()
 
-if(MFSWARM_FUZZ)  # every layer instrumented for libFuzzer, with ASan and UBSan (fuzz/)
+if(MFSWARM_FUZZ)  # ASan and UBSan everywhere, libFuzzer coverage where the fuzzers read input
   if(NOT CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
     message(FATAL_ERROR "MFSWARM_FUZZ needs clang (Debian package 'clang'): configure a fresh "
                         "build folder with CC=clang CXX=clang++, or run scripts/fuzz.sh")
   endif()
-  target_compile_options(mfswarm_flags INTERFACE -fsanitize=fuzzer-no-link,address,undefined
-                         -fno-sanitize-recover=undefined -fno-omit-frame-pointer -g)
+  # Line tables are enough for the sanitizers' stack traces and much cheaper to build than -g.
+  target_compile_options(mfswarm_flags INTERFACE -fsanitize=address,undefined
+                         -fno-sanitize-recover=undefined -fno-omit-frame-pointer -gline-tables-only)
   target_link_options(mfswarm_flags INTERFACE -fsanitize=address,undefined)
 endif()
-
+# The layers that parse untrusted input carry libFuzzer's coverage instrumentation; the numerical
+# layers (channel, mfg, sim) do not, so that the unit tests of this build (scripts/test.sh) run
+# at sanitizer speed rather than slowed by a callback on every comparison.
+set(MFSWARM_FUZZ_COVERED core config policy io cli)
 # --- the library, one static library per layer (ARCHITECTURE.md) ---------------------------
 # A layer links only the layers below it, so an include that runs back up fails to link.
 function(mfswarm_layer name)
@@ -105,6 +109,9 @@ function(mfswarm_layer name)
   target_include_directories(mfswarm_${name} ${scope} ${PROJECT_SOURCE_DIR}/include
                              ${PROJECT_BINARY_DIR}/include)
   target_link_libraries(mfswarm_${name} ${scope} mfswarm_flags ${L_DEPS})
+  if(MFSWARM_FUZZ AND sources AND name IN_LIST MFSWARM_FUZZ_COVERED)
+    target_compile_options(mfswarm_${name} PRIVATE -fsanitize=fuzzer-no-link)
+  endif()
 endfunction()
 
 configure_file(include/mfswarm/core/version.hpp.in include/mfswarm/core/version.hpp @ONLY)

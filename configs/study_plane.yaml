@@ -4,7 +4,10 @@
 # the two collision-aware couplings, each with its w_e = 0 baseline. The baselines sweep more
 # settings than the MF points, so that each MF point's time-averaged collision fraction is
 # bracketed and the saving "under the same target collision probability" can be read off by
-# interpolation (scripts/figures.py). Keys not given keep configs/paper.yaml's value.
+# interpolation (scripts/figures.py). The `*_matched` variants make that comparison directly: each
+# is the baseline family with its key tuned (`mfswarm tune`'s search, warm-started) until its
+# mean-field time-averaged collision fraction equals that of one MF point; claim 4 is reported
+# from them. Keys not given keep configs/paper.yaml's value.
 geometry:
   dims: 2             # the plane (x, y)
   num_uavs: 100       # "one hundred UAVs"
@@ -27,10 +30,19 @@ sweep:
       set: {costs.congestion: gust, wind.model: ou, wind.theta: 10, wind.sigma_u: 1}
     - name: gust_baseline
       set: {costs.congestion: gust, wind.model: ou, wind.theta: 10, wind.sigma_u: 1, costs.w_e: 0}
-      values: [0.01, 0.1, 1, 10, 100]
+      values: [0.01, 0.1, 1, 10, 100, 1000]
     - name: collision                  # Lagrangian relaxation of the collision constraint
       set: {costs.congestion: collision, costs.w_c: 1}
     - name: collision_baseline
       set: {costs.congestion: collision, costs.w_e: 0}
       key: costs.w_c
       values: [0.1, 0.3, 1, 3]
+    - name: gust_matched               # gust_baseline with gamma tuned to each gust point's MF
+      set: {costs.congestion: gust, wind.model: ou, wind.theta: 10, wind.sigma_u: 1, costs.w_e: 0}
+      match: gust                      #   time-averaged collision fraction
+      range: 0.01:1000
+    - name: collision_matched          # collision_baseline with w_c tuned to each collision point's
+      set: {costs.congestion: collision, costs.w_e: 0}
+      match: collision
+      key: costs.w_c
+      range: 0.01:3

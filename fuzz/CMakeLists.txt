@@ -1,13 +1,14 @@
 # libFuzzer targets (MFSWARM_FUZZ=ON, clang only; scripts/fuzz.sh builds and runs them). Each reads
 # untrusted input the way mfswarm does and must end in InputError or success: any other exception,
-# crash, leak, hang or sanitizer report is a finding. The library layers are compiled with
-# -fsanitize=fuzzer-no-link,address,undefined (top-level CMakeLists.txt); the targets link the
-# libFuzzer driver.
+# crash, leak, hang or sanitizer report is a finding. Every layer is compiled with ASan and UBSan,
+# the input-reading layers also with -fsanitize=fuzzer-no-link (top-level CMakeLists.txt); the
+# targets are compiled for and link the libFuzzer driver.
 function(mfswarm_fuzzer name)
   cmake_parse_arguments(F "" "" "SOURCES;DEPS" ${ARGN})
   add_executable(${name} ${name}.cpp ${F_SOURCES})
   target_include_directories(${name} PRIVATE ${PROJECT_SOURCE_DIR}/src ${PROJECT_SOURCE_DIR}/tests)
   target_link_libraries(${name} PRIVATE ${F_DEPS})
+  target_compile_options(${name} PRIVATE -fsanitize=fuzzer)
   target_link_options(${name} PRIVATE -fsanitize=fuzzer)
 endfunction()
 

@@ -6,8 +6,19 @@
 # Any crash, leak, timeout (a single input over 10 s) or sanitizer report fails the script; the
 # input that caused it is kept in build/fuzz/findings/ (turn it into a regression test).
 #   scripts/fuzz.sh [SECONDS]
+#   scripts/fuzz.sh --build-only [TARGET...]   configure and build the fuzz targets and TARGETs
+#                                               (scripts/test.sh builds the unit tests here too,
+#                                               so that one instrumented build serves both)
 set -euo pipefail
 cd "$(dirname "$0")/.."
+build_only=0
+extra=()
+if [ "${1:-}" = --build-only ]; then
+  build_only=1
+  shift
+  extra=("$@")
+  set --
+fi
 seconds=${1:-60}
 # Scratch files of the file-reader target in a folder of their own, in memory where possible.
 scratch_root=/dev/shm
@@ -20,7 +31,8 @@ targets=(fuzz_config_yaml fuzz_set_override fuzz_value_list fuzz_output_files)
 
 CC=clang CXX=clang++ cmake -S . -B "$dir" -DCMAKE_BUILD_TYPE=RelWithDebInfo -DMFSWARM_FUZZ=ON \
   -DMFSWARM_BENCHMARKS=OFF >/dev/null
-cmake --build "$dir" -j "$(nproc)" --target "${targets[@]}"
+cmake --build "$dir" -j "$(nproc)" --target "${targets[@]}" "${extra[@]}"
+[ "$build_only" = 0 ] || exit 0
 
 # Seed corpora (the corpus folders keep what the fuzzer adds, so later runs start further on).
 seeds=$dir/seeds

@@ -57,6 +57,25 @@ TEST(MfgWarmStart, FromItsOwnFixedPointConvergesAtOnce) {
   EXPECT_LE(warm.report.iterations, 3);  // the first iteration has no previous m to compare
 }
 
+// The plane: the table's layout (components innermost) is mapped onto the state's
+// (component-major); a wrong mapping would not converge at once from the fixed point itself.
+TEST(MfgWarmStart, InThePlaneFromItsOwnFixedPointConvergesAtOnce) {
+  Scenario s = gust(10.0);
+  s.geometry.dims = 2;
+  s.mfg.dx = 6.0;  // 50 x 50 cells
+  s.horizon = 6.0;
+  const PolicyTable cold = solve_mfg(s);
+  ASSERT_EQ(cold.report.status, SolveStatus::converged);
+  ASSERT_GT(cold.report.iterations, 3);
+  SolveOptions o;
+  o.initial_velocity = &cold.velocity;
+  const PolicyTable warm = solve_mfg(s, o);
+  ASSERT_EQ(warm.report.status, SolveStatus::converged);
+  EXPECT_NE(warm.report.initial_guess.find("warm start"), std::string::npos);
+  EXPECT_LE(warm.report.iterations, 3);
+  EXPECT_LT(max_abs_difference(warm.velocity, cold.velocity), 1e-4 * max_abs(cold.velocity));
+}
+
 TEST(MfgWarmStart, AFieldOfTheWrongSizeIsNotUsed) {
   const PolicyTable cold = solve_mfg(gust(10.0));
   const std::vector<double> wrong(cold.velocity.size() / 2, 0.5);

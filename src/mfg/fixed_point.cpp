@@ -106,10 +106,14 @@ PolicyTable solve_mfg_on_grid(const Scenario& s, const Grid& g, const std::vecto
       "v = 0 at every (t, z): the swarm drifts with the wind; m = the FPK "
       "solution of that drift";
   if (const std::vector<double>* warm = options.initial_velocity) {
-    // The table stores a level's components innermost, the plane's state component-major, so
-    // a warm start is taken on the line only.
-    if (dims == 1 && warm->size() == total && all_finite(*warm)) {
-      st.v = *warm;
+    // The table (its every level, table_every = 1) stores a level's components innermost,
+    // v[(k n + i) dims + d]; the state holds them component-major, v[k dims n + d n + i].
+    if (warm->size() == total && all_finite(*warm)) {
+      for (int k = 0; k < nt; ++k)
+        for (int i = 0; i < n; ++i)
+          for (int d = 0; d < dims; ++d)
+            st.v[k * level + static_cast<size_t>(d) * n + i] =
+                (*warm)[(static_cast<size_t>(k) * n + i) * dims + d];
       rep.initial_guess =
           "warm start: v = the control of a previous solve (SolveOptions::initial_velocity)";
     } else {
