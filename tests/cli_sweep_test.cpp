@@ -243,9 +243,9 @@ TEST(IntegrationFigures, ScriptDrawsThePngsAndTheSummary) {
                 {"sweep", "--config", cfg, "--set", "sim.snapshot_every=20", "-o", out, "--quiet"})
                 .exit_code,
             0);
-  const std::string cmd = "python3 " + (test::source_dir() / "scripts/figures.py").string() + " " +
-                          out + " " + (dir / "fig").string() + " > " + (dir / "log").string() +
-                          " 2>&1";
+  const std::string cmd = "/usr/bin/python3 " +
+                          (test::source_dir() / "scripts/figures.py").string() + " " + out + " " +
+                          (dir / "fig").string() + " > " + (dir / "log").string() + " 2>&1";
   ASSERT_EQ(std::system(cmd.c_str()), 0) << test::read_file(dir / "log");
   for (const char* name : {"fig2_density.png", "fig3_collisions.png", "fig4_energy.png"}) {
     const std::string png = test::read_file(dir / "fig" / name);

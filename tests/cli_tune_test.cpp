@@ -291,9 +291,9 @@ TEST(IntegrationSweepMatch, TunesEachBaselineToItsPointsMeanFieldMetric) {
   // The figures script reports claim 4 from the matched baselines and draws the Pareto figure.
   if (std::system("/usr/bin/python3 -c 'import numpy, h5py, matplotlib' 2>/dev/null") != 0)
     GTEST_SKIP() << "Debian's python3-numpy, python3-h5py, python3-matplotlib are not installed";
-  const std::string cmd = "python3 " + (test::source_dir() / "scripts/figures.py").string() + " " +
-                          out + " " + (dir / "fig").string() + " > " + (dir / "log").string() +
-                          " 2>&1";
+  const std::string cmd = "/usr/bin/python3 " +
+                          (test::source_dir() / "scripts/figures.py").string() + " " + out + " " +
+                          (dir / "fig").string() + " > " + (dir / "log").string() + " 2>&1";
   ASSERT_EQ(std::system(cmd.c_str()), 0) << test::read_file(dir / "log");
   EXPECT_GT(test::read_file(dir / "fig" / "fig5_pareto.png").size(), 10000u);
   const std::string claims = test::read_file(dir / "fig" / "claims.txt");
