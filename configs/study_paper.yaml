@@ -33,6 +33,10 @@ sweep:
       values: [0.01, 0.03, 0.1, 0.3, 1, 3, 10, 30, 100]
     - name: collision                  # Lagrangian relaxation of the collision constraint
       set: {costs.congestion: collision, costs.w_c: 1}
+    - name: collision_wc               # the collision coupling at gamma = 10 with w_c varied: a
+      set: {costs.congestion: collision, mfg.gamma: 10}   # family of its own in the Pareto figure
+      key: costs.w_c
+      values: [0.1, 0.3, 1, 3]
     - name: collision_baseline
       set: {costs.congestion: collision, costs.w_e: 0}
       key: costs.w_c

@@ -126,7 +126,7 @@ class Point:
             self.tm = p["time"][()]
 
 
-def load_folder(path, f):
+def load_folder(path, f, point_class):
     """The points of a sweep index (one file per point in its points folder; the folder is the
     truth, the index's links may lag behind it after a kill)."""
     folder = os.path.join(os.path.dirname(os.path.abspath(path)), text(f.attrs["points_folder"]))
@@ -136,21 +136,27 @@ def load_folder(path, f):
         if os.path.exists(file):
             with h5py.File(file, "r") as g:
                 if int(g.attrs.get("complete", 0)) == 1:
-                    points.append(Point(name, g))
+                    points.append(point_class(name, g))
     return points
 
 
-def load(path):
+def load(path, point_class=Point):
+    """The complete points of a sweep file (as point_class) and the sweep key."""
     with h5py.File(path, "r") as f:
         if text(f.attrs.get("kind", "")) != "sweep":
-            sys.exit(f"figures.py: {path} is not an mfswarm sweep file (root attribute kind != 'sweep')")
+            sys.exit(f"{os.path.basename(sys.argv[0])}: {path} is not an mfswarm sweep file "
+                     "(root attribute kind != 'sweep')")
         if text(f.attrs.get("layout", "")) == "folder":
-            points = load_folder(path, f)
+            points = load_folder(path, f, point_class)
         else:  # the older single-file layout: one group per point
-            points = [Point(n, g) for n, g in f["points"].items() if int(g.attrs.get("complete", 0)) == 1]
+            points = [point_class(n, g) for n, g in f["points"].items() if int(g.attrs.get("complete", 0)) == 1]
         key = text(f.attrs.get("sweep_key", "mfg.gamma"))
     if not points:
         sys.exit(f"figures.py: {path} holds no complete sweep point")
+    for p in points:
+        # An MF point of a variant with its own key (e.g. the collision coupling with w_c varied)
+        # is a family of its own: it enters the Pareto figure, not the claims along the sweep key.
+        p.other_key = not p.baseline and p.key != key
     return points, key
 
 
@@ -159,8 +165,11 @@ def models_in(points):
     return order + sorted({p.model for p in points} - set(order))
 
 
-def mf_points(points, model):
-    return sorted([p for p in points if p.model == model and not p.baseline], key=lambda p: p.value)
+def mf_points(points, model, every_key=False):
+    """The MF (w_e > 0) points of a model along the sweep key (with every_key: those of variants
+    with a key of their own too)."""
+    return sorted([p for p in points if p.model == model and not p.baseline and (every_key or not p.other_key)],
+                  key=lambda p: p.value)
 
 
 def baselines(points, model):
@@ -289,7 +298,7 @@ def fig4_energy(points, key, outdir):
 def pareto_families(points, model):
     """The policy families of a model for the Pareto figure: (label, points in curve order)."""
     fams = []
-    mf = mf_points(points, model)
+    mf = mf_points(points, model, every_key=True)
     for k in sorted({p.key for p in mf}):
         fams.append((f"{model}, {short(k)} varied", [p for p in mf if p.key == k]))
     base = baselines(points, model)
@@ -343,6 +352,35 @@ def ratio_saving(e, e_ci, b, b_ci):
     return 1.0 - r, abs(r) * np.hypot(e_ci / e, b_ci / b)
 
 
+def paired_saving(p, b, name="time_avg_energy_per_bit"):
+    """The saving 1 - E_p/E_b of point p against point b and its 95% CI half-width. Two points with
+    the same sim.seed and replication count fly the same random streams in each replication
+    (streams are keyed by seed and replication: src/core/rng.hpp), so their replications are
+    paired: the delta method then takes the covariance of the pairs into account, which the
+    independent formula (ratio_saving) leaves out. Unpaired points get the independent formula."""
+    e_mean, e_ci, e_reps = p.summaries[name]
+    b_mean, b_ci, b_reps = b.summaries[name]
+    paired = (p.config.get("sim.seed") is not None and p.config.get("sim.seed") == b.config.get("sim.seed")
+              and len(e_reps) == len(b_reps) and len(e_reps) > 2)
+    if not paired:
+        return ratio_saving(e_mean, e_ci, b_mean, b_ci)
+    ok = np.isfinite(e_reps) & np.isfinite(b_reps)
+    e, b_ = np.asarray(e_reps)[ok], np.asarray(b_reps)[ok]
+    n = len(e)
+    if n < 3:
+        return ratio_saving(e_mean, e_ci, b_mean, b_ci)
+    em, bm = e.mean(), b_.mean()
+    r = em / bm
+    # d(E/B) = dE/B - E dB/B^2: the ratio's variance from the per-replication linearisation.
+    lin = e / bm - r * b_ / bm
+    se = lin.std(ddof=1) / np.sqrt(n)
+    # Student t quantile from the stored CI of E (mfswarm's own t_(0.975, n - 1)).
+    e_all = np.asarray(e_reps)[np.isfinite(e_reps)]
+    sd_e = e_all.std(ddof=1)
+    t = e_ci * np.sqrt(len(e_all)) / sd_e if sd_e > 0 and np.isfinite(e_ci) else 1.96
+    return 1.0 - r, float(t * se)
+
+
 def interpolated_baseline_energy(base, c_mean, c_ci):
     """The baselines' time-averaged energy per bit interpolated (linear) at the time-averaged
     collision fraction c_mean along the converged grid baselines, with a 95% CI from the two
@@ -388,11 +426,8 @@ def summary(points, key, outdir, threshold):
             if not p.baseline:
                 same = [b for b in base if same_but_energy_weight(p.config, b.config)]
                 if same:
-                    b_mean, b_ci, _ = same[0].summaries["time_avg_energy_per_bit"]
-                    # saving 1 - E/E_b; delta method for the CI of the ratio of independent means
-                    r = e_mean / b_mean
-                    row["saving_same_setting"] = 1.0 - r
-                    row["saving_same_setting_ci95"] = abs(r) * np.hypot(e_ci / e_mean, b_ci / b_mean)
+                    # saving 1 - E/E_b; delta method for the CI, paired replications
+                    row["saving_same_setting"], row["saving_same_setting_ci95"] = paired_saving(p, same[0])
                 # equal time-averaged collision fraction: interpolate the baseline's energy at
                 # this point's collision level, along the baseline settings (must bracket it)
                 e_at, e_at_ci = interpolated_baseline_energy(base, c_mean, c_ci)
@@ -402,8 +437,7 @@ def summary(points, key, outdir, threshold):
                 # the matched baseline: tuned to this point's mean-field collision level
                 b = by_ref.get(p.name)
                 if b is not None and b.tuned[2] == "found":
-                    b_mean, b_ci, _ = b.summaries["time_avg_energy_per_bit"]
-                    row["saving_matched"], row["saving_matched_ci95"] = ratio_saving(e_mean, e_ci, b_mean, b_ci)
+                    row["saving_matched"], row["saving_matched_ci95"] = paired_saving(p, b)
                     row["matched_key"], row["matched_value"] = short(b.tuned[0]), b.tuned[1]
                     row["matched_collision_time_avg"], row["matched_collision_ci95"], _ = \
                         b.summaries["time_avg_collision_fraction"]
@@ -425,7 +459,9 @@ def summary(points, key, outdir, threshold):
                 "baseline whose key (`matched_value`) was tuned until its mean-field time-averaged "
                 "collision fraction equals this point's (a `match:` variant of the sweep); "
                 "`matched_collision_time_avg` is that baseline's simulated value. CIs are 95%, by the "
-                "delta method.\n")
+                "delta method; `saving_same_setting` and `saving_matched` pair the replications (both "
+                "points fly the same random streams, replication by replication), the interpolated "
+                "saving treats its points as independent.\n")
     return rows
 
 

@@ -44,13 +44,7 @@ class PlanePoint(F.Point):
 
 
 def load(path):
-    with h5py.File(path, "r") as f:
-        if F.text(f.attrs.get("kind", "")) != "sweep":
-            sys.exit(f"figures_plane.py: {path} is not an mfswarm sweep file")
-        points = [PlanePoint(n, g) for n, g in f["points"].items() if int(g.attrs.get("complete", 0)) == 1]
-        key = F.text(f.attrs.get("sweep_key", "mfg.gamma"))
-    if not points:
-        sys.exit(f"figures_plane.py: {path} holds no complete sweep point")
+    points, key = F.load(path, PlanePoint)
     flat = [p.name for p in points if p.dims != 2]
     if flat:
         sys.exit(f"figures_plane.py: {path} holds points that are not in the plane ({flat[0]}); "
