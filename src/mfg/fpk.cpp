@@ -135,38 +135,42 @@ void FpkStepper::euler(const double* m, const double* b, double dt, double* out)
         std::fill(f, f + nx + 1, 0.0);
     }
   });
+  // y faces along every row, then the row's outflow scaling (its x faces are all known by now).
   run(nx, [&](int i0, int i1, int t) {
-    for (int i = i0; i < i1; ++i)
+    for (int i = i0; i < i1; ++i) {
       line_fluxes(m + static_cast<size_t>(i) * ny, b + n + static_cast<size_t>(i) * ny, ny, dy_,
                   fy + static_cast<size_t>(i) * (ny + 1), lines_[t]);
+      const double* fyi = fy + static_cast<size_t>(i) * (ny + 1);
+      for (int j = 0; j < ny; ++j) {
+        const size_t c = static_cast<size_t>(i) * ny + j;
+        const double* fxj = fx + static_cast<size_t>(j) * (nx + 1);
+        const double out_flow = rx * (std::max(fxj[i + 1], 0.0) + std::max(-fxj[i], 0.0)) +
+                                ry * (std::max(fyi[j + 1], 0.0) + std::max(-fyi[j], 0.0));
+        keep_[c] = out_flow > m[c] ? (1.0 - 1e-12) * std::max(m[c], 0.0) / out_flow : 1.0;
+      }
+    }
   });
-  for (int i = 0; i < nx; ++i)
-    for (int j = 0; j < ny; ++j) {
-      const size_t c = static_cast<size_t>(i) * ny + j;
-      const double* fxj = fx + static_cast<size_t>(j) * (nx + 1);
-      const double* fyi = fy + static_cast<size_t>(i) * (ny + 1);
-      const double out_flow = rx * (std::max(fxj[i + 1], 0.0) + std::max(-fxj[i], 0.0)) +
-                              ry * (std::max(fyi[j + 1], 0.0) + std::max(-fyi[j], 0.0));
-      keep_[c] = out_flow > m[c] ? (1.0 - 1e-12) * std::max(m[c], 0.0) / out_flow : 1.0;
+  // Each face flux scaled by its donor cell's factor, and the update, row by row. The x faces
+  // are shared with the neighbouring rows, so they are scaled where they are read (the same
+  // product as in place) and fx itself is left as it is.
+  run(nx, [&](int i0, int i1, int) {
+    const double* ki = keep_.data();
+    auto scaled_x = [&](int j, int k) {
+      const double f = fx[static_cast<size_t>(j) * (nx + 1) + k];
+      if (k < 1 || k >= nx) return f;
+      return f * (f > 0.0 ? ki[static_cast<size_t>(k - 1) * ny + j]
+                          : ki[static_cast<size_t>(k) * ny + j]);
+    };
+    for (int i = i0; i < i1; ++i) {
+      double* f = fy + static_cast<size_t>(i) * (ny + 1);
+      const double* kp = ki + static_cast<size_t>(i) * ny;
+      for (int k = 1; k < ny; ++k) f[k] *= f[k] > 0.0 ? kp[k - 1] : kp[k];
+      for (int j = 0; j < ny; ++j) {
+        const size_t c = static_cast<size_t>(i) * ny + j;
+        out[c] = m[c] - rx * (scaled_x(j, i + 1) - scaled_x(j, i)) - ry * (f[j + 1] - f[j]);
+      }
     }
-  for (int j = 0; j < ny; ++j) {
-    double* f = fx + static_cast<size_t>(j) * (nx + 1);
-    for (int k = 1; k < nx; ++k)
-      f[k] *= f[k] > 0.0 ? keep_[static_cast<size_t>(k - 1) * ny + j]
-                         : keep_[static_cast<size_t>(k) * ny + j];
-  }
-  for (int i = 0; i < nx; ++i) {
-    double* f = fy + static_cast<size_t>(i) * (ny + 1);
-    const double* kp = keep_.data() + static_cast<size_t>(i) * ny;
-    for (int k = 1; k < ny; ++k) f[k] *= f[k] > 0.0 ? kp[k - 1] : kp[k];
-  }
-  for (int i = 0; i < nx; ++i)
-    for (int j = 0; j < ny; ++j) {
-      const size_t c = static_cast<size_t>(i) * ny + j;
-      const double* fxj = fx + static_cast<size_t>(j) * (nx + 1);
-      const double* fyi = fy + static_cast<size_t>(i) * (ny + 1);
-      out[c] = m[c] - rx * (fxj[i + 1] - fxj[i]) - ry * (fyi[j + 1] - fyi[j]);
-    }
+  });
 }
 
 int FpkStepper::step(double* m, const double* b0, const double* b1, double dt) {

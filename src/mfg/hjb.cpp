@@ -173,20 +173,36 @@ int HjbStepper::step(double* psi, const HamiltonianLevel& late, const Hamiltonia
     }
     cfl = bmax * dt / dx_ + 2.0 * nu_ * dt / (dx_ * dx_);
   } else {
-    double bx = 0.0, by = 0.0;
-    for (int i = 0; i < nx; ++i)
-      for (int j = 0; j < ny; ++j) {
-        const size_t k = static_cast<size_t>(i) * ny + j;
-        const double px = (psi[static_cast<size_t>(std::min(i + 1, nx - 1)) * ny + j] -
-                           psi[static_cast<size_t>(std::max(i - 1, 0)) * ny + j]) /
-                          (2.0 * dx_);
-        const double py =
-            (psi[k - j + std::min(j + 1, ny - 1)] - psi[k - j + std::max(j - 1, 0)]) / (2.0 * dy_);
-        for (const HamiltonianLevel* h : {&late, &early}) {
-          bx = std::max(bx, std::abs(wind_x_ + (h->G[k] - px) / h->M[k]));
-          by = std::max(by, std::abs(wind_y_ + (h->G[n + k] - py) / h->M[k]));
+    // Row by row on the workers; each keeps its own maxima (a max is exact in any order).
+    auto rows = [&](int i0, int i1, int t) {
+      double bx = 0.0, by = 0.0;
+      for (int i = i0; i < i1; ++i)
+        for (int j = 0; j < ny; ++j) {
+          const size_t k = static_cast<size_t>(i) * ny + j;
+          const double px = (psi[static_cast<size_t>(std::min(i + 1, nx - 1)) * ny + j] -
+                             psi[static_cast<size_t>(std::max(i - 1, 0)) * ny + j]) /
+                            (2.0 * dx_);
+          const double py =
+              (psi[k - j + std::min(j + 1, ny - 1)] - psi[k - j + std::max(j - 1, 0)]) /
+              (2.0 * dy_);
+          for (const HamiltonianLevel* h : {&late, &early}) {
+            bx = std::max(bx, std::abs(wind_x_ + (h->G[k] - px) / h->M[k]));
+            by = std::max(by, std::abs(wind_y_ + (h->G[n + k] - py) / h->M[k]));
+          }
         }
-      }
+      lines_[t].drift_x = bx;
+      lines_[t].drift_y = by;
+    };
+    for (Line& l : lines_) l.drift_x = l.drift_y = 0.0;
+    if (workers_)
+      workers_->range(nx, rows);
+    else
+      rows(0, nx, 0);
+    double bx = 0.0, by = 0.0;
+    for (const Line& l : lines_) {
+      bx = std::max(bx, l.drift_x);
+      by = std::max(by, l.drift_y);
+    }
     cfl = bx * dt / dx_ + by * dt / dy_ + 2.0 * nu_ * dt * (1.0 / (dx_ * dx_) + 1.0 / (dy_ * dy_));
   }
   const int sub = std::max(1, static_cast<int>(std::ceil(cfl / max_cfl)));

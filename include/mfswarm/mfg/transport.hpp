@@ -102,6 +102,7 @@ class HjbStepper {
     std::vector<double> psi, c, M, G, acc, p;  // gathered inputs and outputs (L)
     std::vector<double> pad, diff;             // psi with 3 ghosts (L + 6), differences (L + 5)
     std::vector<double> pm, pp;                // one-sided derivatives p-, p+ (L + 1)
+    double drift_x = 0.0, drift_y = 0.0;       // this thread's largest |b| per axis [m/s]
   };
   // Along one contiguous line of n cells of width h with wind A: acc_i = nu psi'' - H_i, H_i the
   // axis' Godunov term (with -c when c != nullptr), and the selected gradient p (if wanted).
