@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <thread>
 #include <utility>
 
 #include "mfswarm/channel/channel.hpp"
@@ -47,13 +48,24 @@ PolicyTable solve_mfg(const Scenario& s, const SolveOptions& options) {
                             g.space[1].at(i % ny) - s.users.center_y),
                  i};
     std::sort(by_q.begin(), by_q.end());
-    double last_q = -1.0, last_rate = 0.0;
+    std::vector<double> distinct;
+    for (const auto& [q, i] : by_q)
+      if (distinct.empty() || q != distinct.back()) distinct.push_back(q);
+    // Each distance on its own (a quadrature over the disc): split over the solver's threads.
+    std::vector<double> value(distinct.size());
+    const int threads = std::max(1, std::min(options.threads, static_cast<int>(distinct.size())));
+    auto block = [&](int t) {
+      const size_t b = distinct.size() * t / threads, e = distinct.size() * (t + 1) / threads;
+      for (size_t k = b; k < e; ++k) value[k] = rbar.at_distance(distinct[k]);
+    };
+    std::vector<std::thread> pool;
+    for (int t = 1; t < threads; ++t) pool.emplace_back(block, t);
+    block(0);
+    for (std::thread& th : pool) th.join();
+    size_t k = 0;
     for (const auto& [q, i] : by_q) {
-      if (q != last_q) {
-        last_q = q;
-        last_rate = rbar.at_distance(q);
-      }
-      rate[i] = last_rate;
+      if (q != distinct[k]) ++k;
+      rate[i] = value[k];
     }
   }
   const double rate_seconds =
