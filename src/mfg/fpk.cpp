@@ -112,14 +112,8 @@ void FpkStepper::euler(const double* m, const double* b, double dt, double* out)
   }
   double* fy = fy_.data();
   const double ry = dt / dy_;
-  auto run = [&](int count, const std::function<void(int, int, int)>& f) {
-    if (workers_)
-      workers_->range(count, f);
-    else
-      f(0, count, 0);
-  };
   // x faces along every column j (gathered: stride ny), y faces along every row i (contiguous).
-  run(ny, [&](int j0, int j1, int t) {
+  run_range(workers_, ny, [&](int j0, int j1, int t) {
     Line& s = lines_[t];
     for (int j = j0; j < j1; ++j) {
       bool any = false;
@@ -136,7 +130,7 @@ void FpkStepper::euler(const double* m, const double* b, double dt, double* out)
     }
   });
   // y faces along every row, then the row's outflow scaling (its x faces are all known by now).
-  run(nx, [&](int i0, int i1, int t) {
+  run_range(workers_, nx, [&](int i0, int i1, int t) {
     for (int i = i0; i < i1; ++i) {
       line_fluxes(m + static_cast<size_t>(i) * ny, b + n + static_cast<size_t>(i) * ny, ny, dy_,
                   fy + static_cast<size_t>(i) * (ny + 1), lines_[t]);
@@ -153,7 +147,7 @@ void FpkStepper::euler(const double* m, const double* b, double dt, double* out)
   // Each face flux scaled by its donor cell's factor, and the update, row by row. The x faces
   // are shared with the neighbouring rows, so they are scaled where they are read (the same
   // product as in place) and fx itself is left as it is.
-  run(nx, [&](int i0, int i1, int) {
+  run_range(workers_, nx, [&](int i0, int i1, int) {
     const double* ki = keep_.data();
     auto scaled_x = [&](int j, int k) {
       const double f = fx[static_cast<size_t>(j) * (nx + 1) + k];

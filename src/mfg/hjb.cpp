@@ -116,14 +116,8 @@ void HjbStepper::euler(const double* psi, const double* c, const double* M, cons
     for (int i = 0; i < n; ++i) out[i] = psi[i] + dt * acc_[i];
     return;
   }
-  auto run = [&](int count, const std::function<void(int, int, int)>& f) {
-    if (workers_)
-      workers_->range(count, f);
-    else
-      f(0, count, 0);
-  };
   // x: along every column (gathered, stride ny), with the running cost; y: along every row.
-  run(ny, [&](int j0, int j1, int t) {
+  run_range(workers_, ny, [&](int j0, int j1, int t) {
     Line& s = lines_[t];
     for (int j = j0; j < j1; ++j) {
       for (int i = 0; i < nx; ++i) {
@@ -142,7 +136,7 @@ void HjbStepper::euler(const double* psi, const double* c, const double* M, cons
       }
     }
   });
-  run(nx, [&](int i0, int i1, int t) {
+  run_range(workers_, nx, [&](int i0, int i1, int t) {
     Line& s = lines_[t];
     for (int i = i0; i < i1; ++i) {
       const size_t o = static_cast<size_t>(i) * ny;
@@ -194,10 +188,7 @@ int HjbStepper::step(double* psi, const HamiltonianLevel& late, const Hamiltonia
       lines_[t].drift_y = by;
     };
     for (Line& l : lines_) l.drift_x = l.drift_y = 0.0;
-    if (workers_)
-      workers_->range(nx, rows);
-    else
-      rows(0, nx, 0);
+    run_range(workers_, nx, rows);
     double bx = 0.0, by = 0.0;
     for (const Line& l : lines_) {
       bx = std::max(bx, l.drift_x);

@@ -37,4 +37,12 @@ class Workers {
   bool stop_ = false;
 };
 
+// w->range(count, f) when there is a team, else f(0, count, 0) inline.
+inline void run_range(Workers* w, int count, const std::function<void(int, int, int)>& f) {
+  if (w)
+    w->range(count, f);
+  else
+    f(0, count, 0);
+}
+
 }  // namespace mfswarm
