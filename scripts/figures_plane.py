@@ -11,10 +11,13 @@ Reads only the HDF5 file and writes into OUTDIR:
   fig_plane_collisions.{png,pdf}  collision fraction over time per model, 95% CI bands, the MF
                                   prediction times (N - 1)/N dotted, the w_e = 0 baselines grey;
   fig_plane_energy.{png,pdf}      swarm energy per bit over time (and the paper's mean below);
+  fig_plane_pareto.{png,pdf}      time-averaged energy per bit against the time-averaged
+                                  collision fraction, one curve per policy family (the matched
+                                  baselines as diamonds);
   claims.txt, summary.md, summary.csv   as scripts/figures.py, for the plane, plus a check that
                                   each MF point's simulated collision fraction stays within its
                                   CI of the MF prediction.
-The summary, the claims and the energy figure are scripts/figures.py's own code.
+The summary, the claims, the energy and the Pareto figure are scripts/figures.py's own code.
 """
 import os
 import sys
@@ -174,10 +177,15 @@ def main():
     F.fig4_energy(points, key, args.outdir)
     os.replace(os.path.join(args.outdir, "fig4_energy.png"), os.path.join(args.outdir, "fig_plane_energy.png"))
     os.replace(os.path.join(args.outdir, "fig4_energy.pdf"), os.path.join(args.outdir, "fig_plane_energy.pdf"))
+    F.fig5_pareto(points, args.outdir)
+    for ext in ("png", "pdf"):
+        if os.path.exists(os.path.join(args.outdir, f"fig5_pareto.{ext}")):
+            os.replace(os.path.join(args.outdir, f"fig5_pareto.{ext}"),
+                       os.path.join(args.outdir, f"fig_plane_pareto.{ext}"))
     rows = F.summary(points, key, args.outdir, args.threshold)
     report = F.claims(points, key, rows, args.threshold)
     for line_name, plane_name in (("fig2_density", "fig_plane_density"), ("fig3_collisions", "fig_plane_collisions"),
-                                  ("fig4_energy", "fig_plane_energy")):
+                                  ("fig4_energy", "fig_plane_energy"), ("fig5_pareto", "fig_plane_pareto")):
         report = report.replace(line_name, plane_name)
     report += "== the mean-field prediction against the agents (fig_plane_collisions)\n"
     report += "\n".join(mf_agreement(points)) + "\n"
