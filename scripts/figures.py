@@ -485,7 +485,7 @@ def drift_then_spread(c):
 
 
 def percent(x, ci=None):
-    return "n/a" if not np.isfinite(x) else f"{100 * x:.1f}%" + ("" if ci is None else f" +- {100 * ci:.1f}")
+    return "n/a" if not np.isfinite(x) else f"{100 * x:.2f}%" + ("" if ci is None else f" +- {100 * ci:.2f}")
 
 
 def claim4(top, mf_rows, key):
