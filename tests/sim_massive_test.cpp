@@ -3,8 +3,10 @@
 // where each UAV has thousands of neighbours closer than d_s.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdlib>
+#include <random>
 #include <vector>
 
 #include "mfswarm/sim/simulate.hpp"
@@ -48,6 +50,41 @@ TEST(SimMassive, OneReplicationIsBitIdenticalOnOneAndTwoThreads) {
     EXPECT_EQ(test::hash_run(a), test::hash_run(b)) << "dims " << s->geometry.dims;
     EXPECT_EQ(a.collision_engine, s->geometry.dims == 1 ? "sort" : "grid");
     EXPECT_GT(a.find_series("collision_fraction")->mean[0], 0.0);
+  }
+}
+
+TEST(SimMassive, EnergyPerBitMedianEqualsAFullSort) {
+  // The median selected on the slab pool against the middle of a fully sorted copy, bit for bit:
+  // odd and even N over one and several slabs, on one and two threads; a heavy tail (Rayleigh-like
+  // rates near 0), many ties, all UAVs equal, and rates that make some e / R infinite.
+  SlabPool two(2);
+  std::mt19937_64 gen(5);
+  std::exponential_distribution<double> expo(1.0);
+  for (int n : {1, 2, 3, 10, kSlabUavs, 3 * kSlabUavs + 1, 3 * kSlabUavs + 2}) {
+    for (int layout = 0; layout < 4; ++layout) {
+      Scenario s = flock(n, 1.0, 1);
+      s.sim.control = ControlMode::none;
+      const StepParams p = StepParams::make(s, nullptr, ChannelParams::from(s));
+      SwarmState st;
+      st.resize(n, 1);
+      for (int i = 0; i < n; ++i) {
+        const double r = 1e6 * expo(gen);
+        st.rate[i] = layout == 0   ? r
+                     : layout == 1 ? 1e6 * static_cast<double>(1 + i % 7)
+                     : layout == 2 ? 3e6
+                                   : (i % 5 == 0 ? 0.0 : r);
+      }
+      for (SlabPool* pool : {static_cast<SlabPool*>(nullptr), &two}) {
+        StepScratch sc;
+        sc.pool = pool;
+        sc.allocate(p);
+        const StepSample smp = stats_phase(p, st, sc, false);
+        std::vector<double> v = sc.epb;
+        std::sort(v.begin(), v.end());
+        const double want = n % 2 == 1 ? v[n / 2] : 0.5 * (v[n / 2 - 1] + v[n / 2]);
+        EXPECT_EQ(smp.epb_median, want) << "n " << n << " layout " << layout;
+      }
+    }
   }
 }
 

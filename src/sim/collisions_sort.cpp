@@ -14,9 +14,11 @@
 // Every predicate is detail::collides on the same difference as brute force (x_j - x_i, whose
 // negation is exact), so the count, flags and minimum equal the brute-force twin's bit for bit.
 //
-// Both loops after the scatter run in slabs over the pool; the slabs' integer sums and minima do
-// not depend on the order they are combined in.
+// Every pass of the sort and the count run in slabs over the pool; the slabs' integer sums and
+// minima do not depend on the order they are combined in, and the sorted x do not depend on the
+// thread count (equal x may trade places, which changes no predicate).
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <cstring>
 #include <limits>
@@ -41,8 +43,13 @@ class SortCounter final : public CollisionCounter {
       : ds2_(d.safety_distance * d.safety_distance),
         n_(n),
         keys_(static_cast<std::size_t>(n)),
+        tmp_(static_cast<std::size_t>(n)),
         bucket_(static_cast<std::size_t>(n)),
-        end_(static_cast<std::size_t>(n) + 1),
+        tmp_bucket_(static_cast<std::size_t>(n)),
+        end_(static_cast<std::size_t>(std::max(1, n))),
+        range_start_(static_cast<std::size_t>(slab_count(std::max(1, n))) + 1),
+        coarse_(static_cast<std::size_t>(slab_count(n)) * slab_count(std::max(1, n))),
+        range_(static_cast<std::size_t>(slab_count(n))),
         slab_(static_cast<std::size_t>(slab_count(n))) {}
   const char* name() const override { return "sort"; }
 
@@ -72,38 +79,86 @@ class SortCounter final : public CollisionCounter {
   };
 
   // Sorts the finite positions into keys_[0, m); returns m (non-finite ones collide with nothing).
+  // Every pass runs in slabs: (1) the range of x per slab of UAVs; (2) each UAV's bucket and, per
+  // slab, how many fall in each range of kSlabUavs buckets ("coarse range"); (3) each slab scatters
+  // its keys into its place of each coarse range (offsets from prefix sums in range-major, slab-
+  // minor order, so the layout is the same for any thread count); (4) each coarse range, which
+  // owns a contiguous run of slots and of bucket boundaries, counting-sorts its keys by bucket into
+  // keys_ and sorts its buckets. Only the prefix sums over slabs x ranges are serial.
   int sort(const double* x) {
+    const int slabs = slab_count(n_);
+    run_slabs(pool_, slabs, [&](int s) {
+      double lo = std::numeric_limits<double>::infinity(), hi = -lo;
+      for (int i = s * kSlabUavs, i1 = std::min(n_, i + kSlabUavs); i < i1; ++i) {
+        if (!std::isfinite(x[i])) continue;
+        lo = std::min(lo, x[i]);
+        hi = std::max(hi, x[i]);
+      }
+      range_[s] = {lo, hi};
+    });
     double lo = std::numeric_limits<double>::infinity(), hi = -lo;
-    for (int i = 0; i < n_; ++i) {
-      if (!std::isfinite(x[i])) continue;
-      lo = std::min(lo, x[i]);
-      hi = std::max(hi, x[i]);
+    for (int s = 0; s < slabs; ++s) {
+      lo = std::min(lo, range_[s][0]);
+      hi = std::max(hi, range_[s][1]);
     }
     const int nb = std::max(1, n_);
+    const int ranges = slab_count(nb);
     double scale = hi > lo ? nb / (hi - lo) : 0.0;
     if (!std::isfinite(scale)) scale = 0.0;  // a range so small that it overflows: one bucket
-    std::fill(end_.begin(), end_.end(), 0);
-    int m = 0;
-    for (int i = 0; i < n_; ++i) {
-      int b = -1;
-      if (std::isfinite(x[i])) {
-        const double s = (x[i] - lo) * scale;
-        b = s < nb ? static_cast<int>(s) : nb - 1;
-        ++end_[b + 1];
-        ++m;
+    run_slabs(pool_, slabs, [&](int s) {
+      int* cnt = coarse_.data() + static_cast<std::size_t>(s) * ranges;
+      std::fill(cnt, cnt + ranges, 0);
+      for (int i = s * kSlabUavs, i1 = std::min(n_, i + kSlabUavs); i < i1; ++i) {
+        int b = -1;
+        if (std::isfinite(x[i])) {
+          const double v = (x[i] - lo) * scale;
+          b = v < nb ? static_cast<int>(v) : nb - 1;
+          ++cnt[b / kSlabUavs];
+        }
+        bucket_[i] = b;
       }
-      bucket_[i] = b;
-    }
-    for (int b = 0; b < nb; ++b) end_[b + 1] += end_[b];  // end_[b]: first slot of bucket b
-    for (int i = 0; i < n_; ++i)
-      if (bucket_[i] >= 0) keys_[end_[bucket_[i]]++] = {x[i], i};
-    // Now end_[b] is one past bucket b's last slot; bucket b is [end_[b - 1], end_[b]).
-    const int tasks = slab_count(nb);
-    run_slabs(pool_, tasks, [&](int k) {
-      const int b1 = std::min(nb, (k + 1) * kSlabUavs);
-      for (int b = k * kSlabUavs; b < b1; ++b) sort_bucket(b == 0 ? 0 : end_[b - 1], end_[b]);
     });
+    int m = 0;  // coarse_[s * ranges + r] becomes slab s's first slot in range r
+    for (int r = 0; r < ranges; ++r) {
+      range_start_[r] = m;
+      for (int s = 0; s < slabs; ++s) {
+        int& c = coarse_[static_cast<std::size_t>(s) * ranges + r];
+        const int k = c;
+        c = m;
+        m += k;
+      }
+    }
+    range_start_[ranges] = m;
+    run_slabs(pool_, slabs, [&](int s) {
+      int* cur = coarse_.data() + static_cast<std::size_t>(s) * ranges;
+      for (int i = s * kSlabUavs, i1 = std::min(n_, i + kSlabUavs); i < i1; ++i) {
+        const int b = bucket_[i];
+        if (b < 0) continue;
+        const int k = cur[b / kSlabUavs]++;
+        tmp_[k] = {x[i], i};
+        tmp_bucket_[k] = b;
+      }
+    });
+    run_slabs(pool_, ranges, [&](int r) { sort_range(r, nb); });
     return m;
+  }
+
+  // Coarse range r: buckets [r kSlabUavs, ...) and slots [range_start_[r], range_start_[r + 1]).
+  // end_[b] ends as one past bucket b's last slot.
+  void sort_range(int r, int nb) {
+    const int b0 = r * kSlabUavs, b1 = std::min(nb, b0 + kSlabUavs);
+    const int k0 = range_start_[r], k1 = range_start_[r + 1];
+    int* end = end_.data();
+    std::fill(end + b0, end + b1, 0);
+    for (int k = k0; k < k1; ++k) ++end[tmp_bucket_[k]];
+    int at = k0;  // end[b]: first slot of bucket b
+    for (int b = b0; b < b1; ++b) {
+      const int c = end[b];
+      end[b] = at;
+      at += c;
+    }
+    for (int k = k0; k < k1; ++k) keys_[end[tmp_bucket_[k]]++] = tmp_[k];
+    for (int b = b0; b < b1; ++b) sort_bucket(b == b0 ? k0 : end[b - 1], end[b]);
   }
 
   void sort_bucket(int a0, int a1) {
@@ -161,10 +216,15 @@ class SortCounter final : public CollisionCounter {
 
   double ds2_;
   int n_;
-  std::vector<Key> keys_;         // finite positions in increasing x (N)
-  std::vector<int> bucket_;       // bucket of each UAV, -1 when not finite (N)
-  std::vector<int> end_;          // bucket boundaries (N + 1)
-  std::vector<SlabResult> slab_;  // per-slab partial results
+  std::vector<Key> keys_;                     // finite positions in increasing x (N)
+  std::vector<Key> tmp_;                      // the keys grouped by coarse range (N)
+  std::vector<int> bucket_;                   // bucket of each UAV, -1 when not finite (N)
+  std::vector<int> tmp_bucket_;               // bucket of each tmp_ key (N)
+  std::vector<int> end_;                      // one past each bucket's last slot (N)
+  std::vector<int> range_start_;              // first slot of each coarse range (ranges + 1)
+  std::vector<int> coarse_;                   // per slab x coarse range: counts, then cursors
+  std::vector<std::array<double, 2>> range_;  // per slab: min, max of finite x
+  std::vector<SlabResult> slab_;              // per-slab partial results
 };
 
 }  // namespace

@@ -12,4 +12,8 @@ namespace mfswarm::detail {
 std::int64_t draw_channel(const StepParams& p, const Rng& rng, const UserLinks& users,
                           SwarmState& st, int i0, int i1);
 
+// The median of v[0, n) (the middle order statistic, or the mean of the two middle ones for even
+// n), selected on `pool`; m was allocated for n (median_select.cpp).
+double median(const double* v, int n, SlabPool* pool, MedianScratch& m);
+
 }  // namespace mfswarm::detail

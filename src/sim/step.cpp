@@ -139,6 +139,7 @@ void StepScratch::allocate(const StepParams& p) {
   in_collision.assign(static_cast<std::size_t>(p.n), 0);
   epb.assign(static_cast<std::size_t>(p.n), 0.0);
   order.assign(static_cast<std::size_t>(p.n), 0);
+  median.allocate(p.n);
   last_count = {};
 }
 
@@ -245,10 +246,7 @@ StepSample stats_phase(const StepParams& p, const SwarmState& st, StepScratch& s
   double sxx = 0.0;
   for (const auto& part : sc.sums) sxx += part[0];
   s.var_x = sxx / nn;
-  // Median: the middle order statistic, or the mean of the two middle ones for even N.
-  const auto mid = sc.epb.begin() + n / 2;
-  std::nth_element(sc.epb.begin(), mid, sc.epb.end());
-  s.epb_median = (n % 2 == 1) ? *mid : 0.5 * (*mid + *std::max_element(sc.epb.begin(), mid));
+  s.epb_median = detail::median(sc.epb.data(), n, sc.pool, sc.median);
   return s;
 }
 

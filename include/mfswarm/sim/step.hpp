@@ -84,6 +84,14 @@ struct StepSample {
   double var_x = 0.0;               // variance of x over UAVs [m^2]
 };
 
+// Scratch of the median over UAVs on the slab pool (median_select.cpp).
+struct MedianScratch {
+  std::vector<std::uint32_t> hist;        // per slab, a histogram of the keys (slabs x bins)
+  std::vector<std::uint64_t> keys, pick;  // order-preserving keys; the middle bins' keys (N)
+  std::vector<std::array<std::uint64_t, 2>> span;  // per slab: key range, then offset in pick
+  void allocate(int n);
+};
+
 // Per-replication scratch, allocated once.
 struct StepScratch {
   std::unique_ptr<CollisionCounter> counter;
@@ -91,6 +99,7 @@ struct StepScratch {
   std::vector<double> epb;                  // e_i / R_i [J/bit] (N)
   std::vector<int> order;                   // closest-pair sweep (N)
   std::vector<std::array<double, 5>> sums;  // per-slab partial sums of the stats phase
+  MedianScratch median;                     // the energy-per-bit median
   CollisionCount last_count;
   Profile profile;
   SlabPool* pool =
