@@ -12,6 +12,12 @@ namespace mfswarm::detail {
 std::int64_t draw_channel(const StepParams& p, const Rng& rng, const UserLinks& users,
                           SwarmState& st, int i0, int i1);
 
+// Standard normals z[2q], z[2q + 1] (q < pairs) of the Box–Muller pair of counter m0 + q at step
+// k for `purpose`: Rng::normal2's construction with SLEEF's sincospi and log for libm's (so a last
+// bit may differ from normal2's) (normal_draw.cpp).
+void draw_normals(const Rng& rng, std::uint32_t k, Purpose purpose, std::uint32_t m0, int pairs,
+                  double* z);
+
 // The median of v[0, n) (the middle order statistic, or the mean of the two middle ones for even
 // n), selected on `pool`; m was allocated for n (median_select.cpp).
 double median(const double* v, int n, SlabPool* pool, MedianScratch& m);

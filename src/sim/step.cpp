@@ -262,36 +262,42 @@ void wind_sde_phase(const StepParams& p, const Rng& rng, SwarmState& st, SlabPoo
   const bool plane = p.dims == 2;
   std::atomic<std::int64_t> reflected{0}, nonfinite{0};
   // One Box–Muller pair per UAV in the plane (x and y); on the line one pair serves the UAVs
-  // 2m and 2m + 1 (counter m), so no normal is wasted (slabs start at even UAVs).
+  // 2m and 2m + 1 (counter m), so no normal is wasted (slabs and blocks start at even UAVs). The
+  // normals of a block are drawn first, with vectorised sincospi and log (detail::draw_normals).
   for_slabs(pool, st.n, [&](int, int i0, int i1) {
+    constexpr int kBlock = 256;  // UAVs per block (even) [-]
+    alignas(64) double z[2 * kBlock];
     std::int64_t refl = 0, bad = 0;
-    std::array<double, 2> z{};
-    for (int i = i0; i < i1; ++i) {
+    for (int b0 = i0; b0 < i1; b0 += kBlock) {
+      const int b1 = std::min(i1, b0 + kBlock);
       if (plane) {
-        z = rng.normal2(static_cast<std::uint32_t>(i), k, Purpose::wind);
-      } else if ((i & 1) == 0) {
-        z = rng.normal2(static_cast<std::uint32_t>(i >> 1), k, Purpose::wind);
+        detail::draw_normals(rng, k, Purpose::wind, static_cast<std::uint32_t>(b0), b1 - b0, z);
       } else {
-        z[0] = z[1];
+        detail::draw_normals(rng, k, Purpose::wind, static_cast<std::uint32_t>(b0 >> 1),
+                             (b1 - b0 + 1) / 2, z);
       }
-      const double nx = cx + own * z[0], ny = cy + own * z[1];
-      double x = st.x[i], y = st.y[i];
-      if (p.ou) {  // Euler–Maruyama for z with the current gust, exact OU transition for u
-        x += (st.vx[i] + st.ux[i]) * dt;
-        st.ux[i] = ax + (st.ux[i] - ax) * p.ou_decay + q * nx;
-        if (plane) {
-          y += (st.vy[i] + st.uy[i]) * dt;
-          st.uy[i] = ay + (st.uy[i] - ay) * p.ou_decay + q * ny;
+      for (int i = b0; i < b1; ++i) {
+        const int j = i - b0;
+        const double nx = cx + own * (plane ? z[2 * j] : z[j]);
+        const double ny = cy + own * (plane ? z[2 * j + 1] : 0.0);
+        double x = st.x[i], y = st.y[i];
+        if (p.ou) {  // Euler–Maruyama for z with the current gust, exact OU transition for u
+          x += (st.vx[i] + st.ux[i]) * dt;
+          st.ux[i] = ax + (st.ux[i] - ax) * p.ou_decay + q * nx;
+          if (plane) {
+            y += (st.vy[i] + st.uy[i]) * dt;
+            st.uy[i] = ay + (st.uy[i] - ay) * p.ou_decay + q * ny;
+          }
+        } else {  // the paper's SDE: dz = (v + A) dt + eta dW
+          x += (st.vx[i] + ax) * dt + q * nx;
+          if (plane) y += (st.vy[i] + ay) * dt + q * ny;
         }
-      } else {  // the paper's SDE: dz = (v + A) dt + eta dW
-        x += (st.vx[i] + ax) * dt + q * nx;
-        if (plane) y += (st.vy[i] + ay) * dt + q * ny;
+        bad += std::isfinite(x) && std::isfinite(y) ? 0 : 1;
+        refl += reflect(x, g.x_min, g.x_max);
+        if (plane) refl += reflect(y, g.y_min, g.y_max);
+        st.x[i] = x;
+        st.y[i] = y;
       }
-      bad += std::isfinite(x) && std::isfinite(y) ? 0 : 1;
-      refl += reflect(x, g.x_min, g.x_max);
-      if (plane) refl += reflect(y, g.y_min, g.y_max);
-      st.x[i] = x;
-      st.y[i] = y;
     }
     reflected += refl;
     nonfinite += bad;

@@ -1,0 +1,37 @@
+// Standard normals in blocks: Random123's Box–Muller (r123::boxmuller: the angle uneg11 and the
+// radius u01 of one Philox draw, z = sqrt(-2 ln u) (sin, cos)(pi a)) with its sincospi and log
+// run over the whole block by vector_math.hpp instead of one libm call each. Each pair depends on
+// its own counter only, so a UAV's normals do not depend on the block or slab it falls in.
+#include <Random123/uniform.hpp>
+#include <algorithm>
+#include <cmath>
+
+#include "sim_internal.hpp"
+#include "vector_math.hpp"
+
+namespace mfswarm::detail {
+
+void draw_normals(const Rng& rng, std::uint32_t k, Purpose purpose, std::uint32_t m0, int pairs,
+                  double* z) {
+  constexpr int kChunk = 128;  // pairs per pass [-]
+  alignas(64) double ang[kChunk], rad[kChunk], s[kChunk], c[kChunk];
+  const VecIsa isa = best_vec_isa();
+  for (int q0 = 0; q0 < pairs; q0 += kChunk) {
+    const int len = std::min(kChunk, pairs - q0);
+    for (int q = 0; q < len; ++q) {
+      const auto w = rng.bits(m0 + static_cast<std::uint32_t>(q0 + q), k, purpose);
+      ang[q] = r123::uneg11<double>((std::uint64_t{w[0]} << 32) | w[1]);
+      rad[q] = r123::u01<double>((std::uint64_t{w[2]} << 32) | w[3]);
+    }
+    vec_sincospi(ang, s, c, len, isa);
+    vec_log(rad, rad, len, isa);
+    double* out = z + 2 * q0;
+    for (int q = 0; q < len; ++q) {
+      const double r = std::sqrt(-2.0 * rad[q]);
+      out[2 * q] = s[q] * r;
+      out[2 * q + 1] = c[q] * r;
+    }
+  }
+}
+
+}  // namespace mfswarm::detail
