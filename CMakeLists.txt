@@ -123,6 +123,7 @@ target_compile_options(mfswarm_sim PRIVATE -ffp-contract=off -fopenmp-simd)
 # SLEEF's AVX and AVX-512 kernels, called only on CPUs that have them (src/sim/vector_math.cpp).
 set_source_files_properties(src/sim/vector_math_avx.cpp PROPERTIES COMPILE_OPTIONS -mavx)
 set_source_files_properties(src/sim/vector_math_avx512.cpp PROPERTIES COMPILE_OPTIONS -mavx512f)
+set_source_files_properties(src/sim/philox_avx2.cpp PROPERTIES COMPILE_OPTIONS -mavx2)
 mfswarm_layer(io DEPS mfswarm_core mfswarm_config mfswarm_policy mfswarm_sim ${HDF5_C_LIBRARIES}
               ${HDF5_HL_LIBRARIES})
 get_target_property(io_type mfswarm_io TYPE)

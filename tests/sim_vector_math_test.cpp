@@ -6,9 +6,12 @@
 #include <cmath>
 #include <cstring>
 #include <random>
+#include <utility>
 #include <vector>
 
+#include "../src/sim/philox_block.hpp"
 #include "../src/sim/vector_math.hpp"
+#include "mfswarm/core/rng.hpp"
 
 namespace mfswarm::detail {
 namespace {
@@ -77,6 +80,33 @@ TEST(SimVectorMath, EveryExtensionGivesTheSse2Bits) {
   }
   std::printf("widest vector extension here: %d (0 sse2, 1 avx, 2 avx512)\n",
               static_cast<int>(best_vec_isa()));
+}
+
+TEST(SimVectorMath, PhiloxBlocksEqualRngBits) {
+  // Blocks of every length up to 40 (AVX2 passes and scalar tails), counters that wrap past
+  // 2^32, two keys: the words of Rng::bits(a, k, purpose), wide and forced scalar.
+  for (const auto& [seed, rep] :
+       {std::pair<std::uint32_t, std::uint32_t>{1, 0}, {0xFFFFFFFFu, 77}}) {
+    const Rng rng(seed, rep);
+    for (std::uint32_t first : {0u, 12345u, 0xFFFFFFF0u}) {
+      for (int count = 0; count <= 40; ++count) {
+        for (bool wide : {true, false}) {
+          PhiloxBlock b;
+          b.k0 = rng.key()[0];
+          b.k1 = rng.key()[1];
+          b.first = first;
+          b.c1 = 321;
+          b.c2 = static_cast<std::uint32_t>(Purpose::los);
+          std::vector<std::uint32_t> w(4 * 40 + 4, 0);
+          philox_block(b, count, w.data(), w.data() + 40, w.data() + 80, w.data() + 120, wide);
+          for (int q = 0; q < count; ++q) {
+            const auto want = rng.bits(first + static_cast<std::uint32_t>(q), 321, Purpose::los);
+            for (int j = 0; j < 4; ++j) ASSERT_EQ(w[40 * j + q], want[j]) << count << " " << q;
+          }
+        }
+      }
+    }
+  }
 }
 
 }  // namespace

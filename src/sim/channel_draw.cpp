@@ -3,11 +3,11 @@
 // Profiling the paper's flock (N = 1e5, `perf`) put ~45% of a whole step in the channel phase,
 // two thirds of it in libm: sincos and log of the shadowing's Box–Muller pairs, log of the fading
 // gain, exp of the SNR and log1p of the rate, one call per UAV each. Here the draws of a block of
-// UAVs are made first (Philox, scalar: the counters are those of the scalar code), then those five
-// functions run over the block with SLEEF's deterministic kernels (vector_math.hpp: 1.0-ulp,
-// branch-free, the same bits on SSE2, AVX and AVX-512), and the table look-ups and the LOS choice
-// stay scalar. A UAV's result depends on its own counters only, never on the block or slab it
-// falls in, so the data is identical for any thread count.
+// UAVs are made first (Philox on eight counters at once, philox_block.hpp: the words of
+// Rng::bits), then those five functions run over the block with SLEEF's deterministic kernels
+// (vector_math.hpp: 1.0-ulp, branch-free, the same bits on SSE2, AVX and AVX-512), and the table
+// look-ups and the LOS choice stay scalar. A UAV's result depends on its own counters only, never
+// on the block or slab it falls in, so the data is identical for any thread count.
 #include <algorithm>
 #include <cmath>
 
@@ -39,19 +39,21 @@ std::int64_t draw_channel(const StepParams& p, const Rng& rng, const UserLinks& 
   const double rate_scale = p.channel.bandwidth_hz / kLn2;
   alignas(64) double u_los[kBlock], u_fade[kBlock], z[kBlock], arg[kBlock], gain[kBlock];
   alignas(64) double out[kBlock];
+  alignas(64) std::uint32_t w0[kBlock / 2], w1[kBlock / 2], w2[kBlock / 2], w3[kBlock / 2];
   const VecIsa isa = best_vec_isa();
+  PhiloxBlock los = philox_block_of(rng, k, Purpose::los);
   std::int64_t bad = 0;
   for (int b0 = i0; b0 < i1; b0 += kBlock) {
     const int b1 = std::min(i1, b0 + kBlock), len = b1 - b0, pairs = (len + 1) / 2;
     // 1. Draws: UAVs 2m and 2m + 1 share counter m (los: LOS and fading uniforms; shadowing: one
     //    Box–Muller pair).
+    los.first = static_cast<std::uint32_t>(b0 >> 1);
+    philox_block(los, pairs, w0, w1, w2, w3);
     for (int q = 0; q < pairs; ++q) {
-      const auto m = static_cast<std::uint32_t>((b0 >> 1) + q);
-      const auto w = rng.bits(m, k, Purpose::los);
-      u_los[2 * q] = unit32(w[0]);
-      u_los[2 * q + 1] = unit32(w[1]);
-      u_fade[2 * q] = unit32(w[2]);
-      u_fade[2 * q + 1] = unit32(w[3]);
+      u_los[2 * q] = unit32(w0[q]);
+      u_los[2 * q + 1] = unit32(w1[q]);
+      u_fade[2 * q] = unit32(w2[q]);
+      u_fade[2 * q + 1] = unit32(w3[q]);
     }
     draw_normals(rng, k, Purpose::shadowing, static_cast<std::uint32_t>(b0 >> 1), pairs, z);
     // 2. The link budget on d2d, the LOS state and the loss PL + S [dB] (scalar: table look-ups).

@@ -6,6 +6,7 @@
 #include <algorithm>
 #include <cmath>
 
+#include "philox_block.hpp"
 #include "sim_internal.hpp"
 #include "vector_math.hpp"
 
@@ -15,13 +16,16 @@ void draw_normals(const Rng& rng, std::uint32_t k, Purpose purpose, std::uint32_
                   double* z) {
   constexpr int kChunk = 128;  // pairs per pass [-]
   alignas(64) double ang[kChunk], rad[kChunk], s[kChunk], c[kChunk];
+  alignas(64) std::uint32_t w0[kChunk], w1[kChunk], w2[kChunk], w3[kChunk];
   const VecIsa isa = best_vec_isa();
+  PhiloxBlock b = philox_block_of(rng, k, purpose);
   for (int q0 = 0; q0 < pairs; q0 += kChunk) {
     const int len = std::min(kChunk, pairs - q0);
+    b.first = m0 + static_cast<std::uint32_t>(q0);
+    philox_block(b, len, w0, w1, w2, w3);
     for (int q = 0; q < len; ++q) {
-      const auto w = rng.bits(m0 + static_cast<std::uint32_t>(q0 + q), k, purpose);
-      ang[q] = r123::uneg11<double>((std::uint64_t{w[0]} << 32) | w[1]);
-      rad[q] = r123::u01<double>((std::uint64_t{w[2]} << 32) | w[3]);
+      ang[q] = r123::uneg11<double>((std::uint64_t{w0[q]} << 32) | w1[q]);
+      rad[q] = r123::u01<double>((std::uint64_t{w2[q]} << 32) | w3[q]);
     }
     vec_sincospi(ang, s, c, len, isa);
     vec_log(rad, rad, len, isa);

@@ -3,6 +3,7 @@
 #include <cstdint>
 
 #include "mfswarm/sim/step.hpp"
+#include "philox_block.hpp"
 
 namespace mfswarm::detail {
 
@@ -11,6 +12,16 @@ namespace mfswarm::detail {
 // non-positive rate (channel_draw.cpp).
 std::int64_t draw_channel(const StepParams& p, const Rng& rng, const UserLinks& users,
                           SwarmState& st, int i0, int i1);
+
+// The block of Rng::bits(a, k, purpose) for consecutive a (set `first`), under rng's key.
+inline PhiloxBlock philox_block_of(const Rng& rng, std::uint32_t k, Purpose purpose) {
+  PhiloxBlock b;
+  b.k0 = rng.key()[0];
+  b.k1 = rng.key()[1];
+  b.c1 = k;
+  b.c2 = static_cast<std::uint32_t>(purpose);
+  return b;
+}
 
 // Standard normals z[2q], z[2q + 1] (q < pairs) of the Box–Muller pair of counter m0 + q at step
 // k for `purpose`: Rng::normal2's construction with SLEEF's sincospi and log for libm's (so a last

@@ -1,6 +1,7 @@
-// The avx512 kernels of vector_math.hpp. This file alone is compiled for avx512f (-mavx512f, CMakeLists),
-// and it includes no C++ library header, so no inline function built for avx512f can be merged into
-// code that runs on CPUs without it; vector_math.cpp calls these only when the CPU has avx512f.
+// The avx512 kernels of vector_math.hpp. This file alone is compiled for avx512f (-mavx512f,
+// CMakeLists), and it includes no C++ library header, so no inline function built for avx512f can
+// be merged into code that runs on CPUs without it; vector_math.cpp calls these only when the CPU
+// has avx512f.
 #include <immintrin.h>
 #include <sleef.h>
 

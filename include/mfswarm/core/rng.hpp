@@ -30,6 +30,9 @@ class Rng {
   using Engine = r123::Philox4x32;
   Rng(std::uint32_t seed, std::uint32_t replication) : key_{{seed, replication}} {}
 
+  // The Philox key (seed, replication), for block draws that compute the same function.
+  const Engine::key_type& key() const { return key_; }
+
   // Four independent uniformly distributed 32-bit words.
   std::array<std::uint32_t, 4> bits(std::uint32_t a, std::uint32_t b, Purpose purpose,
                                     std::uint32_t sub = 0) const {
