@@ -13,6 +13,7 @@
 #include <malloc.h>
 
 #include <cmath>
+#include <ctime>
 #include <memory>
 
 #include "mfswarm/sim/step.hpp"
@@ -121,6 +122,7 @@ void run(benchmark::State& state, Scene where, CollisionEngine engine) {
   if (!flock_scene) rig.p.steps = 1 << 30;  // never the last step
   SlabPool* pool = rig.sc.pool;
   std::int64_t checks = 0;
+  const std::clock_t cpu0 = std::clock();  // the process's CPU time: every thread's
   for (auto _ : state) {
     if (flock_scene && rig.st.step >= rig.p.steps) {
       state.PauseTiming();
@@ -147,6 +149,11 @@ void run(benchmark::State& state, Scene where, CollisionEngine engine) {
     }
   }
   state.SetItemsProcessed(state.iterations() * n);
+  // CPU time of all threads per UAV-step: on a shared machine the wall time of two threads says
+  // little, but this over the one-thread figure shows what the slabs cost in extra work.
+  state.counters["cpu_ns_all_threads"] = 1e9 * static_cast<double>(std::clock() - cpu0) /
+                                         CLOCKS_PER_SEC / static_cast<double>(state.iterations()) /
+                                         n;
   state.counters["bytes_per_uav"] = rig.bytes_per_uav;
   state.counters["pairs"] = static_cast<double>(rig.sc.last_count.pairs);
   if (checks > 0)

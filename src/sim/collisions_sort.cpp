@@ -43,6 +43,7 @@ class SortCounter final : public CollisionCounter {
       : ds2_(d.safety_distance * d.safety_distance),
         n_(n),
         keys_(static_cast<std::size_t>(n)),
+        xs_(static_cast<std::size_t>(n) + 1),
         tmp_(static_cast<std::size_t>(n)),
         bucket_(static_cast<std::size_t>(n)),
         tmp_bucket_(static_cast<std::size_t>(n)),
@@ -140,6 +141,7 @@ class SortCounter final : public CollisionCounter {
       }
     });
     run_slabs(pool_, ranges, [&](int r) { sort_range(r, nb); });
+    xs_[m] = std::numeric_limits<double>::infinity();
     return m;
   }
 
@@ -159,6 +161,7 @@ class SortCounter final : public CollisionCounter {
     }
     for (int k = k0; k < k1; ++k) keys_[end[tmp_bucket_[k]]++] = tmp_[k];
     for (int b = b0; b < b1; ++b) sort_bucket(b == b0 ? k0 : end[b - 1], end[b]);
+    for (int k = k0; k < k1; ++k) xs_[k] = keys_[k].x;
   }
 
   void sort_bucket(int a0, int a1) {
@@ -178,30 +181,56 @@ class SortCounter final : public CollisionCounter {
     }
   }
 
-  bool near(int a, int b) const { return collides(keys_[b].x - keys_[a].x, 0.0, ds2_); }
+  bool near(int a, int b) const { return collides(xs_[b] - xs_[a], 0.0, ds2_); }
 
-  void count_slab(int slab, int m, std::uint8_t* flags) {
-    const int a0 = slab * kSlabUavs, a1 = std::min(m, a0 + kSlabUavs);
-    // end(a0) by bisection: the first b > a0 that does not collide with a0.
-    int lo = a0 + 1, hi = m;
+  // The first b > a that does not collide with a (bisection) [-].
+  int first_end(int a, int m) const {
+    int lo = a + 1, hi = m;
     while (lo < hi) {
       const int mid = lo + (hi - lo) / 2;
-      if (near(a0, mid))
+      if (near(a, mid))
         lo = mid + 1;
       else
         hi = mid;
     }
+    return lo;
+  }
+
+  void count_slab(int slab, int m, std::uint8_t* flags) {
+    const int a0 = slab * kSlabUavs, a1 = std::min(m, a0 + kSlabUavs);
     SlabResult r;
     r.min_pair2 = r.min_gap2 = std::numeric_limits<double>::infinity();
-    int end = lo;
+    // Pairs: the two pointers as kChains independent chains over consecutive parts of the slab,
+    // interleaved, so that the load-compare-advance latency of one chain overlaps the others'.
+    // end(a) - end(a - 1) is ~1 in a dense flock: three steps without a branch (xs_[m] = +inf
+    // stops them), then a loop for the rest.
+    constexpr int kChains = 4;
+    const int per = (a1 - a0 + kChains - 1) / kChains;
+    int start[kChains], stop[kChains], end[kChains];
+    for (int c = 0; c < kChains; ++c) {
+      start[c] = std::min(a1, a0 + c * per);
+      stop[c] = std::min(a1, start[c] + per);
+      end[c] = start[c] < stop[c] ? first_end(start[c], m) : 0;
+    }
+    for (int t = 0; t < per; ++t) {
+      for (int c = 0; c < kChains; ++c) {
+        const int a = start[c] + t;
+        if (a >= stop[c]) continue;
+        int e = std::max(end[c], a + 1);
+        e += near(a, e) ? 1 : 0;
+        e += near(a, e) ? 1 : 0;
+        e += near(a, e) ? 1 : 0;
+        while (near(a, e)) ++e;
+        end[c] = e;
+        r.pairs += e - a - 1;
+      }
+    }
+    // Flags and minima: a collides iff a neighbour in sorted order does.
     bool left = a0 > 0 && near(a0 - 1, a0);  // a collides with its left neighbour
     for (int a = a0; a < a1; ++a) {
-      if (end <= a) end = a + 1;
-      while (end < m && near(a, end)) ++end;
-      r.pairs += end - a - 1;
       bool right = false;
       if (a + 1 < m) {
-        const double gap = keys_[a + 1].x - keys_[a].x, g2 = gap * gap;
+        const double gap = xs_[a + 1] - xs_[a], g2 = gap * gap;
         right = collides(gap, 0.0, ds2_);
         r.min_gap2 = std::min(r.min_gap2, g2);
         if (right) r.min_pair2 = std::min(r.min_pair2, g2);
@@ -217,6 +246,7 @@ class SortCounter final : public CollisionCounter {
   double ds2_;
   int n_;
   std::vector<Key> keys_;                     // finite positions in increasing x (N)
+  std::vector<double> xs_;                    // keys_[k].x, then +inf at k = m (N + 1)
   std::vector<Key> tmp_;                      // the keys grouped by coarse range (N)
   std::vector<int> bucket_;                   // bucket of each UAV, -1 when not finite (N)
   std::vector<int> tmp_bucket_;               // bucket of each tmp_ key (N)
