@@ -266,9 +266,10 @@ BENCHMARK(BM_FlockLineStepSort) MFSWARM_SIZES_P;
 BENCHMARK(BM_FlockLineCollisionsFcl) MFSWARM_SMALL;
 BENCHMARK(BM_FlockLineStepFcl) MFSWARM_SMALL;
 BENCHMARK(BM_FlockLineStepSort) MFSWARM_SMALL;
-// The dense plane: ~0.15 N candidates per UAV, so the cost grows like N^2.
+// The dense plane: ~0.05 N neighbours closer than d_s per UAV; the grid takes most pairs
+// wholesale and checks only those near d_s, so its cost grows like N^1.5, not N^2.
 BENCHMARK(BM_FlockPlaneCollisionsGrid)
-    ->ArgsProduct({{1000, 3000, 10000, 30000}, {1, 2}})
+    ->ArgsProduct({{1000, 3000, 10000, 30000, 100000, 300000}, {1, 2}})
     ->Unit(benchmark::kMillisecond)
     ->UseRealTime();
 BENCHMARK(BM_FlockPlaneCollisionsFcl)

@@ -221,6 +221,66 @@ TEST(SimCollisions, PairsExactlyAtSafetyDistanceDoNotCollide) {
   }
 }
 
+// A Gaussian crowd of n UAVs with std `sd` around (150, 150) (the line: around 150).
+std::vector<double> crowd(int n, double sd, unsigned seed, std::vector<double>& y, int dims) {
+  std::mt19937_64 gen(seed);
+  std::normal_distribution<double> g(150.0, sd);
+  std::vector<double> x(n);
+  y.assign(n, 0.0);
+  for (int i = 0; i < n; ++i) {
+    x[i] = g(gen);
+    if (dims == 2) y[i] = g(gen);
+  }
+  return x;
+}
+
+TEST(SimCollisions, DenseCrowdsEqualBruteForce) {
+  // Crowds where most pairs are taken wholesale by the grid (cells far smaller than d_s), over
+  // moves on two threads; lattices spaced d_s / 2 and d_s / 4 (many pairs exactly at d_s, exact
+  // in binary); clusters of identical points; and a lattice spaced 1 m, where pairs are taken
+  // wholesale but the closest pair is farther apart than a cell (the closest-pair sweep).
+  SlabPool pool(2);
+  check_engines(domain(2, 300, 300), 3000, 148, 152, 0.05, 3, 21, &pool, false);
+  check_engines(domain(2, 300, 300), kSlabUavs + 9, 140, 160, 0.2, 2, 22, &pool, false);
+  check_engines(domain(1, 300, 0), 3000, 149, 151, 0.01, 3, 23, &pool, false);
+  for (int dims : {1, 2}) {
+    const CollisionDomain d = domain(dims, 300, 300);
+    for (double spacing : {1.25, 0.625, 1.0}) {
+      std::vector<double> x, y;
+      const int side = dims == 2 ? 30 : 600;
+      for (int i = 0; i < side; ++i)
+        for (int j = 0; j < (dims == 2 ? side : 1); ++j) {
+          x.push_back(100.0 + spacing * i);
+          y.push_back(dims == 2 ? 100.0 + spacing * j : 0.0);
+        }
+      check_layout(d, x, y, false);
+    }
+    std::vector<double> x, y;
+    for (int c = 0; c < 50; ++c)
+      for (int k = 0; k < 40; ++k) {
+        x.push_back(150.0 + 0.1 * c);
+        y.push_back(dims == 2 ? 150.0 - 0.07 * c : 0.0);
+      }
+    check_layout(d, x, y, false);
+  }
+}
+
+TEST(SimCollisions, GridChecksFewPairsInADenseCrowd) {
+  // The paper plane's spread with 2e4 UAVs: ~1000 neighbours closer than d_s each. The grid
+  // takes most pairs wholesale: it tests fewer UAVs than each UAV's colliding neighbours (~0.6 of
+  // them), where brute force tests every pair and 3 x 3 cells of side d_s ~3 times the colliding
+  // ones.
+  std::vector<double> y;
+  const int n = 20000;
+  const std::vector<double> x = crowd(n, std::sqrt(30.0), 31, y, 2);
+  const CollisionDomain d = domain(2, 300, 300);
+  std::vector<std::uint8_t> f(n);
+  auto grid = make_collision_counter(CollisionEngine::grid, d, n);
+  const CollisionCount c = grid->count(x.data(), y.data(), f.data());
+  EXPECT_GT(c.pairs, static_cast<std::int64_t>(n) * 300);
+  EXPECT_LT(c.checks, 2 * c.pairs) << "checks " << c.checks << " pairs " << c.pairs;
+}
+
 TEST(SimCollisions, KnownCountsOnTheLine) {
   // Spacing 2 m < d_s: each UAV collides with its neighbours only (4 m > d_s): N - 1 pairs.
   const CollisionDomain d = domain(1, 1000, 0);

@@ -1,14 +1,35 @@
-// The cell list that counts without listing pairs, for the plane (and the line).
+// The cell list that counts without listing pairs, for the plane (and the line), whatever the
+// density.
 //
-// Cells of side >= d_s in row-major order (row y, then x), so that a UAV's neighbours closer than
-// d_s lie in three runs of contiguous slots: the cells (cx - 1 .. cx + 1) of rows cy - 1, cy and
-// cy + 1. A counting sort puts the positions in cell order as a structure of arrays (sx, sy), and
-// each UAV counts, in a loop over those runs that the compiler vectorises (no branch, an integer
-// sum and a minimum), how many UAVs are closer than d_s. Each pair is seen from both ends: pairs
-// = (sum of counts) / 2, a UAV is in collision iff its count is positive, and the smallest squared
-// distance seen is the closest pair's whenever some pair collides. The work is N times the UAVs in
-// 9 cells, about N (1 + 9 d_s^2 rho) for an areal density rho: linear at a fixed density, and
-// growing like N^2 only when the whole swarm crowds a few cells.
+// Cells. A square grid over the finite positions' bounding box, about one UAV a cell on average
+// (side w at most d_s and at least d_s / kMaxReach; at most ~3 kCellsPerUav cells per UAV), in
+// row-major order (row y, then x), filled by a counting sort
+// that stores the positions in cell order as a structure of arrays (sx, sy). Non-finite positions
+// are left out (they collide with nothing). A cell holds w^2 rho UAVs at areal density rho.
+//
+// Template. For a cell offset (i, j) the distances between a point of one cell and a point of the
+// other lie in [dmin(i, j), dmax(i, j)], from the offset alone. An offset is "inside" when
+// dmax < d_s: every pair of those two cells collides, and nobody checks them; "outside" when dmin
+// >= d_s: none does; else it "straddles" and its pairs are checked one by one. Per row offset j the
+// inside offsets are |i| <= in(j) and the checked ones in(j) < |i| <= out(j): for a UAV in cell
+// (cx, cy), row cy + j holds one run of inside cells, whose UAVs are counted from two cell starts
+// in O(1), and two runs of straddling cells, scanned in a loop the compiler vectorises. Only the
+// cells within ~w of the circle of radius d_s are scanned: about 8 d_s w rho checks per UAV instead
+// of pi d_s^2 rho, so the work grows like N^1.5 in a crowd whose cells shrink as N grows, and like
+// N at a fixed density.
+//
+// Exactness. dmin and dmax carry margins (a point's computed cell may be off by rounding: 1e-6 of
+// a cell; the pair predicate rounds by ~1e-16): an offset is inside only if dmax^2 <= d_s^2 (1 -
+// 1e-9) and outside only if dmin^2 >= d_s^2 (1 + 1e-9), so every pair taken wholesale collides
+// under detail::collides and every pair skipped does not; everything near d_s is checked with that
+// very predicate. Each pair is seen from both ends: pairs = (sum of counts) / 2, a UAV is in
+// collision iff its count is positive.
+//
+// Minimum distance. The scans give the smallest squared distance of the checked pairs; when no
+// pair was taken wholesale, that is the swarm's closest pair whenever some pair collides. When some
+// were, each UAV also scans its 3 x 3 cells for the minimum: two points closer than w (1 - 1e-6)
+// lie in adjacent cells, so a minimum below that is the swarm's; otherwise (a lattice spaced about
+// d_s, say) the closest-pair sweep closest_pair_distance finds it.
 #include <algorithm>
 #include <cmath>
 #include <cstring>
@@ -20,6 +41,11 @@
 
 namespace mfswarm::detail {
 namespace {
+
+constexpr double kCellsPerUav = 4.0;  // room for cells per UAV [-]
+constexpr int kMaxReach = 64;         // d_s / w at most [-]
+constexpr double kCellSlack = 1e-6;   // rounding of a point's cell [cells]
+constexpr double kPairSlack = 1e-9;   // relative margin on d_s^2 of the template [-]
 
 struct Hits {
   int count = 0;                                            // neighbours closer than d_s [-]
@@ -42,119 +68,280 @@ inline void scan(const double* sx, const double* sy, int b0, int b1, double xa, 
   h.min_d2 = mn;
 }
 
+// The smallest squared distance only (the 3 x 3 pass).
+inline double scan_min(const double* sx, const double* sy, int b0, int b1, double xa, double ya,
+                       double mn) {
+#pragma omp simd reduction(min : mn)
+  for (int b = b0; b < b1; ++b) {
+    const double dx = sx[b] - xa, dy = sy[b] - ya;
+    const double d2 = dx * dx + dy * dy;
+    mn = d2 < mn ? d2 : mn;
+  }
+  return mn;
+}
+
 class GridCounter final : public CollisionCounter {
  public:
   GridCounter(const CollisionDomain& d, int n)
-      : d_(d), n_(n), cell_(n), idx_(n), slot_cell_(n), sx_(n), sy_(n), slab_(slab_count(n)) {
-    const double lx = std::max(d.x_max - d.x_min, d.safety_distance);
-    const double ly = d.dims == 2 ? std::max(d.y_max - d.y_min, d.safety_distance) : 0.0;
-    // At most about 4 cells per UAV (memory), each at least d_s wide.
-    const double max_cells = 4.0 * n + 64.0;
-    double side = d.safety_distance;
-    auto cells_for = [&](double s) {
-      return std::floor(lx / s) * (d.dims == 2 ? std::floor(ly / s) : 1.0);
-    };
-    while (cells_for(side) > max_cells) side *= 1.25;
-    nx_ = std::max(1, static_cast<int>(std::floor(lx / side)));
-    ny_ = d.dims == 2 ? std::max(1, static_cast<int>(std::floor(ly / side))) : 1;
-    inv_wx_ = nx_ / lx;
-    inv_wy_ = d.dims == 2 ? ny_ / ly : 0.0;
-    start_.assign(static_cast<std::size_t>(nx_) * ny_ + 1, 0);
+      : plane_(d.dims == 2),
+        ds_(d.safety_distance),
+        n_(n),
+        cell_(n),
+        idx_(n),
+        slot_cell_(n),
+        sx_(n),
+        sy_(n),
+        order_(n),
+        slab_(slab_count(n)) {
+    // nx ny <= (rx / w + 1)(ry / w + 1) <= 3 T + 1 for the w of layout().
+    max_cells_ = static_cast<std::size_t>(3.0 * target_cells() + 2.0);
+    start_.assign(max_cells_ + 1, 0);
+    in_.assign(2 * (kMaxReach + 2) + 1, -1);
+    out_.assign(2 * (kMaxReach + 2) + 1, -1);
   }
   const char* name() const override { return "grid"; }
 
   CollisionCount count(const double* x, const double* y, std::uint8_t* flags) override {
+    if (!layout(x, y)) {  // a bounding box too large to grid (|x| ~ 1e308): brute force
+      return count_pairs_brute({plane_ ? 2 : 1, 0, 0, 0, 0, 0, ds_}, n_, x, y, flags);
+    }
+    if (m_ < n_) std::memset(flags, 0, static_cast<std::size_t>(n_));
     sort_into_cells(x, y);
-    const int slabs = slab_count(n_);
+    const int slabs = slab_count(m_);
     run_slabs(pool_, slabs, [&](int k) { count_slab(k, flags); });
     CollisionCount c;
-    std::int64_t twice = 0;
+    std::int64_t twice = 0, wholesale = 0;
     double mn = std::numeric_limits<double>::infinity();
     for (int k = 0; k < slabs; ++k) {
       twice += slab_[k].twice_pairs;
+      wholesale += slab_[k].wholesale;
       c.checks += slab_[k].checks;
       c.uavs_in_collision += slab_[k].flagged;
       mn = std::min(mn, slab_[k].min_d2);
     }
     c.pairs = twice / 2;
-    if (c.pairs > 0) c.min_pair_distance = std::sqrt(mn);
+    if (c.pairs == 0) return c;
+    if (wholesale > 0) {  // the closest pair may be among the pairs nobody checked
+      run_slabs(pool_, slabs, [&](int k) { min_slab(k); });
+      for (int k = 0; k < slabs; ++k) mn = std::min(mn, slab_[k].min_d2);
+      const double near = w_ * (1.0 - kCellSlack);
+      if (!(mn < near * near)) {
+        c.min_pair_distance =
+            closest_pair_distance(plane_ ? 2 : 1, m_, sx_.data(), sy_.data(), order_);
+        return c;
+      }
+    }
+    c.min_pair_distance = std::sqrt(mn);
     return c;
   }
 
  private:
   struct SlabResult {
-    std::int64_t twice_pairs = 0, flagged = 0, checks = 0;
+    std::int64_t twice_pairs = 0, wholesale = 0, flagged = 0, checks = 0;
     double min_d2 = 0.0;
   };
 
-  // Cell of a scaled coordinate, clamped to [0, n); NaN goes to cell 0. Clamping a stray point
-  // into an edge cell keeps the count exact (its true neighbours are in that cell or next to it).
-  static int clamp_cell(double s, int n) {
-    if (!(s > 0.0)) return 0;
-    return s < n ? static_cast<int>(s) : n - 1;
+  double target_cells() const { return kCellsPerUav * n_ + 64.0; }
+
+  // The grid over the finite positions and the template for its cell side; false when the box is
+  // too large to grid.
+  bool layout(const double* x, const double* y) {
+    double x0 = std::numeric_limits<double>::infinity(), x1 = -x0, y0 = x0, y1 = -x0;
+    m_ = 0;
+    for (int i = 0; i < n_; ++i) {
+      const double yi = plane_ ? y[i] : 0.0;
+      if (!std::isfinite(x[i]) || !std::isfinite(yi)) continue;
+      ++m_;
+      x0 = std::min(x0, x[i]);
+      x1 = std::max(x1, x[i]);
+      y0 = std::min(y0, yi);
+      y1 = std::max(y1, yi);
+    }
+    if (m_ == 0) x0 = x1 = y0 = y1 = 0.0;
+    const double rx = x1 - x0, ry = y1 - y0, t = target_cells();
+    if (!(rx < 1e300 && ry < 1e300)) return false;
+    // About one UAV a cell on average over the box, but no wider than d_s (3 x 3 cells of side d_s
+    // suit a sparse swarm) and no narrower than the room for cells allows.
+    const double per = 1.0 / std::max(1, m_);
+    const double w_occ = plane_ ? std::sqrt(rx * ry * per) : rx * per;
+    double w = std::max({ds_ / kMaxReach, rx / t, ry / t, std::min(ds_, w_occ)});
+    if (plane_) w = std::max(w, std::sqrt(rx * ry / t));
+    if (!(w > 0.0)) w = 1.0;  // d_s = 0 and every UAV at one point
+    for (;; w *= 1.01) {      // (more cells than room only by rounding at the bound)
+      inv_w_ = 1.0 / w;
+      nx_ = static_cast<int>(std::floor(rx * inv_w_)) + 1;
+      ny_ = plane_ ? static_cast<int>(std::floor(ry * inv_w_)) + 1 : 1;
+      if (static_cast<double>(nx_) * ny_ <= static_cast<double>(max_cells_)) break;
+    }
+    w_ = w;
+    x0_ = x0;
+    y0_ = y0;
+    make_template();
+    return true;
   }
 
-  // Counting sort by cell; start_[c] is the first slot of cell c.
+  // in_[j + reach_], out_[j + reach_]: the largest |i| inside / not outside in row offset j (-1:
+  // none); reach_: the largest |j| with some offset not outside.
+  void make_template() {
+    const double ds2 = ds_ * ds_, e = 2.0 * kCellSlack;
+    const double lo2 = ds2 * (1.0 - kPairSlack), hi2 = ds2 * (1.0 + kPairSlack);
+    auto far = [&](int k) { return (k + 1 + e) * w_; };
+    auto close = [&](int k) { return std::max(0.0, k - 1 - e) * w_; };
+    const int max_reach = plane_ ? kMaxReach + 2 : 0;
+    reach_ = 0;
+    std::fill(in_.begin(), in_.end(), -1);
+    std::fill(out_.begin(), out_.end(), -1);
+    for (int j = 0; j <= max_reach; ++j) {
+      const double fy = plane_ ? far(j) : 0.0, cy = plane_ ? close(j) : 0.0;
+      if (cy * cy >= hi2) break;
+      reach_ = j;
+      int i_in = -1, i_out = -1;
+      for (int i = 0; i <= kMaxReach + 2; ++i) {
+        const double fx = far(i), cx = close(i);
+        if (fx * fx + fy * fy <= lo2) i_in = i;
+        if (cx * cx + cy * cy < hi2) i_out = i;
+      }
+      for (int s : {kMaxReach + 2 + j, kMaxReach + 2 - j}) {
+        in_[s] = i_in;
+        out_[s] = i_out;
+      }
+    }
+  }
+
+  int cell_of(double v, double v0, int cells) const {
+    const double s = (v - v0) * inv_w_;
+    return s < cells ? std::max(0, static_cast<int>(s)) : cells - 1;
+  }
+
+  // Counting sort of the finite positions by cell; start_[c] is the first slot of cell c.
   void sort_into_cells(const double* x, const double* y) {
-    const bool plane = d_.dims == 2;
-    std::fill(start_.begin(), start_.end(), 0);
+    const std::size_t cells = static_cast<std::size_t>(nx_) * ny_;
+    std::fill(start_.begin(), start_.begin() + static_cast<std::ptrdiff_t>(cells) + 1, 0);
     for (int i = 0; i < n_; ++i) {
-      const int cx = clamp_cell((x[i] - d_.x_min) * inv_wx_, nx_);
-      const int cy = plane ? clamp_cell((y[i] - d_.y_min) * inv_wy_, ny_) : 0;
-      cell_[i] = cy * nx_ + cx;
+      const double yi = plane_ ? y[i] : 0.0;
+      if (!std::isfinite(x[i]) || !std::isfinite(yi)) {
+        cell_[i] = -1;
+        continue;
+      }
+      cell_[i] = cell_of(yi, y0_, ny_) * nx_ + cell_of(x[i], x0_, nx_);
       ++start_[cell_[i] + 1];
     }
-    std::partial_sum(start_.begin(), start_.end(), start_.begin());
+    std::partial_sum(start_.begin(), start_.begin() + static_cast<std::ptrdiff_t>(cells) + 1,
+                     start_.begin());
     for (int i = 0; i < n_; ++i) {  // start_[c] is the fill cursor, restored below
+      if (cell_[i] < 0) continue;
       const int k = start_[cell_[i]]++;
       idx_[k] = i;
       slot_cell_[k] = cell_[i];
       sx_[k] = x[i];
-      sy_[k] = plane ? y[i] : 0.0;
+      sy_[k] = plane_ ? y[i] : 0.0;
     }
-    for (std::size_t c = start_.size() - 1; c > 0; --c) start_[c] = start_[c - 1];
+    for (std::size_t c = cells; c > 0; --c) start_[c] = start_[c - 1];
     start_[0] = 0;
   }
 
+  // The UAVs of cells [c0, c1] of row `row` (clamped to the grid) as slots [b0, b1).
+  void run(int row, int c0, int c1, int& b0, int& b1) const {
+    c0 = std::max(c0, 0);
+    c1 = std::min(c1, nx_ - 1);
+    if (c0 > c1) {
+      b0 = b1 = 0;
+      return;
+    }
+    b0 = start_[row * nx_ + c0];
+    b1 = start_[row * nx_ + c1 + 1];
+  }
+
   void count_slab(int slab, std::uint8_t* flags) {
-    const int a0 = slab * kSlabUavs, a1 = std::min(n_, a0 + kSlabUavs);
-    const double ds2 = d_.safety_distance * d_.safety_distance;
+    const int a0 = slab * kSlabUavs, a1 = std::min(m_, a0 + kSlabUavs);
+    const double ds2 = ds_ * ds_;
     const double* sx = sx_.data();
     const double* sy = sy_.data();
+    const int mid = kMaxReach + 2;
     SlabResult r;
     r.min_d2 = std::numeric_limits<double>::infinity();
     for (int a = a0; a < a1; ++a) {
       const int c = slot_cell_[a], cx = c % nx_, cy = c / nx_;
-      const int x0 = std::max(cx - 1, 0), x1 = std::min(cx + 1, nx_ - 1);
+      const double xa = sx[a], ya = sy[a];
       Hits h;
-      for (int row = std::max(cy - 1, 0); row <= std::min(cy + 1, ny_ - 1); ++row) {
-        const int b0 = start_[row * nx_ + x0], b1 = start_[row * nx_ + x1 + 1];
-        r.checks += b1 - b0 - (row == cy ? 1 : 0);
-        if (row == cy) {  // a's own run: skip a itself
-          scan(sx, sy, b0, a, sx[a], sy[a], ds2, h);
-          scan(sx, sy, a + 1, b1, sx[a], sy[a], ds2, h);
-        } else {
-          scan(sx, sy, b0, b1, sx[a], sy[a], ds2, h);
+      std::int64_t whole = 0;
+      for (int row = std::max(cy - reach_, 0); row <= std::min(cy + reach_, ny_ - 1); ++row) {
+        const int in = in_[mid + row - cy], out = out_[mid + row - cy];
+        if (out < 0) continue;  // (d_s = 0)
+        int b0, b1;
+        if (in >= 0) {  // the inside run (a itself among them in its own row)
+          run(row, cx - in, cx + in, b0, b1);
+          whole += b1 - b0 - (row == cy ? 1 : 0);
         }
+        const int gap = in >= 0 ? in + 1 : 0;
+        if (in < 0 && row == cy) {  // a's own cell straddles: skip a itself
+          run(row, cx - out, cx + out, b0, b1);
+          r.checks += b1 - b0 - 1;
+          scan(sx, sy, b0, a, xa, ya, ds2, h);
+          scan(sx, sy, a + 1, b1, xa, ya, ds2, h);
+          continue;
+        }
+        if (in < 0) {
+          run(row, cx - out, cx + out, b0, b1);
+          r.checks += b1 - b0;
+          scan(sx, sy, b0, b1, xa, ya, ds2, h);
+          continue;
+        }
+        run(row, cx - out, cx - gap, b0, b1);
+        r.checks += b1 - b0;
+        scan(sx, sy, b0, b1, xa, ya, ds2, h);
+        run(row, cx + gap, cx + out, b0, b1);
+        r.checks += b1 - b0;
+        scan(sx, sy, b0, b1, xa, ya, ds2, h);
       }
-      flags[idx_[a]] = h.count > 0 ? 1 : 0;
-      r.twice_pairs += h.count;
-      r.flagged += h.count > 0 ? 1 : 0;
+      const std::int64_t total = whole + h.count;
+      flags[idx_[a]] = total > 0 ? 1 : 0;
+      r.twice_pairs += total;
+      r.wholesale += whole;
+      r.flagged += total > 0 ? 1 : 0;
       r.min_d2 = std::min(r.min_d2, h.min_d2);
     }
     slab_[slab] = r;
   }
 
-  CollisionDomain d_;
-  int n_;
-  int nx_ = 1, ny_ = 1;             // cells per axis [-]
-  double inv_wx_ = 0, inv_wy_ = 0;  // 1 / cell width [1/m]
-  std::vector<int> cell_;           // cell of each UAV (N)
-  std::vector<int> start_;          // first sorted slot of each cell (cells + 1)
-  std::vector<int> idx_;            // UAV index of each sorted slot (N)
-  std::vector<int> slot_cell_;      // cell of each sorted slot (N)
-  std::vector<double> sx_, sy_;     // positions in cell order [m] (N)
-  std::vector<SlabResult> slab_;    // per-slab partial results
+  // The smallest squared distance of each UAV to the others of its 3 x 3 cells.
+  void min_slab(int slab) {
+    const int a0 = slab * kSlabUavs, a1 = std::min(m_, a0 + kSlabUavs);
+    const double* sx = sx_.data();
+    const double* sy = sy_.data();
+    double mn = std::numeric_limits<double>::infinity();
+    for (int a = a0; a < a1; ++a) {
+      const int c = slot_cell_[a], cx = c % nx_, cy = c / nx_;
+      for (int row = std::max(cy - 1, 0); row <= std::min(cy + 1, ny_ - 1); ++row) {
+        int b0, b1;
+        run(row, cx - 1, cx + 1, b0, b1);
+        if (row == cy) {
+          mn = scan_min(sx, sy, b0, a, sx[a], sy[a], mn);
+          mn = scan_min(sx, sy, a + 1, b1, sx[a], sy[a], mn);
+        } else {
+          mn = scan_min(sx, sy, b0, b1, sx[a], sy[a], mn);
+        }
+      }
+    }
+    slab_[slab].min_d2 = mn;
+  }
+
+  bool plane_;
+  double ds_;
+  int n_, m_ = 0;                 // UAVs; those with finite positions
+  int nx_ = 1, ny_ = 1;           // cells per axis [-]
+  double w_ = 1, inv_w_ = 1;      // cell side [m], its inverse [1/m]
+  double x0_ = 0, y0_ = 0;        // grid origin [m]
+  int reach_ = 0;                 // row offsets of the template [-]
+  std::size_t max_cells_ = 0;     // room in start_ [-]
+  std::vector<int> in_, out_;     // the template per row offset (index kMaxReach + 2 + j)
+  std::vector<int> cell_;         // cell of each UAV, -1 when not finite (N)
+  std::vector<int> start_;        // first sorted slot of each cell (cells + 1)
+  std::vector<int> idx_;          // UAV index of each sorted slot (N)
+  std::vector<int> slot_cell_;    // cell of each sorted slot (N)
+  std::vector<double> sx_, sy_;   // positions in cell order [m] (N)
+  std::vector<int> order_;        // the closest-pair sweep (N)
+  std::vector<SlabResult> slab_;  // per-slab partial results
 };
 
 }  // namespace
