@@ -4,8 +4,8 @@
 #   scripts/benchmark-swarm.sh [RUNS] [SIZES...]    RUNS (default 3) runs per size, median reported
 # Line: configs/paper.yaml with geometry.num_uavs = N (a policy solved for each N, `table`
 # control, collision engine auto). Plane: the paper plane's initial spread N((210, 150), 30 I) with
-# `none` control; its exact count costs ~0.15 N candidates per UAV (N^2 a step), so the plane runs
-# stop at N = 1e5 and fly 2 s instead of 40 s there. Results go to out/bench/swarm.txt.
+# `none` control; its exact count grows like N^1.5 in that crowd (~1.6 us per UAV-step at N = 1e5),
+# so the plane runs stop at N = 1e5 and fly 2 s instead of 40 s there. Results go to out/bench/swarm.txt.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 runs=${1:-3}
@@ -49,7 +49,7 @@ measure() {
     $bin solve --config configs/paper.yaml --set geometry.num_uavs="$n" -o "$tmp/p$n.h5" -q
     measure "paper line, table control" "$n" 801 $bin simulate --config configs/paper.yaml \
       --set geometry.num_uavs="$n" --set sim.replications=1 --policy "$tmp/p$n.h5" \
-      -o "$tmp/r.h5" -q
+      -o "$tmp/r.h5"
     rm -f "$tmp/p$n.h5"
   done
   for n in "${sizes[@]}"; do
@@ -59,7 +59,7 @@ measure() {
     steps=$((horizon * 20 + 1))
     measure "paper plane, none, T=${horizon}s" "$n" "$steps" $bin simulate --config configs/paper.yaml \
       --set geometry.dims=2 --set sim.control=none --set geometry.num_uavs="$n" \
-      --set sim.replications=1 --set time.horizon="$horizon" -o "$tmp/r.h5" -q
+      --set sim.replications=1 --set time.horizon="$horizon" -o "$tmp/r.h5"
   done
 } | tee "$out/swarm.txt"
 
@@ -78,7 +78,8 @@ python3 - "$tmp/r.h5" <<'PY' | tee -a "$out/swarm.txt"
 import sys, h5py, numpy as np
 with h5py.File(sys.argv[1]) as f:
     s = f["summaries/time_avg_collision_fraction"]
-    mf = float(np.mean(f["collision_fraction_mf"][()]))
+    d = f["collision_fraction_mf"]  # times (N - 1)/N: the expectation of the simulated fraction
+    mf = float(np.mean(d[()])) * float(d.attrs.get("finite_n_factor", 1.0))
     m, ci = s.attrs["mean"], s.attrs["ci95"]
     print(f"N=1e5, 4 replications, engine {f.attrs.get('collision_engine', '?')}: simulated "
           f"{m:.5f} +- {ci:.5f} (95% CI), MF prediction {mf:.5f}, difference {m - mf:+.5f}: "

@@ -34,9 +34,9 @@
 #include <cmath>
 #include <cstring>
 #include <limits>
-#include <numeric>
 #include <vector>
 
+#include "bucket_sort.hpp"
 #include "collisions_internal.hpp"
 
 namespace mfswarm::detail {
@@ -87,7 +87,7 @@ class GridCounter final : public CollisionCounter {
         ds_(d.safety_distance),
         n_(n),
         cell_(n),
-        idx_(n),
+        sorter_(n, static_cast<int>(3.0 * (kCellsPerUav * n + 64.0) + 2.0)),
         slot_cell_(n),
         sx_(n),
         sy_(n),
@@ -95,7 +95,6 @@ class GridCounter final : public CollisionCounter {
         slab_(slab_count(n)) {
     // nx ny <= (rx / w + 1)(ry / w + 1) <= 3 T + 1 for the w of layout().
     max_cells_ = static_cast<std::size_t>(3.0 * target_cells() + 2.0);
-    start_.assign(max_cells_ + 1, 0);
     in_.assign(2 * (kMaxReach + 2) + 1, -1);
     out_.assign(2 * (kMaxReach + 2) + 1, -1);
   }
@@ -213,31 +212,28 @@ class GridCounter final : public CollisionCounter {
     return s < cells ? std::max(0, static_cast<int>(s)) : cells - 1;
   }
 
-  // Counting sort of the finite positions by cell; start_[c] is the first slot of cell c.
+  // Counting sort of the finite positions by cell on the pool (SlabBucketSort); start_[c] is the
+  // first slot of cell c.
   void sort_into_cells(const double* x, const double* y) {
-    const std::size_t cells = static_cast<std::size_t>(nx_) * ny_;
-    std::fill(start_.begin(), start_.begin() + static_cast<std::ptrdiff_t>(cells) + 1, 0);
-    for (int i = 0; i < n_; ++i) {
-      const double yi = plane_ ? y[i] : 0.0;
-      if (!std::isfinite(x[i]) || !std::isfinite(yi)) {
-        cell_[i] = -1;
-        continue;
+    const int cells = nx_ * ny_;
+    for_slabs(pool_, n_, [&](int, int i0, int i1) {
+      for (int i = i0; i < i1; ++i) {
+        const double yi = plane_ ? y[i] : 0.0;
+        cell_[i] = std::isfinite(x[i]) && std::isfinite(yi)
+                       ? cell_of(yi, y0_, ny_) * nx_ + cell_of(x[i], x0_, nx_)
+                       : -1;
       }
-      cell_[i] = cell_of(yi, y0_, ny_) * nx_ + cell_of(x[i], x0_, nx_);
-      ++start_[cell_[i] + 1];
-    }
-    std::partial_sum(start_.begin(), start_.begin() + static_cast<std::ptrdiff_t>(cells) + 1,
-                     start_.begin());
-    for (int i = 0; i < n_; ++i) {  // start_[c] is the fill cursor, restored below
-      if (cell_[i] < 0) continue;
-      const int k = start_[cell_[i]]++;
-      idx_[k] = i;
-      slot_cell_[k] = cell_[i];
-      sx_[k] = x[i];
-      sy_[k] = plane_ ? y[i] : 0.0;
-    }
-    for (std::size_t c = cells; c > 0; --c) start_[c] = start_[c - 1];
-    start_[0] = 0;
+    });
+    sorter_.sort(cell_.data(), cells, pool_, [&](int, int, int k0, int k1) {
+      const int* order = sorter_.order();
+      for (int k = k0; k < k1; ++k) {
+        const int i = order[k];
+        slot_cell_[k] = cell_[i];
+        sx_[k] = x[i];
+        sy_[k] = plane_ ? y[i] : 0.0;
+      }
+    });
+    start_ = sorter_.starts();
   }
 
   // The UAVs of cells [c0, c1] of row `row` (clamped to the grid) as slots [b0, b1).
@@ -295,7 +291,7 @@ class GridCounter final : public CollisionCounter {
         scan(sx, sy, b0, b1, xa, ya, ds2, h);
       }
       const std::int64_t total = whole + h.count;
-      flags[idx_[a]] = total > 0 ? 1 : 0;
+      flags[sorter_.order()[a]] = total > 0 ? 1 : 0;
       r.twice_pairs += total;
       r.wholesale += whole;
       r.flagged += total > 0 ? 1 : 0;
@@ -336,8 +332,8 @@ class GridCounter final : public CollisionCounter {
   std::size_t max_cells_ = 0;     // room in start_ [-]
   std::vector<int> in_, out_;     // the template per row offset (index kMaxReach + 2 + j)
   std::vector<int> cell_;         // cell of each UAV, -1 when not finite (N)
-  std::vector<int> start_;        // first sorted slot of each cell (cells + 1)
-  std::vector<int> idx_;          // UAV index of each sorted slot (N)
+  SlabBucketSort sorter_;         // the counting sort by cell
+  const int* start_ = nullptr;    // first sorted slot of each cell (cells + 1), in sorter_
   std::vector<int> slot_cell_;    // cell of each sorted slot (N)
   std::vector<double> sx_, sy_;   // positions in cell order [m] (N)
   std::vector<int> order_;        // the closest-pair sweep (N)

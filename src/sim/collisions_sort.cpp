@@ -24,6 +24,7 @@
 #include <limits>
 #include <vector>
 
+#include "bucket_sort.hpp"
 #include "collisions_internal.hpp"
 
 namespace mfswarm::detail {
@@ -44,12 +45,8 @@ class SortCounter final : public CollisionCounter {
         n_(n),
         keys_(static_cast<std::size_t>(n)),
         xs_(static_cast<std::size_t>(n) + 1),
-        tmp_(static_cast<std::size_t>(n)),
         bucket_(static_cast<std::size_t>(n)),
-        tmp_bucket_(static_cast<std::size_t>(n)),
-        end_(static_cast<std::size_t>(std::max(1, n))),
-        range_start_(static_cast<std::size_t>(slab_count(std::max(1, n))) + 1),
-        coarse_(static_cast<std::size_t>(slab_count(n)) * slab_count(std::max(1, n))),
+        sorter_(n, n),
         range_(static_cast<std::size_t>(slab_count(n))),
         slab_(static_cast<std::size_t>(slab_count(n))) {}
   const char* name() const override { return "sort"; }
@@ -80,12 +77,8 @@ class SortCounter final : public CollisionCounter {
   };
 
   // Sorts the finite positions into keys_[0, m); returns m (non-finite ones collide with nothing).
-  // Every pass runs in slabs: (1) the range of x per slab of UAVs; (2) each UAV's bucket and, per
-  // slab, how many fall in each range of kSlabUavs buckets ("coarse range"); (3) each slab scatters
-  // its keys into its place of each coarse range (offsets from prefix sums in range-major, slab-
-  // minor order, so the layout is the same for any thread count); (4) each coarse range, which
-  // owns a contiguous run of slots and of bucket boundaries, counting-sorts its keys by bucket into
-  // keys_ and sorts its buckets. Only the prefix sums over slabs x ranges are serial.
+  // Every pass runs in slabs: the range of x, each UAV's bucket, the counting sort by bucket
+  // (SlabBucketSort), and per coarse range of buckets the keys and the sort of each bucket.
   int sort(const double* x) {
     const int slabs = slab_count(n_);
     run_slabs(pool_, slabs, [&](int s) {
@@ -103,65 +96,28 @@ class SortCounter final : public CollisionCounter {
       hi = std::max(hi, range_[s][1]);
     }
     const int nb = std::max(1, n_);
-    const int ranges = slab_count(nb);
     double scale = hi > lo ? nb / (hi - lo) : 0.0;
     if (!std::isfinite(scale)) scale = 0.0;  // a range so small that it overflows: one bucket
-    run_slabs(pool_, slabs, [&](int s) {
-      int* cnt = coarse_.data() + static_cast<std::size_t>(s) * ranges;
-      std::fill(cnt, cnt + ranges, 0);
-      for (int i = s * kSlabUavs, i1 = std::min(n_, i + kSlabUavs); i < i1; ++i) {
+    for_slabs(pool_, n_, [&](int, int i0, int i1) {
+      for (int i = i0; i < i1; ++i) {
         int b = -1;
         if (std::isfinite(x[i])) {
           const double v = (x[i] - lo) * scale;
           b = v < nb ? static_cast<int>(v) : nb - 1;
-          ++cnt[b / kSlabUavs];
         }
         bucket_[i] = b;
       }
     });
-    int m = 0;  // coarse_[s * ranges + r] becomes slab s's first slot in range r
-    for (int r = 0; r < ranges; ++r) {
-      range_start_[r] = m;
-      for (int s = 0; s < slabs; ++s) {
-        int& c = coarse_[static_cast<std::size_t>(s) * ranges + r];
-        const int k = c;
-        c = m;
-        m += k;
-      }
-    }
-    range_start_[ranges] = m;
-    run_slabs(pool_, slabs, [&](int s) {
-      int* cur = coarse_.data() + static_cast<std::size_t>(s) * ranges;
-      for (int i = s * kSlabUavs, i1 = std::min(n_, i + kSlabUavs); i < i1; ++i) {
-        const int b = bucket_[i];
-        if (b < 0) continue;
-        const int k = cur[b / kSlabUavs]++;
-        tmp_[k] = {x[i], i};
-        tmp_bucket_[k] = b;
-      }
+    sorter_.sort(bucket_.data(), nb, pool_, [&](int b0, int b1, int k0, int k1) {
+      const int* order = sorter_.order();
+      for (int k = k0; k < k1; ++k) keys_[k] = {x[order[k]], order[k]};
+      for (int b = b0; b < b1; ++b)
+        sort_bucket(sorter_.start(b), b + 1 < b1 ? sorter_.start(b + 1) : k1);
+      for (int k = k0; k < k1; ++k) xs_[k] = keys_[k].x;
     });
-    run_slabs(pool_, ranges, [&](int r) { sort_range(r, nb); });
+    const int m = sorter_.placed();
     xs_[m] = std::numeric_limits<double>::infinity();
     return m;
-  }
-
-  // Coarse range r: buckets [r kSlabUavs, ...) and slots [range_start_[r], range_start_[r + 1]).
-  // end_[b] ends as one past bucket b's last slot.
-  void sort_range(int r, int nb) {
-    const int b0 = r * kSlabUavs, b1 = std::min(nb, b0 + kSlabUavs);
-    const int k0 = range_start_[r], k1 = range_start_[r + 1];
-    int* end = end_.data();
-    std::fill(end + b0, end + b1, 0);
-    for (int k = k0; k < k1; ++k) ++end[tmp_bucket_[k]];
-    int at = k0;  // end[b]: first slot of bucket b
-    for (int b = b0; b < b1; ++b) {
-      const int c = end[b];
-      end[b] = at;
-      at += c;
-    }
-    for (int k = k0; k < k1; ++k) keys_[end[tmp_bucket_[k]]++] = tmp_[k];
-    for (int b = b0; b < b1; ++b) sort_bucket(b == b0 ? k0 : end[b - 1], end[b]);
-    for (int k = k0; k < k1; ++k) xs_[k] = keys_[k].x;
   }
 
   void sort_bucket(int a0, int a1) {
@@ -247,12 +203,8 @@ class SortCounter final : public CollisionCounter {
   int n_;
   std::vector<Key> keys_;                     // finite positions in increasing x (N)
   std::vector<double> xs_;                    // keys_[k].x, then +inf at k = m (N + 1)
-  std::vector<Key> tmp_;                      // the keys grouped by coarse range (N)
   std::vector<int> bucket_;                   // bucket of each UAV, -1 when not finite (N)
-  std::vector<int> tmp_bucket_;               // bucket of each tmp_ key (N)
-  std::vector<int> end_;                      // one past each bucket's last slot (N)
-  std::vector<int> range_start_;              // first slot of each coarse range (ranges + 1)
-  std::vector<int> coarse_;                   // per slab x coarse range: counts, then cursors
+  SlabBucketSort sorter_;                     // the counting sort by bucket
   std::vector<std::array<double, 2>> range_;  // per slab: min, max of finite x
   std::vector<SlabResult> slab_;              // per-slab partial results
 };

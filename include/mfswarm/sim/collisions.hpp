@@ -10,9 +10,10 @@
 //   sort  — the line only: a bucket sort of x, then two pointers: the number of pairs, each UAV's
 //           flag (its nearest neighbour in x is closer than d_s) and the minimum distance in
 //           O(N) after the sort, whatever the density.
-//   grid  — a uniform cell list (cells of side >= d_s, structure of arrays in cell order): each UAV
-//           counts its neighbours in the 3 x 3 cells around it with a vectorised loop; pairs are
-//           never listed. The cost grows with the number of UAVs within about d_s of each other.
+//   grid  — a uniform cell list over the swarm's box (about one UAV a cell, side <= d_s, structure
+//           of arrays in cell order): cells wholly within d_s of a UAV's cell are counted from
+//           their starts, only those straddling d_s are checked pair by pair with a vectorised
+//           loop; pairs are never listed. Linear at a fixed density, ~N^1.5 in a dense crowd.
 //   brute — the O(N^2) twin of all of them.
 //   auto  — resolve_collision_engine(): FCL up to kAutoFclMaxUavs UAVs, sort (line) or grid
 //           (plane) above.
@@ -37,7 +38,7 @@ struct CollisionCount {
   // The smallest centre distance over all pairs [m] when the engine knows it without extra work
   // (sort: +inf for fewer than 2 UAVs); NaN when it does not (then use closest_pair_distance).
   double min_distance = std::numeric_limits<double>::quiet_NaN();
-  std::int64_t checks = 0;  // distance tests made (grid: the candidates in the 3 x 3 cells) [-]
+  std::int64_t checks = 0;  // distance tests made (grid: the UAVs of straddling cells) [-]
 };
 
 // The region the engines may assume positions lie in (the reflecting domain) [m].
