@@ -74,7 +74,9 @@ n=100000
 $bin solve --config configs/paper.yaml --set geometry.num_uavs=$n -o "$tmp/p.h5" -q
 $bin simulate --config configs/paper.yaml --set geometry.num_uavs=$n --set sim.replications=4 \
   --policy "$tmp/p.h5" -o "$tmp/r.h5" -q
-python3 - "$tmp/r.h5" <<'PY' | tee -a "$out/swarm.txt"
+py=python3  # Debian's Python has h5py (scripts/setup.sh); another python3 may come first in PATH
+/usr/bin/python3 -c 'import h5py, numpy' 2>/dev/null && py=/usr/bin/python3
+$py - "$tmp/r.h5" <<'PY' | tee -a "$out/swarm.txt"
 import sys, h5py, numpy as np
 with h5py.File(sys.argv[1]) as f:
     s = f["summaries/time_avg_collision_fraction"]
