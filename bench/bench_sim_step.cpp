@@ -13,6 +13,7 @@
 #include <malloc.h>
 
 #include <cmath>
+#include <ctime>
 #include <memory>
 
 #include "mfswarm/sim/step.hpp"
@@ -121,6 +122,7 @@ void run(benchmark::State& state, Scene where, CollisionEngine engine) {
   if (!flock_scene) rig.p.steps = 1 << 30;  // never the last step
   SlabPool* pool = rig.sc.pool;
   std::int64_t checks = 0;
+  const std::clock_t cpu0 = std::clock();  // the process's CPU time: every thread's
   for (auto _ : state) {
     if (flock_scene && rig.st.step >= rig.p.steps) {
       state.PauseTiming();
@@ -147,6 +149,11 @@ void run(benchmark::State& state, Scene where, CollisionEngine engine) {
     }
   }
   state.SetItemsProcessed(state.iterations() * n);
+  // CPU time of all threads per UAV-step: on a shared machine the wall time of two threads says
+  // little, but this over the one-thread figure shows what the slabs cost in extra work.
+  state.counters["cpu_ns_all_threads"] = 1e9 * static_cast<double>(std::clock() - cpu0) /
+                                         CLOCKS_PER_SEC / static_cast<double>(state.iterations()) /
+                                         n;
   state.counters["bytes_per_uav"] = rig.bytes_per_uav;
   state.counters["pairs"] = static_cast<double>(rig.sc.last_count.pairs);
   if (checks > 0)
@@ -259,9 +266,10 @@ BENCHMARK(BM_FlockLineStepSort) MFSWARM_SIZES_P;
 BENCHMARK(BM_FlockLineCollisionsFcl) MFSWARM_SMALL;
 BENCHMARK(BM_FlockLineStepFcl) MFSWARM_SMALL;
 BENCHMARK(BM_FlockLineStepSort) MFSWARM_SMALL;
-// The dense plane: ~0.15 N candidates per UAV, so the cost grows like N^2.
+// The dense plane: ~0.05 N neighbours closer than d_s per UAV; the grid takes most pairs
+// wholesale and checks only those near d_s, so its cost grows like N^1.5, not N^2.
 BENCHMARK(BM_FlockPlaneCollisionsGrid)
-    ->ArgsProduct({{1000, 3000, 10000, 30000}, {1, 2}})
+    ->ArgsProduct({{1000, 3000, 10000, 30000, 100000, 300000}, {1, 2}})
     ->Unit(benchmark::kMillisecond)
     ->UseRealTime();
 BENCHMARK(BM_FlockPlaneCollisionsFcl)

@@ -14,14 +14,17 @@
 // Every predicate is detail::collides on the same difference as brute force (x_j - x_i, whose
 // negation is exact), so the count, flags and minimum equal the brute-force twin's bit for bit.
 //
-// Both loops after the scatter run in slabs over the pool; the slabs' integer sums and minima do
-// not depend on the order they are combined in.
+// Every pass of the sort and the count run in slabs over the pool; the slabs' integer sums and
+// minima do not depend on the order they are combined in, and the sorted x do not depend on the
+// thread count (equal x may trade places, which changes no predicate).
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <cstring>
 #include <limits>
 #include <vector>
 
+#include "bucket_sort.hpp"
 #include "collisions_internal.hpp"
 
 namespace mfswarm::detail {
@@ -41,8 +44,10 @@ class SortCounter final : public CollisionCounter {
       : ds2_(d.safety_distance * d.safety_distance),
         n_(n),
         keys_(static_cast<std::size_t>(n)),
+        xs_(static_cast<std::size_t>(n) + 1),
         bucket_(static_cast<std::size_t>(n)),
-        end_(static_cast<std::size_t>(n) + 1),
+        sorter_(n, n),
+        range_(static_cast<std::size_t>(slab_count(n))),
         slab_(static_cast<std::size_t>(slab_count(n))) {}
   const char* name() const override { return "sort"; }
 
@@ -72,37 +77,46 @@ class SortCounter final : public CollisionCounter {
   };
 
   // Sorts the finite positions into keys_[0, m); returns m (non-finite ones collide with nothing).
+  // Every pass runs in slabs: the range of x, each UAV's bucket, the counting sort by bucket
+  // (SlabBucketSort), and per coarse range of buckets the keys and the sort of each bucket.
   int sort(const double* x) {
+    const int slabs = slab_count(n_);
+    run_slabs(pool_, slabs, [&](int s) {
+      double lo = std::numeric_limits<double>::infinity(), hi = -lo;
+      for (int i = s * kSlabUavs, i1 = std::min(n_, i + kSlabUavs); i < i1; ++i) {
+        if (!std::isfinite(x[i])) continue;
+        lo = std::min(lo, x[i]);
+        hi = std::max(hi, x[i]);
+      }
+      range_[s] = {lo, hi};
+    });
     double lo = std::numeric_limits<double>::infinity(), hi = -lo;
-    for (int i = 0; i < n_; ++i) {
-      if (!std::isfinite(x[i])) continue;
-      lo = std::min(lo, x[i]);
-      hi = std::max(hi, x[i]);
+    for (int s = 0; s < slabs; ++s) {
+      lo = std::min(lo, range_[s][0]);
+      hi = std::max(hi, range_[s][1]);
     }
     const int nb = std::max(1, n_);
     double scale = hi > lo ? nb / (hi - lo) : 0.0;
     if (!std::isfinite(scale)) scale = 0.0;  // a range so small that it overflows: one bucket
-    std::fill(end_.begin(), end_.end(), 0);
-    int m = 0;
-    for (int i = 0; i < n_; ++i) {
-      int b = -1;
-      if (std::isfinite(x[i])) {
-        const double s = (x[i] - lo) * scale;
-        b = s < nb ? static_cast<int>(s) : nb - 1;
-        ++end_[b + 1];
-        ++m;
+    for_slabs(pool_, n_, [&](int, int i0, int i1) {
+      for (int i = i0; i < i1; ++i) {
+        int b = -1;
+        if (std::isfinite(x[i])) {
+          const double v = (x[i] - lo) * scale;
+          b = v < nb ? static_cast<int>(v) : nb - 1;
+        }
+        bucket_[i] = b;
       }
-      bucket_[i] = b;
-    }
-    for (int b = 0; b < nb; ++b) end_[b + 1] += end_[b];  // end_[b]: first slot of bucket b
-    for (int i = 0; i < n_; ++i)
-      if (bucket_[i] >= 0) keys_[end_[bucket_[i]]++] = {x[i], i};
-    // Now end_[b] is one past bucket b's last slot; bucket b is [end_[b - 1], end_[b]).
-    const int tasks = slab_count(nb);
-    run_slabs(pool_, tasks, [&](int k) {
-      const int b1 = std::min(nb, (k + 1) * kSlabUavs);
-      for (int b = k * kSlabUavs; b < b1; ++b) sort_bucket(b == 0 ? 0 : end_[b - 1], end_[b]);
     });
+    sorter_.sort(bucket_.data(), nb, pool_, [&](int b0, int b1, int k0, int k1) {
+      const int* order = sorter_.order();
+      for (int k = k0; k < k1; ++k) keys_[k] = {x[order[k]], order[k]};
+      for (int b = b0; b < b1; ++b)
+        sort_bucket(sorter_.start(b), b + 1 < b1 ? sorter_.start(b + 1) : k1);
+      for (int k = k0; k < k1; ++k) xs_[k] = keys_[k].x;
+    });
+    const int m = sorter_.placed();
+    xs_[m] = std::numeric_limits<double>::infinity();
     return m;
   }
 
@@ -123,30 +137,56 @@ class SortCounter final : public CollisionCounter {
     }
   }
 
-  bool near(int a, int b) const { return collides(keys_[b].x - keys_[a].x, 0.0, ds2_); }
+  bool near(int a, int b) const { return collides(xs_[b] - xs_[a], 0.0, ds2_); }
 
-  void count_slab(int slab, int m, std::uint8_t* flags) {
-    const int a0 = slab * kSlabUavs, a1 = std::min(m, a0 + kSlabUavs);
-    // end(a0) by bisection: the first b > a0 that does not collide with a0.
-    int lo = a0 + 1, hi = m;
+  // The first b > a that does not collide with a (bisection) [-].
+  int first_end(int a, int m) const {
+    int lo = a + 1, hi = m;
     while (lo < hi) {
       const int mid = lo + (hi - lo) / 2;
-      if (near(a0, mid))
+      if (near(a, mid))
         lo = mid + 1;
       else
         hi = mid;
     }
+    return lo;
+  }
+
+  void count_slab(int slab, int m, std::uint8_t* flags) {
+    const int a0 = slab * kSlabUavs, a1 = std::min(m, a0 + kSlabUavs);
     SlabResult r;
     r.min_pair2 = r.min_gap2 = std::numeric_limits<double>::infinity();
-    int end = lo;
+    // Pairs: the two pointers as kChains independent chains over consecutive parts of the slab,
+    // interleaved, so that the load-compare-advance latency of one chain overlaps the others'.
+    // end(a) - end(a - 1) is ~1 in a dense flock: three steps without a branch (xs_[m] = +inf
+    // stops them), then a loop for the rest.
+    constexpr int kChains = 4;
+    const int per = (a1 - a0 + kChains - 1) / kChains;
+    int start[kChains], stop[kChains], end[kChains];
+    for (int c = 0; c < kChains; ++c) {
+      start[c] = std::min(a1, a0 + c * per);
+      stop[c] = std::min(a1, start[c] + per);
+      end[c] = start[c] < stop[c] ? first_end(start[c], m) : 0;
+    }
+    for (int t = 0; t < per; ++t) {
+      for (int c = 0; c < kChains; ++c) {
+        const int a = start[c] + t;
+        if (a >= stop[c]) continue;
+        int e = std::max(end[c], a + 1);
+        e += near(a, e) ? 1 : 0;
+        e += near(a, e) ? 1 : 0;
+        e += near(a, e) ? 1 : 0;
+        while (near(a, e)) ++e;
+        end[c] = e;
+        r.pairs += e - a - 1;
+      }
+    }
+    // Flags and minima: a collides iff a neighbour in sorted order does.
     bool left = a0 > 0 && near(a0 - 1, a0);  // a collides with its left neighbour
     for (int a = a0; a < a1; ++a) {
-      if (end <= a) end = a + 1;
-      while (end < m && near(a, end)) ++end;
-      r.pairs += end - a - 1;
       bool right = false;
       if (a + 1 < m) {
-        const double gap = keys_[a + 1].x - keys_[a].x, g2 = gap * gap;
+        const double gap = xs_[a + 1] - xs_[a], g2 = gap * gap;
         right = collides(gap, 0.0, ds2_);
         r.min_gap2 = std::min(r.min_gap2, g2);
         if (right) r.min_pair2 = std::min(r.min_pair2, g2);
@@ -161,10 +201,12 @@ class SortCounter final : public CollisionCounter {
 
   double ds2_;
   int n_;
-  std::vector<Key> keys_;         // finite positions in increasing x (N)
-  std::vector<int> bucket_;       // bucket of each UAV, -1 when not finite (N)
-  std::vector<int> end_;          // bucket boundaries (N + 1)
-  std::vector<SlabResult> slab_;  // per-slab partial results
+  std::vector<Key> keys_;                     // finite positions in increasing x (N)
+  std::vector<double> xs_;                    // keys_[k].x, then +inf at k = m (N + 1)
+  std::vector<int> bucket_;                   // bucket of each UAV, -1 when not finite (N)
+  SlabBucketSort sorter_;                     // the counting sort by bucket
+  std::vector<std::array<double, 2>> range_;  // per slab: min, max of finite x
+  std::vector<SlabResult> slab_;              // per-slab partial results
 };
 
 }  // namespace
