@@ -30,7 +30,7 @@ sweep:
       set: {costs.congestion: gust, wind.model: ou, wind.theta: 10, wind.sigma_u: 1}
     - name: gust_baseline
       set: {costs.congestion: gust, wind.model: ou, wind.theta: 10, wind.sigma_u: 1, costs.w_e: 0}
-      values: [0.01, 0.1, 1, 10, 100, 1000]
+      values: [0.001, 0.003, 0.01, 0.1, 1, 10, 100, 1000]   # down to 1e-3: the gust points at gamma = 0.1, 1 collide more than gamma = 0.01
     - name: collision                  # Lagrangian relaxation of the collision constraint
       set: {costs.congestion: collision, costs.w_c: 1}
     - name: collision_baseline
@@ -40,7 +40,7 @@ sweep:
     - name: gust_matched               # gust_baseline with gamma tuned to each gust point's MF
       set: {costs.congestion: gust, wind.model: ou, wind.theta: 10, wind.sigma_u: 1, costs.w_e: 0}
       match: gust                      #   time-averaged collision fraction
-      range: 0.01:1000
+      range: 0.0001:1000
     - name: collision_matched          # collision_baseline with w_c tuned to each collision point's
       set: {costs.congestion: collision, costs.w_e: 0}
       match: collision
