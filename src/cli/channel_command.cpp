@@ -1,4 +1,5 @@
 // `mfswarm channel`: the channel model's figures for given UAV heights and horizontal distances.
+#include <CLI/CLI.hpp>
 #include <algorithm>
 #include <cmath>
 #include <cstdio>

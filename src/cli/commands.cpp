@@ -1,3 +1,5 @@
+#include <CLI/CLI.hpp>
+
 #include "cli/common.hpp"
 
 namespace mfswarm::cli {

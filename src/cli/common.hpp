@@ -1,13 +1,18 @@
 #pragma once
 // What every subcommand shares: the common flags, loading the scenario through the one validation
 // path, exit codes, and the terminal checks for progress output.
-#include <CLI/CLI.hpp>
 #include <cstdint>
 #include <optional>
 #include <string>
 #include <vector>
 
 #include "mfswarm/config/scenario.hpp"
+
+// CLI11 is header-only and costs seconds per compile unit: only the files that build commands
+// include it.
+namespace CLI {
+class App;
+}  // namespace CLI
 
 namespace mfswarm::cli {
 

@@ -2,6 +2,7 @@
 // configuration as canonical YAML on stdout. A file with a `sweep:` block prints the base scenario,
 // the sweep block in canonical form and, as comments, every point with its overrides (each point
 // is validated). Bad input throws InputError: main() prints every problem and exits with code 2.
+#include <CLI/CLI.hpp>
 #include <iostream>
 #include <memory>
 #include <sstream>

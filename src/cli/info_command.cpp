@@ -1,6 +1,7 @@
 // `mfswarm info FILE`: what an mfswarm output file holds, in a few lines.
 #include <yaml-cpp/yaml.h>
 
+#include <CLI/CLI.hpp>
 #include <algorithm>
 #include <cstdio>
 #include <filesystem>

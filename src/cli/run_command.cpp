@@ -1,6 +1,7 @@
 // `mfswarm run`: solve, then simulate, in one command. The run file embeds the policy in its
 // group `policy` (so `mfswarm simulate --policy run.h5` can reuse it); with --keep-policy FILE
 // the policy goes to its own file instead.
+#include <CLI/CLI.hpp>
 #include <iostream>
 #include <memory>
 

@@ -1,4 +1,5 @@
 // `mfswarm simulate`: config + policy.h5 -> Monte Carlo swarm -> run.h5.
+#include <CLI/CLI.hpp>
 #include <cstdio>
 #include <iostream>
 #include <memory>

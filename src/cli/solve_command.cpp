@@ -1,4 +1,5 @@
 // `mfswarm solve`: config -> mean-field fixed point -> policy.h5.
+#include <CLI/CLI.hpp>
 #include <iostream>
 #include <memory>
 

@@ -3,6 +3,7 @@
 // atomically, so an interrupted sweep (Ctrl-C, a kill, a full disk) keeps every finished point and
 // re-running the same command skips them. Under MPI, rank 0 hands the points out one at a time to
 // the threads of every rank as they finish (ranks.hpp); each rank writes the points it computes.
+#include <CLI/CLI.hpp>
 #include <algorithm>
 #include <iostream>
 #include <mutex>

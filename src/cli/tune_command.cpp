@@ -3,6 +3,7 @@
 // (cli/tune.hpp); the chosen value is then verified by simulation. The output file holds the
 // chosen value, its policy, the verifying run and the search history; it is written atomically,
 // and not at all when the target cannot be met (exit code 4).
+#include <CLI/CLI.hpp>
 #include <cmath>
 #include <cstdio>
 #include <iostream>
