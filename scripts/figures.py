@@ -46,145 +46,15 @@ _reexec_with_a_python_that_has_the_packages()
 import argparse  # noqa: E402
 import csv  # noqa: E402
 
-import h5py  # noqa: E402
 import matplotlib  # noqa: E402
 
 matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
 import numpy as np  # noqa: E402
 
-MODEL_TITLES = {
-    "literal": "literal model (paper's equations)",
-    "upwind": "literal model, first-order upwind FPK (numerical artefact)",
-    "gust": "gust coupling (flocking on actual velocities)",
-    "collision": "collision coupling (Lagrangian relaxation)",
-}
-
-
-def text(v):
-    return v.decode() if isinstance(v, bytes) else str(v)
-
-
-def parse_dump(yaml_text):
-    """{"section.key": "value"} from mfswarm's canonical config dump (two levels, # comments)."""
-    out, section = {}, ""
-    for line in yaml_text.splitlines():
-        body = line.split("#", 1)[0].rstrip()
-        if not body.strip():
-            continue
-        if not line.startswith(" "):
-            section = body.rstrip(":").strip()
-        elif ":" in body:
-            k, v = body.split(":", 1)
-            out[f"{section}.{k.strip()}"] = v.strip()
-    return out
-
-
-def same_but_energy_weight(a, b):
-    """True when two configs differ at most in costs.w_e (and the w_e = 0 selection rule)."""
-    skip = {"costs.w_e", "costs.baseline"}
-    keys = (set(a) | set(b)) - skip
-    return bool(a) and all(a.get(k) == b.get(k) for k in keys)
-
-
-class Point:
-    """One complete sweep point: its attributes, policy and run data."""
-
-    def __init__(self, name, g):
-        a = g.attrs
-        self.name = name
-        self.model = text(a["model"])
-        self.baseline = bool(int(a["baseline"]))
-        self.value = float(a["value"])
-        self.key = text(a["key"])
-        run = g["run"]
-        self.t = run["time"][()]
-        self.series = {}
-        for s in run["series"]:
-            grp = run["series"][s]
-            self.series[s] = (grp["mean"][()], grp["ci95"][()])
-        self.mf_collision = run["collision_fraction_mf"][()] if "collision_fraction_mf" in run else None
-        self.summaries = {}
-        for s in run.get("summaries", {}):
-            ds = run["summaries"][s]  # (R), attributes mean, ci95
-            self.summaries[s] = (float(ds.attrs["mean"]), float(ds.attrs["ci95"]), ds[()])
-        self.snap_t = self.snap = None
-        if "snapshots" in run:
-            self.snap_t = run["snapshots"]["time"][()]
-            self.snap = run["snapshots"]["positions"][()]  # (R, ns, N, dims)
-        self.config = parse_dump(text(a["config"])) if "config" in a else {}
-        # an equal-reliability baseline (`match:` in the sweep): the point it matches, its tuned value
-        self.matched_to = text(a["matched_to"]) if "matched_to" in a else ""
-        self.tuned = (text(a["tuned_key"]), float(a["tuned_value"]), text(a["match_status"])) if self.matched_to else None
-        self.converged = True
-        self.density = self.x = self.tm = None
-        if "policy" in g:
-            p = g["policy"]
-            self.converged = text(p.attrs.get("status", "converged")) == "converged"
-            self.density = p["density"][()]
-            self.x = p["x"][()]
-            self.tm = p["time"][()]
-
-
-def load_folder(path, f, point_class):
-    """The points of a sweep index (one file per point in its points folder; the folder is the
-    truth, the index's links may lag behind it after a kill)."""
-    folder = os.path.join(os.path.dirname(os.path.abspath(path)), text(f.attrs["points_folder"]))
-    points = []
-    for name in (text(n) for n in f["point_names"][()]) if "point_names" in f else []:
-        file = os.path.join(folder, name + ".h5")
-        if os.path.exists(file):
-            with h5py.File(file, "r") as g:
-                if int(g.attrs.get("complete", 0)) == 1:
-                    points.append(point_class(name, g))
-    return points
-
-
-def load(path, point_class=Point):
-    """The complete points of a sweep file (as point_class) and the sweep key."""
-    with h5py.File(path, "r") as f:
-        if text(f.attrs.get("kind", "")) != "sweep":
-            sys.exit(f"{os.path.basename(sys.argv[0])}: {path} is not an mfswarm sweep file "
-                     "(root attribute kind != 'sweep')")
-        if text(f.attrs.get("layout", "")) == "folder":
-            points = load_folder(path, f, point_class)
-        else:  # the older single-file layout: one group per point
-            points = [point_class(n, g) for n, g in f["points"].items() if int(g.attrs.get("complete", 0)) == 1]
-        key = text(f.attrs.get("sweep_key", "mfg.gamma"))
-    if not points:
-        sys.exit(f"figures.py: {path} holds no complete sweep point")
-    for p in points:
-        # An MF point of a variant with its own key (e.g. the collision coupling with w_c varied)
-        # is a family of its own: it enters the Pareto figure, not the claims along the sweep key.
-        p.other_key = not p.baseline and p.key != key
-    return points, key
-
-
-def models_in(points):
-    order = [m for m in MODEL_TITLES if any(p.model == m for p in points)]
-    return order + sorted({p.model for p in points} - set(order))
-
-
-def mf_points(points, model, every_key=False):
-    """The MF (w_e > 0) points of a model along the sweep key (with every_key: those of variants
-    with a key of their own too)."""
-    return sorted([p for p in points if p.model == model and not p.baseline and (every_key or not p.other_key)],
-                  key=lambda p: p.value)
-
-
-def baselines(points, model):
-    """The w_e = 0 baselines of the hand-picked grid (without the matched ones)."""
-    return sorted([p for p in points if p.model == model and p.baseline and not p.matched_to],
-                  key=lambda p: p.value)
-
-
-def matched(points, model):
-    """The equal-reliability baselines of a model, by the name of the MF point each matches."""
-    return {p.matched_to: p for p in points if p.model == model and p.matched_to}
-
-
-def short(key):
-    return key.split(".")[-1]
+from sweep_points import (  # noqa: E402  (the loader and the point selections)
+    MODEL_TITLES, Point, baselines, load, load_folder, matched, mf_points, models_in, parse_dump,
+    same_but_energy_weight, short, text)
 
 
 def save(fig, outdir, name):
