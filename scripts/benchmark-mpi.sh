@@ -12,27 +12,14 @@ tmp=$(mktemp -d)
 trap 'rm -rf "$tmp"' EXIT
 export OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1  # CI runs as root
 
-median_of_3() {
-  local label=$1
-  shift
-  local times=()
-  for i in 1 2 3; do
-    rm -rf "$tmp/study.h5" "$tmp/study.points"
-    local t0 t1
-    t0=$(date +%s.%N)
-    "$@" >/dev/null 2>&1
-    t1=$(date +%s.%N)
-    times+=("$(awk -v a="$t0" -v b="$t1" 'BEGIN { print b - a }')")
-  done
-  printf '%-44s median %.1f s  (runs: %s)\n' "$label" \
-    "$(printf '%s\n' "${times[@]}" | sort -g | sed -n 2p)" "${times[*]}"
-}
+source scripts/median_wall.sh
+before_run() { rm -rf "$tmp/study.h5" "$tmp/study.points"; }  # each run starts a new sweep
 study=(sweep --config configs/study_paper.yaml --quiet -o "$tmp/study.h5")
 {
   echo "== configs/study_paper.yaml, $(nproc) cores"
-  median_of_3 "one process (2 threads)" "$bin" "${study[@]}"
-  median_of_3 "mpirun -n 1" mpirun -n 1 "$bin" "${study[@]}"
-  median_of_3 "mpirun -n 2 (1 thread per rank)" mpirun -n 2 "$bin" "${study[@]}"
+  median_wall 3 "one process (2 threads)" "$bin" "${study[@]}"
+  median_wall 3 "mpirun -n 1" mpirun -n 1 "$bin" "${study[@]}"
+  median_wall 3 "mpirun -n 2 (1 thread per rank)" mpirun -n 2 "$bin" "${study[@]}"
   echo "output: $(du -sb "$tmp/study.h5" "$tmp/study.points" | awk '{s += $1} END {printf "%.1f MB", s / 1e6}') " \
     "(index $(du -b "$tmp/study.h5" | cut -f1) B, $(ls "$tmp/study.points" | wc -l) point files)"
   "$bin" sweep --config configs/study_paper.yaml --quiet --keep-policies -o "$tmp/full.h5" \

@@ -19,28 +19,15 @@ for b in build/release/bench_*; do
 done
 
 # Whole runs: median wall time of 5.
-median_of_5() {
-  local label=$1
-  shift
-  local times=()
-  for _ in 1 2 3 4 5; do
-    local t0 t1
-    t0=$(date +%s.%N)
-    "$@" >/dev/null 2>&1
-    t1=$(date +%s.%N)
-    times+=("$(awk -v a="$t0" -v b="$t1" 'BEGIN { print b - a }')")
-  done
-  printf '%-48s median %.3f s  (runs: %s)\n' "$label" \
-    "$(printf '%s\n' "${times[@]}" | sort -g | sed -n 3p)" "${times[*]}"
-}
+source scripts/median_wall.sh
 bin=build/release/mfswarm
 tmp=$(mktemp -d)
 trap 'rm -rf "$tmp"' EXIT
 {
   echo "== whole runs"
-  median_of_5 "solve paper.yaml (gamma 10)" $bin solve --config configs/paper.yaml -o "$tmp/p.h5" -q
-  median_of_5 "solve paper_gust.yaml (gamma 10)" $bin solve --config configs/paper_gust.yaml -o "$tmp/g.h5" -q
-  median_of_5 "simulate paper.yaml (50 x 100 UAVs, 800 steps)" $bin simulate --config configs/paper.yaml \
+  median_wall 5 "solve paper.yaml (gamma 10)" $bin solve --config configs/paper.yaml -o "$tmp/p.h5" -q
+  median_wall 5 "solve paper_gust.yaml (gamma 10)" $bin solve --config configs/paper_gust.yaml -o "$tmp/g.h5" -q
+  median_wall 5 "simulate paper.yaml (50 x 100 UAVs, 800 steps)" $bin simulate --config configs/paper.yaml \
     --policy "$tmp/p.h5" -o "$tmp/r.h5" -q
-  median_of_5 "run quick.yaml" $bin run --config configs/quick.yaml -o "$tmp/q.h5" -q
+  median_wall 5 "run quick.yaml" $bin run --config configs/quick.yaml -o "$tmp/q.h5" -q
 } | tee "$out/whole_runs.txt"
