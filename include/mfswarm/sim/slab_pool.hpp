@@ -4,12 +4,10 @@
 // thread count, and every reduction over slabs is combined in slab order, so a replication's data
 // is bit-identical for any number of threads.
 #include <algorithm>
-#include <condition_variable>
-#include <cstdint>
+#include <atomic>
 #include <functional>
-#include <mutex>
-#include <thread>
-#include <vector>
+
+#include "mfswarm/core/thread_team.hpp"
 
 namespace mfswarm {
 
@@ -23,27 +21,21 @@ inline int slab_count(int n) { return n <= 0 ? 0 : (n + kSlabUavs - 1) / kSlabUa
 class SlabPool {
  public:
   // `threads` counts the caller: SlabPool(2) starts one helper thread; SlabPool(1) starts none.
-  explicit SlabPool(int threads);
-  ~SlabPool();
-  SlabPool(const SlabPool&) = delete;
-  SlabPool& operator=(const SlabPool&) = delete;
+  explicit SlabPool(int threads) : team_(threads) {}
 
-  int threads() const { return static_cast<int>(helpers_.size()) + 1; }
+  int threads() const { return team_.size(); }
 
-  // Calls task(k) for k in [0, tasks), spread over the pool; the caller works too. Not reentrant.
-  void run(int tasks, const std::function<void(int)>& task);
+  // Calls task(k) for k in [0, tasks), spread over the pool (each member takes the next task
+  // until none is left); the caller works too. Not reentrant.
+  void run(int tasks, const std::function<void(int)>& task) {
+    std::atomic<int> next{0};
+    team_.each([&](int) {
+      for (int k = next++; k < tasks; k = next++) task(k);
+    });
+  }
 
  private:
-  void help();
-  void work(std::unique_lock<std::mutex>& lock);  // takes tasks until none is left (lock held)
-
-  std::vector<std::thread> helpers_;
-  std::mutex mutex_;
-  std::condition_variable wake_, done_;
-  const std::function<void(int)>* task_ = nullptr;
-  int tasks_ = 0, next_ = 0, busy_ = 0;
-  std::uint64_t generation_ = 0;
-  bool quit_ = false;
+  ThreadTeam team_;
 };
 
 // task(k) for every k < tasks: on `pool` when there is one and more than one task, else inline.
