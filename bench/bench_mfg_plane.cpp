@@ -6,8 +6,14 @@
 // 2 collision). Run with --benchmark_filter and --benchmark_repetitions=3 for a median.
 #include <benchmark/benchmark.h>
 
+#include <cmath>
+#include <memory>
+#include <vector>
+
 #include "mfswarm/config/scenario.hpp"
 #include "mfswarm/mfg/solve.hpp"
+#include "mfswarm/mfg/transport.hpp"
+#include "mfswarm/mfg/workers.hpp"
 
 namespace mfswarm {
 namespace {
@@ -46,7 +52,8 @@ void BM_PaperPlane(benchmark::State& state) {
   state.counters["s_per_iteration"] = (r.seconds - r.profile.seconds("rate")) / (r.iterations + 1);
   state.counters["us_per_level_iteration"] =
       1e6 * (r.seconds - r.profile.seconds("rate")) / ((r.iterations + 1) * levels);
-  for (const char* phase : {"hjb", "fpk", "control", "convolution", "rate"})
+  for (const char* phase :
+       {"hjb", "fpk", "control", "convolution", "rate", "mixing", "table", "setup"})
     state.counters[std::string("s_") + phase] = r.profile.seconds(phase);
   state.counters["cf_T"] = t.collision_fraction.back();
   // Time averages (trapezoid over the table's levels) of the MF collision fraction and of the MF
@@ -85,6 +92,62 @@ BENCHMARK(BM_PaperPlane)
     ->Args({500, 10, 2, 0})
     ->Unit(benchmark::kMillisecond)
     ->Iterations(1);
+
+// One time level of each transport equation on the paper plane's initial Gaussian (std sqrt(30) m
+// at (210, 150)) with the wind's drift, WENO5, dt = 0.05 s: the per-level cost of the phases and
+// how it grows with the number of cells. Arguments: dx in mm, threads.
+struct PlaneLevel {
+  int nx, ny;
+  double dx;
+  std::vector<double> m, b, c, M, G;
+  explicit PlaneLevel(double h) : nx(static_cast<int>(std::lround(300.0 / h))), ny(nx), dx(h) {
+    const size_t n = static_cast<size_t>(nx) * ny;
+    m.resize(n);
+    b.assign(2 * n, 0.0);
+    c.assign(n, 1.0);
+    M.assign(n, 1.0);
+    G.assign(2 * n, 0.0);
+    for (int i = 0; i < nx; ++i)
+      for (int j = 0; j < ny; ++j) {
+        const double x = (i + 0.5) * dx - 210.0, y = (j + 0.5) * dx - 150.0;
+        const size_t k = static_cast<size_t>(i) * ny + j;
+        m[k] = std::exp(-(x * x + y * y) / 60.0) / (60.0 * M_PI);
+        b[k] = -3.0 - 0.01 * x;
+        b[n + k] = -0.01 * y;
+        c[k] = 1.0 + 1e-4 * (x * x + y * y);
+      }
+  }
+};
+
+void BM_FpkLevel(benchmark::State& state) {
+  PlaneLevel p(state.range(0) * 1e-3);
+  Workers w(static_cast<int>(state.range(1)));
+  FpkStepper f(FpkScheme::weno5, p.nx, p.ny, p.dx, p.dx, 0.0);
+  f.set_workers(&w);
+  std::vector<double> m = p.m;
+  for (auto _ : state) {
+    m = p.m;
+    f.step(m.data(), p.b.data(), p.b.data(), 0.05);
+    benchmark::DoNotOptimize(m.data());
+  }
+  state.counters["cells"] = static_cast<double>(p.m.size());
+}
+BENCHMARK(BM_FpkLevel)->ArgsProduct({{2000, 1000}, {1, 2}})->Unit(benchmark::kMicrosecond);
+
+void BM_HjbLevel(benchmark::State& state) {
+  PlaneLevel p(state.range(0) * 1e-3);
+  Workers w(static_cast<int>(state.range(1)));
+  HjbStepper h(FpkScheme::weno5, p.nx, p.ny, p.dx, p.dx, 0.0, -3.0, 0.0);
+  h.set_workers(&w);
+  const HamiltonianLevel lev{p.c.data(), p.M.data(), p.G.data()};
+  std::vector<double> psi(p.m.size(), 0.0), grad(2 * p.m.size());
+  for (auto _ : state) {
+    h.step(psi.data(), lev, lev, 0.05, grad.data());
+    benchmark::DoNotOptimize(psi.data());
+  }
+  state.counters["cells"] = static_cast<double>(p.m.size());
+}
+BENCHMARK(BM_HjbLevel)->ArgsProduct({{2000, 1000}, {1, 2}})->Unit(benchmark::kMicrosecond);
 
 }  // namespace
 }  // namespace mfswarm

@@ -129,9 +129,9 @@ PolicyTable solve_mfg_on_grid(const Scenario& s, const Grid& g, const std::vecto
   const bool full = stride == 1;  // Anderson (or Picard) on the whole field, F(v) stored
   const std::vector<int> coarse = full ? std::vector<int>{} : coarse_levels(nt, stride);
   const size_t reduced = level * coarse.size();
-  auto mixer = std::make_unique<Anderson>(static_cast<int>(full ? total : reduced),
-                                          anderson ? s.mfg.anderson_window : 0,
-                                          anderson ? s.mfg.anderson_mixing : s.mfg.damping);
+  auto mixer = std::make_unique<Anderson>(
+      static_cast<int>(full ? total : reduced), anderson ? s.mfg.anderson_window : 0,
+      anderson ? s.mfg.anderson_mixing : s.mfg.damping, &st.workers);
   std::vector<double> fv(full ? total : 0), xr(reduced), gr(reduced), step_r(reduced);
   std::vector<int> coarse_of(full ? 0 : nt, -1);
   for (size_t c = 0; c < coarse.size(); ++c) coarse_of[coarse[c]] = static_cast<int>(c);
@@ -143,6 +143,7 @@ PolicyTable solve_mfg_on_grid(const Scenario& s, const Grid& g, const std::vecto
   double res_v_prev = 0.0;
   const double floor = 1e-12 * std::sqrt(static_cast<double>(total));  // [m/s], for v = 0 cases
   rep.status = SolveStatus::not_converged;
+  rep.profile.add("setup", std::chrono::duration<double>(Clock::now() - t_start).count());
   for (int it = 1; it <= s.mfg.max_iterations; ++it) {
     double dm = 0.0, nm = 0.0, dv = 0.0, nv = 0.0;
     st.fpk_sweep(dm, nm);
@@ -197,6 +198,7 @@ PolicyTable solve_mfg_on_grid(const Scenario& s, const Grid& g, const std::vecto
       mixer->restart();
     }
     res_v_prev = res_v;
+    st.t_mix.begin();
     if (full) {
       mixer->update(st.v, fv);
     } else if (anderson && s.mfg.anderson_window > 0) {
@@ -216,6 +218,7 @@ PolicyTable solve_mfg_on_grid(const Scenario& s, const Grid& g, const std::vecto
         }
       }
     }
+    st.t_mix.end();
   }
   mixer.reset();
   fv = {};
@@ -251,6 +254,7 @@ PolicyTable solve_mfg_on_grid(const Scenario& s, const Grid& g, const std::vecto
     st.hjb_sweep(
         [&](int lv, LevelSlot& sl) {
           if (lv % every != 0) return;
+          st.t_table.begin();
           const size_t kt = static_cast<size_t>(lv / every);
           const double* mk = st.m_at(lv);
           for (int i = 0; i < n; ++i) {
@@ -268,6 +272,7 @@ PolicyTable solve_mfg_on_grid(const Scenario& s, const Grid& g, const std::vecto
           t.collision_fraction[kt] =
               dims == 1 ? collision_fraction(mk, n, g.dx(), ds)
                         : collision_fraction(mk, st.nx, st.ny, g.dx(), g.space[1].step, ds);
+          st.t_table.end();
         },
         true, s.mfg.control_tolerance, s.mfg.control_max_iterations, &worst);
     rep.control_residual = worst.residual;
@@ -286,6 +291,8 @@ PolicyTable solve_mfg_on_grid(const Scenario& s, const Grid& g, const std::vecto
   rep.profile.add("fpk", st.t_fpk.seconds, st.t_fpk.calls);
   rep.profile.add("control", st.t_control.seconds, st.t_control.calls);
   rep.profile.add("convolution", st.t_conv.seconds, st.t_conv.calls);
+  rep.profile.add("mixing", st.t_mix.seconds, st.t_mix.calls);
+  rep.profile.add("table", st.t_table.seconds, st.t_table.calls);
   rep.seconds = std::chrono::duration<double>(Clock::now() - t_start).count();
   return t;
 }

@@ -61,7 +61,7 @@ struct MfgState {
   std::vector<double> b0, b1, mnew;     // drift (dims n), an FPK level (n)
   std::vector<double> work[2], out[2];  // per-thread convolution input and output (n)
   std::vector<double> S, C, phi;        // per-level convolution results (n)
-  PhaseClock t_fpk, t_hjb, t_conv, t_control;
+  PhaseClock t_fpk, t_hjb, t_conv, t_control, t_mix, t_table;
 
   double* v_at(int k) { return v.data() + static_cast<size_t>(k) * dims * n; }
   double* m_at(int k) { return m.data() + static_cast<size_t>(k) * n; }

@@ -11,9 +11,12 @@
 
 namespace mfswarm {
 
+class Workers;
+
 class Anderson {
  public:
-  Anderson(int n, int window, double mixing);
+  // The passes over x run on `workers` (nullptr: on the caller).
+  Anderson(int n, int window, double mixing, Workers* workers = nullptr);
   // x (n) in: x_k; fx (n): F(x_k). x out: x_(k+1).
   void update(std::vector<double>& x, const std::vector<double>& fx);
   void restart();  // forgets the history
@@ -30,6 +33,9 @@ class Anderson {
   std::vector<detail::BigBuffer> dx_, df_;  // window columns (n each), allocated on first use
   std::vector<double> gram_;                // window x window, dF^T dF
   std::vector<double> rhs_;                 // dF^T f_k, kept up to date per column (window)
+  Workers* workers_;
+  std::vector<double> partial_;           // per-block dot products of the last update
+  static constexpr int kBlock = 1 << 14;  // entries per block of the passes [-]
 };
 
 }  // namespace mfswarm
