@@ -47,6 +47,20 @@ constexpr double kGaussX[5] = {-0.9061798459386640, -0.5384693101056831, 0.0, 0.
 constexpr double kGaussW[5] = {0.2369268850561891, 0.4786286704993665, 0.5688888888888889,
                                0.4786286704993665, 0.2369268850561891};
 
+// Copies the leading rows x cols block of a (row stride sa) into b transposed (row stride sb),
+// tile by tile so that both sides stay in cache.
+void transpose(const std::complex<double>* a, int rows, int cols, int sa, std::complex<double>* b,
+               int sb) {
+  constexpr int kTile = 16;
+  for (int i0 = 0; i0 < rows; i0 += kTile)
+    for (int j0 = 0; j0 < cols; j0 += kTile) {
+      const int i1 = std::min(rows, i0 + kTile), j1 = std::min(cols, j0 + kTile);
+      for (int i = i0; i < i1; ++i)
+        for (int j = j0; j < j1; ++j)
+          b[static_cast<size_t>(j) * sb + i] = a[static_cast<size_t>(i) * sa + j];
+    }
+}
+
 }  // namespace
 
 std::vector<double> quadrature_weights(int n, double dx, const std::function<double(double)>& f) {
@@ -159,10 +173,11 @@ FftConvolution::FftConvolution(int nx, int ny)
       ny_(ny),
       lx_(good_fft_size(2 * nx - 1)),
       ly_(ny > 1 ? good_fft_size(2 * ny - 1) : 1),
-      nc_(ny > 1 ? lx_ * (ly_ / 2 + 1) : lx_ / 2 + 1) {
-  const int len = lx_ * ly_;
-  real_ = fftw_alloc_real(len);
-  out_ = fftw_alloc_real(len);
+      ncy_(ny > 1 ? ly_ / 2 + 1 : 1),
+      nc_(ny > 1 ? lx_ * ncy_ : lx_ / 2 + 1) {
+  const int rows = ny_ > 1 ? nx_ : 1;  // the plane transforms only the nx rows that hold data
+  real_ = fftw_alloc_real(static_cast<size_t>(rows) * (ny_ > 1 ? ly_ : lx_));
+  out_ = fftw_alloc_real(static_cast<size_t>(rows) * (ny_ > 1 ? ly_ : lx_));
   spec_ = reinterpret_cast<std::complex<double>*>(fftw_alloc_complex(nc_));
   work_ = reinterpret_cast<std::complex<double>*>(fftw_alloc_complex(nc_));
   auto* spec = reinterpret_cast<fftw_complex*>(spec_);
@@ -171,65 +186,104 @@ FftConvolution::FftConvolution(int nx, int ny)
   // the same bits (which a solve's threads rely on).
   const std::lock_guard<std::mutex> lock(planner_mutex());
   if (ny_ > 1) {
-    plan_forward_ = fftw_plan_dft_r2c_2d(lx_, ly_, real_, spec, FFTW_ESTIMATE);
-    plan_inverse_ = fftw_plan_dft_c2r_2d(lx_, ly_, work, out_, FFTW_ESTIMATE);
+    // The plane's 2-D transform by hand, pruned and with every 1-D transform contiguous (FFTW's
+    // estimated 2-D plan runs its column pass strided, about twice as slow at 600 x 600):
+    // r2c along y of the nx data rows only (the padding rows transform to zero), a transpose,
+    // c2c along x over contiguous rows; the spectrum and the kernels are kept transposed,
+    // (ly/2 + 1) x lx; the inverse runs the same steps backwards and keeps the nx x ny outputs.
+    rows_ = reinterpret_cast<std::complex<double>*>(
+        fftw_alloc_complex(static_cast<size_t>(nx_) * ncy_));
+    cols_ = reinterpret_cast<std::complex<double>*>(fftw_alloc_complex(nc_));
+    auto* rows_c = reinterpret_cast<fftw_complex*>(rows_);
+    auto* cols_c = reinterpret_cast<fftw_complex*>(cols_);
+    const int ly = ly_, lx = lx_;
+    plan_forward_ = fftw_plan_many_dft_r2c(1, &ly, nx_, real_, nullptr, 1, ly_, rows_c, nullptr, 1,
+                                           ncy_, FFTW_ESTIMATE);
+    plan_cols_forward_ = fftw_plan_many_dft(1, &lx, ncy_, cols_c, nullptr, 1, lx_, spec, nullptr, 1,
+                                            lx_, FFTW_FORWARD, FFTW_ESTIMATE);
+    plan_cols_inverse_ = fftw_plan_many_dft(1, &lx, ncy_, work, nullptr, 1, lx_, work, nullptr, 1,
+                                            lx_, FFTW_BACKWARD, FFTW_ESTIMATE);
+    plan_inverse_ = fftw_plan_many_dft_c2r(1, &ly, nx_, rows_c, nullptr, 1, ncy_, out_, nullptr, 1,
+                                           ly_, FFTW_ESTIMATE);
+    std::fill(real_, real_ + static_cast<size_t>(nx_) * ly_, 0.0);
+    std::fill(cols_, cols_ + nc_, std::complex<double>(0.0));
   } else {
     plan_forward_ = fftw_plan_dft_r2c_1d(lx_, real_, spec, FFTW_ESTIMATE);
     plan_inverse_ = fftw_plan_dft_c2r_1d(lx_, work, out_, FFTW_ESTIMATE);
+    std::fill(real_, real_ + lx_, 0.0);
   }
-  std::fill(real_, real_ + len, 0.0);
 }
 
 FftConvolution::~FftConvolution() {
   const std::lock_guard<std::mutex> lock(planner_mutex());
-  fftw_destroy_plan(static_cast<fftw_plan>(plan_forward_));
-  fftw_destroy_plan(static_cast<fftw_plan>(plan_inverse_));
+  for (void* p : {plan_forward_, plan_inverse_, plan_cols_forward_, plan_cols_inverse_})
+    if (p) fftw_destroy_plan(static_cast<fftw_plan>(p));
   fftw_free(real_);
   fftw_free(out_);
   fftw_free(spec_);
   fftw_free(work_);
+  fftw_free(rows_);
+  fftw_free(cols_);
 }
 
 int FftConvolution::add_kernel(const std::vector<double>& w) {
   // Circular layout: offset (k, l) at index (k mod lx, l mod ly). Output i = sum_j w_(i-j) in_j
   // needs the kernel at offsets -(n-1) .. n-1 per axis, all distinct because L >= 2n - 1.
   const int len = lx_ * ly_, wy = 2 * ny_ - 1;
-  std::fill(real_, real_ + len, 0.0);
+  std::vector<double> circ(len, 0.0);
   for (int k = -(nx_ - 1); k <= nx_ - 1; ++k)
     for (int l = -(ny_ - 1); l <= ny_ - 1; ++l)
-      real_[((k + lx_) % lx_) * ly_ + (l + ly_) % ly_] =
+      circ[((k + lx_) % lx_) * ly_ + (l + ly_) % ly_] =
           w[static_cast<size_t>(k + nx_ - 1) * wy + (l + ny_ - 1)];
-  fftw_execute(static_cast<fftw_plan>(plan_forward_));
-  std::fill(real_, real_ + len, 0.0);  // the zero padding that forward() relies on
-  std::vector<std::complex<double>> spec(spec_, spec_ + nc_);
+  // A kernel fills every row, so it takes a full transform once (a plan of its own, made here).
+  std::vector<std::complex<double>> full(ny_ > 1 ? static_cast<size_t>(lx_) * ncy_ : nc_);
+  {
+    const std::lock_guard<std::mutex> lock(planner_mutex());
+    auto* out = reinterpret_cast<fftw_complex*>(full.data());
+    fftw_plan p = ny_ > 1 ? fftw_plan_dft_r2c_2d(lx_, ly_, circ.data(), out, FFTW_ESTIMATE)
+                          : fftw_plan_dft_r2c_1d(lx_, circ.data(), out, FFTW_ESTIMATE);
+    fftw_execute(p);
+    fftw_destroy_plan(p);
+  }
+  std::vector<std::complex<double>> spec(nc_);
+  if (ny_ > 1)
+    transpose(full.data(), lx_, ncy_, ncy_, spec.data(), lx_);  // to the (ly/2 + 1) x lx layout
+  else
+    spec = full;
   for (auto& c : spec) c /= static_cast<double>(len);  // FFTW's c2r is unnormalised
   kernels_.push_back(std::move(spec));
   return static_cast<int>(kernels_.size()) - 1;
 }
 
 void FftConvolution::forward(const double* in) {
-  // The padding stays zero: the out-of-place r2c transform preserves its input.
+  // The padding stays zero: the out-of-place r2c and c2c transforms preserve their inputs.
   if (ny_ == 1) {
     std::memcpy(real_, in, sizeof(double) * nx_);
-  } else {
-    for (int i = 0; i < nx_; ++i)
-      std::memcpy(real_ + static_cast<size_t>(i) * ly_, in + static_cast<size_t>(i) * ny_,
-                  sizeof(double) * ny_);
+    fftw_execute(static_cast<fftw_plan>(plan_forward_));
+    return;
   }
+  for (int i = 0; i < nx_; ++i)
+    std::memcpy(real_ + static_cast<size_t>(i) * ly_, in + static_cast<size_t>(i) * ny_,
+                sizeof(double) * ny_);
   fftw_execute(static_cast<fftw_plan>(plan_forward_));
+  transpose(rows_, nx_, ncy_, ncy_, cols_, lx_);  // columns nx .. lx - 1 of cols_ stay zero
+  fftw_execute(static_cast<fftw_plan>(plan_cols_forward_));
 }
 
 void FftConvolution::inverse(int id, double* out) {
   const std::complex<double>* k = kernels_[id].data();
   for (int i = 0; i < nc_; ++i) work_[i] = spec_[i] * k[i];
-  fftw_execute(static_cast<fftw_plan>(plan_inverse_));
   if (ny_ == 1) {
+    fftw_execute(static_cast<fftw_plan>(plan_inverse_));
     std::memcpy(out, out_, sizeof(double) * nx_);
-  } else {
-    for (int i = 0; i < nx_; ++i)
-      std::memcpy(out + static_cast<size_t>(i) * ny_, out_ + static_cast<size_t>(i) * ly_,
-                  sizeof(double) * ny_);
+    return;
   }
+  fftw_execute(static_cast<fftw_plan>(plan_cols_inverse_));
+  transpose(work_, ncy_, nx_, lx_, rows_, ncy_);  // only the nx rows of output that are kept
+  fftw_execute(static_cast<fftw_plan>(plan_inverse_));
+  for (int i = 0; i < nx_; ++i)
+    std::memcpy(out + static_cast<size_t>(i) * ny_, out_ + static_cast<size_t>(i) * ly_,
+                sizeof(double) * ny_);
 }
 
 }  // namespace mfswarm

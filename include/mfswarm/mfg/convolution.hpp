@@ -63,14 +63,19 @@ class FftConvolution {
  private:
   int nx_ = 0, ny_ = 1;
   int lx_ = 0, ly_ = 1;  // FFT lengths L >= 2n - 1 per axis (ly = 1 on the line), 2-3-5-7 numbers
-  int nc_ = 0;           // complex spectrum length lx (ly / 2 + 1), or lx / 2 + 1 on the line
-  double* real_ = nullptr;                // FFTW input buffer, zero outside the data (lx ly)
-  double* out_ = nullptr;                 // FFTW output buffer of the inverse (lx ly)
+  int ncy_ = 1;          // plane: ly / 2 + 1, the half spectrum along y
+  int nc_ = 0;  // spectrum length: ncy lx in the plane (stored transposed), lx / 2 + 1 on the line
+  double* real_ = nullptr;                // r2c input, zero outside the data (nx ly; line lx)
+  double* out_ = nullptr;                 // c2r output (nx ly; line lx)
   std::complex<double>* spec_ = nullptr;  // spectrum of the input (nc)
   std::complex<double>* work_ = nullptr;  // product buffer (nc)
-  void* plan_forward_ = nullptr;          // fftw_plan, r2c real_ -> spec_
-  void* plan_inverse_ = nullptr;          // fftw_plan, c2r work_ -> out_
-  std::vector<std::vector<std::complex<double>>> kernels_;  // kernel spectra / (lx ly) (nc each)
+  std::complex<double>* rows_ = nullptr;  // plane: the rows' half spectra (nx ncy)
+  std::complex<double>* cols_ = nullptr;  // plane: their transpose, zero-padded to lx (ncy lx)
+  void* plan_forward_ = nullptr;          // fftw_plan: r2c real_ -> spec_ (plane: -> rows_)
+  void* plan_inverse_ = nullptr;          // fftw_plan: c2r work_ -> out_ (plane: rows_ -> out_)
+  void* plan_cols_forward_ = nullptr;     // plane: c2c along x, cols_ -> spec_
+  void* plan_cols_inverse_ = nullptr;     // plane: c2c along x, work_ in place
+  std::vector<std::vector<std::complex<double>>> kernels_;  // spectra / (lx ly), spec_'s layout
 };
 
 }  // namespace mfswarm
