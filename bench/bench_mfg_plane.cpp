@@ -11,6 +11,7 @@
 #include <vector>
 
 #include "mfswarm/config/scenario.hpp"
+#include "mfswarm/mfg/convolution.hpp"
 #include "mfswarm/mfg/solve.hpp"
 #include "mfswarm/mfg/transport.hpp"
 #include "mfswarm/mfg/workers.hpp"
@@ -133,6 +134,20 @@ void BM_FpkLevel(benchmark::State& state) {
   state.counters["cells"] = static_cast<double>(p.m.size());
 }
 BENCHMARK(BM_FpkLevel)->ArgsProduct({{2000, 1000}, {1, 2}})->Unit(benchmark::kMicrosecond);
+
+void BM_ConvolutionLevel(benchmark::State& state) {
+  // One forward transform and one kernel product back, the unit of the nonlocal terms.
+  PlaneLevel p(state.range(0) * 1e-3);
+  FftConvolution conv(p.nx, p.ny);
+  const int k = conv.add_kernel(interaction_weights(p.nx, p.ny, p.dx, p.dx, 10.0, 0.5));
+  std::vector<double> out(p.m.size());
+  for (auto _ : state) {
+    conv.apply(k, p.m.data(), out.data());
+    benchmark::DoNotOptimize(out.data());
+  }
+  state.counters["cells"] = static_cast<double>(p.m.size());
+}
+BENCHMARK(BM_ConvolutionLevel)->Arg(2000)->Arg(1000)->Unit(benchmark::kMicrosecond);
 
 void BM_HjbLevel(benchmark::State& state) {
   PlaneLevel p(state.range(0) * 1e-3);

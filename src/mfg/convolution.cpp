@@ -193,20 +193,17 @@ FftConvolution::FftConvolution(int nx, int ny)
     // (ly/2 + 1) x lx; the inverse runs the same steps backwards and keeps the nx x ny outputs.
     rows_ = reinterpret_cast<std::complex<double>*>(
         fftw_alloc_complex(static_cast<size_t>(nx_) * ncy_));
-    cols_ = reinterpret_cast<std::complex<double>*>(fftw_alloc_complex(nc_));
     auto* rows_c = reinterpret_cast<fftw_complex*>(rows_);
-    auto* cols_c = reinterpret_cast<fftw_complex*>(cols_);
     const int ly = ly_, lx = lx_;
     plan_forward_ = fftw_plan_many_dft_r2c(1, &ly, nx_, real_, nullptr, 1, ly_, rows_c, nullptr, 1,
                                            ncy_, FFTW_ESTIMATE);
-    plan_cols_forward_ = fftw_plan_many_dft(1, &lx, ncy_, cols_c, nullptr, 1, lx_, spec, nullptr, 1,
+    plan_cols_forward_ = fftw_plan_many_dft(1, &lx, ncy_, spec, nullptr, 1, lx_, spec, nullptr, 1,
                                             lx_, FFTW_FORWARD, FFTW_ESTIMATE);
     plan_cols_inverse_ = fftw_plan_many_dft(1, &lx, ncy_, work, nullptr, 1, lx_, work, nullptr, 1,
                                             lx_, FFTW_BACKWARD, FFTW_ESTIMATE);
     plan_inverse_ = fftw_plan_many_dft_c2r(1, &ly, nx_, rows_c, nullptr, 1, ncy_, out_, nullptr, 1,
                                            ly_, FFTW_ESTIMATE);
     std::fill(real_, real_ + static_cast<size_t>(nx_) * ly_, 0.0);
-    std::fill(cols_, cols_ + nc_, std::complex<double>(0.0));
   } else {
     plan_forward_ = fftw_plan_dft_r2c_1d(lx_, real_, spec, FFTW_ESTIMATE);
     plan_inverse_ = fftw_plan_dft_c2r_1d(lx_, work, out_, FFTW_ESTIMATE);
@@ -223,7 +220,6 @@ FftConvolution::~FftConvolution() {
   fftw_free(spec_);
   fftw_free(work_);
   fftw_free(rows_);
-  fftw_free(cols_);
 }
 
 int FftConvolution::add_kernel(const std::vector<double>& w) {
@@ -256,7 +252,7 @@ int FftConvolution::add_kernel(const std::vector<double>& w) {
 }
 
 void FftConvolution::forward(const double* in) {
-  // The padding stays zero: the out-of-place r2c and c2c transforms preserve their inputs.
+  // The padding of real_ stays zero: the out-of-place r2c transform preserves its input.
   if (ny_ == 1) {
     std::memcpy(real_, in, sizeof(double) * nx_);
     fftw_execute(static_cast<fftw_plan>(plan_forward_));
@@ -266,13 +262,27 @@ void FftConvolution::forward(const double* in) {
     std::memcpy(real_ + static_cast<size_t>(i) * ly_, in + static_cast<size_t>(i) * ny_,
                 sizeof(double) * ny_);
   fftw_execute(static_cast<fftw_plan>(plan_forward_));
-  transpose(rows_, nx_, ncy_, ncy_, cols_, lx_);  // columns nx .. lx - 1 of cols_ stay zero
+  // In place along x (FFTW's out-of-place plan here measured slower): the transpose fills the
+  // first nx entries of each row of spec_, the padding is zeroed again.
+  transpose(rows_, nx_, ncy_, ncy_, spec_, lx_);
+  for (int q = 0; q < ncy_; ++q)
+    std::fill(spec_ + static_cast<size_t>(q) * lx_ + nx_, spec_ + static_cast<size_t>(q + 1) * lx_,
+              std::complex<double>(0.0));
   fftw_execute(static_cast<fftw_plan>(plan_cols_forward_));
 }
 
 void FftConvolution::inverse(int id, double* out) {
   const std::complex<double>* k = kernels_[id].data();
-  for (int i = 0; i < nc_; ++i) work_[i] = spec_[i] * k[i];
+  // The product written out: std::complex's operator* calls __muldc3 (its inf/nan recovery),
+  // several times slower, for values that are always finite here.
+  const double* a = reinterpret_cast<const double*>(spec_);
+  const double* b = reinterpret_cast<const double*>(k);
+  double* w = reinterpret_cast<double*>(work_);
+  for (int i = 0; i < nc_; ++i) {
+    const double ar = a[2 * i], ai = a[2 * i + 1], br = b[2 * i], bi = b[2 * i + 1];
+    w[2 * i] = ar * br - ai * bi;
+    w[2 * i + 1] = ar * bi + ai * br;
+  }
   if (ny_ == 1) {
     fftw_execute(static_cast<fftw_plan>(plan_inverse_));
     std::memcpy(out, out_, sizeof(double) * nx_);

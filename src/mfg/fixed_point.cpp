@@ -7,6 +7,7 @@
 
 #include "mfg_state.hpp"
 #include "mfswarm/mfg/anderson.hpp"
+#include "mfswarm/mfg/big_buffer.hpp"
 #include "mfswarm/mfg/collision.hpp"
 
 namespace mfswarm {
@@ -97,8 +98,8 @@ PolicyTable solve_mfg_on_grid(const Scenario& s, const Grid& g, const std::vecto
   const size_t level = static_cast<size_t>(dims) * n;  // control values per level
   const size_t total = level * nt;
   st.m0 = initial_density(s, g);
-  st.v.assign(total, 0.0);
-  st.m.assign(static_cast<size_t>(n) * nt, 0.0);
+  detail::assign_huge(st.v, total, 0.0);
+  detail::assign_huge(st.m, static_cast<size_t>(n) * nt, 0.0);
 
   PolicyTable t;
   SolveReport& rep = t.report;
@@ -132,7 +133,9 @@ PolicyTable solve_mfg_on_grid(const Scenario& s, const Grid& g, const std::vecto
   auto mixer = std::make_unique<Anderson>(
       static_cast<int>(full ? total : reduced), anderson ? s.mfg.anderson_window : 0,
       anderson ? s.mfg.anderson_mixing : s.mfg.damping, &st.workers);
-  std::vector<double> fv(full ? total : 0), xr(reduced), gr(reduced), step_r(reduced);
+  std::vector<double> fv, xr, gr, step_r;
+  detail::assign_huge(fv, full ? total : 0, 0.0);
+  for (auto* f : {&xr, &gr, &step_r}) detail::assign_huge(*f, reduced, 0.0);
   std::vector<int> coarse_of(full ? 0 : nt, -1);
   for (size_t c = 0; c < coarse.size(); ++c) coarse_of[coarse[c]] = static_cast<int>(c);
   // Anderson's mixing starts at mfg.anderson_mixing and is halved (with the history cleared)
@@ -241,12 +244,8 @@ PolicyTable solve_mfg_on_grid(const Scenario& s, const Grid& g, const std::vecto
       st.fpk_sweep(dm, nm);
     }
     const size_t tl = static_cast<size_t>(ntab);
-    t.velocity.assign(tl * level, 0.0);
-    t.grad_psi.assign(tl * level, 0.0);
-    t.flock_q.assign(tl * level, 0.0);
-    t.flock_s.assign(tl * n, 0.0);
-    t.density.assign(tl * n, 0.0);
-    t.value.assign(tl * n, 0.0);
+    for (auto* f : {&t.velocity, &t.grad_psi, &t.flock_q}) detail::assign_huge(*f, tl * level, 0.0);
+    for (auto* f : {&t.flock_s, &t.density, &t.value}) detail::assign_huge(*f, tl * n, 0.0);
     t.collision_fraction.assign(tl, 0.0);
     ControlResult worst;
     worst.converged = true;

@@ -3,8 +3,10 @@
 // On Linux it asks for transparent huge pages: the first touch of 4 KiB pages costs a page
 // fault each, which for the Anderson history alone is about 20 000 faults per solve.
 #include <cstddef>
+#include <cstdint>
 #include <cstdlib>
 #include <new>
+#include <vector>
 #if defined(__linux__)
 #include <sys/mman.h>
 #endif
@@ -41,5 +43,23 @@ class BigBuffer {
   double* data_ = nullptr;
   std::size_t size_ = 0;
 };
+
+// v.assign(n, value) with the buffer on transparent huge pages where the kernel grants them: the
+// allocation (glibc maps large blocks straight from the kernel, untouched) is advised before its
+// first touch. The solver's space-time fields are gigabytes, and their first touch in 4 KiB pages
+// was seconds of page faults per solve at dx = 1 m.
+inline void assign_huge(std::vector<double>& v, std::size_t n, double value) {
+  v.clear();
+  v.shrink_to_fit();
+  v.reserve(n);
+#if defined(__linux__) && defined(MADV_HUGEPAGE)
+  constexpr std::uintptr_t kHuge = std::uintptr_t{2} << 20;  // 2 MiB
+  const auto begin = reinterpret_cast<std::uintptr_t>(v.data());
+  const std::uintptr_t lo = (begin + kHuge - 1) / kHuge * kHuge;
+  const std::uintptr_t hi = (begin + n * sizeof(double)) / kHuge * kHuge;
+  if (hi > lo) madvise(reinterpret_cast<void*>(lo), hi - lo, MADV_HUGEPAGE);  // a hint
+#endif
+  v.assign(n, value);
+}
 
 }  // namespace mfswarm::detail

@@ -70,10 +70,9 @@ class FftConvolution {
   std::complex<double>* spec_ = nullptr;  // spectrum of the input (nc)
   std::complex<double>* work_ = nullptr;  // product buffer (nc)
   std::complex<double>* rows_ = nullptr;  // plane: the rows' half spectra (nx ncy)
-  std::complex<double>* cols_ = nullptr;  // plane: their transpose, zero-padded to lx (ncy lx)
   void* plan_forward_ = nullptr;          // fftw_plan: r2c real_ -> spec_ (plane: -> rows_)
   void* plan_inverse_ = nullptr;          // fftw_plan: c2r work_ -> out_ (plane: rows_ -> out_)
-  void* plan_cols_forward_ = nullptr;     // plane: c2c along x, cols_ -> spec_
+  void* plan_cols_forward_ = nullptr;     // plane: c2c along x, spec_ in place
   void* plan_cols_inverse_ = nullptr;     // plane: c2c along x, work_ in place
   std::vector<std::vector<std::complex<double>>> kernels_;  // spectra / (lx ly), spec_'s layout
 };
