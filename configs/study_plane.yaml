@@ -41,8 +41,6 @@ sweep:
       set: {costs.congestion: gust, wind.model: ou, wind.theta: 10, wind.sigma_u: 1, costs.w_e: 0}
       match: gust                      #   time-averaged collision fraction
       range: 0.0001:1000
-    - name: collision_matched          # collision_baseline with w_c tuned to each collision point's
-      set: {costs.congestion: collision, costs.w_e: 0}
-      match: collision
-      key: costs.w_c
-      range: 0.01:3
+    # No collision_matched in the plane: the collision baselines at w_c = 0.3 and 1 bracket the
+    # collision points (the interpolated saving at equal collision fraction), and a tune of w_c
+    # solves collision baselines of 9 to 106 iterations each (w_c = 3: 955 s at dx = 2 m).

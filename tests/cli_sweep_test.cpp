@@ -16,11 +16,15 @@
 namespace mfswarm {
 namespace {
 
+using test::append_run_numbers;
+using test::files_in_points_folder;
 using test::points_in;
 using test::quick;
+using test::read_file;
 using test::run_mfswarm;
 using test::sweep_numbers;
 using test::TempDir;
+using test::write_file;
 using test::write_sweep_config;
 
 // Starts `mfswarm sweep --config cfg -o out --quiet --jobs 1` in a child process and waits until
@@ -258,6 +262,66 @@ TEST(IntegrationFigures, ScriptDrawsThePngsAndTheSummary) {
   EXPECT_EQ(std::count(csv.begin(), csv.end(), '\n'), 5);  // header + 4 points
   EXPECT_NE(test::read_file(dir / "fig" / "claims.txt").find("1. UAVs first drift together"),
             std::string::npos);
+}
+
+TEST(IntegrationSweep, ExtendKeepsTheUnchangedPointsUnderTheirNewNames) {
+  // A value added in front renumbers every point; --extend keeps each unchanged point (its run
+  // bit for bit), runs the new ones and removes the point the new sweep no longer has.
+  TempDir dir;
+  const std::string base = read_file(quick()) + "\n";
+  auto sweep = [&](const std::string& values, const std::string& name) {
+    const auto path = dir / name;
+    write_file(path, base + "sweep:\n  key: mfg.gamma\n  values: " + values +
+                         "\n  variants:\n    - name: mf\n    - name: baseline\n"
+                         "      set: {costs.w_e: 0}\n");
+    return path.string();
+  };
+  const auto out = (dir / "s.h5").string();
+  const std::string first = sweep("[1, 10]", "a.yaml"), second = sweep("[0.5, 1]", "b.yaml");
+  ASSERT_EQ(run_mfswarm({"sweep", "--config", first, "-o", out, "--quiet"}).exit_code, 0)
+      << "first sweep";
+  const auto read_numbers = [&](const std::string& name) {
+    const h5::File f = h5::File::open_read(io::point_path(out, name));
+    std::vector<std::uint64_t> bits;
+    append_run_numbers(io::read_run(f.open_group("run")), bits);
+    return bits;
+  };
+  const auto mf1 = read_numbers("000_mf_mfg.gamma=1");
+  const auto base1 = read_numbers("002_baseline_mfg.gamma=1");
+
+  const auto refused = run_mfswarm({"sweep", "--config", second, "-o", out});
+  EXPECT_EQ(refused.exit_code, 2);
+  EXPECT_NE(refused.err.find("--extend"), std::string::npos) << refused.err;
+
+  const auto r = run_mfswarm({"sweep", "--config", second, "-o", out, "--extend"});
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_NE(r.err.find("kept 2 points"), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("removed 2"), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("2 already complete"), std::string::npos) << r.err;
+  const std::vector<std::string> want = {"000_mf_mfg.gamma=0.5", "001_mf_mfg.gamma=1",
+                                         "002_baseline_mfg.gamma=0.5", "003_baseline_mfg.gamma=1"};
+  EXPECT_EQ(points_in(out), want);
+  EXPECT_EQ(files_in_points_folder(out).size(), want.size());  // no temporaries left
+  EXPECT_EQ(read_numbers("001_mf_mfg.gamma=1"), mf1);
+  EXPECT_EQ(read_numbers("003_baseline_mfg.gamma=1"), base1);
+  // The extended output is the new sweep's own: the plain command now resumes it.
+  const auto again = run_mfswarm({"sweep", "--config", second, "-o", out});
+  ASSERT_EQ(again.exit_code, 0) << again.err;
+  EXPECT_NE(again.err.find("4 already complete"), std::string::npos) << again.err;
+}
+
+TEST(IntegrationSweep, ExtendRefusesAnotherBaseConfig) {
+  TempDir dir;
+  const auto out = (dir / "s.h5").string();
+  ASSERT_EQ(run_mfswarm({"sweep", "--config", quick(), "--key", "mfg.gamma", "--values", "1",
+                         "--set", "sim.replications=2", "-o", out, "--quiet"})
+                .exit_code,
+            0);
+  const auto r = run_mfswarm({"sweep", "--config", quick(), "--key", "mfg.gamma", "--values", "1",
+                              "--set", "sim.replications=3", "-o", out, "--extend"});
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_NE(r.err.find("another base config"), std::string::npos) << r.err;
+  EXPECT_EQ(points_in(out).size(), 1u);  // nothing removed
 }
 
 }  // namespace

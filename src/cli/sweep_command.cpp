@@ -30,6 +30,7 @@ struct SweepOptions {
   std::vector<std::string> variants;
   int jobs = 0;
   bool keep_policies = false;
+  bool extend = false;
 };
 
 // The base scenario and the sweep, from --config (with or without a sweep: block) and the flags.
@@ -60,6 +61,44 @@ void load_sweep(const SweepOptions& o, Scenario& base, SweepSpec& spec) {
       throw InputError("--values", "no values for variant '" + v.name + "'");
 }
 
+// --extend: keeps every complete point of the earlier sweep in `out` that the new sweep has too,
+// under its new name (names carry the point's position), and removes the others. A point is the
+// same when its variant and its effective config are; matched points are always run again, since
+// they depend on their reference point and search. Returns the number of points kept.
+int extend_output(const std::string& out, const io::SweepIdentity& id,
+                  const std::vector<SweepPoint>& points, bool quiet) {
+  if (ranks::size() > 1)
+    throw InputError("--extend",
+                     "extend the sweep in one process (without mpirun) first; the extended sweep "
+                     "then resumes under MPI");
+  std::vector<io::StoredPoint> stored = io::stored_points(out, id.config_yaml);
+  std::vector<bool> used(stored.size(), false);
+  std::vector<std::pair<std::string, std::string>> keep;
+  int removed = 0;
+  for (const io::StoredPoint& f : stored) removed += f.sweep_yaml != id.sweep_yaml ? 1 : 0;
+  for (const SweepPoint& p : points) {
+    if (p.match) continue;
+    const std::string config = dump_yaml(p.scenario);
+    for (size_t i = 0; i < stored.size(); ++i) {
+      const io::StoredPoint& f = stored[i];
+      if (used[i] || !f.complete || f.matched || f.variant != p.variant || f.config_yaml != config)
+        continue;
+      used[i] = true;
+      if (f.sweep_yaml != id.sweep_yaml) {
+        keep.emplace_back(f.name, p.name);
+        --removed;
+      }
+      break;
+    }
+  }
+  io::extend_points(out, id, keep);
+  if (!quiet && ranks::rank() == 0)
+    std::cerr << "sweep: --extend kept " << keep.size() << " points of the earlier sweep"
+              << (removed > 0 ? ", removed " + std::to_string(removed) + " it no longer has" : "")
+              << "\n";
+  return static_cast<int>(keep.size());
+}
+
 int run_sweep(const SweepOptions& o) {
   // Every rank loads and checks the same input; they agree before any work (ranks.hpp).
   Scenario base;
@@ -74,7 +113,8 @@ int run_sweep(const SweepOptions& o) {
         points = expand(spec, base);
         check_writable(out, "-o");
         id = {dump_yaml(base), spec.yaml(), spec.key};
-        io::check_sweep_output(out, id);
+        io::check_sweep_output(out, id, o.extend);
+        if (o.extend) extend_output(out, id, points, o.common.quiet);
         complete = io::complete_points(out, id);
       },
       describe_failure);
@@ -185,6 +225,9 @@ void register_sweep(CLI::App& app, int& exit_code) {
   cmd->add_option("--variant", opts->variants,
                   "Variant NAME[:key=value,...] crossed with the values (repeatable), "
                   "e.g. baseline:costs.w_e=0");
+  cmd->add_flag("--extend", opts->extend,
+                "Run a changed sweep into an existing output of the same base config: keep its "
+                "points that are unchanged (same variant and config), remove the others");
   cmd->add_option("--jobs", opts->jobs, "Points run at the same time; 0 = one per thread")
       ->check(CLI::Range(0, 256));
   cmd->add_flag("--keep-policies", opts->keep_policies,
@@ -196,7 +239,8 @@ void register_sweep(CLI::App& app, int& exit_code) {
       "  mfswarm sweep --config configs/study_paper.yaml -o out/paper/study.h5\n"
       "  mpirun -n 4 mfswarm sweep --config configs/study_paper.yaml -o out/paper/study.h5\n"
       "Each point is a file in <output without .h5>.points/, indexed by the output file.\n"
-      "Re-running the same command resumes: complete points are kept. Ctrl-C stops cleanly.");
+      "Re-running the same command resumes: complete points are kept. Ctrl-C stops cleanly.\n"
+      "After adding points or variants to a sweep, --extend keeps the points that did not change.");
   cmd->callback([opts, &exit_code] { exit_code = run_sweep(*opts); });
 }
 

@@ -61,4 +61,16 @@ void write_file_atomically(const std::string& path, const std::function<void(h5:
   });
 }
 
+void copy_file_atomically(const std::string& source, const std::string& path,
+                          const std::function<void(h5::File&)>& edit) {
+  through_temporary(path, [&](const std::string& tmp) {
+    std::error_code ec;
+    fs::copy_file(source, tmp, fs::copy_options::overwrite_existing, ec);
+    if (ec) throw h5::WriteError("cannot copy '" + source + "' to '" + tmp + "': " + ec.message());
+    h5::File file = h5::File::open_write(tmp);
+    edit(file);
+    file.close();
+  });
+}
+
 }  // namespace mfswarm::io

@@ -2,6 +2,7 @@
 #include "mfswarm/io/sweep_store.hpp"
 
 #include <algorithm>
+#include <cstdio>
 #include <filesystem>
 
 #include "mfswarm/core/error.hpp"
@@ -37,7 +38,7 @@ bool is_sweep_index(const h5::File& file) {
   return file.has_attribute("layout") && file.get_string("layout") == "folder";
 }
 
-void check_sweep_output(const std::string& index_path, const SweepIdentity& id) {
+void check_sweep_output(const std::string& index_path, const SweepIdentity& id, bool extend) {
   std::error_code ec;
   if (fs::exists(index_path, ec)) {
     const h5::File f = h5::File::open_read(index_path);
@@ -47,13 +48,74 @@ void check_sweep_output(const std::string& index_path, const SweepIdentity& id) 
       throw refuse(index_path,
                    "is a sweep file of the older single-file layout, which this mfswarm does "
                    "not append to; choose another path or remove it to start over");
-    if (f.get_string("config") != id.config_yaml || f.get_string("sweep") != id.sweep_yaml)
+    if (f.get_string("config") != id.config_yaml)
+      throw refuse(index_path,
+                   "holds a sweep with another base config; choose another path or remove it "
+                   "(and " +
+                       points_folder(index_path) + ") to start over");
+    if (f.get_string("sweep") != id.sweep_yaml && !extend)
       throw refuse(index_path,
                    "holds a sweep with another base config or sweep definition; choose another "
-                   "path or remove it (and " +
-                       points_folder(index_path) + ") to start over");
+                   "path, remove it (and " +
+                       points_folder(index_path) +
+                       ") to start over, or add --extend to keep its unchanged points");
   }
-  complete_points(index_path, id);  // refuses a folder of another sweep, even without its index
+  if (extend)
+    stored_points(index_path, id.config_yaml);  // refuses a folder of another base config
+  else
+    complete_points(index_path, id);  // refuses a folder of another sweep, even without its index
+}
+
+std::vector<StoredPoint> stored_points(const std::string& index_path,
+                                       const std::string& config_yaml) {
+  std::vector<StoredPoint> points;
+  const std::string folder = points_folder(index_path);
+  std::error_code ec;
+  if (!fs::is_directory(folder, ec)) return points;
+  for (const fs::directory_entry& e : fs::directory_iterator(folder)) {
+    const std::string file = e.path().filename().string();
+    if (!e.is_regular_file() || !ends_with(file, kSuffix)) continue;
+    const h5::File f = h5::File::open_read(e.path().string());
+    if (!f.has_attribute("sweep") || !f.has_attribute("base_config") ||
+        f.get_string("base_config") != config_yaml)
+      throw refuse(e.path().string(),
+                   "belongs to a sweep of another base config; choose another -o or remove " +
+                       folder + " to start over");
+    StoredPoint p;
+    p.name = file.substr(0, file.size() - std::string(kSuffix).size());
+    p.sweep_yaml = f.get_string("sweep");
+    p.variant = f.has_attribute("variant") ? f.get_string("variant") : "";
+    p.config_yaml = f.has_attribute("config") ? f.get_string("config") : "";
+    p.matched = f.has_attribute("matched_to");
+    p.complete = f.has_attribute("complete") && f.get_int("complete") == 1;
+    points.push_back(std::move(p));
+  }
+  std::sort(points.begin(), points.end(),
+            [](const StoredPoint& a, const StoredPoint& b) { return a.name < b.name; });
+  return points;
+}
+
+void extend_points(const std::string& index_path, const SweepIdentity& id,
+                   const std::vector<std::pair<std::string, std::string>>& keep) {
+  // Staged copies end in ".tmp.extend", which remove_stale_temporaries() clears after a kill.
+  auto staged = [&](const std::string& name) {
+    return point_path(index_path, name) + ".tmp.extend";
+  };
+  for (const auto& [from, to] : keep)
+    copy_file_atomically(point_path(index_path, from), staged(to),
+                         [&](h5::File& f) { f.set_string("sweep", id.sweep_yaml); });
+  for (const auto& [from, to] : keep) {
+    const std::string dst = point_path(index_path, to);
+    if (std::rename(staged(to).c_str(), dst.c_str()) != 0)
+      throw h5::WriteError("cannot rename '" + staged(to) + "' to '" + dst + "'");
+  }
+  for (const StoredPoint& p : stored_points(index_path, id.config_yaml))
+    if (p.sweep_yaml != id.sweep_yaml) {
+      std::error_code ec;
+      if (!fs::remove(point_path(index_path, p.name), ec) || ec)
+        throw h5::WriteError("cannot remove '" + point_path(index_path, p.name) +
+                             "' of the earlier sweep: " + ec.message());
+    }
 }
 
 std::vector<std::string> complete_points(const std::string& index_path, const SweepIdentity& id) {

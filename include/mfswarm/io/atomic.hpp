@@ -17,4 +17,8 @@ std::string temporary_path(const std::string& path);
 // Creates a new file at `path` whose content `writer` produces (into the root group).
 void write_file_atomically(const std::string& path, const std::function<void(h5::File&)>& writer);
 
+// Puts at `path` a copy of the file `source` changed by `edit` (opened for writing).
+void copy_file_atomically(const std::string& source, const std::string& path,
+                          const std::function<void(h5::File&)>& edit);
+
 }  // namespace mfswarm::io

@@ -18,6 +18,7 @@
 // link.
 #include <functional>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "mfswarm/io/h5.hpp"
@@ -40,8 +41,33 @@ std::string point_path(const std::string& index_path, const std::string& name);
 
 // Refuses (InputError on -o) an index or points folder written by another sweep, an index that
 // is not a sweep file, and a sweep file of the older single-file layout. Returns normally when
-// neither exists yet or both belong to `id`.
-void check_sweep_output(const std::string& index_path, const SweepIdentity& id);
+// neither exists yet or both belong to `id`. With `extend`, another sweep of the same base config
+// is accepted (extend_points() then brings its folder up to `id`).
+void check_sweep_output(const std::string& index_path, const SweepIdentity& id,
+                        bool extend = false);
+
+// A point file in the points folder.
+struct StoredPoint {
+  std::string name;        // file name without ".h5"
+  std::string sweep_yaml;  // the sweep that wrote it
+  std::string variant;
+  std::string config_yaml;  // the point's effective config
+  bool matched = false;     // an equal-reliability point (it depends on its reference point)
+  bool complete = false;
+};
+
+// Every point file of the folder, in name order; refuses (InputError on -o) a file of another
+// base config than `config_yaml`.
+std::vector<StoredPoint> stored_points(const std::string& index_path,
+                                       const std::string& config_yaml);
+
+// Brings a points folder written by an earlier sweep of the same base config up to the sweep
+// `id`: every (old name, new name) of `keep` is copied to its new name with the sweep attribute
+// of `id` (all copies first, then the renames, so a name that moves onto another's old name is
+// safe), and every other file of another sweep is removed. A kill part way leaves files that the
+// next extension sorts out again.
+void extend_points(const std::string& index_path, const SweepIdentity& id,
+                   const std::vector<std::pair<std::string, std::string>>& keep);
 
 // Names of the points whose files are complete and belong to `id`, in name order. A point file of
 // another sweep (another `sweep` attribute) is refused with InputError; temporary files are
