@@ -35,8 +35,8 @@ void FpkStepper::set_workers(Workers* w) {
   const int L = std::max(nx_, ny_);
   lines_.resize(w ? w->size() : 1);
   for (Line& s : lines_) {
-    s.m.resize(L);
-    s.b.resize(L);
+    s.m.resize(kColumnBatch * L);
+    s.b.resize(kColumnBatch * L);
     s.pad.resize(L + 6);
     s.lo.resize(L);
     s.hi.resize(L);
@@ -112,21 +112,30 @@ void FpkStepper::euler(const double* m, const double* b, double dt, double* out)
   }
   double* fy = fy_.data();
   const double ry = dt / dy_;
-  // x faces along every column j (gathered: stride ny), y faces along every row i (contiguous).
+  // x faces along every column j (gathered kColumnBatch columns at a time, a cache line of every
+  // row), y faces along every row i (contiguous).
   run_range(workers_, ny, [&](int j0, int j1, int t) {
     Line& s = lines_[t];
-    for (int j = j0; j < j1; ++j) {
-      bool any = false;
+    for (int jb = j0; jb < j1; jb += kColumnBatch) {
+      const int w = std::min(kColumnBatch, j1 - jb);
+      bool any[kColumnBatch] = {};
       for (int i = 0; i < nx; ++i) {
-        s.m[i] = m[static_cast<size_t>(i) * ny + j];
-        s.b[i] = b[static_cast<size_t>(i) * ny + j];
-        any = any || s.m[i] != 0.0;
+        const size_t k = static_cast<size_t>(i) * ny + jb;
+        for (int q = 0; q < w; ++q) {
+          const size_t o = static_cast<size_t>(q) * nx + i;
+          s.m[o] = m[k + q];
+          s.b[o] = b[k + q];
+          any[q] = any[q] || s.m[o] != 0.0;
+        }
       }
-      double* f = fx + static_cast<size_t>(j) * (nx + 1);
-      if (any)
-        line_fluxes(s.m.data(), s.b.data(), nx, dx_, f, s);
-      else
-        std::fill(f, f + nx + 1, 0.0);
+      for (int q = 0; q < w; ++q) {
+        double* f = fx + static_cast<size_t>(jb + q) * (nx + 1);
+        const size_t o = static_cast<size_t>(q) * nx;
+        if (any[q])
+          line_fluxes(s.m.data() + o, s.b.data() + o, nx, dx_, f, s);
+        else
+          std::fill(f, f + nx + 1, 0.0);
+      }
     }
   });
   // y faces along every row, then the row's outflow scaling (its x faces are all known by now).

@@ -42,7 +42,7 @@ void HjbStepper::set_workers(Workers* w) {
   const int L = std::max(nx_, ny_);
   lines_.resize(w ? w->size() : 1);
   for (Line& s : lines_) {
-    for (auto* v : {&s.psi, &s.c, &s.M, &s.G, &s.acc, &s.p}) v->resize(L);
+    for (auto* v : {&s.psi, &s.c, &s.M, &s.G, &s.acc, &s.p}) v->resize(kColumnBatch * L);
     s.pad.resize(L + 6);
     s.diff.resize(L + 5);
     s.pm.resize(L + 1);
@@ -116,23 +116,35 @@ void HjbStepper::euler(const double* psi, const double* c, const double* M, cons
     for (int i = 0; i < n; ++i) out[i] = psi[i] + dt * acc_[i];
     return;
   }
-  // x: along every column (gathered, stride ny), with the running cost; y: along every row.
+  // x: along every column, with the running cost; y: along every row. Columns are gathered
+  // kColumnBatch at a time, so that each row is read one cache line at a time; every column's
+  // arithmetic is the same as alone.
   run_range(workers_, ny, [&](int j0, int j1, int t) {
     Line& s = lines_[t];
-    for (int j = j0; j < j1; ++j) {
+    for (int jb = j0; jb < j1; jb += kColumnBatch) {
+      const int w = std::min(kColumnBatch, j1 - jb);
       for (int i = 0; i < nx; ++i) {
-        const size_t k = static_cast<size_t>(i) * ny + j;
-        s.psi[i] = psi[k];
-        s.c[i] = c[k];
-        s.M[i] = M[k];
-        s.G[i] = G[k];
+        const size_t k = static_cast<size_t>(i) * ny + jb;
+        for (int q = 0; q < w; ++q) {
+          const size_t b = static_cast<size_t>(q) * nx + i;
+          s.psi[b] = psi[k + q];
+          s.c[b] = c[k + q];
+          s.M[b] = M[k + q];
+          s.G[b] = G[k + q];
+        }
       }
-      line(s.psi.data(), s.c.data(), s.M.data(), s.G.data(), wind_x_, nx, dx_, s.acc.data(),
-           p ? s.p.data() : nullptr, s);
+      for (int q = 0; q < w; ++q) {
+        const size_t o = static_cast<size_t>(q) * nx;
+        line(s.psi.data() + o, s.c.data() + o, s.M.data() + o, s.G.data() + o, wind_x_, nx, dx_,
+             s.acc.data() + o, p ? s.p.data() + o : nullptr, s);
+      }
       for (int i = 0; i < nx; ++i) {
-        const size_t k = static_cast<size_t>(i) * ny + j;
-        acc_[k] = s.acc[i];
-        if (p) p[k] = s.p[i];
+        const size_t k = static_cast<size_t>(i) * ny + jb;
+        for (int q = 0; q < w; ++q) {
+          const size_t b = static_cast<size_t>(q) * nx + i;
+          acc_[k + q] = s.acc[b];
+          if (p) p[k + q] = s.p[b];
+        }
       }
     }
   });

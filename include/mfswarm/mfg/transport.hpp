@@ -36,6 +36,10 @@ namespace mfswarm {
 
 class Workers;
 
+// Plane: columns (x lines, stride ny in memory) are gathered this many at a time, a cache line of
+// every row [-].
+inline constexpr int kColumnBatch = 8;
+
 class FpkStepper {
  public:
   FpkStepper(FpkScheme scheme, int n, double dx, double nu)
@@ -54,7 +58,7 @@ class FpkStepper {
 
  private:
   struct Line {                  // one thread's scratch for one line of at most L cells
-    std::vector<double> m, b;    // the line's density and drift component, gathered (L)
+    std::vector<double> m, b;    // density and drift of kColumnBatch columns, gathered (8 L)
     std::vector<double> pad;     // m with 3 mirrored ghosts per side (L + 6)
     std::vector<double> lo, hi;  // reconstructed values at a cell's left and right faces (L)
   };
@@ -99,7 +103,7 @@ class HjbStepper {
 
  private:
   struct Line {  // one thread's scratch for one line of at most L cells
-    std::vector<double> psi, c, M, G, acc, p;  // gathered inputs and outputs (L)
+    std::vector<double> psi, c, M, G, acc, p;  // gathered inputs and outputs (kColumnBatch L)
     std::vector<double> pad, diff;             // psi with 3 ghosts (L + 6), differences (L + 5)
     std::vector<double> pm, pp;                // one-sided derivatives p-, p+ (L + 1)
     double drift_x = 0.0, drift_y = 0.0;       // this thread's largest |b| per axis [m/s]
