@@ -3,13 +3,13 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
-#include <thread>
 #include <utility>
 
 #include "mfswarm/channel/channel.hpp"
 #include "mfswarm/core/error.hpp"
 #include "mfswarm/mfg/fixed_point.hpp"
 #include "mfswarm/mfg/grid.hpp"
+#include "mfswarm/mfg/workers.hpp"
 
 namespace mfswarm {
 
@@ -53,15 +53,10 @@ PolicyTable solve_mfg(const Scenario& s, const SolveOptions& options) {
       if (distinct.empty() || q != distinct.back()) distinct.push_back(q);
     // Each distance on its own (a quadrature over the disc): split over the solver's threads.
     std::vector<double> value(distinct.size());
-    const int threads = std::max(1, std::min(options.threads, static_cast<int>(distinct.size())));
-    auto block = [&](int t) {
-      const size_t b = distinct.size() * t / threads, e = distinct.size() * (t + 1) / threads;
-      for (size_t k = b; k < e; ++k) value[k] = rbar.at_distance(distinct[k]);
-    };
-    std::vector<std::thread> pool;
-    for (int t = 1; t < threads; ++t) pool.emplace_back(block, t);
-    block(0);
-    for (std::thread& th : pool) th.join();
+    Workers team(std::max(1, std::min(options.threads, static_cast<int>(distinct.size()))));
+    team.range(static_cast<int>(distinct.size()), [&](int b, int e, int) {
+      for (int k = b; k < e; ++k) value[k] = rbar.at_distance(distinct[k]);
+    });
     size_t k = 0;
     for (const auto& [q, i] : by_q) {
       if (q != distinct[k]) ++k;
