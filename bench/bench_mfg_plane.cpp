@@ -25,7 +25,7 @@ Scenario paper_plane() {
   return s;
 }
 
-void BM_PaperPlane(benchmark::State& state) {
+void plane_solve(benchmark::State& state, int stride) {
   Scenario s = paper_plane();
   s.mfg.dx = state.range(0) * 1e-3;
   s.horizon = static_cast<double>(state.range(1));
@@ -40,6 +40,7 @@ void BM_PaperPlane(benchmark::State& state) {
   s.mfg.table_every = cells > 40000 ? 4 : 1;
   SolveOptions o;
   o.threads = static_cast<int>(state.range(2));
+  o.anderson_stride = stride;
   PolicyTable t;
   for (auto _ : state) {
     t = solve_mfg(s, o);
@@ -77,6 +78,20 @@ void BM_PaperPlane(benchmark::State& state) {
   state.counters["cf_avg"] = cf / (nt - 1);
   state.counters["epb_avg"] = epb / (nt - 1);
 }
+void BM_PaperPlane(benchmark::State& state) { plane_solve(state, 0); }
+
+// The same with Anderson's coarse levels every k-th level (fifth argument; the default is 8 at
+// 2 m and 30 at 1 m): how the iterations of `gust` depend on the stride, at the cost of 2 m.
+void BM_PaperPlaneStride(benchmark::State& state) {
+  plane_solve(state, static_cast<int>(state.range(4)));
+}
+BENCHMARK(BM_PaperPlaneStride)
+    ->Args({2000, 40, 2, 1, 8})
+    ->Args({2000, 40, 2, 1, 15})
+    ->Args({2000, 40, 2, 1, 30})
+    ->Unit(benchmark::kMillisecond)
+    ->Iterations(1);
+
 // Short horizons for the growth with cells; the cases at T = 40 s; dx = 0.5 m at T = 40 s
 // needs about 12 GB (v alone is 4.6 GB), more than this shared machine can spare.
 BENCHMARK(BM_PaperPlane)

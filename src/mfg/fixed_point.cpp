@@ -19,6 +19,8 @@ using detail::MfgState;
 
 constexpr double kMinMixing =
     0.1;  // smallest adapted Anderson mixing [-] (docs/model.md section 10)
+// Falls of the velocity residual in a row after which a halved mixing doubles back [-].
+constexpr int kGrowAfter = 3;
 // Memory the reduced Anderson history may take in the plane [bytes] (see anderson_stride()).
 constexpr double kAndersonBudget = 1024.0 * 1024.0 * 1024.0;
 
@@ -140,10 +142,12 @@ PolicyTable solve_mfg_on_grid(const Scenario& s, const Grid& g, const std::vecto
   for (size_t c = 0; c < coarse.size(); ++c) coarse_of[coarse[c]] = static_cast<int>(c);
   // Anderson's mixing starts at mfg.anderson_mixing and is halved (with the history cleared)
   // whenever the velocity residual grows, down to 0.1: full steps where they work, the small
-  // steps that docs/model.md section 12 found to converge where the couplings make the map stiff. A
-  // start at or below 0.1 is kept fixed.
+  // steps that docs/model.md section 12 found to converge where the couplings make the map stiff;
+  // after kGrowAfter falls in a row it doubles back towards its start. A start at or below 0.1
+  // is kept fixed.
   const bool adapt = anderson;
   double res_v_prev = 0.0;
+  int falling = 0;  // iterations in a row whose velocity residual fell
   const double floor = 1e-12 * std::sqrt(static_cast<double>(total));  // [m/s], for v = 0 cases
   rep.status = SolveStatus::not_converged;
   rep.profile.add("setup", std::chrono::duration<double>(Clock::now() - t_start).count());
@@ -199,6 +203,13 @@ PolicyTable solve_mfg_on_grid(const Scenario& s, const Grid& g, const std::vecto
       // history.
       mixer->set_mixing(std::max(0.5 * mixer->mixing(), kMinMixing));
       mixer->restart();
+      falling = 0;
+    } else if (adapt && it > 1 && res_v < res_v_prev && ++falling >= kGrowAfter &&
+               mixer->mixing() < s.mfg.anderson_mixing) {
+      // A transient overshoot (at dx = 1 m in the plane, `gust` halves twice early on) must not
+      // keep the steps small for good: after kGrowAfter falls in a row the mixing doubles back.
+      mixer->set_mixing(std::min(2.0 * mixer->mixing(), s.mfg.anderson_mixing));
+      falling = 0;
     }
     res_v_prev = res_v;
     st.t_mix.begin();
