@@ -72,6 +72,13 @@ TEST(IntegrationRun, KeepPolicyWritesTwoFiles) {
   EXPECT_FALSE(h5::File::open_read((dir / "r.h5").string()).has_group("policy"));
 }
 
+// A one-point sweep on quick.yaml (gamma = 1, 2 replications) into `out`; its exit code.
+int run_one_point_sweep(const std::string& out) {
+  return run_mfswarm({"sweep", "--config", quick(), "--key", "mfg.gamma", "--values", "1", "--set",
+                      "sim.replications=2", "-o", out, "--quiet"})
+      .exit_code;
+}
+
 TEST(IntegrationSweep, RunsEveryPointAndResumesWithoutRedoingThem) {
   TempDir dir;
   const std::string cfg = write_sweep_config(dir);
@@ -153,10 +160,7 @@ TEST(IntegrationSweep, SigintStopsCleanlyAndTheNextRunResumes) {
 TEST(IntegrationSweep, AnotherSweepIntoTheSameFileIsRefused) {
   TempDir dir;
   const auto out = (dir / "s.h5").string();
-  ASSERT_EQ(run_mfswarm({"sweep", "--config", quick(), "--key", "mfg.gamma", "--values", "1",
-                         "--set", "sim.replications=2", "-o", out, "--quiet"})
-                .exit_code,
-            0);
+  ASSERT_EQ(run_one_point_sweep(out), 0);
   const auto r = run_mfswarm({"sweep", "--config", quick(), "--key", "mfg.gamma", "--values", "2",
                               "--set", "sim.replications=2", "-o", out});
   EXPECT_EQ(r.exit_code, 2);
@@ -313,10 +317,7 @@ TEST(IntegrationSweep, ExtendKeepsTheUnchangedPointsUnderTheirNewNames) {
 TEST(IntegrationSweep, ExtendRefusesAnotherBaseConfig) {
   TempDir dir;
   const auto out = (dir / "s.h5").string();
-  ASSERT_EQ(run_mfswarm({"sweep", "--config", quick(), "--key", "mfg.gamma", "--values", "1",
-                         "--set", "sim.replications=2", "-o", out, "--quiet"})
-                .exit_code,
-            0);
+  ASSERT_EQ(run_one_point_sweep(out), 0);
   const auto r = run_mfswarm({"sweep", "--config", quick(), "--key", "mfg.gamma", "--values", "1",
                               "--set", "sim.replications=3", "-o", out, "--extend"});
   EXPECT_EQ(r.exit_code, 2);

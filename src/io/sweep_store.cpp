@@ -60,10 +60,9 @@ void check_sweep_output(const std::string& index_path, const SweepIdentity& id, 
                        points_folder(index_path) +
                        ") to start over, or add --extend to keep its unchanged points");
   }
-  if (extend)
-    stored_points(index_path, id.config_yaml);  // refuses a folder of another base config
-  else
-    complete_points(index_path, id);  // refuses a folder of another sweep, even without its index
+  // Refuses a folder of another sweep, even without its index; with `extend` the caller's
+  // stored_points() refuses one of another base config before anything is changed.
+  if (!extend) complete_points(index_path, id);
 }
 
 std::vector<StoredPoint> stored_points(const std::string& index_path,

@@ -3,11 +3,16 @@
 namespace mfswarm {
 
 void Workers::range(int count, const std::function<void(int, int, int)>& f) {
-  const int n = size();
-  each([&](int t) {
-    const int begin = static_cast<int>(static_cast<long>(count) * t / n);
-    const int end = static_cast<int>(static_cast<long>(count) * (t + 1) / n);
-    if (begin < end) f(begin, end, t);
+  // The job captures one reference, which std::function holds without allocating.
+  const struct {
+    long count;
+    int n;
+    const std::function<void(int, int, int)>* f;
+  } job{count, size(), &f};
+  each([&job](int t) {
+    const int begin = static_cast<int>(job.count * t / job.n);
+    const int end = static_cast<int>(job.count * (t + 1) / job.n);
+    if (begin < end) (*job.f)(begin, end, t);
   });
 }
 

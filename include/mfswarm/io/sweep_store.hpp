@@ -41,8 +41,9 @@ std::string point_path(const std::string& index_path, const std::string& name);
 
 // Refuses (InputError on -o) an index or points folder written by another sweep, an index that
 // is not a sweep file, and a sweep file of the older single-file layout. Returns normally when
-// neither exists yet or both belong to `id`. With `extend`, another sweep of the same base config
-// is accepted (extend_points() then brings its folder up to `id`).
+// neither exists yet or both belong to `id`. With `extend`, an index of another sweep of the same
+// base config is accepted and the folder is left to stored_points() (which refuses files of
+// another base config) and extend_points(), which bring it up to `id`.
 void check_sweep_output(const std::string& index_path, const SweepIdentity& id,
                         bool extend = false);
 

@@ -16,10 +16,12 @@ class Workers : public ThreadTeam {
   void range(int count, const std::function<void(int, int, int)>& f);
 };
 
-// w->range(count, f) when there is a team, else f(0, count, 0) inline.
-inline void run_range(Workers* w, int count, const std::function<void(int, int, int)>& f) {
+// w->range(count, f) when there is a team, else f(0, count, 0) inline. f is passed on through a
+// one-reference wrapper, so a lambda with many captures costs no allocation per call.
+template <class F>
+void run_range(Workers* w, int count, F&& f) {
   if (w)
-    w->range(count, f);
+    w->range(count, [&f](int begin, int end, int t) { f(begin, end, t); });
   else
     f(0, count, 0);
 }

@@ -28,9 +28,14 @@ class SlabPool {
   // Calls task(k) for k in [0, tasks), spread over the pool (each member takes the next task
   // until none is left); the caller works too. Not reentrant.
   void run(int tasks, const std::function<void(int)>& task) {
-    std::atomic<int> next{0};
-    team_.each([&](int) {
-      for (int k = next++; k < tasks; k = next++) task(k);
+    // The job captures one reference, which std::function holds without allocating.
+    struct {
+      std::atomic<int> next{0};
+      int tasks;
+      const std::function<void(int)>* task;
+    } job{{0}, tasks, &task};
+    team_.each([&job](int) {
+      for (int k = job.next++; k < job.tasks; k = job.next++) (*job.task)(k);
     });
   }
 
@@ -39,9 +44,11 @@ class SlabPool {
 };
 
 // task(k) for every k < tasks: on `pool` when there is one and more than one task, else inline.
-inline void run_slabs(SlabPool* pool, int tasks, const std::function<void(int)>& task) {
+// The task reaches the pool through a one-reference wrapper: no allocation per phase.
+template <class F>
+void run_slabs(SlabPool* pool, int tasks, F&& task) {
   if (pool && pool->threads() > 1 && tasks > 1) {
-    pool->run(tasks, task);
+    pool->run(tasks, [&task](int k) { task(k); });
   } else {
     for (int k = 0; k < tasks; ++k) task(k);
   }
