@@ -235,6 +235,19 @@ TEST(SweepSpec, ASweepLineThatIsAScalarIsAnInputError) {
   EXPECT_THROW(cli::parse_sweep_block("- sweep\n", "s.yaml"), InputError);
 }
 
+// Found by fuzz_config_yaml: `variants:` given as a map was iterated as a list, and yaml-cpp threw
+// InvalidNode on its items instead of the InputError that names sweep.variants.
+TEST(SweepSpec, VariantsThatAreAMapAreAnInputError) {
+  try {
+    cli::parse_sweep_block("sweep:\n  key: mfg.gamma\n  values: [1]\n  variants: {a: 1}\n",
+                           "s.yaml");
+    FAIL() << "no error";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("sweep.variants"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("s.yaml:4"), std::string::npos) << e.what();
+  }
+}
+
 TEST(SweepMatch, BadMatchesNameTheVariant) {
   auto problems = [](const std::string& block) {
     try {

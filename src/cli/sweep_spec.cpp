@@ -163,7 +163,8 @@ SweepSpec parse_sweep_block(const std::string& text, const std::string& source) 
   if (const YAML::Node vs = sw["variants"]) {
     if (!vs.IsSequence())
       bad.push_back({"sweep.variants", "expected a list of variants", at(source, vs)});
-    for (const YAML::Node& v : vs) {
+    // Only a sequence is iterated: a map's items are pairs, whose node view is invalid.
+    for (const YAML::Node& v : vs.IsSequence() ? vs : YAML::Node(YAML::NodeType::Sequence)) {
       SweepVariant var;
       const std::string where = "sweep.variants[" + std::to_string(spec.variants.size()) + "]";
       if (!v.IsMap() || !v["name"] || !valid_name(v["name"].Scalar())) {
