@@ -34,7 +34,7 @@ TEST(CliInfo, PolicyFile) {
   io::save_policy_file(path, test::make_policy(2), {}, 0, PolicyStorage{true, 2});
   const test::CommandResult p = test::run_mfswarm({"info", path});
   EXPECT_TRUE(contains(
-      p.out, "stored:    float32, one in 2 time levels (0.5 s; the solver's step is 0.25 s)"))
+      p.out, "stored:    float32, one in 2 time levels (0.5 s; the table's step is 0.25 s)"))
       << p.out;
   EXPECT_TRUE(contains(r.out, "N = 20, gamma = 10 1/m^2, congestion = gust, w_e = 1, horizon = 10"))
       << r.out;

@@ -86,7 +86,7 @@ void print_policy(const h5::Group& g, std::ostream& out) {
     const std::int64_t k = g.get_int("time_stride");
     const double dt = g.get_double("solver_time_step");
     out << (k == 1 ? ", every time level" : ", one in " + std::to_string(k) + " time levels")
-        << " (" << fmt("%.3g", k * dt) << " s; the solver's step is " << fmt("%.3g", dt) << " s)";
+        << " (" << fmt("%.3g", k * dt) << " s; the table's step is " << fmt("%.3g", dt) << " s)";
   }
   out << '\n';
 }
