@@ -21,21 +21,39 @@ inline int slab_count(int n) { return n <= 0 ? 0 : (n + kSlabUavs - 1) / kSlabUa
 class SlabPool {
  public:
   // `threads` counts the caller: SlabPool(2) starts one helper thread; SlabPool(1) starts none.
-  explicit SlabPool(int threads) : team_(threads) {}
+  // At most kMaxThreads threads.
+  explicit SlabPool(int threads) : team_(std::min(threads, kMaxThreads)) {}
+  static constexpr int kMaxThreads = 64;
 
   int threads() const { return team_.size(); }
 
-  // Calls task(k) for k in [0, tasks), spread over the pool (each member takes the next task
-  // until none is left); the caller works too. Not reentrant.
+  // Calls task(k) for k in [0, tasks), spread over the pool; the caller works too. Member t first
+  // takes the slabs of its own contiguous share, [t tasks / T, (t + 1) tasks / T), in order, so
+  // that every phase of a step finds its UAVs in the cache of the core that touched them last;
+  // a member whose share is done then takes the next slabs of the other shares. Not reentrant.
   void run(int tasks, const std::function<void(int)>& task) {
     // The job captures one reference, which std::function holds without allocating.
+    struct Share {
+      alignas(64) std::atomic<int> next;
+      int end;
+    };
+    const int members = team_.size();
+    Share shares[kMaxThreads];
+    for (int t = 0; t < members; ++t) {
+      shares[t].next.store(static_cast<int>(static_cast<long>(tasks) * t / members),
+                           std::memory_order_relaxed);
+      shares[t].end = static_cast<int>(static_cast<long>(tasks) * (t + 1) / members);
+    }
     struct {
-      std::atomic<int> next{0};
-      int tasks;
+      Share* shares;
+      int members;
       const std::function<void(int)>* task;
-    } job{{0}, tasks, &task};
-    team_.each([&job](int) {
-      for (int k = job.next++; k < job.tasks; k = job.next++) (*job.task)(k);
+    } job{shares, members, &task};
+    team_.each([&job](int t) {
+      for (int u = 0; u < job.members; ++u) {
+        Share& s = job.shares[(t + u) % job.members];
+        for (int k = s.next++; k < s.end; k = s.next++) (*job.task)(k);
+      }
     });
   }
 
