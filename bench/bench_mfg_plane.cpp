@@ -34,6 +34,8 @@ void plane_solve(benchmark::State& state, int stride) {
     s.wind.model = WindModel::ou;
     s.wind.theta = 10.0;
     s.wind.sigma_u = 1.0;
+    s.mfg.anderson_mixing = 0.5;
+    s.mfg.coarse_grids = 1;
   }
   // The table at every 4th level above 40 000 cells (dx < 1.5 m): 4 GB otherwise.
   const double cells = (300.0 / s.mfg.dx) * (300.0 / s.mfg.dx);
@@ -51,9 +53,11 @@ void plane_solve(benchmark::State& state, int stride) {
   state.counters["iterations"] = r.iterations;
   state.counters["converged"] = r.status == SolveStatus::converged ? 1 : 0;
   state.counters["cells"] = t.cells();
-  state.counters["s_per_iteration"] = (r.seconds - r.profile.seconds("rate")) / (r.iterations + 1);
-  state.counters["us_per_level_iteration"] =
-      1e6 * (r.seconds - r.profile.seconds("rate")) / ((r.iterations + 1) * levels);
+  // Per iteration of this grid: the rate and the coarse grids' solves (gust) are not in it.
+  const double own = r.seconds - r.profile.seconds("rate") - r.profile.seconds("coarse grids");
+  state.counters["s_per_iteration"] = own / (r.iterations + 1);
+  state.counters["us_per_level_iteration"] = 1e6 * own / ((r.iterations + 1) * levels);
+  state.counters["s_coarse_grids"] = r.profile.seconds("coarse grids");
   for (const char* phase :
        {"hjb", "fpk", "control", "convolution", "rate", "mixing", "table", "setup"})
     state.counters[std::string("s_") + phase] = r.profile.seconds(phase);

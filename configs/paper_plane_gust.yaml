@@ -6,8 +6,10 @@ geometry:
 mfg:
   dx: 1.0             # [m] as configs/paper_plane.yaml
   table_every: 4
-  anderson_mixing: 0.5  # measured at dx = 1 m: from 1.0 the residual stalls near 5e-2, the mixing
-                        # is halved twice, 32 iterations (510 s); from 0.5, 21 (345 s); 0.7, 24
+  anderson_mixing: 0.5  # measured at dx = 1 m from v = 0: from 1.0 the residual stalls near 5e-2,
+                        # the mixing is halved twice, 32 iterations (510 s); from 0.5, 21 (345 s)
+  coarse_grids: 1       # start from the solve at dx = 2 m (dt 0.1 s, to 1e-4): 9 iterations there
+                        # (24 s), then 16 here from a residual of 1.8e-2 (280 s in all)
 wind:
   model: ou           # "we assume the wind dynamics follows an Ornstein-Uhlenbeck process"
   theta: 10.0         # [1/s] as configs/paper_gust.yaml

@@ -62,15 +62,22 @@ PolicyTable solve_with_options(const Scenario& s, const SolveOptions& given,
 PolicyTable solve_with_progress(const Scenario& s, const CommonOptions& o) {
   Progress progress(show_progress(o), "solve");
   std::string warning;
-  PolicyTable table = solve_checked(
-      s,
-      [&](int iteration, double rm, double rv) {
-        char buf[128];
-        std::snprintf(buf, sizeof buf, "iteration %d  residual m %.2e  v %.2e  (tolerance %.1e)",
-                      iteration, rm, rv, s.mfg.tolerance);
-        progress.text(buf);
-      },
-      [&](const std::string& w) { warning = w; }, thread_count(o));
+  SolveOptions options;
+  std::string grid;  // with mfg.coarse_grids, which grid is iterating
+  if (s.mfg.coarse_grids > 0)
+    options.on_grid = [&](double dx) {
+      char buf[48];
+      std::snprintf(buf, sizeof buf, "dx %g m: ", dx);
+      grid = buf;
+    };
+  options.progress = [&](int iteration, double rm, double rv) {
+    char buf[128];
+    std::snprintf(buf, sizeof buf, "iteration %d  residual m %.2e  v %.2e  (tolerance %.1e)",
+                  iteration, rm, rv, s.mfg.tolerance);
+    progress.text(grid + buf);
+  };
+  PolicyTable table = solve_with_options(
+      s, options, [&](const std::string& w) { warning = w; }, thread_count(o));
   progress.finish();
   if (!warning.empty()) std::cerr << "warning: " << warning << '\n';
   return table;

@@ -41,8 +41,8 @@ TuneOutcome tune(const Scenario& base, const TuneRequest& r,
                  const std::function<void(const TuneStep&)>& progress) {
   check_tune_request(base, r);
   TuneOutcome out;
-  std::vector<double> solved;                 // values solved so far
-  std::vector<std::vector<double>> controls;  // their control fields, for the warm start
+  std::vector<double> solved;         // values solved so far
+  std::vector<PolicyTable> controls;  // their velocity (axes and velocity only), for the warm start
   double best = std::numeric_limits<double>::infinity();
 
   auto evaluate = [&](double x) {
@@ -54,7 +54,7 @@ TuneOutcome tune(const Scenario& base, const TuneRequest& r,
       const double d = std::abs(std::log(solved[i] / x));
       if (d <= nearest) {
         nearest = d;
-        options.initial_velocity = &controls[i];
+        options.initial_policy = &controls[i];
       }
     }
     PolicyTable t = solve_with_options(
@@ -69,7 +69,7 @@ TuneOutcome tune(const Scenario& base, const TuneRequest& r,
       throw std::runtime_error("the mean-field " + std::string(to_string(r.metric.metric)) +
                                " at " + r.key + " = " + g6(x) + " is not defined");
     solved.push_back(x);
-    controls.push_back(t.velocity);
+    controls.push_back(velocity_only(t));
     if (std::abs(step.metric - r.target) < best) {  // keep the closest solve, the first on a tie
       best = std::abs(step.metric - r.target);
       out.value = x;

@@ -82,7 +82,8 @@ Scenario paper_defaults() {
                             // whenever the residual grows: 8 iterations instead of 11
   f.control_tolerance = 1e-12;
   f.control_max_iterations = 500;
-  f.table_every = 1;  // every level: the table is the solution
+  f.table_every = 1;   // every level: the table is the solution
+  f.coarse_grids = 0;  // start from v = 0 on the grid itself
 
   Sim& m = s.sim;
   m.dt = 0.05;  // the solver's step

@@ -181,6 +181,19 @@ void check_grid(const Scenario& s, Checker& c) {
   const double dx = s.mfg.dx;
   check_side(c, dx, g.x_min, g.x_max, "x");
   if (plane) check_side(c, dx, g.y_min, g.y_max, "y");
+  if (s.mfg.coarse_grids > 0) {
+    // The coarsest grid of the continuation has cells of 2^k dx (rounded to tile the side).
+    const double coarse = dx * std::ldexp(1.0, s.mfg.coarse_grids);
+    for (double length : {g.x_max - g.x_min, plane ? g.y_max - g.y_min : g.x_max - g.x_min})
+      if (std::round(length / coarse) < kMinCells) {
+        c.fail({"mfg.coarse_grids", "mfg.dx"},
+               "value " + std::to_string(s.mfg.coarse_grids) + " makes the coarsest grid's cells " +
+                   num(coarse) + " m, which leaves " + approx(std::round(length / coarse)) +
+                   " cells over a side of " + num(length) + " m; at least " + num(kMinCells) +
+                   " are needed: lower mfg.coarse_grids");
+        break;
+      }
+  }
   const double cells =
       std::round((g.x_max - g.x_min) / dx) * (plane ? std::round((g.y_max - g.y_min) / dx) : 1.0);
   if (cells > kMaxCells)

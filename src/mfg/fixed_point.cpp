@@ -3,12 +3,14 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <cstdio>
 #include <memory>
 
 #include "mfg_state.hpp"
 #include "mfswarm/mfg/anderson.hpp"
 #include "mfswarm/mfg/big_buffer.hpp"
 #include "mfswarm/mfg/collision.hpp"
+#include "mfswarm/policy/sampler.hpp"
 
 namespace mfswarm {
 namespace {
@@ -67,6 +69,25 @@ std::vector<int> coarse_levels(int nt, int stride) {
   return c;
 }
 
+// v at every level and cell from a table's velocity (the state holds a level's components
+// component-major, v[k dims n + d n + i]); the levels are split over the solver's threads.
+void warm_start(const PolicyTable& table, const Grid& g, MfgState& st) {
+  const PolicySampler sampler(table);
+  const int n = st.n, ny = st.ny, dims = st.dims;
+  st.workers.range(st.nt, [&](int k0, int k1, int) {
+    for (int k = k0; k < k1; ++k) {
+      double* vk = st.v_at(k);
+      for (int i = 0; i < n; ++i) {
+        const double z[2] = {g.space[0].at(dims == 2 ? i / ny : i),
+                             dims == 2 ? g.space[1].at(i % ny) : 0.0};
+        double v[2] = {0.0, 0.0};
+        sampler.velocity(g.time.at(k), z, v);
+        for (int d = 0; d < dims; ++d) vk[static_cast<size_t>(d) * n + i] = v[d];
+      }
+    }
+  });
+}
+
 }  // namespace
 
 std::vector<double> initial_density(const Scenario& s, const Grid& g) {
@@ -108,19 +129,17 @@ PolicyTable solve_mfg_on_grid(const Scenario& s, const Grid& g, const std::vecto
   rep.initial_guess =
       "v = 0 at every (t, z): the swarm drifts with the wind; m = the FPK "
       "solution of that drift";
-  if (const std::vector<double>* warm = options.initial_velocity) {
-    // The table (its every level, table_every = 1) stores a level's components innermost,
-    // v[(k n + i) dims + d]; the state holds them component-major, v[k dims n + d n + i].
-    if (warm->size() == total && all_finite(*warm)) {
-      for (int k = 0; k < nt; ++k)
-        for (int i = 0; i < n; ++i)
-          for (int d = 0; d < dims; ++d)
-            st.v[k * level + static_cast<size_t>(d) * n + i] =
-                (*warm)[(static_cast<size_t>(k) * n + i) * dims + d];
-      rep.initial_guess =
-          "warm start: v = the control of a previous solve (SolveOptions::initial_velocity)";
+  if (const PolicyTable* warm = options.initial_policy) {
+    if (warm->dims == dims && !warm->velocity.empty()) {
+      warm_start(*warm, g, st);
+      char what[160];
+      std::snprintf(what, sizeof what,
+                    "warm start: v sampled from a policy table with cells of %g m and %d time "
+                    "levels",
+                    warm->space[0].step, warm->time.size);
+      rep.initial_guess = what;
     } else {
-      rep.initial_guess += " (the warm start did not match the grid and was not used)";
+      rep.initial_guess += " (the warm start's table has another dims and was not used)";
     }
   }
   if (flock_limit)

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <cstdio>
 #include <utility>
 
 #include "mfswarm/channel/channel.hpp"
@@ -12,6 +13,14 @@
 #include "mfswarm/mfg/workers.hpp"
 
 namespace mfswarm {
+namespace {
+
+// Fixed-point tolerance of a coarse grid's solve [-]: the fine grid starts about 1e-2 from its
+// own fixed point (the gap between the grids' solutions, measured at dx = 2 -> 1 m in the paper
+// plane), so converging the coarse one further than 1e-4 buys nothing.
+constexpr double kCoarseTolerance = 1e-4;
+
+}  // namespace
 
 void mark_non_finite_diverged(PolicyTable& t) {
   if (t.report.status == SolveStatus::diverged) return;
@@ -28,7 +37,28 @@ PolicyTable solve_mfg(const Scenario& s, const SolveOptions& options) {
     throw InputError("costs.w_f",
                      "w_e = 0 and w_f = 0 leave the control unpriced; set one of them > 0");
 
+  // Grid continuation: the scenario on cells twice as large first (itself continued from a
+  // coarser one while mfg.coarse_grids allows), and its velocity is this grid's starting guess.
+  // The coarse solve costs about a quarter of a fine one per iteration in the plane, and starts
+  // the fine iteration within the discretisation error instead of at v = 0.
+  SolveOptions here = options;
+  PolicyTable coarse;
+  if (s.mfg.coarse_grids > 0 && options.initial_policy == nullptr) {
+    Scenario c = s;
+    c.mfg.dx = 2.0 * s.mfg.dx;
+    // The step doubles with the cell (the same CFL numbers) where the coarse table still has
+    // levels at the fine table's times.
+    const long steps = std::lround(s.horizon / s.mfg.dt);
+    if (steps % (2L * s.mfg.table_every) == 0) c.mfg.dt = 2.0 * s.mfg.dt;
+    c.mfg.coarse_grids = s.mfg.coarse_grids - 1;
+    c.mfg.tolerance = std::max(s.mfg.tolerance, kCoarseTolerance);
+    SolveOptions co = options;
+    co.anderson_stride = 0;  // each grid's own stride (its history within the same budget)
+    coarse = velocity_only(solve_mfg(c, co));
+    if (coarse.report.status == SolveStatus::converged) here.initial_policy = &coarse;
+  }
   const Grid g = make_grid(s);
+  if (options.on_grid) options.on_grid(g.dx());
   // Rbar on the grid: the expected rate averaged over users, LOS, shadowing and fading.
   const auto t0 = std::chrono::steady_clock::now();
   const UserAveragedRate rbar(s);
@@ -66,9 +96,22 @@ PolicyTable solve_mfg(const Scenario& s, const SolveOptions& options) {
   const double rate_seconds =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
 
-  PolicyTable t = solve_mfg_on_grid(s, g, rate, options);
+  PolicyTable t = solve_mfg_on_grid(s, g, rate, here);
   t.report.profile.add("rate", rate_seconds);
   t.report.seconds += rate_seconds;
+  if (s.mfg.coarse_grids > 0 && options.initial_policy == nullptr) {
+    const SolveReport& c = coarse.report;
+    char what[200];
+    std::snprintf(what, sizeof what,
+                  "grid continuation: the solve at dx = %g m (%s in %d iterations, %.1f s)",
+                  coarse.space[0].step, to_string(c.status), c.iterations, c.seconds);
+    t.report.initial_guess =
+        std::string(what) + (here.initial_policy
+                                 ? ", its v sampled on this grid; its start: " + c.initial_guess
+                                 : ", not used: v = 0");
+    t.report.profile.add("coarse grids", c.seconds, c.iterations);
+    t.report.seconds += c.seconds;
+  }
   mark_non_finite_diverged(t);
   return t;
 }

@@ -16,6 +16,14 @@ const char* to_string(SolveStatus s) {
   return "unknown";
 }
 
+PolicyTable velocity_only(PolicyTable table) {
+  for (auto* f : {&table.grad_psi, &table.flock_q, &table.flock_s, &table.density, &table.value,
+                  &table.expected_rate, &table.collision_fraction})
+    *f = std::vector<double>{};
+  table.config_yaml.clear();
+  return table;
+}
+
 std::vector<std::string> check(const PolicyTable& t) {
   std::vector<std::string> bad;
   if (t.dims != 1 && t.dims != 2) {

@@ -18,10 +18,15 @@ struct SolveOptions {
   // Time stride of what Anderson mixes (fixed_point.cpp): 0 = automatic (1, the whole control
   // field, on the line; in the plane the smallest stride whose history fits in 1 GB).
   int anderson_stride = 0;
-  // Warm start: the control field v (nt x cells x dims, e.g. PolicyTable::velocity of a solve of a
-  // nearby scenario on the same grid) the fixed point starts from instead of v = 0. Ignored (cold
-  // start, noted in report.initial_guess) when its size does not match the grid.
-  const std::vector<double>* initial_velocity = nullptr;
+  // Warm start: the fixed point starts from this table's velocity instead of v = 0, sampled
+  // (trilinear, clamped at the table's edges; policy/sampler.hpp) at every time level and cell of
+  // the grid, so the table may be of another resolution (a coarser solve of the same scenario, a
+  // table that keeps every k-th level) or of a nearby scenario. Only `velocity` and the axes are
+  // read. Ignored (cold start, noted in report.initial_guess) when its dims differ.
+  const PolicyTable* initial_policy = nullptr;
+  // Called when the solve of one grid starts, with its cell size [m]: with mfg.coarse_grids > 0
+  // the coarser grids are solved first, each from the one before (and `progress` restarts at 1).
+  std::function<void(double dx)> on_grid;
 };
 
 // Solves the game for `s` (validated) and returns the policy table; the outcome (converged,

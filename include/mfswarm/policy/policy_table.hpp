@@ -59,6 +59,10 @@ struct PolicyTable {
   int cells() const { return space[0].size * (dims == 2 ? space[1].size : 1); }
 };
 
+// The table with its axes, velocity and report only (what a warm start reads; the other fields
+// are freed).
+PolicyTable velocity_only(PolicyTable table);
+
 // Shape and finiteness checks; returns a list of what is wrong (empty when the table is valid).
 std::vector<std::string> check(const PolicyTable& table);
 
