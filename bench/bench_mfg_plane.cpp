@@ -35,6 +35,7 @@ void plane_solve(benchmark::State& state, int stride) {
     s.wind.theta = 10.0;
     s.wind.sigma_u = 1.0;
     s.mfg.anderson_mixing = 0.5;
+    s.mfg.plain_mixing = 0.7;
     s.mfg.coarse_grids = 1;
   }
   // The table at every 4th level above 40 000 cells (dx < 1.5 m): 4 GB otherwise.

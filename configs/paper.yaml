@@ -92,6 +92,8 @@ mfg:
   control_max_iterations: 500  # [-] not in the paper
   table_every: 1          # [steps] not in the paper: the policy table keeps every time level (the
                           #         plane at dx = 1 m needs 4 to stay within 4 GB of memory)
+  plain_mixing: 0         # [-] not in the paper: in the plane, the step of the levels between
+                          #     Anderson's coarse levels; 0 = anderson_mixing
   coarse_grids: 0         # [-] not in the paper: 0 starts from v = 0; k > 0 solves the grids 2^k,
                           #     .., 2 times coarser first, each the start of the next
 

@@ -8,8 +8,10 @@ mfg:
   table_every: 4
   anderson_mixing: 0.5  # measured at dx = 1 m from v = 0: from 1.0 the residual stalls near 5e-2,
                         # the mixing is halved twice, 32 iterations (510 s); from 0.5, 21 (345 s)
-  coarse_grids: 1       # start from the solve at dx = 2 m (dt 0.1 s, to 1e-4): 9 iterations there
-                        # (24 s), then 16 here from a residual of 1.8e-2 (280 s in all)
+  plain_mixing: 0.7     # the levels between Anderson's coarse levels: 0.45 a sweep instead of 0.6
+  coarse_grids: 1       # start from the solve at dx = 2 m (dt 0.1 s, to 1e-4): there 9 iterations
+                        # (21 s), then 13 here from a residual of 1.8e-2 (236 s in all; 16 and
+                        # 280-320 s with plain_mixing 0.5; from v = 0, 21 iterations and 345 s)
 wind:
   model: ou           # "we assume the wind dynamics follows an Ornstein-Uhlenbeck process"
   theta: 10.0         # [1/s] as configs/paper_gust.yaml

@@ -74,6 +74,7 @@ TEST(ConfigDefaults, EveryFieldHasThePapersValue) {
       {"mfg.control_tolerance", 1e-12},
       {"mfg.control_max_iterations", 500},
       {"mfg.table_every", 1},
+      {"mfg.plain_mixing", 0.0},
       {"mfg.coarse_grids", 0},
       {"sim.dt", 0.05},
       {"sim.replications", 50},

@@ -299,4 +299,29 @@ TEST(MfgPlaneSolve, TableStrideKeepsEveryKthLevel) {
   EXPECT_TRUE(check(sub).empty());
 }
 
+// mfg.plain_mixing sets the step of the levels between Anderson's coarse levels: another path
+// (other residuals) to the same fixed point.
+TEST(MfgPlaneSolve, PlainMixingChangesThePathNotTheFixedPoint) {
+  Scenario s = small_plane();
+  s.costs.congestion = Congestion::gust;
+  s.mfg.anderson_mixing = 0.5;
+  SolveOptions o;
+  o.anderson_stride = 4;
+  const PolicyTable a = solve_mfg(s, o);
+  s.mfg.plain_mixing = 0.8;
+  const PolicyTable b = solve_mfg(s, o);
+  ASSERT_EQ(a.report.status, SolveStatus::converged);
+  ASSERT_EQ(b.report.status, SolveStatus::converged);
+  ASSERT_GT(a.report.residual_velocity.size(), 1u);
+  EXPECT_NE(a.report.residual_velocity[1], b.report.residual_velocity[1]);
+  double dv = 0.0, vmax = 0.0;
+  for (size_t i = 0; i < a.velocity.size(); ++i) {
+    dv = std::max(dv, std::abs(a.velocity[i] - b.velocity[i]));
+    vmax = std::max(vmax, std::abs(a.velocity[i]));
+  }
+  EXPECT_LT(dv, 1e-4 * vmax);
+  std::printf("plain mixing 0.5 / 0.8: %d / %d iterations, max |dv| %.2e of %.2e m/s\n",
+              a.report.iterations, b.report.iterations, dv, vmax);
+}
+
 }  // namespace mfswarm

@@ -82,8 +82,9 @@ Scenario paper_defaults() {
                             // whenever the residual grows: 8 iterations instead of 11
   f.control_tolerance = 1e-12;
   f.control_max_iterations = 500;
-  f.table_every = 1;   // every level: the table is the solution
-  f.coarse_grids = 0;  // start from v = 0 on the grid itself
+  f.table_every = 1;     // every level: the table is the solution
+  f.plain_mixing = 0.0;  // as anderson_mixing
+  f.coarse_grids = 0;    // start from v = 0 on the grid itself
 
   Sim& m = s.sim;
   m.dt = 0.05;  // the solver's step

@@ -169,6 +169,7 @@ const std::array kFields{
   num<&S::mfg, &M::control_tolerance>("mfg.control_tolerance", "-", open(0, 1), "relative residual of the per-time control solve"),
   num<&S::mfg, &M::control_max_iterations>("mfg.control_max_iterations", "-", closed(1, 1e7), "control solve iteration limit"),
   num<&S::mfg, &M::table_every>("mfg.table_every", "steps", closed(1, 1e6), "the policy table keeps every k-th time level"),
+  num<&S::mfg, &M::plain_mixing>("mfg.plain_mixing", "-", closed(0, 1), "plane: step of the levels between Anderson's coarse levels; 0 = anderson_mixing"),
   num<&S::mfg, &M::coarse_grids>("mfg.coarse_grids", "-", closed(0, 6), "grid continuation: first solve on grids 2^k, .., 2 times coarser, each starting the next"),
 
   num<&S::sim, &X::dt>("sim.dt", "s", above(0), "Euler-Maruyama step"),

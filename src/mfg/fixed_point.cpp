@@ -50,7 +50,11 @@ std::vector<double> axis_density(const UniformAxis& x, double mu, double sd) {
 // on the 300 m square one copy of v is 1.15 GB, and Anderson keeps 2 window + 3 of them. There it
 // mixes the reduced quantity R v, v at every `stride`-th time level (and the last), sized so that
 // its history stays within kAndersonBudget; the levels in between take the plain (damped Picard)
-// step and the coarse correction interpolated linearly in time. A fixed point of the map is a
+// step and the coarse correction interpolated linearly in time. In effect the part of the residual
+// that is linear in time between coarse levels takes Anderson's step and the rest, which Anderson
+// cannot see, the plain step with mfg.plain_mixing: at dx = 1 m in the paper plane (`gust`) the
+// rest converged at about 0.6 per iteration with Anderson's 0.5 and at 0.45 with 0.7; a full step
+// (1.0) there had not converged after 16 minutes. A fixed point of the map is a
 // fixed point of this iteration (a zero residual gives a zero correction), and v is smooth in
 // time, so the slow modes that Anderson removes are represented on the coarse levels.
 int anderson_stride(const Scenario& s, const Grid& g, const SolveOptions& o) {
@@ -174,6 +178,13 @@ PolicyTable solve_mfg_on_grid(const Scenario& s, const Grid& g, const std::vecto
     double dm = 0.0, nm = 0.0, dv = 0.0, nv = 0.0;
     st.fpk_sweep(dm, nm);
     const double beta = mixer->mixing();
+    // The plain step between the coarse levels: mfg.plain_mixing, scaled with Anderson's mixing
+    // when that was halved or doubled back; 0 takes Anderson's mixing itself.
+    const double plain =
+        full || s.mfg.plain_mixing == 0.0
+            ? beta
+            : std::min(1.0, s.mfg.plain_mixing * beta /
+                                (anderson ? s.mfg.anderson_mixing : s.mfg.damping));
     if (full) {
       st.hjb_sweep([&](int lv, LevelSlot& sl) {
         std::copy(sl.g.begin(), sl.g.end(), fv.begin() + static_cast<std::ptrdiff_t>(lv * level));
@@ -183,7 +194,7 @@ PolicyTable solve_mfg_on_grid(const Scenario& s, const Grid& g, const std::vecto
         nv += fv[i] * fv[i];
       }
     } else {
-      // The plain step v_k += beta (F(v)_k - v_k) as each level's image arrives (v_k is no longer
+      // The plain step v_k += plain (F(v)_k - v_k) as each level's image arrives (v_k is no longer
       // needed by this sweep), recording R v and R F(v) on the coarse levels.
       st.hjb_sweep([&](int lv, LevelSlot& sl) {
         double* vk = st.v_at(lv);
@@ -196,7 +207,7 @@ PolicyTable solve_mfg_on_grid(const Scenario& s, const Grid& g, const std::vecto
           const double f = sl.g[i] - vk[i];
           dv += f * f;
           nv += sl.g[i] * sl.g[i];
-          vk[i] += beta * f;
+          vk[i] += plain * f;
         }
       });
     }
@@ -237,7 +248,7 @@ PolicyTable solve_mfg_on_grid(const Scenario& s, const Grid& g, const std::vecto
     } else if (anderson && s.mfg.anderson_window > 0) {
       // Coarse correction: Anderson's step on R v minus the plain step already taken there,
       // interpolated linearly in time to every level.
-      for (size_t i = 0; i < reduced; ++i) step_r[i] = xr[i] + beta * (gr[i] - xr[i]);
+      for (size_t i = 0; i < reduced; ++i) step_r[i] = xr[i] + plain * (gr[i] - xr[i]);
       mixer->update(xr, gr);
       for (size_t i = 0; i < reduced; ++i) step_r[i] -= xr[i];
       for (size_t c = 0; c + 1 < coarse.size(); ++c) {

@@ -109,6 +109,8 @@ struct Mfg {
   double control_tolerance{};    // relative residual of the per-time control solve [-]
   int control_max_iterations{};  // [-]
   int table_every{};             // the policy table keeps every k-th time level [steps]
+  double plain_mixing{};         // plane: the step of the levels between Anderson's coarse
+                                 // levels; 0 = anderson_mixing [-]
   int coarse_grids{};            // grid continuation: solves at 2^k dx, .., 2 dx come first [-]
 };
 
