@@ -6,6 +6,11 @@
 # Any crash, leak, timeout (a single input over 10 s) or sanitizer report fails the script; the
 # input that caused it is kept in build/fuzz/findings/ (turn it into a regression test).
 #   scripts/fuzz.sh [SECONDS]
+#   scripts/fuzz.sh --fixed    the test command's run: each target a fixed number of inputs
+#                              (fixed_inputs below, about 30 s each here) from the seeds alone, with
+#                              seed 1: the same inputs on every machine and every run, so a clean
+#                              run here is a clean run in CI. SECONDS runs explore further from
+#                              the kept corpus instead.
 #   scripts/fuzz.sh --build-only [TARGET...]   configure and build the fuzz targets and TARGETs
 #                                               (scripts/test.sh builds the unit tests here too,
 #                                               so that one instrumented build serves both)
@@ -18,6 +23,11 @@ if [ "${1:-}" = --build-only ]; then
   shift
   extra=("$@")
   set --
+fi
+fixed=0
+if [ "${1:-}" = --fixed ]; then
+  fixed=1
+  shift
 fi
 seconds=${1:-60}
 # Scratch files of the file-reader target in a folder of their own, in memory where possible.
@@ -67,18 +77,47 @@ corpus_of() {
   esac
 }
 
+# Inputs per target in --fixed runs (about 30 s each on this project's 2-core machine).
+fixed_inputs() {
+  case $1 in
+    fuzz_config_yaml) echo 9000 ;;
+    fuzz_set_override) echo 3000 ;;
+    fuzz_value_list) echo 25000 ;;
+    fuzz_output_files) echo 2400 ;;
+  esac
+}
+
 run_one() {
-  local t=$1 c
+  local t=$1 c corpus limit
   c=$(corpus_of "$t")
-  mkdir -p "$dir/corpus/$t"
-  # -seed: the same mutations every run (MFSWARM_FUZZ_SEED picks others), so that a CI failure
-  # can be replayed; -timeout: one input over 10 s is a hang; -rss_limit_mb: more is a memory blow-up. The outer
+  if [ "$fixed" = 1 ]; then
+    corpus=$TMPDIR/corpus/$t  # from the seeds alone
+    # -reload=0: no timed re-reads of the corpus folder. Heap addresses reach the mutations
+    # through libFuzzer's table of compared values (yaml-cpp orders nodes by pointer), so the run
+    # is repeated without address randomisation where the system allows it (setarch -R).
+    limit=(-runs="$(fixed_inputs "$t")" -seed=1 -reload=0)
+  else
+    corpus=$dir/corpus/$t
+    limit=(-max_total_time="$seconds" -seed="${MFSWARM_FUZZ_SEED:-1}")
+  fi
+  mkdir -p "$corpus"
+  # -seed: the same mutations every run (MFSWARM_FUZZ_SEED picks others in SECONDS runs), so that
+  # a failure can be replayed; -timeout: one input over 10 s is a hang; -rss_limit_mb: more is a memory blow-up. The outer
   # timeout ends a fuzzer whose own hang report stalls (its alarm handler can deadlock in the
   # allocator), so the script itself never hangs.
   ASAN_OPTIONS=detect_leaks=1:allocator_may_return_null=0 UBSAN_OPTIONS=print_stacktrace=1 \
-    timeout -k 10 $((seconds + 120)) "$dir/fuzz/$t" -max_total_time="$seconds" -seed="${MFSWARM_FUZZ_SEED:-1}" -timeout=10 -rss_limit_mb=2048 -print_final_stats=1 \
-    -artifact_prefix="$dir/findings/$t-" "$dir/corpus/$t" "$seeds/$c" >"$dir/$t.log" 2>&1
+    "${fixed_address[@]}" timeout -k 10 $((fixed ? 600 : seconds + 120)) "$dir/fuzz/$t" "${limit[@]}" -timeout=10 -rss_limit_mb=2048 -print_final_stats=1 \
+    -artifact_prefix="$dir/findings/$t-" "$corpus" "$seeds/$c" >"$dir/$t.log" 2>&1
 }
+
+fixed_address=()
+if [ "$fixed" = 1 ]; then
+  if setarch "$(uname -m)" -R true 2>/dev/null; then
+    fixed_address=(setarch "$(uname -m)" -R)
+  else
+    echo "fuzz: setarch -R is not permitted here: the fixed inputs may differ slightly from run to run" >&2
+  fi
+fi
 
 status=0
 for ((k = 0; k < ${#targets[@]}; k += 2)); do
@@ -90,7 +129,11 @@ for ((k = 0; k < ${#targets[@]}; k += 2)); do
   for p in "${pids[@]}"; do
     if wait "${p%%:*}"; then
       runs=$(grep -o 'stat::number_of_executed_units: *[0-9]*' "$dir/${p#*:}.log" | grep -o '[0-9]*$' || true)
-      echo "fuzz: ${p#*:}: clean for ${seconds} s (${runs:-?} inputs)"
+      if [ "$fixed" = 1 ]; then
+        echo "fuzz: ${p#*:}: clean for its ${runs:-?} fixed inputs"
+      else
+        echo "fuzz: ${p#*:}: clean for ${seconds} s (${runs:-?} inputs)"
+      fi
     else
       echo "fuzz: ${p#*:}: FAILED; the log is $dir/${p#*:}.log, the input in $dir/findings/" >&2
       tail -40 "$dir/${p#*:}.log" >&2

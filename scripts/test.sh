@@ -4,7 +4,8 @@
 #  2. builds with warnings as errors and runs every ctest test;
 #  3. builds the unit tests and the libFuzzer targets with clang, ASan and UBSan (one build),
 #     and runs the unit tests under the sanitizers;
-#  4. runs each libFuzzer target for 30 s (scripts/fuzz.sh; longer runs: scripts/fuzz.sh SECONDS).
+#  4. runs each libFuzzer target on a fixed set of inputs, about 30 s each (scripts/fuzz.sh --fixed:
+#     the same inputs on every machine; longer exploring runs: scripts/fuzz.sh SECONDS).
 set -euo pipefail
 cd "$(dirname "$0")/.."
 bash scripts/setup.sh
@@ -23,6 +24,6 @@ echo "== ctest: unit tests under the sanitizers (the CLI and Integration suites 
 ASAN_OPTIONS=detect_leaks=1:abort_on_error=1 UBSAN_OPTIONS=print_stacktrace=1 \
   ctest --test-dir build/fuzz --output-on-failure -j "$jobs" --timeout 900 -LE cli -E 'Slow|Integration|NOT_BUILT'
 
-echo "== fuzz: every libFuzzer target for 30 s, two at a time"
-bash scripts/fuzz.sh 30
+echo "== fuzz: every libFuzzer target on its fixed inputs, two at a time"
+bash scripts/fuzz.sh --fixed
 echo "== all passed in $((SECONDS / 60)) min $((SECONDS % 60)) s"
