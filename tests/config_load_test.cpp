@@ -198,6 +198,11 @@ TEST(ConfigLoad, InconsistentCombinations) {
   EXPECT_EQ(only(problems_of("mfg:\n  table_every: 7\n")),
             "t.yaml:2:16: mfg.table_every: value 7 does not divide the 800 solver steps "
             "(time.horizon / mfg.dt); the table's levels must include T");
+  // Grid continuation whose coarsest grid (0.5 m x 2^6 = 32 m) leaves too few cells.
+  EXPECT_EQ(only(problems_of("mfg:\n  coarse_grids: 6\n")),
+            "t.yaml:2:17: mfg.coarse_grids: value 6 makes the coarsest grid's cells 32 m, which "
+            "leaves 9 cells over a side of 300 m; at least 10 are needed: lower "
+            "mfg.coarse_grids");
 }
 
 TEST(ConfigLoad, SyntaxErrorHasItsPosition) {
