@@ -8,9 +8,10 @@
 #   scripts/fuzz.sh [SECONDS]
 #   scripts/fuzz.sh --fixed    the test command's run: each target a fixed number of inputs
 #                              (fixed_inputs below, about 30 s each here) from the seeds alone, with
-#                              seed 1: the same inputs on every machine and every run, so a clean
-#                              run here is a clean run in CI. SECONDS runs explore further from
-#                              the kept corpus instead.
+#                              seed 1: the same inputs in every run of one build, whatever the
+#                              machine's speed (a build in another folder may take another path in
+#                              the config target: yaml-cpp orders nodes by pointer). SECONDS runs
+#                              explore further from the kept corpus instead.
 #   scripts/fuzz.sh --build-only [TARGET...]   configure and build the fuzz targets and TARGETs
 #                                               (scripts/test.sh builds the unit tests here too,
 #                                               so that one instrumented build serves both)
