@@ -134,7 +134,7 @@ PolicyTable solve_mfg_on_grid(const Scenario& s, const Grid& g, const std::vecto
       "v = 0 at every (t, z): the swarm drifts with the wind; m = the FPK "
       "solution of that drift";
   if (const PolicyTable* warm = options.initial_policy) {
-    if (warm->dims == dims && !warm->velocity.empty()) {
+    if (warm->dims == dims && !warm->velocity.empty() && all_finite(warm->velocity)) {
       warm_start(*warm, g, st);
       char what[160];
       std::snprintf(what, sizeof what,
@@ -143,7 +143,8 @@ PolicyTable solve_mfg_on_grid(const Scenario& s, const Grid& g, const std::vecto
                     warm->space[0].step, warm->time.size);
       rep.initial_guess = what;
     } else {
-      rep.initial_guess += " (the warm start's table has another dims and was not used)";
+      rep.initial_guess +=
+          " (the warm start's table has another dims or a non-finite velocity and was not used)";
     }
   }
   if (flock_limit)

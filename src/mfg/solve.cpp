@@ -41,9 +41,10 @@ PolicyTable solve_mfg(const Scenario& s, const SolveOptions& options) {
   // coarser one while mfg.coarse_grids allows), and its velocity is this grid's starting guess.
   // The coarse solve costs about a quarter of a fine one per iteration in the plane, and starts
   // the fine iteration within the discretisation error instead of at v = 0.
+  const bool continued = s.mfg.coarse_grids > 0 && options.initial_policy == nullptr;
   SolveOptions here = options;
   PolicyTable coarse;
-  if (s.mfg.coarse_grids > 0 && options.initial_policy == nullptr) {
+  if (continued) {
     Scenario c = s;
     c.mfg.dx = 2.0 * s.mfg.dx;
     // The step doubles with the cell (the same CFL numbers) where the coarse table still has
@@ -99,7 +100,7 @@ PolicyTable solve_mfg(const Scenario& s, const SolveOptions& options) {
   PolicyTable t = solve_mfg_on_grid(s, g, rate, here);
   t.report.profile.add("rate", rate_seconds);
   t.report.seconds += rate_seconds;
-  if (s.mfg.coarse_grids > 0 && options.initial_policy == nullptr) {
+  if (continued) {
     const SolveReport& c = coarse.report;
     char what[200];
     std::snprintf(what, sizeof what,

@@ -6,6 +6,7 @@
 #include <algorithm>
 #include <atomic>
 #include <functional>
+#include <memory>
 
 #include "mfswarm/core/thread_team.hpp"
 
@@ -21,9 +22,9 @@ inline int slab_count(int n) { return n <= 0 ? 0 : (n + kSlabUavs - 1) / kSlabUa
 class SlabPool {
  public:
   // `threads` counts the caller: SlabPool(2) starts one helper thread; SlabPool(1) starts none.
-  // At most kMaxThreads threads.
-  explicit SlabPool(int threads) : team_(std::min(threads, kMaxThreads)) {}
-  static constexpr int kMaxThreads = 64;
+  explicit SlabPool(int threads)
+      : team_(threads),
+        shares_(std::make_unique<Share[]>(static_cast<std::size_t>(team_.size()))) {}
 
   int threads() const { return team_.size(); }
 
@@ -33,12 +34,8 @@ class SlabPool {
   // a member whose share is done then takes the next slabs of the other shares. Not reentrant.
   void run(int tasks, const std::function<void(int)>& task) {
     // The job captures one reference, which std::function holds without allocating.
-    struct Share {
-      alignas(64) std::atomic<int> next;
-      int end;
-    };
     const int members = team_.size();
-    Share shares[kMaxThreads];
+    Share* shares = shares_.get();
     for (int t = 0; t < members; ++t) {
       shares[t].next.store(static_cast<int>(static_cast<long>(tasks) * t / members),
                            std::memory_order_relaxed);
@@ -58,7 +55,12 @@ class SlabPool {
   }
 
  private:
+  struct Share {  // one member's share of a run's slabs: the next one to take, and its end
+    alignas(64) std::atomic<int> next{0};
+    int end = 0;
+  };
   ThreadTeam team_;
+  std::unique_ptr<Share[]> shares_;  // one per member, reused by every run
 };
 
 // task(k) for every k < tasks: on `pool` when there is one and more than one task, else inline.
