@@ -21,16 +21,20 @@ def text(v):
 
 def parse_dump(yaml_text):
     """{"section.key": "value"} from mfswarm's canonical config dump (two levels, # comments)."""
-    out, section = {}, ""
+    out, section, last = {}, "", None
     for line in yaml_text.splitlines():
         body = line.split("#", 1)[0].rstrip()
         if not body.strip():
+            continue
+        if body.lstrip().startswith("- ") and last is not None:  # a list item (users.hotspots)
+            out[last] = (out[last] + "\n" + body.strip()).strip()
             continue
         if not line.startswith(" "):
             section = body.rstrip(":").strip()
         elif ":" in body:
             k, v = body.split(":", 1)
-            out[f"{section}.{k.strip()}"] = v.strip()
+            last = f"{section}.{k.strip()}"
+            out[last] = v.strip()
     return out
 
 

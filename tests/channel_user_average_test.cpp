@@ -128,12 +128,12 @@ TEST(UserAveragedRate, DiscMatchesFinePolarSumAndIsRotationallySymmetric) {
       }
     }
     const double want = sum / (static_cast<double>(mr) * mt);
-    EXPECT_NEAR(rbar.at_distance(q), want, 1e-7 * want) << q;
-    // The same distance in four directions gives the same value; at() is at_distance().
-    EXPECT_EQ(rbar.at(150.0 + q, 150.0), rbar.at_distance(q));
-    EXPECT_NEAR(rbar.at(150.0, 150.0 - q), rbar.at_distance(q), 1e-12 * want);
+    EXPECT_NEAR(rbar.hotspot_at_distance(0, q), want, 1e-7 * want) << q;
+    // The same distance in four directions gives the same value; at() is hotspot 0 at the distance.
+    EXPECT_EQ(rbar.at(150.0 + q, 150.0), rbar.hotspot_at_distance(0, q));
+    EXPECT_NEAR(rbar.at(150.0, 150.0 - q), rbar.hotspot_at_distance(0, q), 1e-12 * want);
     EXPECT_NEAR(rbar.at(150.0 + q / std::sqrt(2.0), 150.0 + q / std::sqrt(2.0)),
-                rbar.at_distance(q), 1e-12 * want);
+                rbar.hotspot_at_distance(0, q), 1e-12 * want);
   }
 }
 

@@ -5,6 +5,7 @@
 // k-th time level): the collision fraction equals that of the full-resolution table within its CI.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 
@@ -94,6 +95,31 @@ TEST(IntegrationPlaneSlow, StoredTableFliesLikeTheFullResolutionOne) {
       storage.time_stride, max_err, std::sqrt(sum2 / n), max_v, n);
 
   test::fly_full_and_stored(s, full, stored);
+}
+
+// configs/two_hotspots_plane.yaml over 20 s: two hotspots 200 m apart at 40 m, the swarm starting
+// between them. The solve conserves mass at every stored level (to 1e-10: round-off over 10^4
+// cells and 400 steps) and keeps m >= 0; the agents (N = 100, 50 replications) stay within their
+// CI of (N - 1)/N times the mean-field collision fraction.
+TEST(IntegrationPlaneSlow, TwoHotspotsConserveMassAndAgentsMatchTheMeanField) {
+  const Scenario s = plane("two_hotspots_plane.yaml", "mfg.dx=2");
+  ASSERT_EQ(s.users.hotspots.size(), 2u);
+  const PolicyTable t = solve_mfg(s);
+  ASSERT_EQ(t.report.status, SolveStatus::converged);
+  const std::size_t cells = static_cast<std::size_t>(t.cells());
+  const double volume = t.space[0].step * t.space[1].step;
+  for (int k = 0; k < t.time.size; ++k) {
+    double mass = 0.0, low = 0.0;
+    for (std::size_t i = 0; i < cells; ++i) {
+      mass += t.density[k * cells + i] * volume;
+      low = std::min(low, t.density[k * cells + i]);
+    }
+    EXPECT_NEAR(mass, 1.0, 1e-10) << "t = " << t.time.at(k);
+    EXPECT_GE(low, 0.0) << "t = " << t.time.at(k);
+  }
+  SimOptions o;
+  o.threads = 2;
+  expect_within_ci_of_mf(s, simulate(s, &t, o), "two_hotspots_plane.yaml");
 }
 
 }  // namespace

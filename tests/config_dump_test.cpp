@@ -21,7 +21,7 @@ using test::cat;
 Scenario every_field_changed() {
   Scenario s = paper_defaults();
   s.geometry = {2, 120.5, -10.25, 89.75, 5.5, 55.5, 37, 1.75};
-  s.users = {40.125, 30.5, 12.5, 1.5, Pairing::sorted};
+  s.users = {40.125, 30.5, 12.5, 1.5, Pairing::sorted, {}, {}};
   s.initial = {20.5, 40.25, 1.0 / 3.0};
   s.wind = {WindModel::ou, 1.25, -0.5, 0.2, 2.5, 0.35, 0.1 + 0.2};
   s.channel = {ChannelScenario::umi_av,

@@ -13,7 +13,8 @@ namespace mfswarm {
 namespace {
 
 // Number of members of an aggregate: the most initialisers T{...} accepts. Each struct of
-// scenario.hpp holds only scalars, so there is no brace elision to confuse the count.
+// scenario.hpp holds only scalars (Users also its layout: a vector and a struct), so there is no
+// brace elision to confuse the count.
 struct AnyValue {
   template <class T>
   operator T() const;  // declared only: used in unevaluated requires-expressions
@@ -34,7 +35,8 @@ std::size_t rows_of(std::string_view section) {
 
 TEST(ConfigFields, EveryMemberHasExactlyOneRow) {
   EXPECT_EQ(rows_of("geometry"), member_count<Geometry>());
-  EXPECT_EQ(rows_of("users"), member_count<Users>());
+  // users.hotspots and users.map are the layout, read apart from the table (config/users.cpp).
+  EXPECT_EQ(rows_of("users") + 2, member_count<Users>());
   EXPECT_EQ(rows_of("initial"), member_count<InitialDensity>());
   EXPECT_EQ(rows_of("wind"), member_count<Wind>());
   EXPECT_EQ(rows_of("channel"), member_count<Channel>());

@@ -58,6 +58,42 @@ std::string scenario_line(const std::string& yaml) {
   }
 }
 
+// "UMi-AV (umi_av) at h = 300 m, shadowing paper, ..." and the user layout, from the config text.
+std::string channel_line(const YAML::Node& c) {
+  auto get = [&](const char* section, const char* key) {
+    const YAML::Node v = c[section][key];
+    return v && v.IsScalar() ? v.Scalar() : std::string("?");
+  };
+  return get("channel", "scenario") + " at h = " + get("geometry", "altitude") +
+         " m, shadowing " + get("channel", "shadowing") + ", fading " + get("channel", "fading") +
+         ", bandwidth " + get("channel", "bandwidth_mode");
+}
+
+std::string users_line(const YAML::Node& c) {
+  const YAML::Node u = c["users"];
+  const bool plane = c["geometry"]["dims"] && c["geometry"]["dims"].Scalar() == "2";
+  auto text = [](const YAML::Node& n, const char* key) {
+    return n[key] && n[key].IsScalar() ? n[key].Scalar() : std::string("?");
+  };
+  if (u["map"]) return "map '" + text(u, "map") + "'";
+  auto where = [&](const YAML::Node& n) {
+    return plane ? "(" + text(n, "center_x") + ", " + text(n, "center_y") + ") m"
+                 : text(n, "center_x") + " m";
+  };
+  if (u["hotspots"] && u["hotspots"].IsSequence()) {
+    std::string out = std::to_string(u["hotspots"].size()) + " hotspots:";
+    for (const YAML::Node& h : u["hotspots"]) {
+      const bool g = text(h, "shape") == "gaussian";
+      out += std::string(out.back() == ':' ? " " : "; ") +
+             (g ? "gaussian std " + text(h, "std") : "uniform " + text(h, "extent")) + " m at " +
+             where(h) + ", share " + text(h, "share");
+    }
+    return out;
+  }
+  return "uniform " + std::string(plane ? "disc " : "segment ") + text(u, "extent") + " m at " +
+         where(u);
+}
+
 double last_value(const h5::Group& g, const std::string& name) {
   if (!g.has_dataset(name)) return 0.0;
   const std::vector<double> v = g.open_dataset(name).read_double();
@@ -230,8 +266,15 @@ int run_info(const std::string& path) {
   out << "software:  " << f.get_string("software") << ' '
       << (f.has_attribute("version") ? f.get_string("version") : "?") << ", created "
       << (f.has_attribute("created") ? f.get_string("created") : "?") << '\n';
-  if (f.has_attribute("config"))
+  if (f.has_attribute("config")) {
     out << "scenario:  " << scenario_line(f.get_string("config")) << '\n';
+    try {
+      const YAML::Node c = YAML::Load(f.get_string("config"));
+      out << "channel:   " << channel_line(c) << '\n';
+      out << "users:     " << users_line(c) << '\n';
+    } catch (const YAML::Exception&) {  // scenario_line said so already
+    }
+  }
   if (kind == "policy") print_policy(f, out);
   if (embedded) print_policy(f.open_group("policy"), out);
   if (kind == "run") print_run(f, out);

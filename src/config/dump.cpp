@@ -4,6 +4,7 @@
 
 #include "mfswarm/config/fields.hpp"
 #include "mfswarm/config/load.hpp"
+#include "internal.hpp"
 
 namespace mfswarm {
 
@@ -13,7 +14,11 @@ std::string dump_yaml(const Scenario& s) {
       "# mfswarm scenario: every key, in canonical order. Units in brackets; [-] is "
       "dimensionless.\n";
   std::string_view section;
+  const bool layout = !s.users.hotspots.empty() || !s.users.map.file.empty();
   for (const Field& f : scenario_fields()) {
+    // The one-hotspot shorthand is not part of a scenario that has a layout.
+    if (layout && (f.key == "users.center_x" || f.key == "users.center_y" || f.key == "users.extent"))
+      continue;
     if (f.section() != section) {
       section = f.section();
       out += std::string(section) + ":\n";
@@ -28,6 +33,7 @@ std::string dump_yaml(const Scenario& s) {
       line += ")";
     }
     out += line + '\n';
+    if (f.key == "users.pairing") out += config_detail::dump_users_layout(s.users);
   }
   return out;
 }

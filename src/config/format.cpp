@@ -5,6 +5,7 @@
 #include <cstdint>
 #include <sstream>
 
+#include "internal.hpp"
 #include "mfswarm/config/fields.hpp"
 
 namespace mfswarm {
@@ -82,6 +83,7 @@ std::vector<std::string> differing_keys(const Scenario& a, const Scenario& b) {
   for (const Field& f : scenario_fields())
     if (std::bit_cast<std::uint64_t>(f.get(a)) != std::bit_cast<std::uint64_t>(f.get(b)))
       out.emplace_back(f.key);
+  if (!config_detail::same_layout(a.users, b.users)) out.emplace_back("users.layout");
   return out;
 }
 

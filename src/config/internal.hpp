@@ -3,6 +3,7 @@
 // table, the range message, key suggestions and YAML positions.
 #include <yaml-cpp/yaml.h>
 
+#include <map>
 #include <string>
 #include <string_view>
 #include <vector>
@@ -45,6 +46,21 @@ std::string closest_section(std::string_view section);
 // so they are found here, from the parser's own key events. Returns false, with the problem
 // added, when the text is not valid YAML.
 bool prescan(const std::string& yaml, const std::string& source, std::vector<Problem>& out);
+
+// The user layout (users.cpp, user_map.cpp).
+// `users.hotspots`: a list of maps; problems are added to `out`, the location of each item and
+// item key to `where` (keys "users.hotspots[k]" and "users.hotspots[k].share").
+std::vector<Hotspot> read_hotspots(const YAML::Node& node, const std::string& source,
+                                   std::vector<Problem>& out,
+                                   std::map<std::string, SourceLocation>& where);
+// `users.map`: the CSV file `name`, relative to the folder of `source` (a config file) unless
+// absolute or given on the command line. Problems name the file and its line.
+UserMap read_user_map(const std::string& name, const std::string& source,
+                      const SourceLocation& key_at, std::vector<Problem>& out);
+// The dump's lines for hotspots and map (nothing for the one-hotspot shorthand).
+std::string dump_users_layout(const Users& u);
+// Hotspots and map equal bit for bit.
+bool same_layout(const Users& a, const Users& b);
 
 // yaml-cpp marks are 0-based; SourceLocation is 1-based.
 inline SourceLocation location(const std::string& file, const YAML::Mark& m) {

@@ -102,7 +102,7 @@ class Loader {
     const std::string key = trim(text.substr(0, eq));
     const std::string value_text = text.substr(eq + 1);
     const Field* f = find_field(key);
-    if (!f) {
+    if (!f && key != "users.hotspots" && key != "users.map") {
       add(key, unknown_key_message(key), at);
       return;
     }
@@ -113,11 +113,32 @@ class Loader {
       add(key, "cannot read '" + value_text + "' as a YAML value: " + e.msg, at);
       return;
     }
+    if (read_layout(key, value, at)) return;
     assign(*f, yaml_value(value), at, " (in --set " + text + ")");
   }
 
   // Validation, then one InputError with every problem, or the scenario.
   Scenario finish() {
+    // The shorthand keys describe the one-hotspot layout; with a list or a map they would be
+    // ignored, so giving both is an error, unless the layout comes from --set over a config
+    // file's shorthand (a later value replaces an earlier one, as for every key).
+    const std::string layout_key = s_.users.hotspots.empty() ? "users.map" : "users.hotspots";
+    const bool layout_by_set = where_.count(layout_key) && where_[layout_key].file == "--set";
+    if (!s_.users.hotspots.empty() || !s_.users.map.file.empty())
+      for (const char* k : {"users.center_x", "users.center_y", "users.extent"})
+        if (where_.count(k) && !(layout_by_set && where_[k].file != "--set"))
+          add(k,
+              "describes the one-hotspot shorthand; this layout is given by " +
+                  std::string(s_.users.hotspots.empty() ? "users.map" : "users.hotspots") +
+                  ": remove this key",
+              where_[k]);
+    if (!s_.users.hotspots.empty() || !s_.users.map.file.empty()) {
+      // Unused beside a layout: back to the defaults, which the dump leaves out.
+      const Users d = paper_defaults().users;
+      s_.users.center_x = d.center_x, s_.users.center_y = d.center_y, s_.users.extent = d.extent;
+    }
+    if (!s_.users.hotspots.empty() && !s_.users.map.file.empty())
+      add("users.map", "give users.hotspots or users.map, not both", where_["users.map"]);
     const auto where = [this](const std::string& key) {
       const auto it = where_.find(key);
       return it == where_.end() ? SourceLocation{} : it->second;
@@ -164,6 +185,7 @@ class Loader {
       return;
     }
     const std::string path = section + "." + key.Scalar();
+    if (read_layout(path, value, key_at)) return;
     const Field* f = find_field(path);
     if (!f) {
       add(path, unknown_key_message(path), key_at);
@@ -172,6 +194,29 @@ class Loader {
     // A null value has no position of its own (yaml-cpp marks the next token): use the key's.
     const SourceLocation at = value.IsNull() ? key_at : location(source_, value.Mark());
     assign(*f, yaml_value(value), at, "");
+  }
+
+  // users.hotspots (a list) and users.map (a file name) are not rows of the field table.
+  bool read_layout(const std::string& key, const YAML::Node& value, const SourceLocation& at) {
+    if (key == "users.hotspots") {
+      const std::size_t before = problems_.size();
+      std::vector<Hotspot> list = read_hotspots(value, at.file, problems_, where_);
+      if (problems_.size() == before) s_.users.hotspots = std::move(list);
+      where_[key] = at;
+      return true;
+    }
+    if (key == "users.map") {
+      if (!value.IsScalar()) {
+        add(key, "expected the name of a CSV file of user densities", at);
+        return true;
+      }
+      const std::size_t before = problems_.size();
+      UserMap m = read_user_map(value.Scalar(), at.file, at, problems_);
+      if (problems_.size() == before) s_.users.map = std::move(m);
+      where_[key] = at;
+      return true;
+    }
+    return false;
   }
 
   void assign(const Field& f, const YamlValue& v, const SourceLocation& at,

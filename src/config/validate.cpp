@@ -41,19 +41,7 @@ Validity validity(ChannelScenario c) {
   return {"channel model", 0.0, 0.0, 0.0};
 }
 
-// The largest horizontal UAV-user distance: on the line, a domain end against the far end of the
-// user segment; in the plane, the domain corner farthest from the disc centre plus the radius.
-double max_d2d(const Scenario& s) {
-  const Geometry& g = s.geometry;
-  const Users& u = s.users;
-  const double r = 0.5 * u.extent;
-  const double dx = std::max(std::abs(g.x_min - u.center_x), std::abs(g.x_max - u.center_x));
-  if (g.dims >= 2) {
-    const double dy = std::max(std::abs(g.y_min - u.center_y), std::abs(g.y_max - u.center_y));
-    return std::hypot(dx, dy) + r;
-  }
-  return dx + r;
-}
+double max_d2d(const Scenario& s) { return farthest_link(s).d2d; }
 
 class Checker {
  public:
@@ -119,12 +107,13 @@ void check_geometry(const Scenario& s, Checker& c) {
   const Users& u = s.users;
   const double r = 0.5 * u.extent;
   auto inside = [](double a, double b, double lo, double hi) { return a >= lo && b <= hi; };
-  if (!inside(u.center_x - r, u.center_x + r, g.x_min, g.x_max))
+  const bool shorthand = u.hotspots.empty() && u.map.file.empty();
+  if (shorthand && !inside(u.center_x - r, u.center_x + r, g.x_min, g.x_max))
     c.fail({"users.center_x", "users.extent", "geometry.x_min", "geometry.x_max"},
            "the user area spans x in [" + num(u.center_x - r) + ", " + num(u.center_x + r) +
                "] m (users.center_x -/+ users.extent / 2); it must lie inside the domain [" +
                num(g.x_min) + ", " + num(g.x_max) + "] m");
-  if (plane && !inside(u.center_y - r, u.center_y + r, g.y_min, g.y_max))
+  if (shorthand && plane && !inside(u.center_y - r, u.center_y + r, g.y_min, g.y_max))
     c.fail({"users.center_y", "users.extent", "geometry.y_min", "geometry.y_max"},
            "the user area spans y in [" + num(u.center_y - r) + ", " + num(u.center_y + r) +
                "] m (users.center_y -/+ users.extent / 2); it must lie inside the domain [" +
@@ -143,6 +132,41 @@ void check_geometry(const Scenario& s, Checker& c) {
     c.fail({"initial.mean_y", "geometry.y_min", "geometry.y_max"},
            "value " + num(m.mean_y) + " must lie inside the domain [" + num(g.y_min) + ", " +
                num(g.y_max) + "] [m]");
+}
+
+// Hotspots: sizes, shares summing to 1, each support inside the domain; a map's shape.
+void check_layout(const Scenario& s, Checker& c) {
+  const Geometry& g = s.geometry;
+  const Users& u = s.users;
+  const bool plane = g.dims >= 2;
+  if (!(g.x_max > g.x_min) || (plane && !(g.y_max > g.y_min))) return;  // reported above
+  double sum = 0.0;
+  for (std::size_t k = 0; k < u.hotspots.size(); ++k) {
+    const Hotspot& h = u.hotspots[k];
+    const std::string key = "users.hotspots[" + std::to_string(k) + "]";
+    sum += h.share;
+    const bool gauss = h.shape == HotspotShape::gaussian;
+    const double r = gauss ? kGaussianCut * h.size : 0.5 * h.size;
+    const std::string what = gauss ? "its support (centre -/+ " + num(kGaussianCut) + " std)"
+                                   : "its extent (centre -/+ extent / 2)";
+    auto side = [&](const char* axis, double centre, double lo, double hi) {
+      if (centre - r >= lo && centre + r <= hi) return;
+      const std::string at = key + ".center_" + axis;
+      c.fail({at, key},
+             "hotspot " + std::to_string(k) + " spans " + axis + " in [" + num(centre - r) + ", " +
+                 num(centre + r) + "] m by " + what + "; it must lie inside the domain [" +
+                 num(lo) + ", " + num(hi) + "] m: move it or shrink it");
+    };
+    side("x", h.center_x, g.x_min, g.x_max);
+    if (plane) side("y", h.center_y, g.y_min, g.y_max);
+  }
+  if (!u.hotspots.empty() && std::abs(sum - 1.0) > 1e-9)
+    c.fail({"users.hotspots"}, "the hotspots' shares sum to " + num(sum) +
+                                   "; they must sum to 1 (each is the share of the users)");
+  if (!u.map.file.empty() && !plane && u.map.cols != 1)
+    c.fail({"users.map"}, "the map '" + u.map.file + "' has " + std::to_string(u.map.cols) +
+                              " columns; on the line (geometry.dims = 1) it is one column, one "
+                              "value per x cell");
 }
 
 void check_channel(const Scenario& s, Checker& c) {
@@ -219,6 +243,7 @@ std::vector<Problem> validate(const Scenario& s, const KeyLocator& where) {
   Checker c(where);
   c.ranges(s);
   check_geometry(s, c);
+  check_layout(s, c);
   check_channel(s, c);
   check_grid(s, c);
   check_step(s, c, "mfg.dt", s.mfg.dt);

@@ -70,29 +70,38 @@ PolicyTable solve_mfg(const Scenario& s, const SolveOptions& options) {
       rate[i] = rbar(z);
     }
   } else {
-    // The disc average depends on the distance q to the disc's centre alone: each distinct q of
-    // the cell centres is evaluated once (on a square grid about the centre, 8 cells share one).
+    // Each hotspot's average depends on the distance q to its centre alone: each distinct q of the
+    // cell centres is evaluated once (on a square grid about the centre, 8 cells share one), split
+    // over the solver's threads. A user map adds one term per map cell at every grid cell.
     const int ny = g.space[1].size;
     std::vector<std::pair<double, int>> by_q(g.cells());
-    for (int i = 0; i < g.cells(); ++i)
-      by_q[i] = {std::hypot(g.space[0].at(i / ny) - s.users.center_x,
-                            g.space[1].at(i % ny) - s.users.center_y),
-                 i};
-    std::sort(by_q.begin(), by_q.end());
-    std::vector<double> distinct;
-    for (const auto& [q, i] : by_q)
-      if (distinct.empty() || q != distinct.back()) distinct.push_back(q);
-    // Each distance on its own (a quadrature over the disc): split over the solver's threads.
-    std::vector<double> value(distinct.size());
-    Workers team(std::max(1, std::min(options.threads, static_cast<int>(distinct.size()))));
-    team.range(static_cast<int>(distinct.size()), [&](int b, int e, int) {
-      for (int k = b; k < e; ++k) value[k] = rbar.at_distance(distinct[k]);
-    });
-    size_t k = 0;
-    for (const auto& [q, i] : by_q) {
-      if (q != distinct[k]) ++k;
-      rate[i] = value[k];
+    std::vector<double> distinct, value;
+    Workers team(std::max(1, options.threads));
+    for (int h = 0; h < rbar.hotspots(); ++h) {
+      const Hotspot& spot = rbar.hotspot(h);
+      for (int i = 0; i < g.cells(); ++i)
+        by_q[i] = {std::hypot(g.space[0].at(i / ny) - spot.center_x,
+                              g.space[1].at(i % ny) - spot.center_y),
+                   i};
+      std::sort(by_q.begin(), by_q.end());
+      distinct.clear();
+      for (const auto& [q, i] : by_q)
+        if (distinct.empty() || q != distinct.back()) distinct.push_back(q);
+      value.assign(distinct.size(), 0.0);
+      team.range(static_cast<int>(distinct.size()), [&](int b, int e, int) {
+        for (int k = b; k < e; ++k) value[k] = rbar.hotspot_at_distance(h, distinct[k]);
+      });
+      size_t k = 0;
+      for (const auto& [q, i] : by_q) {
+        if (q != distinct[k]) ++k;
+        rate[i] += spot.share * value[k];
+      }
     }
+    if (rbar.has_map())
+      team.range(g.cells(), [&](int b, int e, int) {
+        for (int i = b; i < e; ++i)
+          rate[i] += rbar.map_at(g.space[0].at(i / ny), g.space[1].at(i % ny));
+      });
   }
   const double rate_seconds =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();

@@ -55,22 +55,78 @@ void init_swarm(const Scenario& s, const Rng& rng, SwarmState& st) {
   }
 }
 
-void init_users(const Scenario& s, const Rng& rng, const SwarmState& st, UserLinks& users) {
-  const int n = st.n;
-  const bool plane = s.geometry.dims == 2;
-  const Users& u = s.users;
-  std::vector<double> px(n), py(n);  // user positions before pairing [m] (N)
-  for (int i = 0; i < n; ++i) {
-    const auto r = rng.uniform2(static_cast<std::uint32_t>(i), 0, Purpose::user_position);
-    if (plane) {  // uniform on the disc of diameter `extent`: radius ~ sqrt(U)
-      const double rad = 0.5 * u.extent * std::sqrt(r[0]), phi = 2.0 * kPi * r[1];
-      px[i] = u.center_x + rad * std::cos(phi);
-      py[i] = u.center_y + rad * std::sin(phi);
+namespace {
+
+// User i's position in hotspot h: uniform on the segment or disc of diameter `size`, or Gaussian
+// of std `size` redrawn until within kGaussianCut std of the centre (the truncated law R-bar
+// integrates; more than 64 redraws has probability < 1e-200, then the centre is taken).
+void draw_in_hotspot(const Hotspot& h, bool plane, const Rng& rng, std::uint32_t i, double& x,
+                     double& y) {
+  if (h.shape == HotspotShape::uniform) {
+    const auto r = rng.uniform2(i, 0, Purpose::user_position);
+    if (plane) {  // radius ~ sqrt(U)
+      const double rad = 0.5 * h.size * std::sqrt(r[0]), phi = 2.0 * kPi * r[1];
+      x = h.center_x + rad * std::cos(phi);
+      y = h.center_y + rad * std::sin(phi);
     } else {
-      px[i] = u.center_x + u.extent * (r[0] - 0.5);
-      py[i] = 0.0;
+      x = h.center_x + h.size * (r[0] - 0.5);
+      y = 0.0;
+    }
+    return;
+  }
+  x = h.center_x;
+  y = plane ? h.center_y : 0.0;
+  for (int k = 0; k < kMaxRedraws; ++k) {
+    const auto z = rng.normal2(i, 0, Purpose::user_position, static_cast<std::uint32_t>(k + 1));
+    const double r2 = z[0] * z[0] + (plane ? z[1] * z[1] : 0.0);
+    if (r2 <= kGaussianCut * kGaussianCut) {
+      x = h.center_x + h.size * z[0];
+      y = plane ? h.center_y + h.size * z[1] : 0.0;
+      return;
     }
   }
+}
+
+// The index of the part whose cumulative share first exceeds u in (0, 1); cum ends at ~1.
+int pick(const std::vector<double>& cum, double u) {
+  const auto it = std::upper_bound(cum.begin(), cum.end(), u * cum.back());
+  return static_cast<int>(std::min<std::ptrdiff_t>(it - cum.begin(),
+                                                   static_cast<std::ptrdiff_t>(cum.size()) - 1));
+}
+
+// Users before pairing (N): each drawn from the layout, its hotspot or map cell by its share.
+void draw_users(const Scenario& s, const Rng& rng, int n, std::vector<double>& px,
+                std::vector<double>& py) {
+  const bool plane = s.geometry.dims == 2;
+  const Users& u = s.users;
+  const std::vector<Hotspot> spots = user_hotspots(u);
+  std::vector<double> cum;  // cumulative shares of the hotspots or map cells [-]
+  for (const Hotspot& h : spots) cum.push_back((cum.empty() ? 0.0 : cum.back()) + h.share);
+  for (const double w : u.map.weight) cum.push_back((cum.empty() ? 0.0 : cum.back()) + w);
+  const Geometry& g = s.geometry;
+  const int nx = plane ? u.map.cols : u.map.rows;
+  const double cx = u.map.file.empty() ? 0.0 : (g.x_max - g.x_min) / nx;
+  const double cy = plane && !u.map.file.empty() ? (g.y_max - g.y_min) / u.map.rows : 0.0;
+  for (int i = 0; i < n; ++i) {
+    const auto a = static_cast<std::uint32_t>(i);
+    const int part = cum.size() == 1 ? 0 : pick(cum, rng.uniform2(a, 0, Purpose::user_hotspot)[0]);
+    if (!spots.empty()) {
+      draw_in_hotspot(spots[part], plane, rng, a, px[i], py[i]);
+      continue;
+    }
+    const auto r = rng.uniform2(a, 0, Purpose::user_position);  // uniform in the map cell
+    px[i] = g.x_min + ((part % nx) + r[0]) * cx;
+    py[i] = plane ? g.y_min + ((part / nx) + r[1]) * cy : 0.0;
+  }
+}
+
+}  // namespace
+
+void init_users(const Scenario& s, const Rng& rng, const SwarmState& st, UserLinks& users) {
+  const int n = st.n;
+  const Users& u = s.users;
+  std::vector<double> px(n), py(n);  // user positions before pairing [m] (N)
+  draw_users(s, rng, n, px, py);
   std::vector<int> user_of(n);  // user index served by UAV i (N)
   std::iota(user_of.begin(), user_of.end(), 0);
   if (u.pairing == Pairing::random) {

@@ -87,10 +87,11 @@ double fading_gain(const ChannelParams& c, double u_fade);                // g [
 double draw_rate(const ChannelParams& c, const LinkBudget& b, double u_los, double z_shadow,
                  double u_fade);
 
-// The expected rate averaged over the user distribution (uniform segment on the line, uniform disc
-// in the plane, from Scenario::users), by Gauss–Legendre quadrature with `user_nodes` per axis.
-// Build once; evaluating is cheap enough for every MFG grid node. Throws InputError as
-// ChannelParams::from does.
+// The expected rate averaged over the user layout (Scenario::users): the share-weighted sum over
+// the hotspots of each one's average, plus one term per cell of a user map. A uniform segment or
+// disc and a truncated Gaussian are integrated by Gauss–Legendre quadrature with `user_nodes` per
+// axis (docs/model.md section 4). Build once; evaluating is cheap enough for every MFG grid node.
+// Throws InputError as ChannelParams::from does.
 class UserAveragedRate {
  public:
   explicit UserAveragedRate(const Scenario& s);
@@ -98,20 +99,40 @@ class UserAveragedRate {
   double operator()(const double* z) const;
   // The same at (x, y); y is ignored on the line [bit/s].
   double at(double x, double y = 0.0) const;
-  // Plane: R-bar at horizontal distance q from the disc's centre, on which alone it depends
-  // [bit/s].
-  double at_distance(double q) const;
+
+  // The plane's parts, for evaluating R-bar on a grid without repeating work: hotspot k's own
+  // average (its users alone, not weighted by its share) depends only on the distance q from its
+  // centre [bit/s]; R-bar = sum_k share_k hotspot_at_distance(k, |z - c_k|) + map_at(z).
+  int hotspots() const { return static_cast<int>(parts_.size()); }
+  const Hotspot& hotspot(int k) const { return parts_[k].spot; }
+  double hotspot_at_distance(int k, double q) const;
+  bool has_map() const { return !map_w_.empty(); }
+  double map_at(double x, double y) const;  // the map's share-weighted term [bit/s]
+
   const ChannelParams& params() const { return params_; }
-  int nodes() const { return static_cast<int>(w_.size()); }  // user quadrature points [-]
+  int nodes() const { return static_cast<int>(w_.size() + map_w_.size()); }  // user points [-]
 
  private:
+  struct Part {
+    Hotspot spot;
+    int begin = 0, end = 0;  // its nodes in pos_, cos_, w_
+  };
+  // The expected rate at d2d from map_table_ (linear in d2d) [bit/s].
+  double tabulated_rate(double d2d) const;
+
   ChannelParams params_;
   int dims_ = 1;
-  double cx_ = 0.0, cy_ = 0.0;  // centre of the user area [m]
-  // Quadrature nodes (nodes()) and weights summing to 1 [-]. Line: user x positions pos_ [m].
-  // Plane: polar nodes about the centre, radius pos_ [m] and cos(theta) cos_ [-], theta in (0, pi)
-  // (the disc is symmetric about the line from its centre to the UAV).
+  std::vector<Part> parts_;
+  // Quadrature nodes and weights [-]. Line: user x positions pos_ [m], weights times the share.
+  // Plane: polar nodes about the hotspot's centre, radius pos_ [m] and cos(theta) cos_ [-], theta
+  // in (0, pi) (each hotspot is symmetric about the line from its centre to the UAV); weights sum
+  // to 1 per hotspot.
   std::vector<double> pos_, cos_, w_;
+  // User map: cell centres [m] and weights [-] (cells with users only).
+  std::vector<double> map_x_, map_y_, map_w_;
+  // Plane map: E[R] on d2d = k * map_step_ (one evaluation per cell pair would be too slow).
+  std::vector<double> map_table_;  // [bit/s]
+  double map_step_ = 0.0;          // [m]
 };
 
 }  // namespace mfswarm

@@ -60,7 +60,8 @@ std::string format_value(const Field& f, double v);
 // Shortest decimal text that reads back to exactly v (for messages).
 std::string shortest(double v);
 
-// Keys whose values differ between a and b; doubles compared bit for bit. Empty: a == b.
+// Keys whose values differ between a and b; doubles compared bit for bit. Empty: a == b. The
+// user layout (users.hotspots, users.map) is not a field: "users.layout" when it differs.
 std::vector<std::string> differing_keys(const Scenario& a, const Scenario& b);
 
 }  // namespace mfswarm

@@ -7,8 +7,11 @@
 // Units are in brackets; [-] means dimensionless.
 #include <cstdint>
 #include <string>
+#include <vector>
 
 namespace mfswarm {
+
+struct Scenario;
 
 // Where the UAVs fly.
 struct Geometry {
@@ -24,14 +27,55 @@ struct Geometry {
 
 enum class Pairing { random, sorted };
 
-// Ground users: one per UAV, uniform on a segment (line) or a disc (plane), at user_height.
+enum class HotspotShape { uniform, gaussian };
+
+// One hotspot of users: a uniform segment (line) or disc (plane) of diameter `size`, or an
+// isotropic Gaussian of std `size` truncated at kGaussianCut std from its centre.
+struct Hotspot {
+  double center_x{};    // [m]
+  double center_y{};    // plane only [m]
+  HotspotShape shape{};
+  double size{};        // uniform: segment length or disc diameter; gaussian: std [m]
+  double share{};       // share of the users in this hotspot [-]; the shares sum to 1
+};
+inline constexpr double kGaussianCut = 4.0;  // a Gaussian hotspot's support radius [std]
+
+// A user-density map over the whole UAV domain, read from a CSV file of `rows` lines of `cols`
+// values. The line: one column, row i the i-th of `rows` equal x cells from x_min. The plane: row
+// k the k-th y cell from y_min, column i the i-th x cell from x_min. Users are uniform inside each
+// cell.
+struct UserMap {
+  std::string file;            // the CSV file as resolved at load time; empty: no map
+  int rows{}, cols{};          // [-]
+  std::vector<double> weight;  // share of the users in each cell, summing to 1 [-] (rows x cols)
+};
+
+// Ground users: one per UAV, at user_height. The layout is `hotspots`, or `map`, or, when both
+// are empty, one uniform hotspot at (center_x, center_y) of diameter `extent` (the shorthand).
 struct Users {
   double center_x{};  // centre of the user area [m]
   double center_y{};  // plane only [m]
   double extent{};    // segment length (line) or disc diameter (plane) [m]
   double height{};    // user height above ground [m]
   Pairing pairing{};  // UAV i serves user i after a random or a sorted pairing
+  std::vector<Hotspot> hotspots;  // YAML users.hotspots (a list)
+  UserMap map;                    // YAML users.map (a CSV file name)
 };
+
+// The hotspots of a layout: `hotspots`, or the shorthand as one uniform hotspot of share 1;
+// empty for a map.
+std::vector<Hotspot> user_hotspots(const Users& u);
+
+// The largest horizontal UAV-user distance over the domain and the user layout [m], and the
+// domain key whose end is farthest.
+struct FarthestLink {
+  double d2d = 0.0;  // [m]
+  const char* key = "geometry.x_max";
+};
+FarthestLink farthest_link(const Scenario& s);
+
+// A one-line description of the layout, e.g. "2 hotspots: uniform 60 m at (150, 150) m, 0.5; ..."
+std::string describe_users(const Users& u, int dims);
 
 // Initial UAV density: an isotropic Gaussian.
 struct InitialDensity {

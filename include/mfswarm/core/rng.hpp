@@ -22,6 +22,7 @@ enum class Purpose : std::uint32_t {
   los = 6,
   shadowing = 7,
   fading = 8,
+  user_hotspot = 20,  // which hotspot or map cell a user belongs to
   test = 100,  // for unit tests
 };
 
