@@ -42,23 +42,60 @@ TEST(ChannelParams, ConvertsThePaperUnits) {
   EXPECT_EQ(ChannelParams::from(s).bandwidth_hz, 1e6);
 }
 
-TEST(ChannelParams, AltitudeRangeIsHalfOpen) {
+// Each model's range (channel_validity): UMi-AV and UMa-AV 22.5 m < h <= 300 m, d2D <= 4 km;
+// RMa-AV 10 m < h <= 300 m, d2D <= 10 km. Outside it: one problem naming the key and the model.
+struct Range {
+  ChannelScenario model;
+  const char* name;
+  double h_min, d2d_max;         // [m]
+  const char* altitude_message;  // the range as the message prints it
+};
+
+class ChannelParamsRange : public ::testing::TestWithParam<Range> {};
+
+TEST_P(ChannelParamsRange, AltitudeRangeIsHalfOpen) {
+  const Range& r = GetParam();
   Scenario s = paper_defaults();
-  for (double ok : {22.5000001, 100.0, 300.0}) {
+  s.channel.scenario = r.model;
+  for (double ok : {r.h_min * (1 + 1e-9), 100.0, 300.0}) {
     s.geometry.altitude = ok;
     EXPECT_TRUE(problems_of(s).empty()) << ok;
   }
-  for (double bad : {22.5, 10.0, 300.5, -1.0, std::nan("")}) {
+  for (double bad : {r.h_min, r.h_min - 0.5, 300.5, -1.0, std::nan("")}) {
     s.geometry.altitude = bad;
     const auto p = problems_of(s);
     ASSERT_EQ(p.size(), 1u) << bad;
     EXPECT_EQ(p[0].key, "geometry.altitude");
-    EXPECT_TRUE(contains(p[0].message, "22.5 m < h <= 300 m")) << p[0].message;
-    EXPECT_TRUE(contains(p[0].message, "UMi-AV")) << p[0].message;
+    EXPECT_TRUE(contains(p[0].message, r.altitude_message)) << p[0].message;
+    EXPECT_TRUE(contains(p[0].message, r.name)) << p[0].message;
   }
   s.geometry.altitude = 301.0;
   EXPECT_TRUE(contains(problems_of(s)[0].message, "301 m")) << problems_of(s)[0].message;
 }
+
+// Domain [0, d2d_max + 120] with users on [120, 180]: the farthest pair is exactly d2d_max; 50 m
+// more is refused at geometry.x_max with the model's limit.
+TEST_P(ChannelParamsRange, DistanceRangeNamesTheDomainKey) {
+  const Range& r = GetParam();
+  Scenario s = paper_defaults();
+  s.channel.scenario = r.model;
+  s.geometry.x_max = r.d2d_max + 120.0;
+  EXPECT_TRUE(problems_of(s).empty());
+  s.geometry.x_max += 50.0;
+  const auto p = problems_of(s);
+  ASSERT_EQ(p.size(), 1u);
+  EXPECT_EQ(p[0].key, "geometry.x_max");
+  EXPECT_TRUE(contains(p[0].message, "d2D <= " + std::to_string(static_cast<int>(r.d2d_max))))
+      << p[0].message;
+  EXPECT_TRUE(contains(p[0].message, r.name)) << p[0].message;
+}
+
+INSTANTIATE_TEST_SUITE_P(
+    Models, ChannelParamsRange,
+    ::testing::Values(Range{ChannelScenario::umi_av, "UMi-AV", 22.5, 4000.0, "22.5 m < h <= 300 m"},
+                      Range{ChannelScenario::uma_av, "UMa-AV", 22.5, 4000.0, "22.5 m < h <= 300 m"},
+                      Range{ChannelScenario::rma_av, "RMa-AV", 10.0, 10000.0, "10 m < h <= 300 m"}),
+    [](const auto& info) { return std::string(info.param.name).substr(0, 3); });
 
 // Line: the farthest pair is a domain end against the far end of the user segment.
 // Domain [0, 4100], users on [120, 180]: 4100 - 120 = 3980 m is fine; [0, 4150] gives 4030 m.

@@ -1,10 +1,13 @@
-// Channel: UMi-AV path losses, LOS probability and shadowing stds against the shared reference
-// vectors and against cases derived by hand from 3GPP TR 36.777 Table B-2.
+// Channel: path losses, LOS probability and shadowing stds against the reference vectors of
+// tests/data/ (all three models) and UMi-AV against cases derived by hand from 3GPP TR 36.777
+// Table B-2 (UMa-AV and RMa-AV: channel_models_test.cpp).
 #include <gtest/gtest.h>
 
 #include <algorithm>
 #include <cmath>
+#include <filesystem>
 #include <fstream>
+#include <map>
 #include <sstream>
 #include <string>
 #include <vector>
@@ -16,8 +19,9 @@ namespace mfswarm {
 namespace {
 
 // The paper's link: fc = 2 GHz, Pu = 23 dBm, N0 = -173 dBm/Hz, B = 200 kHz, user on the ground.
-ChannelParams paper_link(double h) {
+ChannelParams paper_link(double h, ChannelScenario m = ChannelScenario::umi_av) {
   ChannelParams c = ChannelParams::from(paper_defaults());
+  c.scenario = m;
   c.altitude = h;
   return c;
 }
@@ -28,38 +32,83 @@ void expect_close(double got, double want, double rel, double half_ulp, const st
   EXPECT_NEAR(got, want, tol) << what;
 }
 
-}  // namespace
+// One reference file of tests/data/ and how exactly it was printed.
+struct VectorFile {
+  const char* file;
+  ChannelScenario scenario;
+  int rows;
+  double rel;        // relative tolerance of every column [-]
+  double half_db;    // half a printed digit of d3D, the losses and P_LOS (0: rel only)
+  double half_rate;  // of the rates [bit/s]
+};
 
-// The reference file (tests/data/) prints d3D, path losses and P_LOS with 6 decimals and rates
-// with 3. Each column must match to relative 1e-9, or to the rounding of its printed digits where
-// that is coarser (5e-7 absolute on the 6-decimal columns; 5e-4 bit/s is below 1e-9 of every rate,
-// so the rate columns are checked at the full 1e-9).
-TEST(ChannelReference, MatchesUmiAvVectors) {
-  const auto path = test::data_dir() / "channel_umi_av_vectors.csv";
+// A CSV with '#' comments and a header line naming the columns; rows as maps from the names.
+std::vector<std::map<std::string, double>> read_vectors(const std::filesystem::path& path) {
   std::ifstream in(path);
-  ASSERT_TRUE(in.good()) << "missing " << path.string();
+  EXPECT_TRUE(in.good()) << "missing " << path.string();
+  std::vector<std::string> names;
+  std::vector<std::map<std::string, double>> rows;
   std::string line;
-  int rows = 0;
   while (std::getline(in, line)) {
-    if (line.empty() || line[0] == '#' || line[0] == 'h') continue;
-    std::vector<double> v;
+    if (line.empty() || line[0] == '#') continue;
     std::stringstream ss(line);
     std::string cell;
-    while (std::getline(ss, cell, ',')) v.push_back(std::stod(cell));
-    ASSERT_EQ(v.size(), 8u) << line;
-    const ChannelParams c = paper_link(v[0]);
-    const LinkBudget b = link_budget(c, v[1]);
-    const std::string at = "h=" + std::to_string(v[0]) + " d2d=" + std::to_string(v[1]);
-    expect_close(b.d3d, v[2], 1e-9, 5e-7, "d3d " + at);
-    expect_close(b.pl_los_db, v[3], 1e-9, 5e-7, "pl_los " + at);
-    expect_close(b.pl_nlos_db, v[4], 1e-9, 5e-7, "pl_nlos " + at);
-    expect_close(b.p_los, v[5], 1e-9, 5e-7, "p_los " + at);
-    expect_close(link_rate(c, b.pl_los_db, 1.0), v[6], 1e-9, 5e-4, "rate_los " + at);
-    expect_close(link_rate(c, b.pl_nlos_db, 1.0), v[7], 1e-9, 5e-4, "rate_nlos " + at);
-    ++rows;
+    if (names.empty()) {
+      while (std::getline(ss, cell, ',')) names.push_back(cell);
+      continue;
+    }
+    std::map<std::string, double> row;
+    for (std::size_t k = 0; std::getline(ss, cell, ','); ++k)
+      if (k < names.size()) row[names[k]] = std::stod(cell);
+    EXPECT_EQ(row.size(), names.size()) << line;
+    rows.push_back(row);
   }
-  EXPECT_EQ(rows, 12);
+  return rows;
 }
+
+class ChannelReference : public ::testing::TestWithParam<VectorFile> {};
+
+}  // namespace
+
+// UMi-AV (supplied with mfswarm's specification) prints d3D, path losses and P_LOS with 6 decimals
+// and rates with 3: each column must match to relative 1e-9, or to the rounding of its printed
+// digits where that is coarser (5e-7 on the 6-decimal columns; 5e-4 bit/s is below 1e-9 of every
+// rate). UMa-AV and RMa-AV (scripts/channel_reference.py) print 12 significant digits: relative
+// 1e-11 on every column, including the `3gpp` shadowing stds.
+TEST_P(ChannelReference, MatchesVectors) {
+  const VectorFile& f = GetParam();
+  const auto rows = read_vectors(test::data_dir() / f.file);
+  ASSERT_EQ(static_cast<int>(rows.size()), f.rows);
+  for (const auto& v : rows) {
+    ChannelParams c = paper_link(v.at("h_m"), f.scenario);
+    const LinkBudget b = link_budget(c, v.at("d2d_m"));
+    const std::string at = "h=" + std::to_string(v.at("h_m")) + " d2d=" + std::to_string(b.d2d);
+    expect_close(b.d3d, v.at("d3d_m"), f.rel, f.half_db, "d3d " + at);
+    expect_close(b.pl_los_db, v.at("pl_los_db"), f.rel, f.half_db, "pl_los " + at);
+    expect_close(b.pl_nlos_db, v.at("pl_nlos_db"), f.rel, f.half_db, "pl_nlos " + at);
+    expect_close(b.p_los, v.at("p_los"), f.rel, f.half_db, "p_los " + at);
+    expect_close(link_rate(c, b.pl_los_db, 1.0), v.at("rate_los_bps"), f.rel, f.half_rate,
+                 "rate_los " + at);
+    expect_close(link_rate(c, b.pl_nlos_db, 1.0), v.at("rate_nlos_bps"), f.rel, f.half_rate,
+                 "rate_nlos " + at);
+    if (v.count("sigma_los_db")) {
+      c.shadowing = ShadowingModel::tgpp;
+      const LinkBudget t = link_budget(c, b.d2d);
+      expect_close(t.sigma_los_db, v.at("sigma_los_db"), f.rel, 0.0, "sigma_los " + at);
+      expect_close(t.sigma_nlos_db, v.at("sigma_nlos_db"), f.rel, 0.0, "sigma_nlos " + at);
+    }
+  }
+}
+
+INSTANTIATE_TEST_SUITE_P(
+    Models, ChannelReference,
+    ::testing::Values(
+        VectorFile{"channel_umi_av_vectors.csv", ChannelScenario::umi_av, 12, 1e-9, 5e-7, 5e-4},
+        VectorFile{"channel_uma_av_vectors.csv", ChannelScenario::uma_av, 78, 1e-11, 0.0, 0.0},
+        VectorFile{"channel_rma_av_vectors.csv", ChannelScenario::rma_av, 104, 1e-11, 0.0, 0.0}),
+    [](const auto& info) {
+      return std::string(channel_validity(info.param.scenario).name).substr(0, 3);
+    });
 
 // h = 30 m: 294.05 log10(30) - 432.94 = -0.61 < 18, so d1 = 18 m binds, and
 // p1 = 233.98 log10(30) - 0.95 = 344.6668 m. At d2D = 36 m: P_LOS = 1/2 + e^(-36/p1)/2.

@@ -3,6 +3,7 @@
 
 #include <cmath>
 #include <cstdint>
+#include <string>
 
 #include "mfswarm/channel/channel.hpp"
 #include "mfswarm/core/rng.hpp"
@@ -10,8 +11,10 @@
 namespace mfswarm {
 namespace {
 
-ChannelParams link_at(double h, ShadowingModel shadowing, FadingModel fading) {
+ChannelParams link_at(double h, ShadowingModel shadowing, FadingModel fading,
+                      ChannelScenario model = ChannelScenario::umi_av) {
   ChannelParams c = ChannelParams::from(paper_defaults());
+  c.scenario = model;
   c.altitude = h;
   c.shadowing = shadowing;
   c.fading = fading;
@@ -49,6 +52,18 @@ McEstimate monte_carlo(const ChannelParams& c, double d2d, int n, std::uint32_t 
   const double var = (s2 / n - mean * mean) * n / (n - 1.0);
   return {mean, 2.576 * std::sqrt(var / n)};
 }
+
+// One Monte Carlo case: a model's link at (h, d2d) under a shadowing and a fading model.
+struct McCase {
+  ChannelScenario model;
+  double h, d2d;  // [m]
+  ShadowingModel sh;
+  FadingModel fa;
+  std::uint32_t seed;
+  const char* name;
+};
+
+class ChannelRateMc : public ::testing::TestWithParam<McCase> {};
 
 }  // namespace
 
@@ -89,28 +104,39 @@ TEST(ChannelRate, ShadowingQuadratureHasConverged) {
   }
 }
 
-// Seeded Monte Carlo of draw_rate, n = 400000 samples each: the quadrature mean must lie inside
-// the estimate's 99% confidence interval (2.576 standard errors; about 0.1-0.2% of the rate).
-// Cases: the paper's link (P_LOS = 1, 8 dB); h = 100 m at 300 m (P_LOS = 0.77, both states, 3GPP
-// sigmas); no fading at 1 km (P_LOS = 0.25).
-TEST(ChannelRate, ExpectedRateLiesInMonteCarloConfidenceInterval) {
-  struct Case {
-    double h, d2d;
-    ShadowingModel sh;
-    FadingModel fa;
-  };
-  const Case cases[] = {{300.0, 150.0, ShadowingModel::paper, FadingModel::rayleigh},
-                        {100.0, 300.0, ShadowingModel::tgpp, FadingModel::rayleigh},
-                        {100.0, 1000.0, ShadowingModel::paper, FadingModel::none}};
-  std::uint32_t seed = 11;
-  for (const Case& k : cases) {
-    const ChannelParams c = link_at(k.h, k.sh, k.fa);
-    const McEstimate mc = monte_carlo(c, k.d2d, 400000, seed++);
-    const double er = expected_rate(c, k.d2d);
-    EXPECT_NEAR(er, mc.mean, mc.half_width) << "h=" << k.h << " d2d=" << k.d2d;
-    EXPECT_LT(mc.half_width, 0.005 * er);  // the interval is tight enough to mean something
-  }
+// Seeded Monte Carlo of draw_rate, n = 400000 samples per case: the quadrature mean must lie
+// inside the estimate's 99% confidence interval (2.576 standard errors; about 0.1-0.3% of the
+// rate). Per model: a link with P_LOS = 1, one with both states (3GPP sigmas) and one without
+// fading where P_LOS is small.
+TEST_P(ChannelRateMc, ExpectedRateLiesInMonteCarloConfidenceInterval) {
+  const McCase& k = GetParam();
+  const ChannelParams c = link_at(k.h, k.sh, k.fa, k.model);
+  const double p_los = link_budget(c, k.d2d).p_los;
+  const McEstimate mc = monte_carlo(c, k.d2d, 400000, k.seed);
+  const double er = expected_rate(c, k.d2d);
+  EXPECT_NEAR(er, mc.mean, mc.half_width) << "P_LOS=" << p_los;
+  EXPECT_LT(mc.half_width, 0.005 * er);  // the interval is tight enough to mean something
 }
+
+constexpr auto kUmi = ChannelScenario::umi_av, kUma = ChannelScenario::uma_av,
+               kRma = ChannelScenario::rma_av;
+constexpr auto kPaper = ShadowingModel::paper, kTgpp = ShadowingModel::tgpp;
+constexpr auto kRayleigh = FadingModel::rayleigh, kNoFading = FadingModel::none;
+
+// P_LOS: UMi-AV 1, 0.77, 0.25; UMa-AV 1, 0.67 (h = 50 m, 1.5 km), 0.38; RMa-AV 1, 0.59
+// (h = 25 m, 3 km), 0.0018 (10 km).
+INSTANTIATE_TEST_SUITE_P(
+    Models, ChannelRateMc,
+    ::testing::Values(McCase{kUmi, 300.0, 150.0, kPaper, kRayleigh, 11, "UmiPaper"},
+                      McCase{kUmi, 100.0, 300.0, kTgpp, kRayleigh, 12, "UmiBothStates"},
+                      McCase{kUmi, 100.0, 1000.0, kPaper, kNoFading, 13, "UmiNoFading"},
+                      McCase{kUma, 300.0, 150.0, kTgpp, kRayleigh, 21, "UmaLos"},
+                      McCase{kUma, 50.0, 1500.0, kTgpp, kRayleigh, 22, "UmaBothStates"},
+                      McCase{kUma, 22.6, 2000.0, kPaper, kNoFading, 23, "UmaNoFading"},
+                      McCase{kRma, 148.0, 5000.0, kTgpp, kRayleigh, 31, "RmaLos"},
+                      McCase{kRma, 25.0, 3000.0, kTgpp, kRayleigh, 32, "RmaBothStates"},
+                      McCase{kRma, 10.1, 10000.0, kPaper, kNoFading, 33, "RmaNoFading"}),
+    [](const auto& info) { return std::string(info.param.name); });
 
 // The draw picks the state by u_los < P_LOS and applies S = sigma z and g = -ln u.
 TEST(ChannelRate, DrawRateFollowsItsUniformsAndNormal) {

@@ -27,8 +27,10 @@ std::vector<double> split_numbers(const std::string& line, char sep) {
 
 // The library's figures of the paper's defaults at (h, d2d): d3D, PL_LOS, PL_NLOS, P_LOS,
 // R_LOS, R_NLOS (g = 1, no shadowing), E[R].
-std::vector<double> library_row(double h, double d2d) {
+std::vector<double> library_row(double h, double d2d,
+                                ChannelScenario model = ChannelScenario::umi_av) {
   Scenario s = paper_defaults();
+  s.channel.scenario = model;
   s.geometry.altitude = h;
   const ChannelParams c = ChannelParams::from(s);
   const LinkBudget b = link_budget(c, d2d);
@@ -53,7 +55,7 @@ TEST(CliChannel, TableMatchesLibrary) {
   bool header = false;
   std::vector<std::vector<double>> rows;
   while (std::getline(ss, line)) {
-    if (line.find("h = 300 m") == 0) continue;
+    if (line.find("UMi-AV, h = 300 m") == 0) continue;
     if (line.find("d2D[m]") != std::string::npos) {
       header = true;
       EXPECT_NE(line.find("PL_LOS[dB]"), std::string::npos);
@@ -77,28 +79,65 @@ TEST(CliChannel, TableMatchesLibrary) {
   }
 }
 
-// CSV: 17 significant digits in bit/s, so every value matches the library to round-off.
-TEST(CliChannel, CsvMatchesLibrary) {
-  const auto r =
-      test::run_mfswarm({"channel", "--height", "100,300", "--d2d", "0:300:150", "--csv"});
+// CSV: the scenario's YAML name, then numbers with 17 significant digits in bit/s, so every value
+// matches the library to round-off. Rows run over scenarios, then heights, then distances.
+void expect_csv_matches_library(const std::vector<std::string>& args,
+                                const std::vector<std::string>& scenarios,
+                                const std::vector<double>& heights, int distances, double step) {
+  const auto r = test::run_mfswarm(args);
   ASSERT_EQ(r.exit_code, 0) << r.err;
   std::stringstream ss(r.out);
   std::string line;
   ASSERT_TRUE(std::getline(ss, line));
   EXPECT_EQ(line,
-            "h_m,d2d_m,d3d_m,pl_los_db,pl_nlos_db,p_los,rate_los_bps,rate_nlos_bps,"
+            "scenario,h_m,d2d_m,d3d_m,pl_los_db,pl_nlos_db,p_los,rate_los_bps,rate_nlos_bps,"
             "expected_rate_bps");
+  const int per_scenario = static_cast<int>(heights.size()) * distances;
   int n = 0;
   while (std::getline(ss, line)) {
-    const std::vector<double> v = split_numbers(line, ',');
+    const std::size_t comma = line.find(',');
+    ASSERT_NE(comma, std::string::npos) << line;
+    const int model = n / per_scenario;
+    ASSERT_LT(model, static_cast<int>(scenarios.size())) << line;
+    EXPECT_EQ(line.substr(0, comma), scenarios[model]);
+    const std::vector<double> v = split_numbers(line.substr(comma + 1), ',');
     ASSERT_EQ(v.size(), 9u) << line;
-    EXPECT_EQ(v[0], n < 3 ? 100.0 : 300.0);
-    EXPECT_EQ(v[1], 150.0 * (n % 3));
-    const std::vector<double> lib = library_row(v[0], v[1]);
+    EXPECT_EQ(v[0], heights[(n % per_scenario) / distances]);
+    EXPECT_EQ(v[1], step * (n % distances));
+    const std::vector<double> lib = library_row(v[0], v[1], static_cast<ChannelScenario>(model));
     for (int k = 0; k < 7; ++k) EXPECT_NEAR(v[k + 2], lib[k], 1e-15 * std::abs(lib[k])) << line;
     ++n;
   }
-  EXPECT_EQ(n, 6);
+  EXPECT_EQ(n, static_cast<int>(scenarios.size()) * per_scenario);
+}
+
+TEST(CliChannel, CsvMatchesLibrary) {
+  expect_csv_matches_library({"channel", "--height", "100,300", "--d2d", "0:300:150", "--csv"},
+                             {"umi_av"}, {100, 300}, 3, 150.0);
+}
+
+// Every model at once (`all`, in umi_av, uma_av, rma_av order), with the same columns.
+TEST(CliChannel, CsvOfEveryScenario) {
+  expect_csv_matches_library(
+      {"channel", "--scenario", "all", "--height", "30,100.5", "--d2d", "0:4000:1000", "--csv"},
+      {"umi_av", "uma_av", "rma_av"}, {30, 100.5}, 5, 1000.0);
+}
+
+// The text header names the selected models, each table its model and height.
+TEST(CliChannel, TextNamesTheModels) {
+  const auto one = test::run_mfswarm({"channel", "--scenario", "rma_av", "--height", "15"});
+  ASSERT_EQ(one.exit_code, 0) << one.err;
+  EXPECT_EQ(one.out.find("# 3GPP TR 36.777 Annex B RMa-AV: fc = 2 GHz"), 0u) << one.out;
+  EXPECT_NE(one.out.find("\nRMa-AV, h = 15 m (shadowing std"), std::string::npos) << one.out;
+  EXPECT_EQ(one.out.find("UMi-AV"), std::string::npos) << one.out;
+  const auto two =
+      test::run_mfswarm({"channel", "--scenario", "uma_av,umi_av", "--height", "50", "--d2d", "0"});
+  ASSERT_EQ(two.exit_code, 0) << two.err;
+  EXPECT_EQ(two.out.find("# 3GPP TR 36.777 Annex B UMa-AV, UMi-AV:"), 0u) << two.out;
+  EXPECT_LT(two.out.find("\nUMa-AV, h = 50 m"), two.out.find("\nUMi-AV, h = 50 m")) << two.out;
+  const auto config = test::run_mfswarm({"channel", "--set", "channel.scenario=uma_av"});
+  ASSERT_EQ(config.exit_code, 0) << config.err;
+  EXPECT_NE(config.out.find("\nUMa-AV, h = 300 m"), std::string::npos) << config.out;
 }
 
 // --set reaches the channel: 3GPP shadowing at h = 300 m has a 2 dB LOS std instead of the
@@ -111,8 +150,8 @@ TEST(CliChannel, SetOverridesTheShadowingModel) {
   ASSERT_EQ(paper.exit_code, 0) << paper.err;
   ASSERT_EQ(tgpp.exit_code, 0) << tgpp.err;
   const auto last = [](const std::string& out) {
-    const std::string row = out.substr(out.find('\n') + 1);
-    return split_numbers(row, ',').back();
+    const std::string row = out.substr(out.find('\n') + 1);  // scenario,h_m,...
+    return split_numbers(row.substr(row.find(',') + 1), ',').back();
   };
   EXPECT_LT(last(tgpp.out), last(paper.out));
 }
@@ -125,6 +164,15 @@ TEST(CliChannel, BadInputExitsWithCodeTwo) {
   const Case cases[] = {
       {{"channel", "--height", "500"}, "--height"},
       {{"channel", "--height", "22.5"}, "22.5 m < h <= 300 m"},
+      {{"channel", "--scenario", "uma_av", "--height", "20"}, "--height"},
+      {{"channel", "--scenario", "uma_av", "--height", "22.5"}, "UMa-AV model's range 22.5 m < h"},
+      {{"channel", "--scenario", "rma_av", "--height", "10"}, "RMa-AV model's range 10 m < h"},
+      {{"channel", "--scenario", "rma_av", "--height", "300.5"}, "--height"},
+      {{"channel", "--scenario", "all", "--height", "15"}, "UMi-AV model's range 22.5 m < h"},
+      {{"channel", "--scenario", "uma_av", "--d2d", "4001"}, "UMa-AV model's range 0 <= d2D"},
+      {{"channel", "--scenario", "rma_av", "--d2d", "10001"}, "0 <= d2D <= 10000 m"},
+      {{"channel", "--scenario", "umi"}, "'umi' is not a channel scenario"},
+      {{"channel", "--scenario", "uma_av,"}, "--scenario"},
       {{"channel", "--height", "100,abc"}, "'abc' is not a number"},
       {{"channel", "--d2d", "5000"}, "0 <= d2D <= 4000 m"},
       {{"channel", "--d2d", "-1"}, "--d2d"},

@@ -165,8 +165,27 @@ TEST(ConfigLoad, InconsistentCombinations) {
             "t.yaml:2:13: geometry.altitude: value 20 is outside the 3GPP UMi-AV model's range "
             "22.5 < h <= 300 [m]");
   EXPECT_EQ(only(problems_of("geometry:\n  x_min: -4000\n")),
-            "t.yaml:2:10: geometry.x_max: the largest horizontal UAV-user distance over the domain "
+            "t.yaml:2:10: geometry.x_min: the largest horizontal UAV-user distance over the domain "
             "and the user area is 4180 m; the 3GPP UMi-AV model holds for d2D <= 4000 m");
+  EXPECT_EQ(only(problems_of("channel:\n  scenario: uma_av\ngeometry:\n  altitude: 22.5\n")),
+            "t.yaml:4:13: geometry.altitude: value 22.5 is outside the 3GPP UMa-AV model's range "
+            "22.5 < h <= 300 [m]");
+  EXPECT_EQ(only(problems_of("channel:\n  scenario: uma_av\ngeometry:\n  x_max: 4200\n")),
+            "t.yaml:4:10: geometry.x_max: the largest horizontal UAV-user distance over the domain "
+            "and the user area is 4080 m; the 3GPP UMa-AV model holds for d2D <= 4000 m");
+  EXPECT_EQ(only(problems_of("channel:\n  scenario: rma_av\ngeometry:\n  altitude: 10\n")),
+            "t.yaml:4:13: geometry.altitude: value 10 is outside the 3GPP RMa-AV model's range "
+            "10 < h <= 300 [m]");
+  EXPECT_EQ(only(problems_of("channel:\n  scenario: rma_av\ngeometry:\n  altitude: 300.5\n")),
+            "t.yaml:4:13: geometry.altitude: value 300.5 is outside the 3GPP RMa-AV model's range "
+            "10 < h <= 300 [m]");
+  EXPECT_EQ(only(problems_of("channel:\n  scenario: rma_av\ngeometry:\n  x_min: -10000\n")),
+            "t.yaml:4:10: geometry.x_min: the largest horizontal UAV-user distance over the domain "
+            "and the user area is 10180 m; the 3GPP RMa-AV model holds for d2D <= 10000 m");
+  // RMa-AV holds where UMi-AV does not: h = 15 m, a 9.8 km domain.
+  EXPECT_NO_THROW(load_scenario_string(
+      "channel:\n  scenario: rma_av\ngeometry:\n  altitude: 15\n  x_max: 9800\nmfg:\n  dx: 5\n",
+      "t.yaml"));
   EXPECT_EQ(only(problems_of("mfg:\n  dx: 0.7\n")),
             "t.yaml:2:7: mfg.dx: value 0.7 divides the domain length 300 m in x into 428.5714286 "
             "cells; it must give a whole number of cells [m]");

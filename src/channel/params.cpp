@@ -20,14 +20,6 @@ std::string num(double v) {
   return os.str();
 }
 
-const char* scenario_name(ChannelScenario s) {
-  switch (s) {
-    case ChannelScenario::umi_av:
-      return "UMi-AV";
-  }
-  return "?";
-}
-
 void check_nodes(std::vector<Problem>& out, const std::string& key, int n) {
   if (n < 1 || n > kMaxQuadratureNodes)
     out.push_back({key,
@@ -36,31 +28,7 @@ void check_nodes(std::vector<Problem>& out, const std::string& key, int n) {
                    {}});
 }
 
-// The farthest pair on the line: a domain end against the far end of the user segment.
-// In the plane: the domain corner farthest from the disc centre, plus the disc radius.
-struct Farthest {
-  double d2d = 0.0;  // [m]
-  std::string key;   // the domain key whose end is farthest
-};
-
-Farthest farthest(const Scenario& s) {
-  const Geometry& g = s.geometry;
-  const Users& u = s.users;
-  const double r = 0.5 * u.extent;
-  if (g.dims >= 2) {
-    const double dx = std::max(std::abs(g.x_min - u.center_x), std::abs(g.x_max - u.center_x));
-    const double dy = std::max(std::abs(g.y_min - u.center_y), std::abs(g.y_max - u.center_y));
-    const bool x_side = std::abs(g.x_max - u.center_x) >= std::abs(g.x_min - u.center_x);
-    return {std::hypot(dx, dy) + r, x_side ? "geometry.x_max" : "geometry.x_min"};
-  }
-  const double right = std::abs(g.x_max - (u.center_x - r));
-  const double left = std::abs((u.center_x + r) - g.x_min);
-  return right >= left ? Farthest{right, "geometry.x_max"} : Farthest{left, "geometry.x_min"};
-}
-
 }  // namespace
-
-double max_d2d(const Scenario& s) { return farthest(s).d2d; }
 
 ChannelParams ChannelParams::from(const Scenario& s) {
   const Channel& ch = s.channel;
@@ -78,8 +46,8 @@ ChannelParams ChannelParams::from(const Scenario& s) {
   c.hermite_nodes = ch.hermite_nodes;
 
   std::vector<Problem> problems;
-  const ValidityRange v = validity_range(c.scenario);
-  const std::string model = std::string("the 3GPP ") + scenario_name(c.scenario) + " model";
+  const ChannelValidity& v = channel_validity(c.scenario);
+  const std::string model = std::string("the 3GPP ") + v.name + " model";
   const double h = c.altitude;
   const bool altitude_ok = h > v.altitude_min && h <= v.altitude_max;
   if (!altitude_ok)
@@ -94,7 +62,7 @@ ChannelParams ChannelParams::from(const Scenario& s) {
                             "altitude " +
                             num(h) + " m",
                         {}});
-  const Farthest far = farthest(s);
+  const FarthestLink far = farthest_link(s);
   if (!(far.d2d <= v.d2d_max))
     problems.push_back({far.key,
                         "the largest horizontal UAV-user distance over the domain and the user "

@@ -5,13 +5,16 @@
 #include <cstdio>
 #include <iostream>
 #include <memory>
+#include <span>
 #include <sstream>
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include "cli/common.hpp"
 #include "cli/value_list.hpp"
 #include "mfswarm/channel/channel.hpp"
+#include "mfswarm/config/fields.hpp"
 #include "mfswarm/core/error.hpp"
 
 namespace mfswarm::cli {
@@ -19,6 +22,7 @@ namespace {
 
 struct ChannelOptions {
   CommonOptions common;
+  std::vector<std::string> scenarios;        // --scenario items; empty: channel.scenario
   std::vector<std::string> heights;          // --height items; empty: geometry.altitude
   std::vector<std::string> d2d{"0:300:50"};  // --d2d items
   bool csv = false;                          // --csv
@@ -37,6 +41,7 @@ struct Row {
 };
 
 struct Table {
+  ChannelScenario scenario{};
   double height = 0;  // [m]
   ChannelParams params;
   std::vector<Row> rows;
@@ -47,21 +52,56 @@ const char* shadowing_name(ShadowingModel m) {
 }
 const char* fading_name(FadingModel m) { return m == FadingModel::none ? "none" : "rayleigh"; }
 
-void print_text(const Scenario& s, const std::vector<Table>& tables) {
+const char* model_name(ChannelScenario m) { return channel_validity(m).name; }
+
+// The YAML names of the channel scenarios (the field table's), in ChannelScenario's order.
+std::span<const std::string_view> scenario_names() { return find_field("channel.scenario")->names; }
+
+// --scenario items: YAML names, comma separated, or `all`; empty: the config's scenario.
+std::vector<ChannelScenario> parse_scenarios(const std::vector<std::string>& items,
+                                             ChannelScenario config) {
+  if (items.empty()) return {config};
+  const auto names = scenario_names();
+  std::vector<ChannelScenario> out;
+  std::vector<Problem> problems;
+  for (const std::string& token : expand_values("--scenario", items)) {
+    if (token == "all") {
+      for (std::size_t i = 0; i < names.size(); ++i) out.push_back(static_cast<ChannelScenario>(i));
+      continue;
+    }
+    const auto it = std::find(names.begin(), names.end(), token);
+    if (it != names.end()) {
+      out.push_back(static_cast<ChannelScenario>(it - names.begin()));
+      continue;
+    }
+    std::string allowed;
+    for (std::string_view n : names) allowed += std::string(n) + ", ";
+    problems.push_back({"--scenario",
+                        "'" + token + "' is not a channel scenario; allowed: " + allowed + "all",
+                        {}});
+  }
+  if (!problems.empty()) throw InputError(std::move(problems));
+  return out;
+}
+
+void print_text(const Scenario& s, const std::vector<ChannelScenario>& models,
+                const std::vector<Table>& tables) {
   const Channel& ch = s.channel;
+  std::string names;
+  for (ChannelScenario m : models) names += std::string(names.empty() ? "" : ", ") + model_name(m);
   std::printf(
-      "# 3GPP TR 36.777 Annex B UMi-AV: fc = %g GHz, Pu = %g dBm, N0 = %g dBm/Hz, B = %g kHz "
+      "# 3GPP TR 36.777 Annex B %s: fc = %g GHz, Pu = %g dBm, N0 = %g dBm/Hz, B = %g kHz "
       "per UAV, user height %g m\n",
-      ch.carrier_ghz, ch.tx_power_dbm, ch.noise_dbm_per_hz, bandwidth_per_uav(s) / 1e3,
-      s.users.height);
+      names.c_str(), ch.carrier_ghz, ch.tx_power_dbm, ch.noise_dbm_per_hz,
+      bandwidth_per_uav(s) / 1e3, s.users.height);
   std::printf(
       "# R_LOS, R_NLOS: gain g = 1, no shadowing. E[R]: mean over LOS/NLOS, shadowing (%s) and "
       "fading (%s)\n",
       shadowing_name(ch.shadowing), fading_name(ch.fading));
   for (const Table& t : tables) {
     const LinkBudget b0 = link_budget(t.params, 0.0);
-    std::printf("\nh = %g m (shadowing std: LOS %g dB, NLOS %g dB)\n", t.height, b0.sigma_los_db,
-                b0.sigma_nlos_db);
+    std::printf("\n%s, h = %g m (shadowing std: LOS %g dB, NLOS %g dB)\n", model_name(t.scenario),
+                t.height, b0.sigma_los_db, b0.sigma_nlos_db);
     std::printf("%10s %10s %11s %12s %9s %14s %15s %13s\n", "d2D[m]", "d3D[m]", "PL_LOS[dB]",
                 "PL_NLOS[dB]", "P_LOS[-]", "R_LOS[Mbit/s]", "R_NLOS[Mbit/s]", "E[R][Mbit/s]");
     for (const Row& r : t.rows)
@@ -71,14 +111,18 @@ void print_text(const Scenario& s, const std::vector<Table>& tables) {
   }
 }
 
+// The scenario's YAML name first, so that several models' rows share one set of columns.
 void print_csv(const std::vector<Table>& tables) {
   std::printf(
-      "h_m,d2d_m,d3d_m,pl_los_db,pl_nlos_db,p_los,rate_los_bps,rate_nlos_bps,expected_rate_bps\n");
-  for (const Table& t : tables)
+      "scenario,h_m,d2d_m,d3d_m,pl_los_db,pl_nlos_db,p_los,rate_los_bps,rate_nlos_bps,"
+      "expected_rate_bps\n");
+  for (const Table& t : tables) {
+    const std::string name(scenario_names()[static_cast<std::size_t>(t.scenario)]);
     for (const Row& r : t.rows)
-      std::printf("%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g\n", t.height, r.b.d2d,
-                  r.b.d3d, r.b.pl_los_db, r.b.pl_nlos_db, r.b.p_los, r.rate_los, r.rate_nlos,
-                  r.expected);
+      std::printf("%s,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g\n", name.c_str(),
+                  t.height, r.b.d2d, r.b.d3d, r.b.pl_los_db, r.b.pl_nlos_db, r.b.p_los, r.rate_los,
+                  r.rate_nlos, r.expected);
+  }
 }
 
 int run_channel(const ChannelOptions& o) {
@@ -87,26 +131,30 @@ int run_channel(const ChannelOptions& o) {
                                                         : parse_numbers("--height", o.heights);
   const std::vector<double> d2d = parse_numbers("--d2d", o.d2d);
 
+  const std::vector<ChannelScenario> models = parse_scenarios(o.scenarios, s.channel.scenario);
+
   // Check every input before printing anything.
   std::vector<Problem> problems;
-  const ValidityRange v = validity_range(s.channel.scenario);
-  for (double d : d2d)
-    if (!(d >= 0.0 && d <= v.d2d_max))
-      problems.push_back({"--d2d",
-                          "horizontal distance " + num(d) +
-                              " m is outside the model's range 0 <= d2D <= " + num(v.d2d_max) +
-                              " m",
-                          {}});
   std::vector<Table> tables;
-  for (double h : heights) {
-    Scenario sh = s;
-    sh.geometry.altitude = h;
-    try {
-      tables.push_back({h, ChannelParams::from(sh), {}});
-    } catch (const InputError& e) {
-      for (Problem p : e.problems()) {
-        if (p.key == "geometry.altitude") p.key = "--height";
-        problems.push_back(p);
+  for (ChannelScenario m : models) {
+    const ChannelValidity& v = channel_validity(m);
+    for (double d : d2d)
+      if (!(d >= 0.0 && d <= v.d2d_max))
+        problems.push_back({"--d2d",
+                            "horizontal distance " + num(d) + " m is outside the " + v.name +
+                                " model's range 0 <= d2D <= " + num(v.d2d_max) + " m",
+                            {}});
+    for (double h : heights) {
+      Scenario sh = s;
+      sh.channel.scenario = m;
+      sh.geometry.altitude = h;
+      try {
+        tables.push_back({m, h, ChannelParams::from(sh), {}});
+      } catch (const InputError& e) {
+        for (Problem p : e.problems()) {
+          if (p.key == "geometry.altitude") p.key = "--height";
+          problems.push_back(p);
+        }
       }
     }
   }
@@ -125,7 +173,7 @@ int run_channel(const ChannelOptions& o) {
   if (o.csv)
     print_csv(tables);
   else
-    print_text(s, tables);
+    print_text(s, models, tables);
   std::fflush(stdout);
   return kOk;
 }
@@ -139,19 +187,26 @@ void register_channel(CLI::App& app, int& exit_code) {
       "Print the channel model's path losses, LOS probability and rates for given UAV heights "
       "and horizontal UAV-user distances");
   add_common_options(*cmd, opts->common, "");
+  cmd->add_option("--scenario", opts->scenarios,
+                  "Channel models: umi_av, uma_av, rma_av, comma separated, or all (default: the "
+                  "config's channel.scenario)");
   cmd->add_option("--height", opts->heights,
                   "UAV altitudes [m]: numbers and start:stop:step ranges, comma separated, "
-                  "within 22.5 < h <= 300 (default: the config's geometry.altitude)");
+                  "within each model's range (UMi-AV, UMa-AV 22.5 < h <= 300; RMa-AV "
+                  "10 < h <= 300; default: the config's geometry.altitude)");
   cmd->add_option("--d2d", opts->d2d,
                   "Horizontal UAV-user distances [m]: numbers and start:stop:step ranges, comma "
-                  "separated, within 0..4000")
+                  "separated, within 0..4000 (RMa-AV 0..10000)")
       ->capture_default_str();
-  cmd->add_flag("--csv", opts->csv, "CSV output, rates in bit/s, 17 significant digits");
+  cmd->add_flag("--csv", opts->csv,
+                "CSV output, one row per scenario, height and distance; rates in bit/s, 17 "
+                "significant digits");
   cmd->footer(
       "Examples:\n"
       "  mfswarm channel --height 300 --d2d 0:300:50\n"
       "  mfswarm channel --height 100,300 --d2d 0,50,300 --csv\n"
-      "  mfswarm channel --set channel.shadowing=3gpp --height 50:300:50 --d2d 150\n");
+      "  mfswarm channel --set channel.shadowing=3gpp --height 50:300:50 --d2d 150\n"
+      "  mfswarm channel --scenario all --height 50 --d2d 0:300:50\n");
   cmd->callback([opts, &exit_code] { exit_code = run_channel(*opts); });
 }
 

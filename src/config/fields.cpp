@@ -74,7 +74,7 @@ constexpr Field choice(std::string_view key, std::span<const std::string_view> n
 // YAML spelling of every enumerator, in declaration order (scenario.hpp).
 constexpr std::array<std::string_view, 2> kPairing{"random", "sorted"};
 constexpr std::array<std::string_view, 2> kWindModel{"brownian", "ou"};
-constexpr std::array<std::string_view, 1> kChannelScenario{"umi_av"};
+constexpr std::array<std::string_view, 3> kChannelScenario{"umi_av", "uma_av", "rma_av"};
 constexpr std::array<std::string_view, 2> kShadowing{"paper", "3gpp"};  // tgpp is "3gpp"
 constexpr std::array<std::string_view, 2> kFading{"rayleigh", "none"};
 constexpr std::array<std::string_view, 2> kBandwidth{"shared", "per_uav"};

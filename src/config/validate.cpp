@@ -26,35 +26,6 @@ std::string num(double v) { return shortest(v); }
 
 bool whole(double n) { return std::abs(n - std::round(n)) <= kWhole * std::max(1.0, n); }
 
-// Where the 3GPP channel formulas hold (TR 36.777 Table B-1/B-2).
-struct Validity {
-  const char* model;
-  double altitude_min;  // exclusive [m]
-  double altitude_max;  // inclusive [m]
-  double d2d_max;       // [m]
-};
-Validity validity(ChannelScenario c) {
-  switch (c) {
-    case ChannelScenario::umi_av:
-      return {"3GPP UMi-AV model", 22.5, 300.0, 4000.0};
-  }
-  return {"channel model", 0.0, 0.0, 0.0};
-}
-
-// The largest horizontal UAV-user distance: on the line, a domain end against the far end of the
-// user segment; in the plane, the domain corner farthest from the disc centre plus the radius.
-double max_d2d(const Scenario& s) {
-  const Geometry& g = s.geometry;
-  const Users& u = s.users;
-  const double r = 0.5 * u.extent;
-  const double dx = std::max(std::abs(g.x_min - u.center_x), std::abs(g.x_max - u.center_x));
-  if (g.dims >= 2) {
-    const double dy = std::max(std::abs(g.y_min - u.center_y), std::abs(g.y_max - u.center_y));
-    return std::hypot(dx, dy) + r;
-  }
-  return dx + r;
-}
-
 class Checker {
  public:
   explicit Checker(const KeyLocator& where) : where_(where) {}
@@ -146,17 +117,18 @@ void check_geometry(const Scenario& s, Checker& c) {
 }
 
 void check_channel(const Scenario& s, Checker& c) {
-  const Validity v = validity(s.channel.scenario);
+  const ChannelValidity& v = channel_validity(s.channel.scenario);
+  const std::string model = std::string("3GPP ") + v.name + " model";
   const double h = s.geometry.altitude;
   if (!(h > v.altitude_min && h <= v.altitude_max))
     c.fail({"geometry.altitude", "channel.scenario"},
-           "value " + num(h) + " is outside the " + v.model + "'s range " + num(v.altitude_min) +
+           "value " + num(h) + " is outside the " + model + "'s range " + num(v.altitude_min) +
                " < h <= " + num(v.altitude_max) + " [m]");
-  const double d = max_d2d(s);
-  if (!(d <= v.d2d_max))
-    c.fail({"geometry.x_max", "geometry.x_min", "users.center_x", "users.extent"},
+  const FarthestLink far = farthest_link(s);
+  if (!(far.d2d <= v.d2d_max))
+    c.fail({far.key, "geometry.x_max", "geometry.x_min", "users.center_x", "users.extent"},
            "the largest horizontal UAV-user distance over the domain and the user area is " +
-               approx(d) + " m; the " + v.model + " holds for d2D <= " + num(v.d2d_max) + " m");
+               approx(far.d2d) + " m; the " + model + " holds for d2D <= " + num(v.d2d_max) + " m");
 }
 
 // The grid: dx divides each side into a whole number of cells, and not too few or too many.

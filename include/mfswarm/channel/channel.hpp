@@ -1,6 +1,6 @@
 #pragma once
-// 3GPP TR 36.777 Annex B aerial channel (UMi-AV; UMa-AV and RMa-AV slot in as further
-// ChannelScenario values of the same interface). Formulas: docs/model.md section 4.
+// 3GPP TR 36.777 Annex B aerial channel: UMi-AV, UMa-AV and RMa-AV, one ChannelScenario each
+// behind the same interface. Formulas: docs/model.md section 4.
 // Units: distances [m], losses [dB], powers [W], bandwidth [Hz], rates [bit/s].
 // Nothing here allocates after the first call (the quadrature tables are built once), and nothing
 // but ChannelParams::from throws.
@@ -24,36 +24,27 @@ struct ChannelParams {
   FadingModel fading = FadingModel::rayleigh;
   int hermite_nodes = 20;  // Gauss–Hermite nodes, 1..kMaxQuadratureNodes [-]
 
-  // Throws InputError when h or the domain's largest d2D is outside the model's validity range
-  // (22.5 m < h <= 300 m, d2D <= 4 km), or a channel value is unusable (bandwidth <= 0, node
-  // counts outside 1..kMaxQuadratureNodes). Every problem is reported together.
+  // Throws InputError when h or the domain's largest d2D (max_d2d) is outside the model's
+  // validity range (channel_validity, scenario.hpp), or a channel value is unusable (bandwidth
+  // <= 0, node counts outside 1..kMaxQuadratureNodes). Every problem is reported together.
   static ChannelParams from(const Scenario& s);
 };
-
-// Where a ChannelScenario's formulas hold (3GPP TR 36.777 Table B-1/B-2).
-struct ValidityRange {
-  double altitude_min = 22.5;   // h must be > this [m]
-  double altitude_max = 300.0;  // h must be <= this [m]
-  double d2d_max = 4000.0;      // [m]
-};
-ValidityRange validity_range(ChannelScenario scenario);
-
-// Largest horizontal UAV–user distance of a scenario: any UAV position in the domain against any
-// user position in the user area [m].
-double max_d2d(const Scenario& s);
 
 // Large-scale figures of one link at horizontal distance d2d.
 struct LinkBudget {
   double d2d = 0.0;            // [m]
   double d3d = 0.0;            // [m]
   double pl_los_db = 0.0;      // LOS path loss, with the free-space bound [dB]
-  double pl_nlos_db = 0.0;     // NLOS path loss, >= pl_los_db [dB]
+  double pl_nlos_db = 0.0;     // NLOS path loss [dB]; >= pl_los_db, see link_budget()
   double p_los = 1.0;          // LOS probability [-]
   double sigma_los_db = 0.0;   // shadowing std of a LOS link [dB]
   double sigma_nlos_db = 0.0;  // shadowing std of a NLOS link [dB]
 };
 
 // Path losses, LOS probability and shadowing stds. Does not throw: the range is checked by from().
+// PL_NLOS >= PL_LOS always for UMi-AV and RMa-AV (a max in their formulas). UMa-AV's table has
+// no max: its NLOS loss is above LOS for d3D > 10^(13.06 / (24 - 7 log10 h)) m (7.9 m at
+// h = 22.5 m, 91.3 m at 300 m), so wherever h - h_user exceeds that, e.g. for users on the ground.
 LinkBudget link_budget(const ChannelParams& c, double d2d);
 
 // Mean SNR a = P_u 10^(-loss/10) / (N_0 B) of a link with total loss [dB] and unit gain [-].

@@ -54,8 +54,8 @@ struct Wind {
   double common_share{};  // share of the noise variance common to all UAVs [-], in [0, 1]
 };
 
-enum class ChannelScenario { umi_av };      // 3GPP TR 36.777 Annex B; uma_av, rma_av later
-enum class ShadowingModel { paper, tgpp };  // YAML: "paper" (one sigma) or "3gpp"
+enum class ChannelScenario { umi_av, uma_av, rma_av };  // 3GPP TR 36.777 Annex B
+enum class ShadowingModel { paper, tgpp };              // YAML: "paper" (one sigma) or "3gpp"
 enum class FadingModel { rayleigh, none };
 enum class BandwidthMode { shared, per_uav };  // shared: total / N; per_uav: fixed per UAV
 
@@ -153,5 +153,24 @@ Scenario paper_defaults();
 
 // Per-UAV bandwidth [Hz] for this scenario.
 double bandwidth_per_uav(const Scenario& s);
+
+// Where a ChannelScenario's formulas hold (3GPP TR 36.777 Tables B-1, B-2): the one table that
+// validation (config) and ChannelParams::from (channel) both check against (channel_validity.cpp).
+struct ChannelValidity {
+  const char* name{};     // "UMi-AV", "UMa-AV", "RMa-AV", as messages print it
+  double altitude_min{};  // h must be > this [m]
+  double altitude_max{};  // h must be <= this [m]
+  double d2d_max{};       // [m]
+};
+const ChannelValidity& channel_validity(ChannelScenario scenario);
+
+// The farthest UAV-user pair of a scenario: on the line a domain end against the far end of the
+// user segment; in the plane the domain corner farthest from the disc centre plus the radius.
+struct FarthestLink {
+  double d2d = 0.0;      // horizontal distance [m]
+  const char* key = "";  // the domain key whose end is farthest, e.g. "geometry.x_max"
+};
+FarthestLink farthest_link(const Scenario& s);
+double max_d2d(const Scenario& s);  // farthest_link(s).d2d [m]
 
 }  // namespace mfswarm
