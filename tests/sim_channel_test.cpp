@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <string>
 
 #include "mfswarm/core/units.hpp"
 #include "mfswarm/sim/step.hpp"
@@ -108,21 +109,70 @@ TEST(SimChannel, RayleighGainsAreExponential) {
   EXPECT_NEAR(above / n, q, 5.0 * std::sqrt(q * (1 - q) / n));
 }
 
+// The simulator's table of link_budget on d2d, at random distances over the domain, for every
+// model at heights where P_LOS < 1 and where it is 1: path losses within 2 (link_step / h)^2 dB
+// (step.hpp), plus 4e-3 dB on RMa-AV's NLOS where its max switches; P_LOS within link_step / 18
+// m (its kink at d1 >= 18 m). RMa-AV flies a 10 km domain, where the node cap widens the step.
 TEST(SimChannel, TabulatedBudgetMatchesTheChannelLayer) {
-  // The simulator's table of link_budget on d2d: path losses within 1e-5 dB, P_LOS within
-  // link_step / d1 (its kink), at random distances, for a height where P_LOS < 1 and the paper's.
-  for (double h : {50.0, 300.0}) {
+  struct Case {
+    ChannelScenario model;
+    double h, x_max;  // [m]
+  };
+  const Case cases[] = {
+      {ChannelScenario::umi_av, 50.0, 2000.0},  {ChannelScenario::umi_av, 300.0, 2000.0},
+      {ChannelScenario::uma_av, 22.6, 2000.0},  {ChannelScenario::uma_av, 50.0, 2000.0},
+      {ChannelScenario::uma_av, 300.0, 2000.0}, {ChannelScenario::rma_av, 10.1, 10000.0},
+      {ChannelScenario::rma_av, 25.0, 10000.0}, {ChannelScenario::rma_av, 300.0, 10000.0}};
+  for (const Case& k : cases) {
     Scenario s = base(10);
-    s.geometry.altitude = h;
+    s.channel.scenario = k.model;
+    s.geometry.altitude = k.h;
+    s.geometry.x_max = k.x_max;
     const StepParams p = StepParams::make(s, nullptr, ChannelParams::from(s));
-    for (int k = 0; k < 2000; ++k) {
-      const double d = 1900.0 * ((k * 0.6180339887) - std::floor(k * 0.6180339887));
+    EXPECT_LE(p.link_table.size(), 3u * ((1u << 16) + 2));
+    const double tol = 2.0 * (p.link_step / k.h) * (p.link_step / k.h);
+    const double kink = k.model == ChannelScenario::rma_av ? 4e-3 : 0.0;
+    const std::string at =
+        std::string(channel_validity(k.model).name) + " h=" + std::to_string(k.h);
+    for (int i = 0; i < 4000; ++i) {
+      const double d = (k.x_max - 120.0) * ((i * 0.6180339887) - std::floor(i * 0.6180339887));
       const LinkBudget want = link_budget(p.channel, d), got = tabulated_budget(p, d);
-      ASSERT_NEAR(got.pl_los_db, want.pl_los_db, 1e-5) << d;
-      ASSERT_NEAR(got.pl_nlos_db, want.pl_nlos_db, 1e-5) << d;
-      ASSERT_NEAR(got.p_los, want.p_los, p.link_step / 18.0) << d;
+      ASSERT_NEAR(got.pl_los_db, want.pl_los_db, tol) << at << " d2d=" << d;
+      ASSERT_NEAR(got.pl_nlos_db, want.pl_nlos_db, tol + kink) << at << " d2d=" << d;
+      ASSERT_NEAR(got.p_los, want.p_los, p.link_step / 18.0) << at << " d2d=" << d;
       ASSERT_EQ(got.sigma_los_db, want.sigma_los_db);
     }
+  }
+}
+
+// The mean of the simulator's drawn rates (tabulated budget, Philox draws) over n = 40000 links at
+// one distance against the channel layer's E[R] by quadrature, within 5 standard errors: UMa-AV
+// at h = 50 m, 1.5 km (P_LOS = 0.67) and RMa-AV at 25 m, 3 km (P_LOS = 0.59), 3GPP shadowing.
+TEST(SimChannel, MeanDrawnRateMatchesTheExpectedRate) {
+  struct Case {
+    ChannelScenario model;
+    double h, d2d;  // [m]
+  };
+  for (const Case& k :
+       {Case{ChannelScenario::uma_av, 50.0, 1500.0}, Case{ChannelScenario::rma_av, 25.0, 3000.0}}) {
+    const int n = 40000;
+    Scenario s = base(n);
+    s.geometry.x_max = 4000.0;
+    s.channel.scenario = k.model;
+    s.channel.shadowing = ShadowingModel::tgpp;
+    s.geometry.altitude = k.h;
+    LinkBench b(s, k.d2d);
+    b.draw(3);
+    double m = 0, m2 = 0;
+    for (double r : b.st.rate) {
+      m += r;
+      m2 += r * r;
+    }
+    m /= n;
+    const double se = std::sqrt((m2 / n - m * m) / (n - 1.0));
+    const double want = expected_rate(b.p.channel, k.d2d);
+    EXPECT_NEAR(m, want, 5.0 * se) << channel_validity(k.model).name;
+    EXPECT_LT(5.0 * se, 0.02 * want);
   }
 }
 

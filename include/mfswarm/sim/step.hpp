@@ -49,10 +49,13 @@ struct StepParams {
   // Policy table extent: cell centres +- half a cell, and its last time [m], [s].
   double table_lo[2] = {0, 0}, table_hi[2] = {0, 0}, table_t_end = 0.0;
 
-  // The link budget tabulated on d2d (link_budget() costs five logarithms per call): per node
-  // PL_LOS, PL_NLOS [dB] and P_LOS [-], interleaved (nodes x 3), at d2d = k * link_step. Linear
-  // interpolation errs by < 1e-5 dB on the path losses (their curvature is <= 8.7 / h^2 dB/m^2)
-  // and by < link_step / d1 on P_LOS in the one interval holding its kink at d1.
+  // The link budget tabulated on d2d (link_budget() costs several logarithms per call): per node
+  // PL_LOS, PL_NLOS [dB] and P_LOS [-], interleaved (nodes x 3), at d2d = k * link_step (0.1 m,
+  // or 0.15 m for a 10 km RMa-AV domain). Linear interpolation errs on the path losses
+  // a + k log10 d3D by < link_step^2 / 8 * k / (ln 10 H^2) with H = h - h_user and k <= 36.6
+  // dB/decade in every model, i.e. < 2 (link_step / H)^2 dB (4e-5 dB at H = 22.5 m, 5e-4 dB for
+  // RMa-AV at H = 10 m); where RMa-AV's NLOS max switches (low h) by < 4e-3 dB more. P_LOS errs
+  // by < link_step / d1 (d1 >= 18 m) in the one interval holding its kink at d1.
   std::vector<double> link_table;
   double link_step = 0.0;     // [m]
   double sigma_los_db = 0.0;  // shadowing std of a LOS / NLOS link [dB]
