@@ -20,14 +20,6 @@ std::string num(double v) {
   return os.str();
 }
 
-const char* scenario_name(ChannelScenario s) {
-  switch (s) {
-    case ChannelScenario::umi_av:
-      return "UMi-AV";
-  }
-  return "?";
-}
-
 void check_nodes(std::vector<Problem>& out, const std::string& key, int n) {
   if (n < 1 || n > kMaxQuadratureNodes)
     out.push_back({key,
@@ -37,8 +29,6 @@ void check_nodes(std::vector<Problem>& out, const std::string& key, int n) {
 }
 
 }  // namespace
-
-double max_d2d(const Scenario& s) { return farthest_link(s).d2d; }
 
 ChannelParams ChannelParams::from(const Scenario& s) {
   const Channel& ch = s.channel;
@@ -56,8 +46,8 @@ ChannelParams ChannelParams::from(const Scenario& s) {
   c.hermite_nodes = ch.hermite_nodes;
 
   std::vector<Problem> problems;
-  const ValidityRange v = validity_range(c.scenario);
-  const std::string model = std::string("the 3GPP ") + scenario_name(c.scenario) + " model";
+  const ChannelValidity& v = channel_validity(c.scenario);
+  const std::string model = std::string("the 3GPP ") + v.name + " model";
   const double h = c.altitude;
   const bool altitude_ok = h > v.altitude_min && h <= v.altitude_max;
   if (!altitude_ok)

@@ -66,14 +66,6 @@ struct Users {
 // empty for a map.
 std::vector<Hotspot> user_hotspots(const Users& u);
 
-// The largest horizontal UAV-user distance over the domain and the user layout [m], and the
-// domain key whose end is farthest.
-struct FarthestLink {
-  double d2d = 0.0;  // [m]
-  const char* key = "geometry.x_max";
-};
-FarthestLink farthest_link(const Scenario& s);
-
 // A one-line description of the layout, e.g. "2 hotspots: uniform 60 m at (150, 150) m, 0.5; ..."
 std::string describe_users(const Users& u, int dims);
 
@@ -98,8 +90,8 @@ struct Wind {
   double common_share{};  // share of the noise variance common to all UAVs [-], in [0, 1]
 };
 
-enum class ChannelScenario { umi_av };      // 3GPP TR 36.777 Annex B; uma_av, rma_av later
-enum class ShadowingModel { paper, tgpp };  // YAML: "paper" (one sigma) or "3gpp"
+enum class ChannelScenario { umi_av, uma_av, rma_av };  // 3GPP TR 36.777 Annex B
+enum class ShadowingModel { paper, tgpp };              // YAML: "paper" (one sigma) or "3gpp"
 enum class FadingModel { rayleigh, none };
 enum class BandwidthMode { shared, per_uav };  // shared: total / N; per_uav: fixed per UAV
 
@@ -197,5 +189,25 @@ Scenario paper_defaults();
 
 // Per-UAV bandwidth [Hz] for this scenario.
 double bandwidth_per_uav(const Scenario& s);
+
+// Where a ChannelScenario's formulas hold (3GPP TR 36.777 Tables B-1, B-2): the one table that
+// validation (config) and ChannelParams::from (channel) both check against (channel_validity.cpp).
+struct ChannelValidity {
+  const char* name{};     // "UMi-AV", "UMa-AV", "RMa-AV", as messages print it
+  double altitude_min{};  // h must be > this [m]
+  double altitude_max{};  // h must be <= this [m]
+  double d2d_max{};       // [m]
+};
+const ChannelValidity& channel_validity(ChannelScenario scenario);
+
+// The farthest UAV-user pair of a scenario over the domain and the user layout (users.cpp): per
+// hotspot, on the line a domain end against the far end of its support, in the plane the domain
+// corner farthest from its centre plus its support radius; a map covers the whole domain.
+struct FarthestLink {
+  double d2d = 0.0;      // horizontal distance [m]
+  const char* key = "";  // the domain key whose end is farthest, e.g. "geometry.x_max"
+};
+FarthestLink farthest_link(const Scenario& s);
+double max_d2d(const Scenario& s);  // farthest_link(s).d2d [m]
 
 }  // namespace mfswarm
