@@ -54,6 +54,8 @@ channel:
                           #     exact to about 1e-12 relative
   user_nodes: 16          # [-] not in the paper: Gauss-Legendre nodes of the user average,
                           #     exact to about 1e-12 for the smooth rate
+  consistency: independent  # simulator only: the paper draws every link afresh each step;
+                          #     spatial: 3GPP TR 38.901 7.6.3 along each UAV's path
 
 costs:
   w_e: 1.0                # [-] "w_e = 1"

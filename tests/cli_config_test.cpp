@@ -112,6 +112,23 @@ TEST(CliConfig, BadSetExitsWithTwo) {
   EXPECT_TRUE(contains(r.err, "--set: mfg.gamma: expected a number [1/m^2], got 'abc'")) << r.err;
 }
 
+TEST(CliConfig, UnknownChannelConsistencyExitsWithTwoNamingTheKey) {
+  test::TempDir dir;
+  const std::string path = (dir / "bad.yaml").string();
+  test::write_file(path, "channel:\n  consistency: foo\n");
+  const std::string out = (dir / "run.h5").string();
+  for (const std::vector<std::string>& args :
+       {std::vector<std::string>{"config", "--config", path},
+        std::vector<std::string>{"simulate", "--config", path, "--set", "sim.control=none", "-o",
+                                 out}}) {
+    const auto r = run_mfswarm(args);
+    EXPECT_EQ(r.exit_code, 2) << args[0];
+    EXPECT_TRUE(contains(r.err, path + ":2:16: channel.consistency: expected one of independent, "
+                                       "spatial; got 'foo'"))
+        << r.err;
+  }
+}
+
 TEST(CliConfig, MissingFileExitsWithTwo) {
   const auto r = run_mfswarm({"config", "--config", "/nonexistent/paper.yaml"});
   EXPECT_EQ(r.exit_code, 2);

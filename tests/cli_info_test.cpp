@@ -38,16 +38,25 @@ TEST(CliInfo, PolicyFile) {
       << p.out;
   EXPECT_TRUE(contains(r.out, "N = 20, gamma = 10 1/m^2, congestion = gust, w_e = 1, horizon = 10"))
       << r.out;
+  // A config from before channel.consistency: its draws were independent.
+  EXPECT_TRUE(contains(r.out, "channel:   ?, shadowing ?, fading ?, consistency independent"))
+      << r.out;
 }
 
 TEST(CliInfo, RunFileWithEmbeddedPolicyShowsSummaries) {
   test::TempDir dir;
   const std::string path = (dir / "run.h5").string();
   const PolicyTable t = test::make_policy(1);
-  io::save_run_file(path, test::make_run(), {kConfig, ""}, &t, {});
+  const std::string config = std::string(kConfig) +
+                             "channel:\n  scenario: umi_av\n  shadowing: 3gpp\n  fading: none\n"
+                             "  consistency: spatial\n";
+  io::save_run_file(path, test::make_run(), {config, ""}, &t, {});
   const test::CommandResult r = test::run_mfswarm({"info", path});
   ASSERT_EQ(r.exit_code, 0) << r.err;
   EXPECT_TRUE(contains(r.out, "kind:      run+policy")) << r.out;
+  EXPECT_TRUE(
+      contains(r.out, "channel:   umi_av, shadowing 3gpp, fading none, consistency spatial"))
+      << r.out;
   EXPECT_TRUE(contains(r.out, "3 replications of 4 UAVs, seed 4000000000")) << r.out;
   EXPECT_TRUE(contains(r.out, "time_to_collision_free")) << r.out;
   EXPECT_TRUE(contains(r.out, "(2 of 3 replications)")) << r.out;

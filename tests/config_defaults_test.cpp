@@ -50,6 +50,7 @@ TEST(ConfigDefaults, EveryFieldHasThePapersValue) {
       {"channel.fading", 0},
       {"channel.hermite_nodes", 20},
       {"channel.user_nodes", 16},
+      {"channel.consistency", 0},
       {"costs.w_e", 1},
       {"costs.w_f", 1},
       {"costs.a_e", 0},

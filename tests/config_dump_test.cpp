@@ -35,7 +35,8 @@ Scenario every_field_changed() {
                6.5,
                FadingModel::none,
                12,
-               8};
+               8,
+               ChannelConsistency::spatial};
   s.costs = {
       0.75, 2.5, 0.125, 1.7, 1e3, Congestion::collision, 3.25, 0.8, BaselineSelection::flock};
   s.horizon = 12.5;

@@ -43,7 +43,7 @@ TEST(ConfigFields, EveryMemberHasExactlyOneRow) {
   EXPECT_EQ(rows_of("mfg"), member_count<Mfg>());
   EXPECT_EQ(rows_of("sim"), member_count<Sim>());
   EXPECT_EQ(rows_of("output"), member_count<Output>());
-  EXPECT_EQ(scenario_fields().size(), 71u);
+  EXPECT_EQ(scenario_fields().size(), 72u);
 }
 
 TEST(ConfigFields, KeysAreUniqueAndSectionsComeInCanonicalOrder) {
@@ -70,6 +70,7 @@ TEST(ConfigFields, EnumerationsAreSpelledAsInScenarioHpp) {
   EXPECT_EQ(names("sim.collision_engine"),
             (std::vector<std::string>{"fcl", "sort", "brute", "grid", "auto"}));
   EXPECT_EQ(names("mfg.scheme"), (std::vector<std::string>{"upwind", "muscl", "weno5"}));
+  EXPECT_EQ(names("channel.consistency"), (std::vector<std::string>{"independent", "spatial"}));
   Scenario s = paper_defaults();
   find_field("channel.shadowing")->set(s, 1.0);
   EXPECT_EQ(s.channel.shadowing, ShadowingModel::tgpp);

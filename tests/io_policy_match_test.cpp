@@ -13,9 +13,10 @@ TEST(PolicyMatch, KeysThatShapeThePolicy) {
                           "wind.eta", "channel.carrier_ghz", "channel.shadowing", "costs.w_e",
                           "mfg.gamma", "mfg.dx", "time.horizon"})
     EXPECT_TRUE(io::affects_policy(key)) << key;
-  for (const char* key : {"geometry.num_uavs", "channel.bandwidth_mode",
-                          "channel.bandwidth_total_hz", "channel.bandwidth_per_uav_hz", "sim.seed",
-                          "sim.replications", "output.compression", "time.other"})
+  for (const char* key :
+       {"geometry.num_uavs", "channel.bandwidth_mode", "channel.bandwidth_total_hz",
+        "channel.bandwidth_per_uav_hz", "channel.consistency", "sim.seed", "sim.replications",
+        "output.compression", "time.other"})
     EXPECT_FALSE(io::affects_policy(key)) << key;
 }
 
@@ -38,6 +39,18 @@ TEST(PolicyMatch, NamesEveryDifferingKeyWithBothValues) {
   EXPECT_EQ(d[2].policy_value, "(absent)");
   EXPECT_TRUE(io::policy_key_differences(a, a).empty());
   EXPECT_THROW(io::policy_key_differences("a: [1, 2", b), InputError);
+}
+
+// A policy solved before channel.consistency existed (no such key) flies under either mode, and
+// one solved under `independent` flies `spatial`: the key shapes the simulator's draws only.
+TEST(PolicyMatch, ChannelConsistencyIsTheSimulatorsOwn) {
+  const std::string old = "geometry:\n  altitude: 300\nchannel:\n  fading: rayleigh\n";
+  const std::string now =
+      "geometry:\n  altitude: 300\nchannel:\n  fading: rayleigh\n  consistency: spatial\n";
+  EXPECT_TRUE(io::policy_key_differences(old, now).empty());
+  Scenario a = paper_defaults(), b = a;
+  b.channel.consistency = ChannelConsistency::spatial;
+  EXPECT_TRUE(io::policy_key_differences(dump_yaml(a), dump_yaml(b)).empty());
 }
 
 // On canonical dumps: sim.* and N may change, a solver or cost key may not.

@@ -42,19 +42,30 @@ std::string attribute_text(const h5::Node& n, const std::string& name) {
   return "(unprintable)";
 }
 
-// "N = 100, gamma = 10 1/m^2, ..." from the effective config text.
-std::string scenario_line(const std::string& yaml) {
+// The scalar at section.key of a config, or `absent` where it has none.
+std::string config_scalar(const YAML::Node& c, const char* section, const char* key,
+                          const char* absent = "?") {
+  const YAML::Node part = c[section];
+  if (!part || !part.IsMap()) return absent;
+  const YAML::Node v = part[key];
+  return v && v.IsScalar() ? v.Scalar() : std::string(absent);
+}
+
+// "N = 100, gamma = 10 1/m^2, ..." and "umi_av, shadowing paper, ..." from the effective config
+// text, on two lines (scenario, channel).
+std::string scenario_lines(const std::string& yaml) {
   try {
     const YAML::Node c = YAML::Load(yaml);
-    auto get = [&](const char* section, const char* key) {
-      const YAML::Node v = c[section][key];
-      return v && v.IsScalar() ? v.Scalar() : std::string("?");
-    };
-    return "N = " + get("geometry", "num_uavs") + ", gamma = " + get("mfg", "gamma") +
+    auto get = [&](const char* section, const char* key) { return config_scalar(c, section, key); };
+    return "scenario:  N = " + get("geometry", "num_uavs") + ", gamma = " + get("mfg", "gamma") +
            " 1/m^2, congestion = " + get("costs", "congestion") + ", w_e = " + get("costs", "w_e") +
-           ", horizon = " + get("time", "horizon") + " s";
+           ", horizon = " + get("time", "horizon") +
+           " s\nchannel:   " + get("channel", "scenario") + ", shadowing " +
+           get("channel", "shadowing") + ", fading " + get("channel", "fading") +
+           // files from before channel.consistency drew every step afresh
+           ", consistency " + config_scalar(c, "channel", "consistency", "independent") + '\n';
   } catch (const YAML::Exception& e) {
-    return std::string("(config attribute is not readable YAML: ") + e.what() + ")";
+    return std::string("scenario:  (config attribute is not readable YAML: ") + e.what() + ")\n";
   }
 }
 
@@ -230,8 +241,7 @@ int run_info(const std::string& path) {
   out << "software:  " << f.get_string("software") << ' '
       << (f.has_attribute("version") ? f.get_string("version") : "?") << ", created "
       << (f.has_attribute("created") ? f.get_string("created") : "?") << '\n';
-  if (f.has_attribute("config"))
-    out << "scenario:  " << scenario_line(f.get_string("config")) << '\n';
+  if (f.has_attribute("config")) out << scenario_lines(f.get_string("config"));
   if (kind == "policy") print_policy(f, out);
   if (embedded) print_policy(f.open_group("policy"), out);
   if (kind == "run") print_run(f, out);

@@ -53,6 +53,9 @@ Scenario paper_defaults() {
   c.fading = FadingModel::rayleigh;  // "g_i(t) is the fading coefficient": Rayleigh, mean one
   c.hermite_nodes = 20;              // shadowing average exact to ~1e-12 relative
   c.user_nodes = 16;                 // user average exact to ~1e-12 for the smooth rate
+  // The paper draws every link afresh each step ("g_i(t)", no correlation in time); `spatial`
+  // is the 3GPP TR 38.901 section 7.6.3 alternative, an extension.
+  c.consistency = ChannelConsistency::independent;
 
   Costs& k = s.costs;
   k.w_e = 1.0;        // "w_e = 1"

@@ -78,6 +78,7 @@ constexpr std::array<std::string_view, 1> kChannelScenario{"umi_av"};
 constexpr std::array<std::string_view, 2> kShadowing{"paper", "3gpp"};  // tgpp is "3gpp"
 constexpr std::array<std::string_view, 2> kFading{"rayleigh", "none"};
 constexpr std::array<std::string_view, 2> kBandwidth{"shared", "per_uav"};
+constexpr std::array<std::string_view, 2> kConsistency{"independent", "spatial"};
 constexpr std::array<std::string_view, 3> kCongestion{"none", "gust", "collision"};
 constexpr std::array<std::string_view, 2> kBaseline{"min_norm", "flock"};
 constexpr std::array<std::string_view, 3> kScheme{"upwind", "muscl", "weno5"};
@@ -142,6 +143,7 @@ const std::array kFields{
   choice<&S::channel, &C::fading>("channel.fading", kFading, "small-scale fading"),
   num<&S::channel, &C::hermite_nodes>("channel.hermite_nodes", "-", closed(1, kMaxNodes), "Gauss-Hermite nodes of the shadowing average"),
   num<&S::channel, &C::user_nodes>("channel.user_nodes", "-", closed(1, kMaxNodes), "Gauss-Legendre nodes per axis of the user average"),
+  choice<&S::channel, &C::consistency>("channel.consistency", kConsistency, "simulator: LOS state and shadowing drawn afresh each step, or spatially consistent (3GPP TR 38.901 7.6.3)"),
 
   num<&S::costs, &K::w_e>("costs.w_e", "-", at_least(0), "energy weight w_e"),
   num<&S::costs, &K::w_f>("costs.w_f", "-", at_least(0), "flocking weight w_f"),

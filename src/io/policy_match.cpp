@@ -47,6 +47,7 @@ bool starts_with(const std::string& s, const char* prefix) { return s.rfind(pref
 bool affects_policy(const std::string& key) {
   if (key == "geometry.num_uavs") return false;
   if (starts_with(key, "channel.bandwidth")) return false;
+  if (key == "channel.consistency") return false;  // the simulator's draws only: same R-bar
   for (const char* section :
        {"geometry.", "users.", "initial.", "wind.", "channel.", "costs.", "mfg."})
     if (starts_with(key, section)) return true;

@@ -58,6 +58,9 @@ enum class ChannelScenario { umi_av };      // 3GPP TR 36.777 Annex B; uma_av, r
 enum class ShadowingModel { paper, tgpp };  // YAML: "paper" (one sigma) or "3gpp"
 enum class FadingModel { rayleigh, none };
 enum class BandwidthMode { shared, per_uav };  // shared: total / N; per_uav: fixed per UAV
+// How the simulator's LOS state and shadowing evolve: drawn afresh each step, or spatially
+// consistent along the UAV's path (docs/model.md section 9). The mean-field side is the same.
+enum class ChannelConsistency { independent, spatial };
 
 struct Channel {
   ChannelScenario scenario{};
@@ -70,8 +73,9 @@ struct Channel {
   ShadowingModel shadowing{};
   double shadow_sigma_db{};  // paper mode: sigma for every link [dB]
   FadingModel fading{};
-  int hermite_nodes{};  // Gauss–Hermite nodes for the shadowing average [-]
-  int user_nodes{};     // Gauss–Legendre nodes per axis for the user average [-]
+  int hermite_nodes{};               // Gauss–Hermite nodes for the shadowing average [-]
+  int user_nodes{};                  // Gauss–Legendre nodes per axis for the user average [-]
+  ChannelConsistency consistency{};  // simulator only: independent or spatial per-step draws
 };
 
 enum class Congestion { none, gust, collision };
