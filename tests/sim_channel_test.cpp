@@ -1,5 +1,6 @@
 // The per-step channel draws of the simulator: LOS frequency, shadowing moments, Rayleigh gains,
-// independence across steps. Rates are inverted back to the drawn loss and gain with the channel
+// independence across steps; the mean rate of moving UAVs equals R-bar under either
+// channel.consistency. Rates are inverted back to the drawn loss and gain with the channel
 // layer's own formulas. Each statistical bound is 5 standard errors of its estimator.
 #include <gtest/gtest.h>
 
@@ -125,6 +126,56 @@ TEST(SimChannel, TabulatedBudgetMatchesTheChannelLayer) {
     }
   }
 }
+
+// The simulated rate averages to the mean-field side's R-bar(x) (users uniform on the segment,
+// random pairing) under both consistencies: `spatial` changes the time correlation, not the law
+// at one step. 16 replications of 2000 UAVs fly 20 steps of 0.5 m each (by hand, no wind) from
+// 40 distinct starts; each gives the mean of R_i - R-bar(x_i) over UAVs and steps, and their mean
+// must lie within 5 standard errors (over replications) of 0.
+class SimChannelMeanRate : public ::testing::TestWithParam<ChannelConsistency> {};
+
+TEST_P(SimChannelMeanRate, EqualsRbarWithinItsCi) {
+  const int n = 2000, reps = 16, steps = 20, starts = 40;
+  Scenario s = base(n);
+  s.geometry.x_max = 300.0;
+  s.channel.consistency = GetParam();
+  const StepParams p = StepParams::make(s, nullptr, ChannelParams::from(s));
+  const UserAveragedRate rbar(s);
+  std::vector<double> want(static_cast<std::size_t>(starts) * (steps + 1));  // R-bar [bit/s]
+  auto x_of = [](int start, int k) { return 80.0 + 5.0 * start + 0.5 * k; };
+  for (int a = 0; a < starts; ++a)
+    for (int k = 0; k <= steps; ++k) want[a * (steps + 1) + k] = rbar.at(x_of(a, k));
+  std::vector<double> diff(reps);
+  for (int r = 0; r < reps; ++r) {
+    const Rng rng(5, static_cast<std::uint32_t>(r));
+    SwarmState st;
+    UserLinks users;
+    st.resize(n, 1, s.channel.consistency);
+    init_users(s, rng, st, users);  // random pairing: independent of the UAVs
+    double sum = 0.0;
+    for (int k = 0; k <= steps; ++k) {
+      st.step = k;
+      for (int i = 0; i < n; ++i) st.x[i] = x_of(i % starts, k);
+      channel_phase(p, rng, users, st);
+      for (int i = 0; i < n; ++i) sum += st.rate[i] - want[(i % starts) * (steps + 1) + k];
+    }
+    diff[r] = sum / (static_cast<double>(n) * (steps + 1));
+  }
+  double m = 0, v = 0;
+  for (double d : diff) m += d / reps;
+  for (double d : diff) v += (d - m) * (d - m) / (reps - 1);
+  const double se = std::sqrt(v / reps);
+  EXPECT_NEAR(m, 0.0, 5.0 * se) << "R-bar " << want[0];
+  EXPECT_LT(se, 0.01 * want[0]);  // the test resolves 1% of R-bar
+}
+
+INSTANTIATE_TEST_SUITE_P(BothConsistencies, SimChannelMeanRate,
+                         ::testing::Values(ChannelConsistency::independent,
+                                           ChannelConsistency::spatial),
+                         [](const auto& info) {
+                           return info.param == ChannelConsistency::spatial ? "spatial"
+                                                                            : "independent";
+                         });
 
 }  // namespace
 }  // namespace mfswarm

@@ -26,7 +26,8 @@ Scenario flock(int n, double horizon, int dims) {
 
 TEST(SimMassive, OneReplicationIsBitIdenticalOnOneAndTwoThreads) {
   // An odd N over four slabs, `local` control with the drawn rate (every phase feeds the next),
-  // OU gusts with a common share; and the plane.
+  // OU gusts with a common share; and the plane; both also with the spatial channel, whose data
+  // must differ from the independent one's.
   const PolicyTable t =
       test::make_table(1, UniformAxis::nodes(0, 1, 3), UniformAxis::cells(0, 300, 60), {},
                        {[](int, double, double x, double) { return 0.01 * (150.0 - x); },
@@ -41,16 +42,23 @@ TEST(SimMassive, OneReplicationIsBitIdenticalOnOneAndTwoThreads) {
   line.wind.common_share = 0.3;
   Scenario plane = flock(2 * kSlabUavs + 3, 0.5, 2);
   plane.initial.std = 40.0;  // spread out: the dense plane costs N^2 a step
-  for (const Scenario* s : {&line, &plane}) {
+  Scenario line_spatial = line, plane_spatial = plane;
+  line_spatial.channel.consistency = plane_spatial.channel.consistency =
+      ChannelConsistency::spatial;
+  std::vector<std::uint64_t> hashes;
+  for (const Scenario* s : {&line, &plane, &line_spatial, &plane_spatial}) {
     SimOptions one, two;
     one.threads = 1;
     two.threads = 2;
     const PolicyTable* policy = s->sim.control == ControlMode::none ? nullptr : &t;
     const RunResult a = simulate(*s, policy, one), b = simulate(*s, policy, two);
     EXPECT_EQ(test::hash_run(a), test::hash_run(b)) << "dims " << s->geometry.dims;
+    hashes.push_back(test::hash_run(a));
     EXPECT_EQ(a.collision_engine, s->geometry.dims == 1 ? "sort" : "grid");
     EXPECT_GT(a.find_series("collision_fraction")->mean[0], 0.0);
   }
+  EXPECT_NE(hashes[0], hashes[2]);
+  EXPECT_NE(hashes[1], hashes[3]);
 }
 
 TEST(SimMassive, EnergyPerBitMedianEqualsAFullSort) {

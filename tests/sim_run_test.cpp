@@ -37,16 +37,19 @@ Scenario busy_scenario() {
 }
 
 TEST(SimRun, BitIdenticalForAnyThreadCountAndSeedMatters) {
-  const Scenario s = busy_scenario();
-  const PolicyTable t = pulling_table();
-  SimOptions one, two;
-  one.threads = 1;
-  two.threads = 2;
-  const RunResult a = simulate(s, &t, one), b = simulate(s, &t, two);
-  EXPECT_EQ(test::hash_run(a), test::hash_run(b));
-  Scenario other = s;
-  other.sim.seed = s.sim.seed + 1;
-  EXPECT_NE(test::hash_run(simulate(other, &t, two)), test::hash_run(a));
+  for (ChannelConsistency mode : {ChannelConsistency::independent, ChannelConsistency::spatial}) {
+    Scenario s = busy_scenario();
+    s.channel.consistency = mode;
+    const PolicyTable t = pulling_table();
+    SimOptions one, two;
+    one.threads = 1;
+    two.threads = 2;
+    const RunResult a = simulate(s, &t, one), b = simulate(s, &t, two);
+    EXPECT_EQ(test::hash_run(a), test::hash_run(b));
+    Scenario other = s;
+    other.sim.seed = s.sim.seed + 1;
+    EXPECT_NE(test::hash_run(simulate(other, &t, two)), test::hash_run(a));
+  }
 }
 
 TEST(SimRun, EnginesAgreeBitForBit) {

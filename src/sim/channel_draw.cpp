@@ -17,45 +17,80 @@
 namespace mfswarm::detail {
 namespace {
 
-constexpr int kBlock = 256;  // UAVs per block (even) [-]
-constexpr double kLn2 = 0.69314718055994530942;
-constexpr double kLn10Over10 = 0.23025850929940456840;  // ln(10) / 10
-
 // (k + 1/2) / 2^32: a uniform strictly inside (0, 1).
 inline double unit32(std::uint32_t k) { return (static_cast<double>(k) + 0.5) * 0x1.0p-32; }
 
 }  // namespace
 
+ChannelBlockConstants channel_block_constants(const StepParams& p) {
+  ChannelBlockConstants c;
+  c.need_ls = p.policy && p.scenario->sim.control == ControlMode::local &&
+              p.scenario->sim.local_rate == LocalRate::large_scale;
+  c.rayleigh = p.channel.fading == FadingModel::rayleigh;
+  // a = P_u e^(-ln10/10 loss) / (N_0 B): the exponent's argument carries ln(P_u / (N_0 B)).
+  c.log_snr0 = std::log(p.channel.tx_power_w / (p.channel.noise_w_per_hz * p.channel.bandwidth_hz));
+  c.rate_scale = p.channel.bandwidth_hz / kLn2;
+  c.isa = best_vec_isa();
+  return c;
+}
+
+void draw_link_uniforms(PhiloxBlock& los, int b0, int len, double* u_los, double* u_fade) {
+  alignas(64) std::uint32_t w0[kChannelBlock / 2], w1[kChannelBlock / 2], w2[kChannelBlock / 2],
+      w3[kChannelBlock / 2];
+  const int pairs = (len + 1) / 2;
+  los.first = static_cast<std::uint32_t>(b0 >> 1);
+  philox_block(los, pairs, w0, w1, w2, w3);
+  for (int q = 0; q < pairs; ++q) {
+    if (u_los) {
+      u_los[2 * q] = unit32(w0[q]);
+      u_los[2 * q + 1] = unit32(w1[q]);
+    }
+    u_fade[2 * q] = unit32(w2[q]);
+    u_fade[2 * q + 1] = unit32(w3[q]);
+  }
+}
+
+std::int64_t block_rates(const ChannelBlockConstants& c, SwarmState& st, int b0, int len,
+                         const double* u_fade, const double* arg) {
+  alignas(64) double gain[kChannelBlock], out[kChannelBlock];
+  // a = e^arg, g = -ln u (Rayleigh) or 1, R = B log1p(g a) / ln 2.
+  vec_exp(arg, gain, len, c.isa);
+  if (c.rayleigh) {
+    vec_log(u_fade, out, len, c.isa);
+    for (int j = 0; j < len; ++j) out[j] = (0.0 - out[j]) * gain[j];
+  } else {
+    for (int j = 0; j < len; ++j) out[j] = gain[j];
+  }
+  vec_log1p(out, out, len, c.isa);
+  std::int64_t bad = 0;
+  for (int j = 0; j < len; ++j) {
+    const int i = b0 + j;
+    const double r = c.rate_scale * out[j];
+    st.rate[i] = r;
+    bad += std::isfinite(r) && r > 0.0 ? 0 : 1;
+  }
+  if (c.need_ls) {  // the large-scale rate, gain 1
+    vec_log1p(gain, out, len, c.isa);
+    for (int j = 0; j < len; ++j) st.rate_ls[b0 + j] = c.rate_scale * out[j];
+  }
+  return bad;
+}
+
 std::int64_t draw_channel(const StepParams& p, const Rng& rng, const UserLinks& users,
                           SwarmState& st, int i0, int i1) {
+  constexpr int kBlock = kChannelBlock;
   const auto k = static_cast<std::uint32_t>(st.step);
   const bool plane = p.dims == 2;
-  const bool need_ls = p.policy && p.scenario->sim.control == ControlMode::local &&
-                       p.scenario->sim.local_rate == LocalRate::large_scale;
-  const bool rayleigh = p.channel.fading == FadingModel::rayleigh;
-  // a = P_u e^(-ln10/10 loss) / (N_0 B): the exponent's argument carries ln(P_u / (N_0 B)).
-  const double log_snr0 =
-      std::log(p.channel.tx_power_w / (p.channel.noise_w_per_hz * p.channel.bandwidth_hz));
-  const double rate_scale = p.channel.bandwidth_hz / kLn2;
-  alignas(64) double u_los[kBlock], u_fade[kBlock], z[kBlock], arg[kBlock], gain[kBlock];
-  alignas(64) double out[kBlock];
-  alignas(64) std::uint32_t w0[kBlock / 2], w1[kBlock / 2], w2[kBlock / 2], w3[kBlock / 2];
-  const VecIsa isa = best_vec_isa();
+  const ChannelBlockConstants c = channel_block_constants(p);
+  alignas(64) double u_los[kBlock], u_fade[kBlock], z[kBlock], arg[kBlock];
   PhiloxBlock los = philox_block_of(rng, k, Purpose::los);
   std::int64_t bad = 0;
   for (int b0 = i0; b0 < i1; b0 += kBlock) {
-    const int b1 = std::min(i1, b0 + kBlock), len = b1 - b0, pairs = (len + 1) / 2;
+    const int len = std::min(i1, b0 + kBlock) - b0;
     // 1. Draws: UAVs 2m and 2m + 1 share counter m (los: LOS and fading uniforms; shadowing: one
     //    Box–Muller pair).
-    los.first = static_cast<std::uint32_t>(b0 >> 1);
-    philox_block(los, pairs, w0, w1, w2, w3);
-    for (int q = 0; q < pairs; ++q) {
-      u_los[2 * q] = unit32(w0[q]);
-      u_los[2 * q + 1] = unit32(w1[q]);
-      u_fade[2 * q] = unit32(w2[q]);
-      u_fade[2 * q + 1] = unit32(w3[q]);
-    }
-    draw_normals(rng, k, Purpose::shadowing, static_cast<std::uint32_t>(b0 >> 1), pairs, z);
+    draw_link_uniforms(los, b0, len, u_los, u_fade);
+    draw_normals(rng, k, Purpose::shadowing, static_cast<std::uint32_t>(b0 >> 1), (len + 1) / 2, z);
     // 2. The link budget on d2d, the LOS state and the loss PL + S [dB] (scalar: table look-ups).
     for (int j = 0; j < len; ++j) {
       const int i = b0 + j;
@@ -65,27 +100,10 @@ std::int64_t draw_channel(const StepParams& p, const Rng& rng, const UserLinks& 
                              : std::abs(dx);
       const LinkBudget lb = tabulated_budget(p, d2d);
       st.los[i] = draw_los(lb, u_los[j]) ? 1 : 0;
-      arg[j] = log_snr0 - kLn10Over10 * draw_loss_db(lb, u_los[j], z[j]);
+      arg[j] = c.log_snr0 - kLn10Over10 * draw_loss_db(lb, u_los[j], z[j]);
     }
-    // 3. a = e^arg, g = -ln u (Rayleigh) or 1, R = B log1p(g a) / ln 2.
-    vec_exp(arg, gain, len, isa);
-    if (rayleigh) {
-      vec_log(u_fade, out, len, isa);
-      for (int j = 0; j < len; ++j) out[j] = (0.0 - out[j]) * gain[j];
-    } else {
-      for (int j = 0; j < len; ++j) out[j] = gain[j];
-    }
-    vec_log1p(out, out, len, isa);
-    for (int j = 0; j < len; ++j) {
-      const int i = b0 + j;
-      const double r = rate_scale * out[j];
-      st.rate[i] = r;
-      bad += std::isfinite(r) && r > 0.0 ? 0 : 1;
-    }
-    if (need_ls) {  // the large-scale rate, gain 1
-      vec_log1p(gain, out, len, isa);
-      for (int j = 0; j < len; ++j) st.rate_ls[b0 + j] = rate_scale * out[j];
-    }
+    // 3. The rates.
+    bad += block_rates(c, st, b0, len, u_fade, arg);
   }
   return bad;
 }

@@ -1,17 +1,62 @@
 #pragma once
 // Pieces of the step shared between its source files (not part of the public API).
+#include <algorithm>
 #include <cstdint>
 
 #include "mfswarm/sim/step.hpp"
 #include "philox_block.hpp"
+#include "vector_math.hpp"
 
 namespace mfswarm::detail {
 
 // The channel draw of UAVs [i0, i1) at t_k, k = st.step (i0 even): LOS state, rate and, for
 // `local` control on the large-scale rate, rate_ls. Returns the UAVs with a non-finite or
-// non-positive rate (channel_draw.cpp).
+// non-positive rate. `independent` (channel_draw.cpp) and `spatial` (channel_spatial.cpp, which
+// also updates the latents in st).
 std::int64_t draw_channel(const StepParams& p, const Rng& rng, const UserLinks& users,
                           SwarmState& st, int i0, int i1);
+std::int64_t draw_channel_spatial(const StepParams& p, const Rng& rng, const UserLinks& users,
+                                  SwarmState& st, int i0, int i1);
+
+// The interval k of the link table holding d2d and the weight w of its right node (held at the
+// table's last node beyond it): tabulated_budget's look-up. last = link_table_last(p).
+inline int link_table_last(const StepParams& p) {  // the last interval's left node
+  return static_cast<int>(p.link_table.size() / 3) - 2;
+}
+inline void link_node(double d2d, double link_step, int last, int& k, double& w) {
+  const double s = d2d / link_step;
+  k = static_cast<int>(s);
+  k = k < 0 ? 0 : (k > last ? last : k);
+  w = std::min(s - k, 1.0);
+}
+
+// Phi^-1(p) for p in [0, 1], clamped to [-kLatentBound, kLatentBound] (channel_spatial.cpp).
+constexpr double kLatentBound = 10.0;  // P(|g| > 10) = 1.5e-23 for g ~ N(0, 1) [-]
+double normal_quantile(double p);
+
+// The pieces both channel draws share (channel_draw.cpp); they work on blocks of at most
+// kChannelBlock UAVs starting at an even UAV b0.
+constexpr int kChannelBlock = 256;  // UAVs per block (even) [-]
+constexpr double kLn2 = 0.69314718055994530942;
+constexpr double kLn10Over10 = 0.23025850929940456840;  // ln(10) / 10
+
+struct ChannelBlockConstants {
+  bool need_ls = false;     // `local` control on the large-scale rate: fill rate_ls
+  bool rayleigh = false;    // fading gain -ln u, else 1
+  double log_snr0 = 0.0;    // ln(P_u / (N_0 B))
+  double rate_scale = 0.0;  // B / ln 2 [bit/s]
+  VecIsa isa = VecIsa::sse2;
+};
+ChannelBlockConstants channel_block_constants(const StepParams& p);
+
+// The LOS and fading uniforms of UAVs b0 .. b0 + len - 1 from `los` (UAVs 2m and 2m + 1 share
+// counter m); u_los may be null.
+void draw_link_uniforms(PhiloxBlock& los, int b0, int len, double* u_los, double* u_fade);
+
+// Rates of UAVs b0 + j (j < len) from arg[j] = ln of the mean SNR and their fading uniforms:
+// st.rate and (need_ls) st.rate_ls; returns how many rates are non-finite or non-positive.
+std::int64_t block_rates(const ChannelBlockConstants& c, SwarmState& st, int b0, int len,
+                         const double* u_fade, const double* arg);
 
 // The block of Rng::bits(a, k, purpose) for consecutive a (set `first`), under rng's key.
 inline PhiloxBlock philox_block_of(const Rng& rng, std::uint32_t k, Purpose purpose) {
@@ -28,6 +73,11 @@ inline PhiloxBlock philox_block_of(const Rng& rng, std::uint32_t k, Purpose purp
 // bit may differ from normal2's) (normal_draw.cpp).
 void draw_normals(const Rng& rng, std::uint32_t k, Purpose purpose, std::uint32_t m0, int pairs,
                   double* z);
+// Standard normals z[4q .. 4q + 3] (q < quads): two Box–Muller pairs of counter m0 + q, each from
+// two 32-bit words (angle and radius), at half the Philox draws of draw_normals; the radius
+// resolution 2^-32 bounds |z| by 6.7, a tail of mass 2e-11.
+void draw_normals32(const Rng& rng, std::uint32_t k, Purpose purpose, std::uint32_t m0, int quads,
+                    double* z);
 
 // The median of v[0, n) (the middle order statistic, or the mean of the two middle ones for even
 // n), selected on `pool`; m was allocated for n (median_select.cpp).

@@ -200,7 +200,7 @@ RunResult simulate(const Scenario& s, const PolicyTable* policy, const SimOption
       StepScratch sc;  // a fresh collision engine per replication: its tree is built on t_0
       sc.pool = pool.get();
       sc.allocate(p);
-      st.resize(n, p.dims);
+      st.resize(n, p.dims, p.consistency);
       init_swarm(s, rng, st);
       init_users(s, rng, st, users);
       {

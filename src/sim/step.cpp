@@ -4,6 +4,7 @@
 #include <array>
 #include <atomic>
 #include <cmath>
+#include <stdexcept>
 
 #include "mfswarm/core/units.hpp"
 #include "mfswarm/policy/sampler.hpp"
@@ -103,6 +104,17 @@ StepParams StepParams::make(const Scenario& s, const PolicyTable* policy, const 
     p.sigma_los_db = b0.sigma_los_db;
     p.sigma_nlos_db = b0.sigma_nlos_db;
   }
+  p.consistency = s.channel.consistency;
+  if (p.consistency == ChannelConsistency::spatial) {
+    const CorrelationDistances d = correlation_distances(s.channel.scenario);
+    p.inv_corr_los_state = 1.0 / d.los_state;
+    p.inv_corr_shadow_los = 1.0 / d.shadow_los;
+    p.inv_corr_shadow_nlos = 1.0 / d.shadow_nlos;
+    const std::size_t nodes = p.link_table.size() / 3;
+    p.los_quantile.resize(nodes);
+    for (std::size_t k = 0; k < nodes; ++k)
+      p.los_quantile[k] = detail::normal_quantile(p.link_table[3 * k + 2]);
+  }
   if (p.policy && s.sim.control == ControlMode::local && s.sim.local_rate == LocalRate::expected) {
     // E[R] of the UAV's own link on 2048 intervals of d2d; E[R] varies on the scale of h, so
     // linear interpolation is accurate to ~(step / h)^2.
@@ -116,11 +128,9 @@ StepParams StepParams::make(const Scenario& s, const PolicyTable* policy, const 
 }
 
 LinkBudget tabulated_budget(const StepParams& p, double d2d) {
-  const int last = static_cast<int>(p.link_table.size() / 3) - 2;  // last interval's left node
-  const double s = d2d / p.link_step;
-  int k = static_cast<int>(s);
-  k = k < 0 ? 0 : (k > last ? last : k);
-  const double w = std::min(s - k, 1.0);
+  int k = 0;
+  double w = 0.0;
+  detail::link_node(d2d, p.link_step, detail::link_table_last(p), k, w);
   const double* a = p.link_table.data() + 3 * k;
   LinkBudget b;
   b.d2d = d2d;
@@ -310,8 +320,12 @@ void wind_sde_phase(const StepParams& p, const Rng& rng, SwarmState& st, SlabPoo
 void channel_phase(const StepParams& p, const Rng& rng, const UserLinks& users, SwarmState& st,
                    SlabPool* pool) {
   std::atomic<std::int64_t> nonfinite{0};
+  const bool spatial = p.consistency == ChannelConsistency::spatial;
+  if (spatial && st.los_latent.size() != static_cast<std::size_t>(st.n))
+    throw std::invalid_argument("channel_phase: the swarm state was not resized for `spatial`");
   for_slabs(pool, st.n, [&](int, int i0, int i1) {
-    nonfinite += detail::draw_channel(p, rng, users, st, i0, i1);
+    nonfinite += spatial ? detail::draw_channel_spatial(p, rng, users, st, i0, i1)
+                         : detail::draw_channel(p, rng, users, st, i0, i1);
   });
   st.nonfinite += nonfinite;
 }

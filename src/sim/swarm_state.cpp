@@ -15,12 +15,14 @@ constexpr int kMaxRedraws = 64;
 
 }  // namespace
 
-void SwarmState::resize(int n_uavs, int d) {
+void SwarmState::resize(int n_uavs, int d, ChannelConsistency consistency) {
   n = n_uavs;
   dims = d;
   step = 0;
   const auto sz = static_cast<std::size_t>(n_uavs);
   for (auto* v : {&x, &y, &ux, &uy, &vx, &vy, &rate, &rate_ls}) v->assign(sz, 0.0);
+  const std::size_t spatial = consistency == ChannelConsistency::spatial ? sz : 0;
+  for (auto* v : {&los_latent, &shadow_latent, &at_x, &at_y}) v->assign(spatial, 0.0);
   los.assign(sz, 0);
   out_of_table = reflections = nonfinite = 0;
 }

@@ -22,7 +22,8 @@ enum class Purpose : std::uint32_t {
   los = 6,
   shadowing = 7,
   fading = 8,
-  test = 100,  // for unit tests
+  channel_latent = 9,  // spatial channel: innovations of the LOS-state and shadowing latents
+  test = 100,          // for unit tests
 };
 
 class Rng {

@@ -5,6 +5,7 @@
 //   stats      the per-step figures at t_k
 //   wind_sde   Euler–Maruyama from t_k to t_{k+1} under the wind model, reflecting edges
 //   channel    LOS state, shadowing and fading of every link at t_{k+1}; rate and large-scale rate
+//              (`spatial`: the LOS state and shadowing evolve with the distance moved)
 // Everything is allocated before the loop: StepParams is read-only and shared by all threads,
 // SwarmState and StepScratch belong to one replication (one worker). A phase may split its UAVs
 // into slabs (slab_pool.hpp) over a SlabPool; its results do not depend on the pool.
@@ -58,6 +59,15 @@ struct StepParams {
   double sigma_los_db = 0.0;  // shadowing std of a LOS / NLOS link [dB]
   double sigma_nlos_db = 0.0;
 
+  // channel.consistency (docs/model.md section 9); under `spatial` the inverse correlation
+  // distances of the LOS-state latent and of the shadowing in LOS and NLOS [1/m], and
+  // Phi^-1(P_LOS) at the link table's nodes (clamped to +-10): LOS is g < its linear
+  // interpolation, which is off Phi(g) < P_LOS(d2D) in probability by < link_step / d1 in the
+  // interval holding d1 (as the P_LOS column) and by < 3e-5 elsewhere, most just beyond d1.
+  ChannelConsistency consistency = ChannelConsistency::independent;
+  double inv_corr_los_state = 0.0, inv_corr_shadow_los = 0.0, inv_corr_shadow_nlos = 0.0;
+  std::vector<double> los_quantile;  // [-] (nodes)
+
   // `local` control with local_rate = expected: the UAV's own-link E[R] tabulated on d2d.
   std::vector<double> own_expected_rate;  // [bit/s] (nodes), at d2d = k * d2d_step
   double d2d_step = 0.0;                  // [m]
@@ -65,6 +75,13 @@ struct StepParams {
   // Throws nothing: the Scenario is validated, `channel` comes from ChannelParams::from.
   static StepParams make(const Scenario& s, const PolicyTable* policy, const ChannelParams& c);
 };
+
+// Correlation distances of the spatially consistent channel [m]: shadowing in LOS and NLOS (3GPP
+// TR 38.901 Table 7.5-6 Part-1, SF) and the LOS/NLOS state (Table 7.6.3.1-2).
+struct CorrelationDistances {
+  double shadow_los = 0.0, shadow_nlos = 0.0, los_state = 0.0;
+};
+CorrelationDistances correlation_distances(ChannelScenario scenario);
 
 // The tabulated link budget at horizontal distance d2d (held at the table's last node beyond it).
 LinkBudget tabulated_budget(const StepParams& p, double d2d);

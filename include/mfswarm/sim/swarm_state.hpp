@@ -26,13 +26,17 @@ struct SwarmState {
   std::vector<double> rate;       // drawn instantaneous rate R_i at t_k [bit/s] (N)
   std::vector<double> rate_ls;    // large-scale rate (drawn LOS + shadowing, gain 1) [bit/s] (N)
   std::vector<std::uint8_t> los;  // drawn LOS state at t_k, 1 = LOS (N)
+  // channel.consistency: spatial only (empty otherwise): the N(0,1) latents of each link's LOS
+  // state g and shadowing z, and where its UAV was at their last update [m] (N each).
+  std::vector<double> los_latent, shadow_latent, at_x, at_y;
 
   // Event counts of this replication [-].
   std::int64_t out_of_table = 0;  // UAV-steps outside the policy table's space or time range
   std::int64_t reflections = 0;   // reflections at the domain edges
   std::int64_t nonfinite = 0;     // UAV-steps with a non-finite position, velocity or rate
 
-  void resize(int n, int dims);  // allocates every array (zeroed)
+  // Allocates every array (zeroed); the spatial channel's only under `spatial`.
+  void resize(int n, int dims, ChannelConsistency consistency = ChannelConsistency::independent);
 };
 
 // Initial positions from s.initial (an isotropic Gaussian restricted to the domain: a draw outside
