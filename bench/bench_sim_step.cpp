@@ -6,6 +6,8 @@
 //   Sparse line — a sparse layout, not the paper's: 100 UAVs per 300 m, the line growing with N,
 //                 users spread along it with sorted pairing, no mean wind (see sparse_line);
 //   Sparse plane — one UAV per 25 m^2 (about 0.8 neighbours within d_s), control none.
+// FlockLine*Spatial: the same under channel.consistency: spatial (the LOS state and shadowing
+// evolve along each UAV's path), next to the independent draws of FlockLineChannel/StepSort.
 // Benchmarks with /threads:2 fly two replications at once (one per core) and report the total;
 // those with a second argument P fly one replication on P threads (slabs of UAVs, SlabPool).
 // Memory per UAV (state + scratch + collision engine, including FCL's objects) is a counter.
@@ -52,11 +54,13 @@ Scenario sparse_plane(int n) {
 }
 
 // The paper's dense flock with N UAVs, on the line or the paper plane.
-Scenario flock(int n, bool plane) {
+Scenario flock(int n, bool plane,
+               ChannelConsistency consistency = ChannelConsistency::independent) {
   Scenario s = paper_defaults();
   s.geometry.num_uavs = n;
   s.geometry.dims = plane ? 2 : 1;
   s.channel.bandwidth_mode = BandwidthMode::per_uav;
+  s.channel.consistency = consistency;
   s.sim.control = ControlMode::none;
   return s;
 }
@@ -78,7 +82,7 @@ struct Rig {
     if (threads > 1) pool = std::make_unique<SlabPool>(threads);
     sc.pool = pool.get();
     const std::size_t before = mallinfo2().uordblks + mallinfo2().hblkhd;
-    st.resize(p.n, p.dims);
+    st.resize(p.n, p.dims, p.consistency);
     init_swarm(s, rng, st);
     init_users(s, rng, st, users);
     sc.allocate(p);
@@ -88,7 +92,7 @@ struct Rig {
   }
   // A new flight from t = 0 (the flock drifts with the wind into the edge after T).
   void restart() {
-    st.resize(p.n, p.dims);
+    st.resize(p.n, p.dims, p.consistency);
     init_swarm(s, rng, st);
     sc.allocate(p);
     channel_phase(p, rng, users, st, sc.pool);
@@ -96,7 +100,7 @@ struct Rig {
 };
 
 enum Phase { kDynamics, kWind, kChannel, kCollisions, kStep };
-enum Scene { kSparseLine, kSparsePlane, kFlockLine, kFlockPlane };
+enum Scene { kSparseLine, kSparsePlane, kFlockLine, kFlockPlane, kFlockLineSpatial };
 
 Scenario scene(Scene sc, int n) {
   switch (sc) {
@@ -106,6 +110,8 @@ Scenario scene(Scene sc, int n) {
       return sparse_plane(n);
     case kFlockLine:
       return flock(n, false);
+    case kFlockLineSpatial:
+      return flock(n, false, ChannelConsistency::spatial);
     case kFlockPlane:
       break;
   }
@@ -117,9 +123,12 @@ template <Phase phase>
 void run(benchmark::State& state, Scene where, CollisionEngine engine) {
   const int n = static_cast<int>(state.range(0));
   const int threads = static_cast<int>(state.range(1));
-  const bool flock_scene = where == kFlockLine || where == kFlockPlane;
+  const bool flock_scene =
+      where == kFlockLine || where == kFlockPlane || where == kFlockLineSpatial;
   Rig rig(scene(where, n), engine, static_cast<std::uint32_t>(state.thread_index()), threads);
   if (!flock_scene) rig.p.steps = 1 << 30;  // never the last step
+  // The channel alone at step 1, not 0: step 0 draws the spatial latents' stationary law.
+  if (phase == kChannel) rig.st.step = 1;
   SlabPool* pool = rig.sc.pool;
   std::int64_t checks = 0;
   const std::clock_t cpu0 = std::clock();  // the process's CPU time: every thread's
@@ -249,6 +258,12 @@ void BM_FlockLineCollisionsFcl(benchmark::State& s) {
   run<kCollisions>(s, kFlockLine, CollisionEngine::fcl);
 }
 void BM_FlockLineStepSort(benchmark::State& s) { run<kStep>(s, kFlockLine, CollisionEngine::sort); }
+void BM_FlockLineChannelSpatial(benchmark::State& s) {
+  run<kChannel>(s, kFlockLineSpatial, CollisionEngine::sort);
+}
+void BM_FlockLineStepSortSpatial(benchmark::State& s) {
+  run<kStep>(s, kFlockLineSpatial, CollisionEngine::sort);
+}
 void BM_FlockLineStepFcl(benchmark::State& s) { run<kStep>(s, kFlockLine, CollisionEngine::fcl); }
 void BM_FlockPlaneCollisionsGrid(benchmark::State& s) {
   run<kCollisions>(s, kFlockPlane, CollisionEngine::grid);
@@ -260,6 +275,8 @@ BENCHMARK(BM_FlockLineDynamics) MFSWARM_SIZES_P;
 BENCHMARK(BM_FlockLineChannel) MFSWARM_SIZES_P;
 BENCHMARK(BM_FlockLineCollisionsSort) MFSWARM_SIZES_P;
 BENCHMARK(BM_FlockLineStepSort) MFSWARM_SIZES_P;
+BENCHMARK(BM_FlockLineChannelSpatial) MFSWARM_SIZES_P;
+BENCHMARK(BM_FlockLineStepSortSpatial) MFSWARM_SIZES_P;
 // FCL lists every pair: ~0.075 N^2 a step; up to where it still finishes.
 #define MFSWARM_SMALL \
   ->ArgsProduct({{50, 100, 200, 400, 800, 1600, 3200}, {1}})->Unit(benchmark::kMicrosecond)
