@@ -75,7 +75,7 @@ void draw_normals(const Rng& rng, std::uint32_t k, Purpose purpose, std::uint32_
                   double* z);
 // Standard normals z[4q .. 4q + 3] (q < quads): two Box–Muller pairs of counter m0 + q, each from
 // two 32-bit words (angle and radius), at half the Philox draws of draw_normals; the radius
-// resolution 2^-32 bounds |z| by 6.7, a tail of mass 2e-11.
+// resolution 2^-32 bounds |z| by 6.77, cutting a tail of mass 1.3e-11.
 void draw_normals32(const Rng& rng, std::uint32_t k, Purpose purpose, std::uint32_t m0, int quads,
                     double* z);
 
