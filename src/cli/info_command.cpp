@@ -42,33 +42,16 @@ std::string attribute_text(const h5::Node& n, const std::string& name) {
   return "(unprintable)";
 }
 
-// "N = 100, gamma = 10 1/m^2, ..." from the effective config text.
-std::string scenario_line(const std::string& yaml) {
-  try {
-    const YAML::Node c = YAML::Load(yaml);
-    auto get = [&](const char* section, const char* key) {
-      const YAML::Node v = c[section][key];
-      return v && v.IsScalar() ? v.Scalar() : std::string("?");
-    };
-    return "N = " + get("geometry", "num_uavs") + ", gamma = " + get("mfg", "gamma") +
-           " 1/m^2, congestion = " + get("costs", "congestion") + ", w_e = " + get("costs", "w_e") +
-           ", horizon = " + get("time", "horizon") + " s";
-  } catch (const YAML::Exception& e) {
-    return std::string("(config attribute is not readable YAML: ") + e.what() + ")";
-  }
+// The scalar at section.key of a config, or `absent` where it has none.
+std::string config_scalar(const YAML::Node& c, const char* section, const char* key,
+                          const char* absent = "?") {
+  const YAML::Node part = c[section];
+  if (!part || !part.IsMap()) return absent;
+  const YAML::Node v = part[key];
+  return v && v.IsScalar() ? v.Scalar() : std::string(absent);
 }
 
-// "UMi-AV (umi_av) at h = 300 m, shadowing paper, ..." and the user layout, from the config text.
-std::string channel_line(const YAML::Node& c) {
-  auto get = [&](const char* section, const char* key) {
-    const YAML::Node v = c[section][key];
-    return v && v.IsScalar() ? v.Scalar() : std::string("?");
-  };
-  return get("channel", "scenario") + " at h = " + get("geometry", "altitude") +
-         " m, shadowing " + get("channel", "shadowing") + ", fading " + get("channel", "fading") +
-         ", bandwidth " + get("channel", "bandwidth_mode");
-}
-
+// The user layout from the config text: the shorthand, the hotspots or the map.
 std::string users_line(const YAML::Node& c) {
   const YAML::Node u = c["users"];
   const bool plane = c["geometry"]["dims"] && c["geometry"]["dims"].Scalar() == "2";
@@ -92,6 +75,27 @@ std::string users_line(const YAML::Node& c) {
   }
   return "uniform " + std::string(plane ? "disc " : "segment ") + text(u, "extent") + " m at " +
          where(u);
+}
+
+// "N = 100, gamma = 10 1/m^2, ...", "umi_av at h = 300.0 m, shadowing paper, ..." and the user
+// layout from the effective config text, on three lines (scenario, channel, users).
+std::string scenario_lines(const std::string& yaml) {
+  try {
+    const YAML::Node c = YAML::Load(yaml);
+    auto get = [&](const char* section, const char* key) { return config_scalar(c, section, key); };
+    return "scenario:  N = " + get("geometry", "num_uavs") + ", gamma = " + get("mfg", "gamma") +
+           " 1/m^2, congestion = " + get("costs", "congestion") + ", w_e = " + get("costs", "w_e") +
+           ", horizon = " + get("time", "horizon") +
+           " s\nchannel:   " + get("channel", "scenario") + " at h = " +
+           get("geometry", "altitude") + " m, shadowing " + get("channel", "shadowing") +
+           ", fading " + get("channel", "fading") + ", bandwidth " +
+           get("channel", "bandwidth_mode") +
+           // files from before channel.consistency drew every step afresh
+           ", consistency " + config_scalar(c, "channel", "consistency", "independent") +
+           "\nusers:     " + users_line(c) + '\n';
+  } catch (const YAML::Exception& e) {
+    return std::string("scenario:  (config attribute is not readable YAML: ") + e.what() + ")\n";
+  }
 }
 
 double last_value(const h5::Group& g, const std::string& name) {
@@ -266,15 +270,7 @@ int run_info(const std::string& path) {
   out << "software:  " << f.get_string("software") << ' '
       << (f.has_attribute("version") ? f.get_string("version") : "?") << ", created "
       << (f.has_attribute("created") ? f.get_string("created") : "?") << '\n';
-  if (f.has_attribute("config")) {
-    out << "scenario:  " << scenario_line(f.get_string("config")) << '\n';
-    try {
-      const YAML::Node c = YAML::Load(f.get_string("config"));
-      out << "channel:   " << channel_line(c) << '\n';
-      out << "users:     " << users_line(c) << '\n';
-    } catch (const YAML::Exception&) {  // scenario_line said so already
-    }
-  }
+  if (f.has_attribute("config")) out << scenario_lines(f.get_string("config"));
   if (kind == "policy") print_policy(f, out);
   if (embedded) print_policy(f.open_group("policy"), out);
   if (kind == "run") print_run(f, out);

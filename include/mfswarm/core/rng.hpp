@@ -22,8 +22,9 @@ enum class Purpose : std::uint32_t {
   los = 6,
   shadowing = 7,
   fading = 8,
-  user_hotspot = 20,  // which hotspot or map cell a user belongs to
-  test = 100,  // for unit tests
+  channel_latent = 9,  // spatial channel: innovations of the LOS-state and shadowing latents
+  user_hotspot = 20,   // which hotspot or map cell a user belongs to
+  test = 100,          // for unit tests
 };
 
 class Rng {
