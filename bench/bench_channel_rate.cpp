@@ -4,6 +4,7 @@
 // argument run each channel.scenario: 0 UMi-AV, 1 UMa-AV, 2 RMa-AV.
 #include <benchmark/benchmark.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdint>
 
@@ -59,6 +60,24 @@ void BM_UserAveragedRatePlane(benchmark::State& state) {
   for (auto _ : state) benchmark::DoNotOptimize(rbar.at(distance(i++), 150.0));
 }
 BENCHMARK(BM_UserAveragedRatePlane);
+
+// R-bar of a layout of K hotspots (argument), the paper's 60 m disc repeated along y = 150 m:
+// one evaluation costs K times one hotspot's (the bound), plus the share-weighted sum.
+void BM_UserAveragedRateHotspots(benchmark::State& state) {
+  Scenario s = paper_defaults();
+  s.geometry.dims = 2;
+  const int k = static_cast<int>(state.range(0));
+  for (int j = 0; j < k; ++j)
+    s.users.hotspots.push_back({40.0 + 220.0 * j / std::max(1, k - 1), 150.0,
+                                HotspotShape::uniform, 60.0, 1.0 / k});
+  const UserAveragedRate rbar(s);
+  std::int64_t i = 0;
+  for (auto _ : state) benchmark::DoNotOptimize(rbar.at(distance(i++), 140.0));
+  state.counters["per_hotspot"] =
+      benchmark::Counter(static_cast<double>(k), benchmark::Counter::kIsIterationInvariantRate |
+                                                     benchmark::Counter::kInvert);
+}
+BENCHMARK(BM_UserAveragedRateHotspots)->ArgName("hotspots")->Arg(1)->Arg(2)->Arg(4)->Arg(8);
 
 // One simulator link per iteration: the budget at the UAV's distance, then one draw. The uniforms
 // and the normal are drawn outside the timed expression's dependency only through Philox, which

@@ -141,4 +141,33 @@ TEST(UserLayout, MapOfADiscMatchesTheDiscHotspot) {
   }
 }
 
+// A kilometre-wide Gaussian at low altitude (RMa-AV at 30 m, std 250 m on a 2 km line: the
+// configs/rma_wide.yaml layout): E[R] changes on the scale of the 30 m height, far below the
+// support, so the rule is split into panels of at most 30 m. Against a fine midpoint sum (40000
+// intervals of 5 cm): within 1e-6 relative, and R-bar is unimodal about the centre.
+TEST(UserLayout, WideGaussianAtLowAltitudeMatchesAFineSum) {
+  Scenario s = paper_defaults();
+  s.channel.scenario = ChannelScenario::rma_av;
+  s.geometry.altitude = 30.0;
+  s.geometry.x_max = 2000.0;
+  s.users.hotspots = {{1000.0, 0.0, HotspotShape::gaussian, 250.0, 1.0}};
+  const UserAveragedRate rbar(s);
+  const ChannelParams c = ChannelParams::from(s);
+  double last = 0.0;
+  for (double x : {0.0, 400.0, 700.0, 900.0, 960.0, 1000.0}) {
+    const int m = 40000;
+    double sum = 0.0, norm = 0.0;
+    for (int k = 0; k < m; ++k) {
+      const double u = 2000.0 * (k + 0.5) / m, t = (u - 1000.0) / 250.0;
+      const double w = std::exp(-0.5 * t * t);
+      sum += w * expected_rate(c, std::abs(x - u));
+      norm += w;
+    }
+    const double want = sum / norm;
+    EXPECT_NEAR(rbar.at(x), want, 1e-6 * want) << "x = " << x;
+    EXPECT_GT(rbar.at(x), last) << "x = " << x;  // rises towards the centre
+    last = rbar.at(x);
+  }
+}
+
 }  // namespace mfswarm

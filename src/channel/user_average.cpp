@@ -22,7 +22,8 @@
 namespace mfswarm {
 namespace {
 
-constexpr int kMapTableIntervals = 8192;  // E[R] table of the plane map, over [0, max d2D] [-]
+// E[R] table over [0, max d2D] for the plane map and for hotspots split into panels [-].
+constexpr int kTableIntervals = 1 << 16;
 
 }  // namespace
 
@@ -30,81 +31,100 @@ UserAveragedRate::UserAveragedRate(const Scenario& s)
     : params_(ChannelParams::from(s)), dims_(s.geometry.dims >= 2 ? 2 : 1) {
   const Geometry& g = s.geometry;
   const QuadratureRule q = gauss_legendre_unit(s.channel.user_nodes);
+  // E[R] varies on the scale of the height difference dh: a support wider than dh is split into
+  // panels of at most dh, each with the rule's n nodes (and in the plane the angles grow with the
+  // circumference, so that neighbouring nodes stay within dh). The paper's layouts need one panel.
+  const double dh = params_.altitude - params_.user_height;
+  bool tabulate = false;
   for (const Hotspot& h : user_hotspots(s.users)) {
     Part part{h, static_cast<int>(w_.size()), 0};
     const bool gauss = h.shape == HotspotShape::gaussian;
     if (dims_ == 1) {
       // Uniform: weights w_i; Gaussian: nodes on c -/+ 4 std, weights w_i phi(t_i) normalised.
       const double width = gauss ? 2.0 * kGaussianCut * h.size : h.size;
+      const int panels = std::max(1, static_cast<int>(std::ceil(width / dh - 1e-9)));
       double total = 0.0;
-      for (int i = 0; i < q.n; ++i) {
-        const double t = 2.0 * kGaussianCut * (q.x[i] - 0.5);  // [std]
-        total += gauss ? q.w[i] * std::exp(-0.5 * t * t) : q.w[i];
-      }
-      for (int i = 0; i < q.n; ++i) {
-        const double t = 2.0 * kGaussianCut * (q.x[i] - 0.5);
-        pos_.push_back(h.center_x + width * (q.x[i] - 0.5));
-        cos_.push_back(1.0);
-        w_.push_back(gauss ? h.share * (q.w[i] * std::exp(-0.5 * t * t) / total)
-                           : q.w[i] * h.share);
-      }
+      for (int p = 0; p < panels; ++p)
+        for (int i = 0; i < q.n; ++i) {
+          const double t = 2.0 * kGaussianCut * ((p + q.x[i]) / panels - 0.5);  // [std]
+          total += gauss ? q.w[i] / panels * std::exp(-0.5 * t * t) : q.w[i] / panels;
+        }
+      for (int p = 0; p < panels; ++p)
+        for (int i = 0; i < q.n; ++i) {
+          const double u = (p + q.x[i]) / panels, w = q.w[i] / panels;  // on the unit support
+          const double t = 2.0 * kGaussianCut * (u - 0.5);
+          pos_.push_back(h.center_x + width * (u - 0.5));
+          cos_.push_back(1.0);
+          w_.push_back(gauss ? h.share * (w * std::exp(-0.5 * t * t) / total) : w * h.share);
+        }
     } else {
       const double rho = gauss ? kGaussianCut * h.size : 0.5 * h.size;
-      // Uniform: sum_i w_i s_i = 1/2 for the exact rule, so the weights 2 w_i s_i / n sum to 1.
+      const int panels = std::max(1, static_cast<int>(std::ceil(rho / dh - 1e-9)));
+      const int angles = q.n * std::max(1, static_cast<int>(std::ceil(kPi * rho / (dh * q.n))));
+      // Uniform: sum w_i s_i = 1/2 for the exact rule, so the weights 2 w_i s_i / n sum to 1.
+      const double c2 = 0.5 * kGaussianCut * kGaussianCut;
       double total = 0.0;
-      for (int i = 0; i < q.n; ++i)
-        total += q.w[i] * q.x[i] * std::exp(-0.5 * kGaussianCut * kGaussianCut * q.x[i] * q.x[i]);
-      for (int i = 0; i < q.n; ++i) {
-        const double radial =
-            gauss ? q.w[i] * q.x[i] *
-                        std::exp(-0.5 * kGaussianCut * kGaussianCut * q.x[i] * q.x[i]) / total
-                  : 2.0 * q.w[i] * q.x[i];
-        for (int k = 0; k < q.n; ++k) {
-          pos_.push_back(rho * q.x[i]);
-          cos_.push_back(std::cos(kPi * (k + 0.5) / q.n));
-          w_.push_back(radial / q.n);
+      for (int p = 0; p < panels; ++p)
+        for (int i = 0; i < q.n; ++i) {
+          const double r = (p + q.x[i]) / panels;
+          total += q.w[i] / panels * r * std::exp(-c2 * r * r);
         }
-      }
+      for (int p = 0; p < panels; ++p)
+        for (int i = 0; i < q.n; ++i) {
+          const double r = (p + q.x[i]) / panels, w = q.w[i] / panels;  // radius / rho, weight
+          const double radial = gauss ? w * r * std::exp(-c2 * r * r) / total : 2.0 * w * r;
+          for (int k = 0; k < angles; ++k) {
+            pos_.push_back(rho * r);
+            cos_.push_back(std::cos(kPi * (k + 0.5) / angles));
+            w_.push_back(radial / angles);
+          }
+        }
     }
     part.end = static_cast<int>(w_.size());
+    // More nodes than the one-panel rule: E[R] from the table (an exact evaluation per node
+    // and grid cell would cost minutes for a kilometre-wide hotspot at low altitude).
+    part.tabulated = part.end - part.begin > (dims_ == 1 ? q.n : q.n * q.n);
+    tabulate = tabulate || part.tabulated;
     parts_.push_back(part);
   }
 
   // The map: one node per cell with users, at the cell's centre.
   const UserMap& m = s.users.map;
-  if (m.file.empty()) return;
-  const int nx = dims_ == 1 ? m.rows : m.cols, ny = dims_ == 1 ? 1 : m.rows;
-  const double cx = (g.x_max - g.x_min) / nx, cy = dims_ == 1 ? 0.0 : (g.y_max - g.y_min) / ny;
-  for (int j = 0; j < ny; ++j)
-    for (int i = 0; i < nx; ++i) {
-      const double w = m.weight[static_cast<std::size_t>(j) * nx + i];
-      if (w == 0.0) continue;
-      map_x_.push_back(g.x_min + (i + 0.5) * cx);
-      map_y_.push_back(dims_ == 1 ? 0.0 : g.y_min + (j + 0.5) * cy);
-      map_w_.push_back(w);
-    }
-  if (dims_ == 1) return;
-  // Linear interpolation errs by <= step^2 / 8 max|E[R]''|, with E[R] varying on the scale of
-  // the height difference: ~1e-7 relative at the table's step (max d2D / 8192).
-  map_step_ = std::max(max_d2d(s), 1.0) / kMapTableIntervals;
-  map_table_.resize(kMapTableIntervals + 2);
-  for (int k = 0; k < kMapTableIntervals + 2; ++k)
-    map_table_[k] = expected_rate(params_, k * map_step_);
+  if (!m.file.empty()) {
+    const int nx = dims_ == 1 ? m.rows : m.cols, ny = dims_ == 1 ? 1 : m.rows;
+    const double cx = (g.x_max - g.x_min) / nx, cy = dims_ == 1 ? 0.0 : (g.y_max - g.y_min) / ny;
+    for (int j = 0; j < ny; ++j)
+      for (int i = 0; i < nx; ++i) {
+        const double w = m.weight[static_cast<std::size_t>(j) * nx + i];
+        if (w == 0.0) continue;
+        map_x_.push_back(g.x_min + (i + 0.5) * cx);
+        map_y_.push_back(dims_ == 1 ? 0.0 : g.y_min + (j + 0.5) * cy);
+        map_w_.push_back(w);
+      }
+    tabulate = tabulate || dims_ == 2;
+  }
+  if (!tabulate) return;
+  // Linear interpolation errs by <= step^2 / 8 max|E[R]''|, and E[R] varies on the scale of dh:
+  // about (step / dh)^2 / 8 relative, 1e-8 for a 2 km line at 30 m.
+  table_step_ = std::max(max_d2d(s), 1.0) / kTableIntervals;
+  table_.resize(kTableIntervals + 2);
+  for (int k = 0; k < kTableIntervals + 2; ++k) table_[k] = expected_rate(params_, k * table_step_);
 }
 
 double UserAveragedRate::tabulated_rate(double d2d) const {
-  const double t = d2d / map_step_;
-  const int k = std::min(static_cast<int>(t), kMapTableIntervals);
+  const double t = d2d / table_step_;
+  const int k = std::min(static_cast<int>(t), kTableIntervals);
   const double f = t - k;
-  return map_table_[k] + f * (map_table_[k + 1] - map_table_[k]);
+  return table_[k] + f * (table_[k + 1] - table_[k]);
 }
 
 double UserAveragedRate::hotspot_at_distance(int k, double q) const {
   double sum = 0.0;
-  for (int i = parts_[k].begin; i < parts_[k].end; ++i) {
+  const Part& part = parts_[k];
+  for (int i = part.begin; i < part.end; ++i) {
     const double r = pos_[i];
-    const double d2 = q * q + r * r - 2.0 * q * r * cos_[i];
-    sum += w_[i] * expected_rate(params_, std::sqrt(std::max(d2, 0.0)));
+    const double d = std::sqrt(std::max(q * q + r * r - 2.0 * q * r * cos_[i], 0.0));
+    sum += w_[i] * (part.tabulated ? tabulated_rate(d) : expected_rate(params_, d));
   }
   return sum;
 }
@@ -120,8 +140,11 @@ double UserAveragedRate::map_at(double x, double y) const {
 double UserAveragedRate::at(double x, double y) const {
   double sum = 0.0;
   if (dims_ == 1) {
-    const int n = static_cast<int>(w_.size());
-    for (int i = 0; i < n; ++i) sum += w_[i] * expected_rate(params_, std::abs(x - pos_[i]));
+    for (const Part& part : parts_)
+      for (int i = part.begin; i < part.end; ++i) {
+        const double d = std::abs(x - pos_[i]);
+        sum += w_[i] * (part.tabulated ? tabulated_rate(d) : expected_rate(params_, d));
+      }
     const int cells = static_cast<int>(map_w_.size());
     for (int c = 0; c < cells; ++c)
       sum += map_w_[c] * expected_rate(params_, std::abs(x - map_x_[c]));

@@ -81,7 +81,7 @@ double draw_rate(const ChannelParams& c, const LinkBudget& b, double u_los, doub
 // The expected rate averaged over the user layout (Scenario::users): the share-weighted sum over
 // the hotspots of each one's average, plus one term per cell of a user map. A uniform segment or
 // disc and a truncated Gaussian are integrated by Gauss–Legendre quadrature with `user_nodes` per
-// axis (docs/model.md section 4). Build once; evaluating is cheap enough for every MFG grid node.
+// axis, on panels no wider than the UAV's height above the users (docs/model.md section 4). Build once; evaluating is cheap enough for every MFG grid node.
 // Throws InputError as ChannelParams::from does.
 class UserAveragedRate {
  public:
@@ -107,8 +107,9 @@ class UserAveragedRate {
   struct Part {
     Hotspot spot;
     int begin = 0, end = 0;  // its nodes in pos_, cos_, w_
+    bool tabulated = false;  // split into panels: E[R] from table_
   };
-  // The expected rate at d2d from map_table_ (linear in d2d) [bit/s].
+  // The expected rate at d2d from table_ (linear in d2d) [bit/s].
   double tabulated_rate(double d2d) const;
 
   ChannelParams params_;
@@ -121,9 +122,9 @@ class UserAveragedRate {
   std::vector<double> pos_, cos_, w_;
   // User map: cell centres [m] and weights [-] (cells with users only).
   std::vector<double> map_x_, map_y_, map_w_;
-  // Plane map: E[R] on d2d = k * map_step_ (one evaluation per cell pair would be too slow).
-  std::vector<double> map_table_;  // [bit/s]
-  double map_step_ = 0.0;          // [m]
+  // E[R] on d2d = k * table_step_, for the plane map and for hotspots split into panels.
+  std::vector<double> table_;  // [bit/s]
+  double table_step_ = 0.0;    // [m]
 };
 
 }  // namespace mfswarm
