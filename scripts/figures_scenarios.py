@@ -58,7 +58,14 @@ def draw(name, d, outdir):
         for ax, k in zip(axes[1:], levels):
             im = ax.pcolormesh(x, y, m[k].T, shading="auto", cmap="viridis")
             fig.colorbar(im, ax=ax, label="m [1/m^2]")
-            ax.set_title(f"m(t = {t[k]:g} s, x, y)")
+            ax.set_title(f"m(t = {t[k]:g} s, x, y), zoomed", fontsize=9)
+            # Zoom on the swarm: 6 std about its centre (the domain is drawn in the R-bar panel).
+            w = m[k] / m[k].sum()
+            mx, my = (w.sum(1) * x).sum(), (w.sum(0) * y).sum()
+            sd = max(np.sqrt((w.sum(1) * (x - mx) ** 2).sum() + (w.sum(0) * (y - my) ** 2).sum()), 2.0)
+            ax.set_xlim(mx - 6 * sd, mx + 6 * sd)
+            ax.set_ylim(my - 6 * sd, my + 6 * sd)
+            axes[0].plot([mx], [my], "c+", ms=8)  # the swarm's centre over R-bar
         for ax in axes:
             ax.set_aspect("equal")
             ax.set_xlabel("x [m]")
