@@ -81,4 +81,22 @@ TEST(CliLayout, TwoHotspotsAndAMapFlyAndInfoNamesTheLayout) {
   EXPECT_TRUE(contains(r.out, "users:     map '")) << r.out;
 }
 
+// The channel model and the consistency are sweep keys like any enumeration: three points over
+// channel.scenario on the two-hotspot layout, each complete and its config naming its model.
+TEST(CliLayout, SweepOverTheChannelModel) {
+  test::TempDir dir;
+  const std::string two = quick_with(dir, kTwo);
+  const std::string out = (dir / "s.h5").string();
+  test::CommandResult r = test::run_mfswarm(
+      {"sweep", "--config", two, "--key", "channel.scenario", "--values", "umi_av,uma_av,rma_av",
+       "--set", "sim.replications=2", "--set", "geometry.altitude=50", "-o", out, "--quiet"});
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  r = test::run_mfswarm({"info", out});
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_TRUE(contains(r.out, "3 points (3 complete)")) << r.out;
+  for (const char* model : {"umi_av", "uma_av", "rma_av"})
+    EXPECT_TRUE(contains(r.out, std::string("channel.scenario=") + model)) << r.out;
+  EXPECT_TRUE(contains(r.out, "users:     2 hotspots")) << r.out;
+}
+
 }  // namespace mfswarm
