@@ -54,9 +54,12 @@ std::string config_scalar(const YAML::Node& c, const char* section, const char* 
 // The user layout from the config text: the shorthand, the hotspots or the map.
 std::string users_line(const YAML::Node& c) {
   const YAML::Node u = c["users"];
-  const bool plane = c["geometry"]["dims"] && c["geometry"]["dims"].Scalar() == "2";
+  if (!u || !u.IsMap()) return "?";
+  const bool plane = config_scalar(c, "geometry", "dims") == "2";
   auto text = [](const YAML::Node& n, const char* key) {
-    return n[key] && n[key].IsScalar() ? n[key].Scalar() : std::string("?");
+    if (!n.IsMap()) return std::string("?");
+    const YAML::Node v = n[key];
+    return v && v.IsScalar() ? v.Scalar() : std::string("?");
   };
   if (u["map"]) return "map '" + text(u, "map") + "'";
   auto where = [&](const YAML::Node& n) {
