@@ -156,6 +156,11 @@ TEST(ConfigLayout, BadMapsNameTheFileAndLine) {
   EXPECT_NE(only(problems_of(yaml, cfg)).find("'x' is not a number"), std::string::npos);
   test::write_file(dir / "m.csv", "0, 0\n");
   EXPECT_NE(only(problems_of(yaml, cfg)).find("every density"), std::string::npos);
+  // Not a regular file (a folder, a device): refused before reading.
+  for (const char* odd : {"/dev/zero", "."}) {
+    e = only(problems_of("geometry:\n  dims: 2\nusers:\n  map: " + std::string(odd) + "\n", cfg));
+    EXPECT_NE(e.find("not a regular file"), std::string::npos) << e;
+  }
   // On the line the map is one column.
   test::write_file(dir / "m.csv", "1, 2\n");
   e = only(problems_of("users:\n  map: m.csv\n", cfg));

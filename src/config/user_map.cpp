@@ -12,6 +12,8 @@
 namespace mfswarm::config_detail {
 namespace {
 
+constexpr std::uintmax_t kMaxBytes = 256u << 20;  // a larger map is refused before reading [B]
+
 std::string trim(const std::string& s) {
   const auto b = s.find_first_not_of(" \t\r");
   const auto e = s.find_last_not_of(" \t\r");
@@ -37,12 +39,19 @@ UserMap read_user_map(const std::string& name, const std::string& source,
     fail("expected the name of a CSV file of user densities", 0, 0);
     return m;
   }
-  std::ifstream in(path, std::ios::binary);
-  if (!in || fs::is_directory(path)) {
+  std::error_code ec;
+  const bool regular = fs::is_regular_file(path, ec);
+  std::ifstream in;
+  if (regular) in.open(path, std::ios::binary);
+  if (!regular || !in) {
     fail("cannot open the user map '" + m.file + "'" +
-             (fs::exists(path) ? "" : ": no such file") +
+             (fs::exists(path, ec) ? (regular ? "" : ": not a regular file") : ": no such file") +
              "; give a CSV file (relative to the config file's folder)",
          0, 0);
+    return m;
+  }
+  if (fs::file_size(path, ec) > kMaxBytes) {
+    fail("the user map '" + m.file + "' is larger than 256 MB; give a coarser map", 0, 0);
     return m;
   }
   std::string text;
