@@ -40,6 +40,14 @@ void through_temporary(const std::string& path, const Body& body) {
                            "': " + std::strerror(errno));
     fs::path folder = fs::path(path).parent_path();
     sync_path(folder.empty() ? "." : folder.string(), true);
+  } catch (const h5::WriteError& e) {
+    std::error_code ec;
+    fs::remove(tmp, ec);
+    // The temporary is gone: a write failure names the file the user asked for.
+    const std::string prefix = "cannot write '" + tmp + "'";
+    std::string text = e.what();
+    if (text.compare(0, prefix.size(), prefix) != 0) throw;
+    throw h5::WriteError("cannot write '" + path + "'" + text.substr(prefix.size()));
   } catch (...) {
     std::error_code ec;
     fs::remove(tmp, ec);

@@ -103,12 +103,13 @@ Dataset Group::open_dataset(const std::string& name) const {
 // --- files -------------------------------------------------------------------------------------
 File File::create(const std::string& path) {
   quiet();
-  Id f(H5Fcreate(path.c_str(), H5F_ACC_TRUNC, H5P_DEFAULT, H5P_DEFAULT), H5Fclose);
-  if (!f.valid()) {
-    const std::string hdf5 = last_hdf5_message();
-    throw WriteError("cannot create '" + path + "'" +
-                     (hdf5.empty() ? "" : " (HDF5: " + hdf5 + ")"));
-  }
+  // The POSIX driver, named: a failed write-back is then discarded through its descriptor.
+  Id fapl(H5Pcreate(H5P_FILE_ACCESS), H5Pclose);
+  H5Pset_fapl_sec2(fapl.get());
+  Id f(H5Fcreate(path.c_str(), H5F_ACC_TRUNC, H5P_DEFAULT, fapl.get()), H5Fclose);
+  if (!f.valid())
+    throw WriteError("cannot write '" + path + "': " + describe_write_failure("cannot create it"));
+  discarded_reason(f.get());  // forgets an earlier file of this name
   return File(std::move(f), path, "/", false);
 }
 
@@ -126,7 +127,9 @@ Id open_existing(const std::string& path, unsigned flags) {
     throw open_problem(path,
                        "is not an HDF5 file; give a file written by mfswarm (solve, simulate, "
                        "run or sweep)");
-  Id f(H5Fopen(path.c_str(), flags, H5P_DEFAULT), H5Fclose);
+  Id fapl(H5Pcreate(H5P_FILE_ACCESS), H5Pclose);
+  H5Pset_fapl_sec2(fapl.get());
+  Id f(H5Fopen(path.c_str(), flags, fapl.get()), H5Fclose);
   if (!f.valid()) {
     const std::string hdf5 = last_hdf5_message();
     throw open_problem(path, "cannot be opened as HDF5; it is truncated or corrupt (HDF5: " + hdf5 +
@@ -141,7 +144,9 @@ File File::open_read(const std::string& path) {
 }
 
 File File::open_write(const std::string& path) {
-  return File(open_existing(path, H5F_ACC_RDWR), path, "/", false);
+  Id f = open_existing(path, H5F_ACC_RDWR);
+  discarded_reason(f.get());  // forgets an earlier file of this name
+  return File(std::move(f), path, "/", false);
 }
 
 void File::flush() const {
@@ -150,7 +155,15 @@ void File::flush() const {
 
 void File::close() {
   if (!id_.valid()) return;
-  if (!reading_) flush();
+  if (!reading_) {
+    // A dataset whose write-back failed when it closed left the file incomplete.
+    const std::string reason = discarded_reason(id());
+    if (!reason.empty()) {
+      id_.reset();
+      throw WriteError("cannot write '" + file_ + "': " + reason);
+    }
+    flush();
+  }
   if (!id_.reset()) fail("cannot close the file");
 }
 

@@ -1,6 +1,12 @@
 // Handles, error context and scalar attributes of the HDF5 wrapper.
+#include <sys/mman.h>
+#include <unistd.h>
+
+#include <cerrno>
 #include <cstdlib>
 #include <cstring>
+#include <map>
+#include <mutex>
 
 #include "mfswarm/core/error.hpp"
 #include "mfswarm/io/h5.hpp"
@@ -67,18 +73,110 @@ Id& Id::operator=(Id&& other) noexcept {
   return *this;
 }
 
-bool Id::reset() {
+namespace {
+// Why the writes of a file were discarded, by file name, until File::close reports it.
+std::mutex discarded_mutex;
+std::map<std::string, std::string>& discarded() {
+  static std::map<std::string, std::string> reasons;
+  return reasons;
+}
+
+std::string file_name(hid_t file) {
+  const ssize_t n = H5Fget_name(file, nullptr, 0);
+  if (n <= 0) return "";
+  std::string name(static_cast<std::size_t>(n) + 1, '\0');
+  H5Fget_name(file, name.data(), name.size());
+  name.resize(static_cast<std::size_t>(n));
+  return name;
+}
+}  // namespace
+
+std::string discarded_reason(hid_t file) {
+  const std::string name = file_name(file);
+  const std::lock_guard<std::mutex> lock(discarded_mutex);
+  const auto it = discarded().find(name);
+  if (it == discarded().end()) return "";
+  std::string reason = it->second;
+  discarded().erase(it);
+  return reason;
+}
+
+bool discard_writes(hid_t object, const std::string& reason) noexcept {
+  const hid_t file = H5Iget_file_id(object);
+  if (file < 0) {
+    H5Eclear2(H5E_DEFAULT);
+    return false;
+  }
+  try {
+    const std::string name = file_name(file);
+    const std::lock_guard<std::mutex> lock(discarded_mutex);
+    discarded().emplace(name, reason);
+  } catch (...) {  // out of memory: the close below still cannot fail
+  }
+  bool done = false;
+  const hid_t fapl = H5Fget_access_plist(file);
+  void* handle = nullptr;
+  if (fapl >= 0 && H5Pget_driver(fapl) == H5FD_SEC2 &&
+      H5Fget_vfd_handle(file, fapl, &handle) >= 0 && handle != nullptr) {
+    const int fd = *static_cast<int*>(handle);
+    const int sink = memfd_create("mfswarm-discarded", MFD_CLOEXEC);
+    if (sink >= 0) {
+      done = dup2(sink, fd) == fd;
+      close(sink);
+    }
+  }
+  if (fapl >= 0) H5Pclose(fapl);
+  H5Fclose(file);  // the reference H5Iget_file_id added; the file stays open
+  H5Eclear2(H5E_DEFAULT);
+  return done;
+}
+
+bool Id::reset() noexcept {
   bool ok = true;
-  if (id_ >= 0 && close_ != nullptr) ok = close_(id_) >= 0;
+  if (id_ >= 0 && close_ != nullptr) {
+    // A pending write-back that fails in H5Dclose or H5Fclose leaves HDF5 in a state it cannot
+    // leave cleanly, so flush first and, on failure, let nothing more reach the disk.
+    bool flushed = true;
+    unsigned intent = 0;
+    if (close_ == &H5Dclose)
+      flushed = H5Dflush(id_) >= 0;
+    else if (close_ == &H5Fclose && H5Fget_intent(id_, &intent) >= 0 && (intent & H5F_ACC_RDWR))
+      flushed = H5Fflush(id_, H5F_SCOPE_LOCAL) >= 0;
+    if (!flushed) {
+      try {
+        discard_writes(id_, describe_write_failure("a write-back failed"));
+      } catch (...) {
+        discard_writes(id_, "a write-back failed");
+      }
+    }
+    ok = flushed && close_(id_) >= 0;
+    if (!flushed) {
+      close_(id_);
+      H5Eclear2(H5E_DEFAULT);
+    }
+  }
   id_ = H5I_INVALID_HID;
   return ok;
 }
 
-void Node::fail(const std::string& object, const std::string& what) const {
+std::string describe_write_failure(const std::string& what) {
   const std::string hdf5 = last_hdf5_message();
-  const std::string detail = hdf5.empty() ? what : what + " (HDF5: " + hdf5 + ")";
-  if (reading_) throw InputError(object, detail, SourceLocation{file_, 0, 0});
-  throw WriteError("cannot write '" + file_ + "': " + object + ": " + detail);
+  if (hdf5.empty()) return what;
+  // The system's reason when HDF5 names one ("errno = 28" is a full disk), else HDF5's text.
+  const std::size_t at = hdf5.find("errno = ");
+  const int err = at == std::string::npos ? 0 : std::atoi(hdf5.c_str() + at + 8);
+  if (err == ENOSPC || err == EDQUOT)
+    return what + ": the disk is full (" + std::strerror(err) + ")";
+  if (err > 0) return what + ": " + std::strerror(err);
+  return what + " (HDF5: " + hdf5 + ")";
+}
+
+void Node::fail(const std::string& object, const std::string& what) const {
+  if (!reading_)
+    throw WriteError("cannot write '" + file_ + "': " + object + ": " + describe_write_failure(what));
+  const std::string hdf5 = last_hdf5_message();
+  throw InputError(object, hdf5.empty() ? what : what + " (HDF5: " + hdf5 + ")",
+                   SourceLocation{file_, 0, 0});
 }
 
 std::string Node::child_path(const std::string& name) const {

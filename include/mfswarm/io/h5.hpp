@@ -25,7 +25,24 @@ class WriteError : public std::runtime_error {
 // entries), or "" when the stack is empty. Clears the stack.
 std::string last_hdf5_message();
 
-// Owns one hid_t and closes it with the matching H5?close.
+// `what` followed by why the write that just failed did so: the system's reason when HDF5 names
+// one ("the disk is full (No space left on device)"), else HDF5's message. Clears the stack.
+std::string describe_write_failure(const std::string& what);
+
+// Makes every later write of the file that `object` belongs to (a file, group or dataset id)
+// succeed without reaching the disk: the file's descriptor is pointed at an anonymous in-memory
+// file. For a file being abandoned after a write failure (a full disk): HDF5 1.10 cannot close a
+// file whose write-back fails (H5Fclose fails, keeps the id, and the library crashes when it
+// closes it again at exit), so its remaining write-back must succeed. `reason` is kept for
+// discarded_reason(), so that File::close still fails. Returns false when the file's driver
+// offers no descriptor. Never throws.
+bool discard_writes(hid_t object, const std::string& reason) noexcept;
+// Why the writes of `file` were discarded ("" when they were not); forgets it.
+std::string discarded_reason(hid_t file);
+
+// Owns one hid_t and closes it with the matching H5?close. Closing never throws: a dataset or a
+// file opened for writing is flushed first, and when that fails (the disk is full) the file's
+// writes are discarded (discard_writes) so that the close itself cannot fail halfway.
 class Id {
  public:
   using Closer = herr_t (*)(hid_t);
@@ -38,8 +55,9 @@ class Id {
   Id& operator=(const Id&) = delete;
   hid_t get() const { return id_; }
   bool valid() const { return id_ >= 0; }
-  // Closes now; returns false when HDF5 reports a failure (e.g. a write-back on a full disk).
-  bool reset();
+  // Closes now; returns false when HDF5 reports a failure (e.g. a write-back on a full disk, in
+  // which case nothing more of the file reaches the disk).
+  bool reset() noexcept;
 
  private:
   hid_t id_ = H5I_INVALID_HID;
@@ -175,7 +193,8 @@ class File : public Group {
 
   // Writes everything to disk; throws WriteError on failure (e.g. the disk is full).
   void flush() const;
-  // Flushes and closes; throws WriteError on failure. The destructor closes silently.
+  // Flushes and closes; throws WriteError on failure (the file is then closed without writing
+  // more). The destructor closes silently and never throws.
   void close();
 
  private:
