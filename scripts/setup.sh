@@ -10,7 +10,7 @@ packages=(
   libcli11-dev libyaml-cpp-dev libgtest-dev libgmock-dev libbenchmark-dev
   libfftw3-dev librandom123-dev libsleef-dev libopenmpi-dev openmpi-bin
   clang libclang-rt-14-dev
-  python3 python3-numpy python3-h5py python3-matplotlib
+  python3 python3-numpy python3-h5py python3-matplotlib python3-xarray python3-h5netcdf
 )
 
 missing=()
