@@ -9,6 +9,7 @@
 #include "cli/pipeline.hpp"
 #include "mfswarm/config/load.hpp"
 #include "mfswarm/core/error.hpp"
+#include "mfswarm/io/layout.hpp"
 
 namespace mfswarm::cli {
 
@@ -151,13 +152,20 @@ void write_tune(const h5::Group& g, const TuneRequest& r, const TuneOutcome& o) 
   h.set_string("description",
                "every evaluation of the search, in order: bracketing (the range's ends, then an "
                "interior scan when needed), then Brent's method on a log scale");
-  h.write("value", {n}, value, {"1", "value of " + r.key + " (its units in the config)", 0});
+  const h5::Dataset step =
+      io::write_index_axis(h, "evaluation", n, 0, "evaluation of the search, in order");
+  h.write("value", {n}, value, {"1", "value of " + r.key + " (its units in the config)", 0})
+      .attach_scale(step, 0);
   h.write("metric", {n}, metric,
-          {units(r.metric.metric), std::string("mean-field ") + to_string(r.metric.metric), 0});
-  h.write("iterations", {n}, iterations, {"1", "fixed-point iterations of the solve", 0});
-  h.write("seconds", {n}, seconds, {"s", "wall time of the solve", 0});
-  h.write("converged", {n}, converged, {"1", "1 when the solve converged to mfg.tolerance", 0});
-  h.write("refine", {n}, refine, {"1", "0: bracketing, 1: Brent refinement", 0});
+          {units(r.metric.metric), std::string("mean-field ") + to_string(r.metric.metric), 0})
+      .attach_scale(step, 0);
+  h.write("iterations", {n}, iterations, {"1", "fixed-point iterations of the solve", 0})
+      .attach_scale(step, 0);
+  h.write("seconds", {n}, seconds, {"s", "wall time of the solve", 0}).attach_scale(step, 0);
+  h.write("converged", {n}, converged, {"1", "1 when the solve converged to mfg.tolerance", 0})
+      .attach_scale(step, 0);
+  h.write("refine", {n}, refine, {"1", "0: bracketing, 1: Brent refinement", 0})
+      .attach_scale(step, 0);
 }
 
 }  // namespace mfswarm::cli

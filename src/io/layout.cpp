@@ -25,6 +25,20 @@ h5::Dataset write_axis(const h5::Group& g, const std::string& name, const Unifor
   return d;
 }
 
+h5::Dataset write_index_axis(const h5::Group& g, const std::string& name, std::size_t n,
+                             std::int64_t first, const std::string& description) {
+  std::vector<std::int64_t> indices(n);
+  for (std::size_t i = 0; i < n; ++i) indices[i] = first + static_cast<std::int64_t>(i);
+  h5::Dataset d = g.write(name, {n}, indices, {"1", description, 0});
+  d.make_scale(name);
+  return d;
+}
+
+h5::Dataset write_component_axis(const h5::Group& g, int dims) {
+  return write_index_axis(g, "component", static_cast<std::size_t>(dims), 0,
+                          "vector component: 0 = x, 1 = y");
+}
+
 UniformAxis read_axis(const h5::Group& g, const std::string& name) {
   const h5::Dataset d = g.open_dataset(name);
   const std::vector<hsize_t> shape = d.shape();

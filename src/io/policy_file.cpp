@@ -73,10 +73,20 @@ void write_solver(const h5::Group& g, const PolicyTable& t, int compression) {
   solver.set_int("iterations", t.report.iterations);
   solver.set_string("initial_guess", t.report.initial_guess);
   solver.set_double("seconds", t.report.seconds);
-  solver.write("residual_density", {t.report.residual_density.size()}, t.report.residual_density,
-               {"1", "relative change of m per fixed-point iteration", compression});
-  solver.write("residual_velocity", {t.report.residual_velocity.size()}, t.report.residual_velocity,
-               {"1", "relative change of v per fixed-point iteration", compression});
+  const std::size_t n = t.report.residual_density.size();
+  if (t.report.residual_velocity.size() != n)
+    solver.fail("residual_velocity holds " + std::to_string(t.report.residual_velocity.size()) +
+                " values, residual_density " + std::to_string(n));
+  const h5::Dataset iteration =
+      write_index_axis(solver, "iteration", n, 1, "fixed-point iteration, counted from 1");
+  solver
+      .write("residual_density", {n}, t.report.residual_density,
+             {"1", "relative change of m per fixed-point iteration", compression})
+      .attach_scale(iteration, 0);
+  solver
+      .write("residual_velocity", {n}, t.report.residual_velocity,
+             {"1", "relative change of v per fixed-point iteration", compression})
+      .attach_scale(iteration, 0);
   write_profile(g, t.report.profile, compression);
 }
 
@@ -85,6 +95,16 @@ std::vector<h5::Dataset> write_space_axes(const h5::Group& g, const PolicyTable&
   scales.push_back(write_axis(g, "x", t.space[0], "m", "cell centres along x"));
   if (t.dims == 2) scales.push_back(write_axis(g, "y", t.space[1], "m", "cell centres along y"));
   return scales;
+}
+
+// R-bar over the space axes, with their scales attached.
+void write_expected_rate(const h5::Group& g, const PolicyTable& t,
+                         const std::vector<hsize_t>& shape,
+                         const std::vector<h5::Dataset>& space_scales, int compression) {
+  const h5::Dataset rate =
+      g.write("expected_rate", shape, t.expected_rate,
+              {"bit/s", "expected rate over users, LOS state, shadowing and fading", compression});
+  for (unsigned k = 0; k < space_scales.size(); ++k) rate.attach_scale(space_scales[k], k);
 }
 
 }  // namespace
@@ -111,6 +131,8 @@ void write_policy(const h5::Group& g, const PolicyTable& t, int compression,
   const std::vector<h5::Dataset> space_scales = write_space_axes(g, t);
   const Shapes sh = shapes_of(t.dims, kept, t.space[0], t.space[1]);
   const char* comp = t.dims == 2 ? "; last dimension: components (x, y)" : "";
+  std::vector<h5::Dataset> component;  // the vector fields' last axis, on the plane only
+  if (t.dims == 2) component.push_back(write_component_axis(g, 2));
 
   // A field over (t, space...): the kept levels, in single precision where the storage asks for
   // it and every value fits; time on dimension 0 and the space scales after it.
@@ -134,6 +156,7 @@ void write_policy(const h5::Group& g, const PolicyTable& t, int compression,
     unsigned dim = 0;
     d.attach_scale(time, dim++);
     for (const h5::Dataset& s : space_scales) d.attach_scale(s, dim++);
+    if (per_cell > 1) d.attach_scale(component.at(0), dim);
   };
   const std::size_t d = static_cast<std::size_t>(t.dims);
   field("velocity", sh.vector_field, t.velocity, d, "m/s",
@@ -147,10 +170,7 @@ void write_policy(const h5::Group& g, const PolicyTable& t, int compression,
   field("density", sh.scalar_field, t.density, 1, density_units,
         "mean-field density m(t, z), integrates to 1");
   field("value", sh.scalar_field, t.value, 1, "cost*s", "value function psi(t, z)");
-  const h5::Dataset rate =
-      g.write("expected_rate", sh.space, t.expected_rate,
-              {"bit/s", "expected rate over users, LOS state, shadowing and fading", compression});
-  for (unsigned k = 0; k < space_scales.size(); ++k) rate.attach_scale(space_scales[k], k);
+  write_expected_rate(g, t, sh.space, space_scales, compression);
   if (t.collision_fraction.size() != static_cast<std::size_t>(t.time.size))
     g.fail("collision_fraction holds " + std::to_string(t.collision_fraction.size()) +
            " values, the table has " + std::to_string(t.time.size) + " time levels");
@@ -191,8 +211,7 @@ void write_policy_overview(const h5::Group& g, const PolicyTable& t, int compres
        "mean-field density m(t, z) at every time_stride-th level, integrates to 1", compression});
   d.attach_scale(time, 0);
   for (unsigned i = 0; i < space_scales.size(); ++i) d.attach_scale(space_scales[i], i + 1);
-  g.write("expected_rate", sh.space, t.expected_rate,
-          {"bit/s", "expected rate over users, LOS state, shadowing and fading", compression});
+  write_expected_rate(g, t, sh.space, space_scales, compression);
   g.write("collision_fraction", sh.time, collision,
           {"1", "mean-field collision fraction int int m m 1(|z - y| < d_s)", compression})
       .attach_scale(time, 0);

@@ -87,6 +87,10 @@ void write_run(const h5::Group& g, const RunResult& r, const StorageOptions& opt
                 r.snapshots, {"m", "UAV positions (replication, snapshot, UAV, axis)", z});
     pos.attach_scale(rep, 0);
     pos.attach_scale(st, 1);
+    pos.attach_scale(
+        write_index_axis(g, "snapshots/uav", static_cast<std::size_t>(r.num_uavs), 0, "UAV index"),
+        2);
+    pos.attach_scale(write_component_axis(g.open_group("snapshots"), r.dims), 3);
   }
   write_profile(g, r.profile, z);
 }

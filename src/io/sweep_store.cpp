@@ -182,7 +182,8 @@ void write_sweep_index(const std::string& index_path, const SweepIdentity& id,
     f.set_string("points_folder", folder);
     f.set_int("num_points", static_cast<std::int64_t>(all_points.size()));
     if (!all_points.empty())
-      f.write_strings("point_names", all_points, {"none", "every point of the sweep, in order", 0});
+      f.write_strings("point_names", all_points, {"none", "every point of the sweep, in order", 0})
+          .make_scale("point_names");
     f.create_group("points");
     for (const std::string& name : complete)
       f.link_external("points/" + name, folder + "/" + name + kSuffix, "/");

@@ -15,6 +15,14 @@ namespace mfswarm::io {
 h5::Dataset write_axis(const h5::Group& g, const std::string& name, const UniformAxis& axis,
                        const std::string& units, const std::string& description);
 
+// Stores the indices first, first + 1, ..., first + n - 1 as a 1-D int64 dimension scale `name`
+// (units "1") for an axis without coordinates: vector components, iterations, UAVs.
+h5::Dataset write_index_axis(const h5::Group& g, const std::string& name, std::size_t n,
+                             std::int64_t first, const std::string& description);
+
+// The index axis `component` (0 = x, 1 = y) of `dims` vector components.
+h5::Dataset write_component_axis(const h5::Group& g, int dims);
+
 // Reads an axis written by write_axis (or any 1-D uniform float dataset of at least 2 points).
 // Throws InputError when it is missing, not 1-D, too short, or not uniform.
 UniformAxis read_axis(const h5::Group& g, const std::string& name);
