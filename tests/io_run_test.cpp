@@ -6,6 +6,7 @@
 
 #include "io_fixtures.hpp"
 #include "mfswarm/core/error.hpp"
+#include "mfswarm/io/policy_file.hpp"
 #include "mfswarm/io/run_file.hpp"
 #include "support/test_support.hpp"
 
@@ -160,6 +161,25 @@ print("ok")
   const int rc = std::system(cmd.c_str());
   EXPECT_EQ(rc, 0) << test::read_file(dir / "out.txt");
   EXPECT_EQ(test::read_file(dir / "out.txt"), "ok\n");
+}
+
+// Every group opens in xarray with named dimensions and units (scripts/check_xarray.py): a line
+// run with its policy and a policy file, the same on the plane (vector fields, 2-D snapshots).
+TEST(RunFile, EveryGroupOpensInXarray) {
+  ASSERT_EQ(std::system("/usr/bin/python3 -c 'import xarray, h5netcdf' > /dev/null 2>&1"), 0)
+      << "Debian's python3-xarray and python3-h5netcdf are missing; run scripts/setup.sh";
+  test::TempDir dir;
+  std::string cmd = "/usr/bin/python3 " + (test::source_dir() / "scripts/check_xarray.py").string();
+  for (const int dims : {1, 2}) {
+    const std::string path = (dir / ("run" + std::to_string(dims) + ".h5")).string();
+    const PolicyTable policy = test::make_policy(dims);
+    io::save_run_file(path, test::make_run(3, 6, 4, dims), {"a: 1\n", ""}, &policy, {4, true});
+    const std::string policy_path = (dir / ("policy" + std::to_string(dims) + ".h5")).string();
+    io::save_policy_file(policy_path, policy, {});
+    cmd += " " + path + " " + policy_path;
+  }
+  cmd += " > " + (dir / "out.txt").string() + " 2>&1";
+  EXPECT_EQ(std::system(cmd.c_str()), 0) << test::read_file(dir / "out.txt");
 }
 
 }  // namespace
