@@ -9,6 +9,7 @@
 #include <cstdint>
 
 #include "mfswarm/channel/channel.hpp"
+#include "mfswarm/core/error.hpp"
 #include "mfswarm/core/rng.hpp"
 #include "mfswarm/core/units.hpp"
 
@@ -167,6 +168,25 @@ TEST(UserLayout, WideGaussianAtLowAltitudeMatchesAFineSum) {
     EXPECT_NEAR(rbar.at(x), want, 1e-6 * want) << "x = " << x;
     EXPECT_GT(rbar.at(x), last) << "x = " << x;  // rises towards the centre
     last = rbar.at(x);
+  }
+}
+
+// A support far wider than the height would need more nodes than the solve can afford: refused
+// with the key, before anything is allocated (a 2 km Gaussian in the plane at 10.5 m).
+TEST(UserLayout, TooManyNodesIsAnInputError) {
+  Scenario s = paper_defaults();
+  s.geometry.dims = 2;
+  s.channel.scenario = ChannelScenario::rma_av;
+  s.geometry.altitude = 10.5;
+  s.geometry.x_max = s.geometry.y_max = 2000.0;
+  s.users.hotspots = {{1000.0, 1000.0, HotspotShape::gaussian, 250.0, 1.0}};
+  try {
+    const UserAveragedRate rbar(s);
+    ADD_FAILURE() << "accepted";
+  } catch (const InputError& e) {
+    EXPECT_EQ(e.problems().front().key, "users.hotspots");
+    EXPECT_NE(e.problems().front().message.find("466944 quadrature nodes"), std::string::npos)
+        << e.problems().front().message;
   }
 }
 

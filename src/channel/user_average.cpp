@@ -14,9 +14,12 @@
 // angles in (0, pi) carry twice the weight.
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
+#include <string>
 
 #include "mfswarm/channel/channel.hpp"
 #include "mfswarm/channel/special.hpp"
+#include "mfswarm/core/error.hpp"
 #include "mfswarm/core/units.hpp"
 
 namespace mfswarm {
@@ -24,6 +27,21 @@ namespace {
 
 // E[R] table over [0, max d2D] for the plane map and for hotspots split into panels [-].
 constexpr int kTableIntervals = 1 << 16;
+// User nodes of one hotspot: the plane solve evaluates them once per distinct distance of its
+// cells (about 1e4 at dx = 1 m on 300 m), so 2^18 nodes cost seconds [-].
+constexpr double kMaxNodes = 1 << 18;
+
+// A layout whose supports are wide against the height would need more nodes than memory allows.
+void check_node_count(double nodes, double dh) {
+  if (nodes <= kMaxNodes) return;
+  char text[320];
+  std::snprintf(text, sizeof text,
+                "the layout needs %.0f quadrature nodes for one hotspot, more than %.0f (its "
+                "support is wide against the %g m height above the users); use smaller hotspots, "
+                "fewer channel.user_nodes or a users.map",
+                nodes, kMaxNodes, dh);
+  throw InputError("users.hotspots", text);
+}
 
 }  // namespace
 
@@ -43,6 +61,7 @@ UserAveragedRate::UserAveragedRate(const Scenario& s)
       // Uniform: weights w_i; Gaussian: nodes on c -/+ 4 std, weights w_i phi(t_i) normalised.
       const double width = gauss ? 2.0 * kGaussianCut * h.size : h.size;
       const int panels = std::max(1, static_cast<int>(std::ceil(width / dh - 1e-9)));
+      check_node_count(static_cast<double>(panels) * q.n, dh);
       double total = 0.0;
       for (int p = 0; p < panels; ++p)
         for (int i = 0; i < q.n; ++i) {
@@ -61,6 +80,7 @@ UserAveragedRate::UserAveragedRate(const Scenario& s)
       const double rho = gauss ? kGaussianCut * h.size : 0.5 * h.size;
       const int panels = std::max(1, static_cast<int>(std::ceil(rho / dh - 1e-9)));
       const int angles = q.n * std::max(1, static_cast<int>(std::ceil(kPi * rho / (dh * q.n))));
+      check_node_count(static_cast<double>(panels) * q.n * angles, dh);
       // Uniform: sum w_i s_i = 1/2 for the exact rule, so the weights 2 w_i s_i / n sum to 1.
       const double c2 = 0.5 * kGaussianCut * kGaussianCut;
       double total = 0.0;
