@@ -1,4 +1,4 @@
-// Every writing command on a full disk: exit 1, one error naming the output and the full disk,
+// Every writing command (solve, run, simulate, tune, sweep) on a full disk: exit 1, one error naming the output and the full disk,
 // no crash, no temporary left; a sweep keeps its finished points and resumes once space returns.
 // Needs a small tmpfs, so it mounts one where it may (root, mount(2) permitted) and skips otherwise.
 #include <gtest/gtest.h>
@@ -107,7 +107,10 @@ TEST(CliFullDisk, EveryWritingCommandFailsCleanlyAndASweepResumes) {
            {"solve", "--config", quick(), "-o", disk / "p.h5"},
            {"run", "--config", quick(), "--set", "sim.replications=2", "-o", disk / "r.h5"},
            {"simulate", "--config", quick(), "--set", "sim.control=none", "--set",
-            "sim.replications=2", "-o", disk / "s.h5"}}) {
+            "sim.replications=2", "-o", disk / "s.h5"},
+           {"tune", "--config", quick(), "--set", "costs.congestion=gust", "--set",
+            "sim.replications=2", "--key", "mfg.gamma", "--range", "0.01:1000", "--target",
+            "time_avg_collision_fraction=0.251", "-o", disk / "t.h5"}}) {
     SCOPED_TRACE(cmd[0]);
     expect_full_disk_failure(run_mfswarm(cmd), cmd.back(), disk);
     EXPECT_FALSE(fs::exists(cmd.back()));
