@@ -158,4 +158,15 @@ TEST(CliConfig, HelpShowsAnExampleAndVersionPrints) {
 }
 
 }  // namespace
+// docs/configs.md is generated from the field table: the committed page equals the output of
+// `mfswarm config --reference` (regenerate it with that command when a key changes).
+TEST(CliConfig, ReferencePageIsCurrent) {
+  const test::CommandResult r = test::run_mfswarm({"config", "--reference"});
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_NE(r.out.find("| `mfg.gamma` | number | 1/m^2 | `10.0` | > 0 |"), std::string::npos);
+  EXPECT_NE(r.out.find("| `users.hotspots` | list |"), std::string::npos);
+  EXPECT_EQ(r.out, test::read_file(test::source_dir() / "docs" / "configs.md"))
+      << "docs/configs.md is stale: run `mfswarm config --reference > docs/configs.md`";
+}
+
 }  // namespace mfswarm

@@ -35,20 +35,29 @@ std::string dump_sweep(const Scenario& base, const SweepSpec& spec,
 
 void register_config(CLI::App& app, int& exit_code) {
   auto opts = std::make_shared<CommonOptions>();
+  auto reference = std::make_shared<bool>(false);
   CLI::App* cmd = app.add_subcommand(
       "config",
       "Validate a scenario and print the effective configuration (every key, with units) as YAML");
   add_common_options(*cmd, *opts, "");
+  cmd->add_flag("--reference", *reference,
+                "print the Markdown reference of every key (docs/configs.md) and exit");
   cmd->footer(
       "Examples:\n"
       "  mfswarm config --config configs/paper.yaml\n"
       "  mfswarm config --config configs/quick.yaml --set mfg.gamma=1 --set sim.replications=4 "
       "> effective.yaml\n"
+      "  mfswarm config --reference > docs/configs.md\n"
       "Without --config the paper's Section IV scenario is the base. The output loads back to the "
       "same scenario. A file with a sweep: block (configs/study_quick.yaml) prints the base "
       "scenario, the sweep and every point. Exit code 2 and one message per problem when the "
       "configuration is invalid.");
-  cmd->callback([opts, &exit_code] {
+  cmd->callback([opts, reference, &exit_code] {
+    if (*reference) {
+      std::cout << config_reference() << std::flush;
+      exit_code = kOk;
+      return;
+    }
     std::string scenario_yaml, block;
     if (!opts->config.empty())
       split_sweep_block(read_config_text(opts->config), scenario_yaml, block);

@@ -34,6 +34,9 @@ Scenario apply_overrides(Scenario base, const std::vector<std::string>& override
 // shortest form that reads back to the same bits, always with a '.' (300.0, 2.0e+07).
 std::string dump_yaml(const Scenario& s);
 
+// The Markdown reference of every key (docs/configs.md): type, unit, default, allowed values.
+std::string config_reference();
+
 // Where a key's value came from; an empty SourceLocation when it was not given (a default).
 using KeyLocator = std::function<SourceLocation(const std::string& key)>;
 
