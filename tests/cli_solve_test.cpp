@@ -79,5 +79,21 @@ TEST(IntegrationSolve, QuickConfigWritesAValidPolicyFile) {
   EXPECT_EQ(q.out, "");
 }
 
+// An allocation that fails (here under an address-space limit of 400 MB, where the plane at
+// dx = 1 m needs about 3 GB) is exit 1 with a message that names memory and the keys that set
+// it, not a bare std::bad_alloc; nothing is written.
+TEST(CliSolve, FailedAllocationNamesMemory) {
+  test::TempDir dir;
+  const std::string out = (dir / "p.h5").string();
+  const std::string plane = (test::source_dir() / "configs" / "paper_plane.yaml").string();
+  const test::CommandResult r = test::run_program(
+      "/bin/bash", {"-c", "ulimit -v 400000; exec " + test::mfswarm_binary() + " solve --config " +
+                              plane + " --quiet -o " + out});
+  EXPECT_EQ(r.exit_code, 1) << r.err;
+  EXPECT_TRUE(contains(r.err, "error: out of memory: an allocation failed")) << r.err;
+  EXPECT_TRUE(contains(r.err, "mfg.dx")) << r.err;
+  EXPECT_FALSE(std::filesystem::exists(out));
+}
+
 }  // namespace
 }  // namespace mfswarm

@@ -1,5 +1,7 @@
 #include "cli/failure.hpp"
 
+#include <new>
+
 #include "cli/common.hpp"
 #include "cli/pipeline.hpp"
 #include "mfswarm/core/error.hpp"
@@ -18,6 +20,12 @@ int describe_failure(std::exception_ptr e, std::string& text) {
   } catch (const SolverDiverged& err) {
     text = std::string("error: ") + err.what() + '\n';
     return kDiverged;
+  } catch (const std::bad_alloc&) {
+    text =
+        "error: out of memory: an allocation failed. The solver's fields grow with the cells "
+        "(geometry, mfg.dx) times the time levels (time.horizon / mfg.dt); a coarser mfg.dx, a "
+        "shorter time.horizon or a larger mfg.table_every needs less memory\n";
+    return kFailure;
   } catch (const std::exception& err) {
     text = std::string("error: ") + err.what() + '\n';
     return kFailure;

@@ -7,7 +7,8 @@
 namespace mfswarm::cli {
 
 // The text to print on stderr (one or more lines, each ending in '\n') and the exit code for an
-// exception thrown by a subcommand: InputError 2, SolverDiverged 3, any other exception 1.
+// exception thrown by a subcommand: InputError 2, SolverDiverged 3, any other exception 1 (a
+// failed allocation with a message that names memory and the keys that set it).
 int describe_failure(std::exception_ptr e, std::string& text);
 
 }  // namespace mfswarm::cli
