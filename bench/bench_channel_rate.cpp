@@ -68,8 +68,8 @@ void BM_UserAveragedRateHotspots(benchmark::State& state) {
   s.geometry.dims = 2;
   const int k = static_cast<int>(state.range(0));
   for (int j = 0; j < k; ++j)
-    s.users.hotspots.push_back({40.0 + 220.0 * j / std::max(1, k - 1), 150.0,
-                                HotspotShape::uniform, 60.0, 1.0 / k});
+    s.users.hotspots.push_back(
+        {40.0 + 220.0 * j / std::max(1, k - 1), 150.0, HotspotShape::uniform, 60.0, 1.0 / k});
   const UserAveragedRate rbar(s);
   std::int64_t i = 0;
   for (auto _ : state) benchmark::DoNotOptimize(rbar.at(distance(i++), 140.0));

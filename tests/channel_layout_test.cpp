@@ -60,8 +60,8 @@ UserMap disc_map(const Scenario& s, int cells, double cx, double cy, double r) {
 TEST(UserLayout, OneHotspotListIsTheShorthandBitForBit) {
   for (Scenario s : {paper_defaults(), plane()}) {
     const UserAveragedRate shorthand(s);
-    const Scenario listed = with(
-        s, {{s.users.center_x, s.users.center_y, HotspotShape::uniform, s.users.extent, 1.0}});
+    const Scenario listed =
+        with(s, {{s.users.center_x, s.users.center_y, HotspotShape::uniform, s.users.extent, 1.0}});
     const UserAveragedRate list(listed);
     for (double x : {0.0, 61.5, 150.0, 233.3, 300.0})
       for (double y : {0.0, 150.0, 271.0}) EXPECT_EQ(list.at(x, y), shorthand.at(x, y)) << x;
@@ -97,7 +97,8 @@ TEST(UserLayout, GaussianHotspotMatchesMonteCarlo) {
     const UserAveragedRate rbar(with(s, {h}));
     const ChannelParams c = ChannelParams::from(s);
     const Rng rng(11, 0);
-    for (const auto& z : {std::array<double, 2>{150.0, 150.0}, std::array<double, 2>{190.0, 120.0}}) {
+    for (const auto& z :
+         {std::array<double, 2>{150.0, 150.0}, std::array<double, 2>{190.0, 120.0}}) {
       const int n = 200000;
       double sum = 0.0, sum2 = 0.0;
       int taken = 0;

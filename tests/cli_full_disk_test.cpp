@@ -1,6 +1,7 @@
-// Every writing command (solve, run, simulate, tune, sweep) on a full disk: exit 1, one error naming the output and the full disk,
-// no crash, no temporary left; a sweep keeps its finished points and resumes once space returns.
-// Needs a small tmpfs, so it mounts one where it may (root, mount(2) permitted) and skips otherwise.
+// Every writing command (solve, run, simulate, tune, sweep) on a full disk: exit 1, one error
+// naming the output and the full disk, no crash, no temporary left; a sweep keeps its finished
+// points and resumes once space returns. Needs a small tmpfs, so it mounts one where it may (root,
+// mount(2) permitted) and skips otherwise.
 #include <gtest/gtest.h>
 #include <sys/mount.h>
 #include <unistd.h>

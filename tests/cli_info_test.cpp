@@ -39,7 +39,9 @@ TEST(CliInfo, PolicyFile) {
   EXPECT_TRUE(contains(r.out, "N = 20, gamma = 10 1/m^2, congestion = gust, w_e = 1, horizon = 10"))
       << r.out;
   // A config from before channel.consistency: its draws were independent.
-  EXPECT_TRUE(contains(r.out, "channel:   ? at h = ? m, shadowing ?, fading ?, bandwidth ?, consistency independent"))
+  EXPECT_TRUE(contains(
+      r.out,
+      "channel:   ? at h = ? m, shadowing ?, fading ?, bandwidth ?, consistency independent"))
       << r.out;
   EXPECT_TRUE(contains(r.out, "users:     ?\n")) << r.out;  // no users section: nothing to name
 }
@@ -55,8 +57,7 @@ TEST(CliInfo, RunFileWithEmbeddedPolicyShowsSummaries) {
   const test::CommandResult r = test::run_mfswarm({"info", path});
   ASSERT_EQ(r.exit_code, 0) << r.err;
   EXPECT_TRUE(contains(r.out, "kind:      run+policy")) << r.out;
-  EXPECT_TRUE(
-      contains(r.out, "shadowing 3gpp, fading none, bandwidth ?, consistency spatial"))
+  EXPECT_TRUE(contains(r.out, "shadowing 3gpp, fading none, bandwidth ?, consistency spatial"))
       << r.out;
   EXPECT_TRUE(contains(r.out, "3 replications of 4 UAVs, seed 4000000000")) << r.out;
   EXPECT_TRUE(contains(r.out, "time_to_collision_free")) << r.out;

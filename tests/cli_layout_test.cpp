@@ -69,8 +69,9 @@ TEST(CliLayout, TwoHotspotsAndAMapFlyAndInfoNamesTheLayout) {
   r = test::run_mfswarm({"info", run});
   ASSERT_EQ(r.exit_code, 0) << r.err;
   EXPECT_TRUE(contains(r.out, "channel:   umi_av at h = 300.0 m")) << r.out;
-  EXPECT_TRUE(contains(r.out, "users:     2 hotspots: uniform 10.0 m at 25.0 m, share 0.5; "
-                              "gaussian std 4.0 m at 75.0 m, share 0.5"))
+  EXPECT_TRUE(contains(r.out,
+                       "users:     2 hotspots: uniform 10.0 m at 25.0 m, share 0.5; "
+                       "gaussian std 4.0 m at 75.0 m, share 0.5"))
       << r.out;
   // A map of 10 cells, relative to the config's folder.
   test::write_file(dir / "users.csv", "0\n0\n1\n2\n1\n0\n0\n0\n0\n0\n");

@@ -86,9 +86,9 @@ TEST(CliSolve, FailedAllocationNamesMemory) {
   test::TempDir dir;
   const std::string out = (dir / "p.h5").string();
   const std::string plane = (test::source_dir() / "configs" / "paper_plane.yaml").string();
-  const test::CommandResult r = test::run_program(
-      "/bin/bash", {"-c", "ulimit -v 400000; exec " + test::mfswarm_binary() + " solve --config " +
-                              plane + " --quiet -o " + out});
+  const test::CommandResult r =
+      test::run_program("/bin/bash", {"-c", "ulimit -v 400000; exec " + test::mfswarm_binary() +
+                                                " solve --config " + plane + " --quiet -o " + out});
   EXPECT_EQ(r.exit_code, 1) << r.err;
   EXPECT_TRUE(contains(r.err, "error: out of memory: an allocation failed")) << r.err;
   EXPECT_TRUE(contains(r.err, "mfg.dx")) << r.err;

@@ -5,6 +5,7 @@
 #include <string>
 #include <vector>
 
+#include "config_problems.hpp"
 #include "mfswarm/config/fields.hpp"
 #include "mfswarm/config/load.hpp"
 #include "support/test_support.hpp"
@@ -12,21 +13,11 @@
 namespace mfswarm {
 namespace {
 
-std::vector<Problem> problems_of(const std::string& yaml, const std::string& source = "t.yaml",
-                                 const std::vector<std::string>& overrides = {}) {
-  try {
-    load_scenario_string(yaml, source, overrides);
-  } catch (const InputError& e) {
-    return e.problems();
-  }
-  ADD_FAILURE() << "loaded without error:\n" << yaml;
-  return {};
-}
+using test::only;
 
-std::string only(const std::vector<Problem>& p) {
-  EXPECT_EQ(p.size(), 1u);
-  for (const Problem& q : p) std::printf("  %s\n", q.str().c_str());
-  return p.empty() ? "" : p.front().str();
+// The problems of loading `yaml` from a file named `source`.
+std::vector<Problem> problems_of(const std::string& yaml, const std::string& source = "t.yaml") {
+  return test::problems_of(yaml, {}, source);
 }
 
 const char* kTwo =
@@ -63,17 +54,17 @@ TEST(ConfigLayout, OneHotspotNeedsNoShare) {
 }
 
 TEST(ConfigLayout, SharesMustSumToOne) {
-  const std::string e = only(problems_of(
-      "users:\n  hotspots:\n    - {center_x: 100, extent: 10, share: 0.5}\n"
-      "    - {center_x: 200, extent: 10, share: 0.4}\n"));
+  const std::string e =
+      only(problems_of("users:\n  hotspots:\n    - {center_x: 100, extent: 10, share: 0.5}\n"
+                       "    - {center_x: 200, extent: 10, share: 0.4}\n"));
   EXPECT_NE(e.find("t.yaml:2:"), std::string::npos) << e;
   EXPECT_NE(e.find("users.hotspots: the hotspots' shares sum to 0.9"), std::string::npos) << e;
 }
 
 TEST(ConfigLayout, HotspotOutsideTheDomainNamesItsCentre) {
-  const std::string e = only(problems_of(
-      "users:\n  hotspots:\n    - {center_x: 100, extent: 10, share: 0.5}\n"
-      "    - {center_x: 290, extent: 30, share: 0.5}\n"));
+  const std::string e =
+      only(problems_of("users:\n  hotspots:\n    - {center_x: 100, extent: 10, share: 0.5}\n"
+                       "    - {center_x: 290, extent: 30, share: 0.5}\n"));
   EXPECT_NE(e.find("t.yaml:4:"), std::string::npos) << e;
   EXPECT_NE(e.find("users.hotspots[1].center_x: hotspot 1 spans x in [275, 305] m"),
             std::string::npos)
@@ -81,8 +72,8 @@ TEST(ConfigLayout, HotspotOutsideTheDomainNamesItsCentre) {
 }
 
 TEST(ConfigLayout, GaussianSupportMustFitTheDomain) {
-  const std::string e = only(problems_of(
-      "users:\n  hotspots:\n    - {center_x: 100, shape: gaussian, std: 30}\n"));
+  const std::string e =
+      only(problems_of("users:\n  hotspots:\n    - {center_x: 100, shape: gaussian, std: 30}\n"));
   EXPECT_NE(e.find("users.hotspots[0].center_x"), std::string::npos) << e;
   EXPECT_NE(e.find("4 std"), std::string::npos) << e;
 }
@@ -98,23 +89,25 @@ TEST(ConfigLayout, NegativeSizeAndUnknownKeysAndWrongShapeKey) {
                              "extent: 5}\n"))
                 .find("users.hotspots[0].extent: a gaussian hotspot takes std"),
             std::string::npos);
-  EXPECT_NE(only(problems_of("users:\n  hotspots: []\n")).find("users.hotspots: expected a "
-                                                             "non-empty list"),
+  EXPECT_NE(only(problems_of("users:\n  hotspots: []\n"))
+                .find("users.hotspots: expected a "
+                      "non-empty list"),
             std::string::npos);
 }
 
 TEST(ConfigLayout, ShorthandKeysBesideAListAreAnError) {
-  const std::string e = only(problems_of(
-      "users:\n  extent: 20\n  hotspots:\n    - {center_x: 100, extent: 5}\n"));
+  const std::string e =
+      only(problems_of("users:\n  extent: 20\n  hotspots:\n    - {center_x: 100, extent: 5}\n"));
   EXPECT_NE(e.find("t.yaml:2:11: users.extent: describes the one-hotspot shorthand"),
             std::string::npos)
       << e;
 }
 
 TEST(ConfigLayout, HotspotsFromTheCommandLine) {
-  const Scenario s = load_scenario_string(
-      "", "t.yaml", {"users.hotspots=[{center_x: 100, extent: 5, share: 0.5}, "
-                     "{center_x: 200, extent: 5, share: 0.5}]"});
+  const Scenario s =
+      load_scenario_string("", "t.yaml",
+                           {"users.hotspots=[{center_x: 100, extent: 5, share: 0.5}, "
+                            "{center_x: 200, extent: 5, share: 0.5}]"});
   EXPECT_EQ(s.users.hotspots.size(), 2u);
 }
 
@@ -122,8 +115,7 @@ TEST(ConfigLayout, MapLoadsRelativeToTheConfigAndNormalises) {
   test::TempDir dir;
   test::write_file(dir / "m.csv", "# users per cell\n1, 3\n0, 4\n");
   const std::string cfg = (dir / "c.yaml").string();
-  const Scenario s =
-      load_scenario_string("geometry:\n  dims: 2\nusers:\n  map: m.csv\n", cfg);
+  const Scenario s = load_scenario_string("geometry:\n  dims: 2\nusers:\n  map: m.csv\n", cfg);
   EXPECT_EQ(s.users.map.rows, 2);
   EXPECT_EQ(s.users.map.cols, 2);
   EXPECT_EQ(s.users.map.weight, (std::vector<double>{0.125, 0.375, 0.0, 0.5}));
@@ -168,8 +160,8 @@ TEST(ConfigLayout, BadMapsNameTheFileAndLine) {
   EXPECT_NE(e.find("one column"), std::string::npos) << e;
   // A map and hotspots together.
   test::write_file(dir / "m.csv", "1\n2\n");
-  e = only(problems_of("users:\n  map: m.csv\n  hotspots:\n    - {center_x: 100, extent: 5}\n",
-                       cfg));
+  e = only(
+      problems_of("users:\n  map: m.csv\n  hotspots:\n    - {center_x: 100, extent: 5}\n", cfg));
   EXPECT_NE(e.find("give users.hotspots or users.map, not both"), std::string::npos) << e;
 }
 

@@ -6,6 +6,7 @@
 #include <string>
 #include <vector>
 
+#include "config_problems.hpp"
 #include "mfswarm/config/fields.hpp"
 #include "mfswarm/config/load.hpp"
 #include "support/test_support.hpp"
@@ -13,22 +14,8 @@
 namespace mfswarm {
 namespace {
 
-// The problems of loading `yaml` (named "t.yaml"); fails the test when it loads.
-std::vector<Problem> problems_of(const std::string& yaml,
-                                 const std::vector<std::string>& overrides = {}) {
-  try {
-    load_scenario_string(yaml, "t.yaml", overrides);
-  } catch (const InputError& e) {
-    return e.problems();
-  }
-  ADD_FAILURE() << "loaded without error:\n" << yaml;
-  return {};
-}
-
-std::string only(const std::vector<Problem>& p) {
-  EXPECT_EQ(p.size(), 1u);
-  return p.empty() ? "" : p.front().str();
-}
+using test::only;
+using test::problems_of;
 
 TEST(ConfigLoad, KeysOverrideDefaultsAndTheRestStays) {
   const Scenario s = load_scenario_string(

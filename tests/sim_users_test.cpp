@@ -33,8 +33,8 @@ TEST(SimUsers, OneHotspotListDrawsTheShorthandsUsers) {
     Scenario s = paper_defaults();
     s.geometry.dims = dims;
     const UserLinks a = draw(s, 500);
-    s.users.hotspots = {{s.users.center_x, s.users.center_y, HotspotShape::uniform, s.users.extent,
-                         1.0}};
+    s.users.hotspots = {
+        {s.users.center_x, s.users.center_y, HotspotShape::uniform, s.users.extent, 1.0}};
     const UserLinks b = draw(s, 500);
     EXPECT_EQ(a.x, b.x);
     EXPECT_EQ(a.y, b.y);

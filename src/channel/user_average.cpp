@@ -59,7 +59,7 @@ UserAveragedRate::UserAveragedRate(const Scenario& s)
     const bool gauss = h.shape == HotspotShape::gaussian;
     if (dims_ == 1) {
       // Uniform: weights w_i; Gaussian: nodes on c -/+ 4 std, weights w_i phi(t_i) normalised.
-      const double width = gauss ? 2.0 * kGaussianCut * h.size : h.size;
+      const double width = 2.0 * hotspot_radius(h);
       const int panels = std::max(1, static_cast<int>(std::ceil(width / dh - 1e-9)));
       check_node_count(static_cast<double>(panels) * q.n, dh);
       double total = 0.0;
@@ -77,7 +77,7 @@ UserAveragedRate::UserAveragedRate(const Scenario& s)
           w_.push_back(gauss ? h.share * (w * std::exp(-0.5 * t * t) / total) : w * h.share);
         }
     } else {
-      const double rho = gauss ? kGaussianCut * h.size : 0.5 * h.size;
+      const double rho = hotspot_radius(h);
       const int panels = std::max(1, static_cast<int>(std::ceil(rho / dh - 1e-9)));
       const int angles = q.n * std::max(1, static_cast<int>(std::ceil(kPi * rho / (dh * q.n))));
       check_node_count(static_cast<double>(panels) * q.n * angles, dh);

@@ -89,9 +89,9 @@ std::string scenario_lines(const std::string& yaml) {
     return "scenario:  N = " + get("geometry", "num_uavs") + ", gamma = " + get("mfg", "gamma") +
            " 1/m^2, congestion = " + get("costs", "congestion") + ", w_e = " + get("costs", "w_e") +
            ", horizon = " + get("time", "horizon") +
-           " s\nchannel:   " + get("channel", "scenario") + " at h = " +
-           get("geometry", "altitude") + " m, shadowing " + get("channel", "shadowing") +
-           ", fading " + get("channel", "fading") + ", bandwidth " +
+           " s\nchannel:   " + get("channel", "scenario") +
+           " at h = " + get("geometry", "altitude") + " m, shadowing " +
+           get("channel", "shadowing") + ", fading " + get("channel", "fading") + ", bandwidth " +
            get("channel", "bandwidth_mode") +
            // files from before channel.consistency drew every step afresh
            ", consistency " + config_scalar(c, "channel", "consistency", "independent") +

@@ -2,9 +2,9 @@
 // value followed by "# [unit] description". Reading it back gives the same scenario bit for bit.
 #include <string>
 
+#include "internal.hpp"
 #include "mfswarm/config/fields.hpp"
 #include "mfswarm/config/load.hpp"
-#include "internal.hpp"
 
 namespace mfswarm {
 
@@ -17,7 +17,8 @@ std::string dump_yaml(const Scenario& s) {
   const bool layout = !s.users.hotspots.empty() || !s.users.map.file.empty();
   for (const Field& f : scenario_fields()) {
     // The one-hotspot shorthand is not part of a scenario that has a layout.
-    if (layout && (f.key == "users.center_x" || f.key == "users.center_y" || f.key == "users.extent"))
+    if (layout &&
+        (f.key == "users.center_x" || f.key == "users.center_y" || f.key == "users.extent"))
       continue;
     if (f.section() != section) {
       section = f.section();

@@ -1,9 +1,8 @@
 // The user layout: `users.hotspots` read from YAML, its checks, its dump, and the functions every
-// layer uses to see the layout (the hotspot list, the farthest UAV-user distance, a description).
+// layer uses to see the layout (the hotspot list, its supports, the farthest UAV-user distance).
 #include <algorithm>
 #include <bit>
 #include <cmath>
-#include <cstdio>
 #include <limits>
 
 #include "internal.hpp"
@@ -17,14 +16,15 @@ constexpr double kInf = std::numeric_limits<double>::infinity();
 constexpr double kShareSlack = 1e-9;  // |sum of shares - 1| that still counts as 1 [-]
 
 // The keys of one hotspot, read through the field machinery (type, unit, range, messages).
-const Field kCenter{"center", FieldType::real, "m", "", {-kInf, kInf, true, true}, {},
-                    nullptr,  nullptr};
+const Field kCenter{"center", FieldType::real, "m",    "", {-kInf, kInf, true, true},
+                    {},       nullptr,         nullptr};
 const Field kSize{"size", FieldType::real, "m", "", {0.0, kInf, false, true}, {}, nullptr, nullptr};
-const Field kShare{"share", FieldType::real, "-", "", {0.0, 1.0, true, false}, {}, nullptr,
-                   nullptr};
+const Field kShare{"share", FieldType::real, "-",    "", {0.0, 1.0, true, false},
+                   {},      nullptr,         nullptr};
 constexpr std::string_view kShapeNames[] = {"uniform", "gaussian"};
-const Field kShape{"shape", FieldType::enumeration, "-", "", {0.0, 1.0, false, false},
-                   kShapeNames, nullptr, nullptr};
+const Field kShape{
+    "shape", FieldType::enumeration, "-", "", {0.0, 1.0, false, false}, kShapeNames, nullptr,
+    nullptr};
 
 std::string item_key(std::size_t k) { return "users.hotspots[" + std::to_string(k) + "]"; }
 
@@ -58,16 +58,17 @@ std::vector<Hotspot> read_hotspots(const YAML::Node& node, const std::string& so
     for (const auto& kv : item) {
       const std::string name = kv.first.IsScalar() ? kv.first.Scalar() : "";
       const std::string path = key + "." + name;
-      const SourceLocation at = location(source, kv.second.IsNull() ? kv.first.Mark()
-                                                                     : kv.second.Mark());
+      const SourceLocation at =
+          location(source, kv.second.IsNull() ? kv.first.Mark() : kv.second.Mark());
       const Field* f = name == "center_x" || name == "center_y" ? &kCenter
                        : name == "extent" || name == "std"      ? &kSize
                        : name == "share"                        ? &kShare
                        : name == "shape"                        ? &kShape
                                                                 : nullptr;
       if (!f) {
-        out.push_back({path, "unknown hotspot key; allowed: center_x, center_y, shape, extent "
-                             "(uniform: segment length or disc diameter), std (gaussian), share",
+        out.push_back({path,
+                       "unknown hotspot key; allowed: center_x, center_y, shape, extent "
+                       "(uniform: segment length or disc diameter), std (gaussian), share",
                        at});
         continue;
       }
@@ -106,8 +107,8 @@ std::vector<Hotspot> read_hotspots(const YAML::Node& node, const std::string& so
                            "not std; or set shape: gaussian",
                      where.count(key + "." + size_name) ? where[key + "." + size_name] : at});
     else if (h.shape == HotspotShape::gaussian && !(h.size > 0.0))
-      out.push_back({key + ".std", "value 0 is out of range; allowed: > 0 [m]",
-                     where[key + ".std"]});
+      out.push_back(
+          {key + ".std", "value 0 is out of range; allowed: > 0 [m]", where[key + ".std"]});
     list.push_back(h);
   }
   return list;
@@ -141,14 +142,9 @@ std::vector<Hotspot> user_hotspots(const Users& u) {
   return {Hotspot{u.center_x, u.center_y, HotspotShape::uniform, u.extent, 1.0}};
 }
 
-namespace {
-
-// Half the width of a hotspot's support along an axis [m].
-double support_radius(const Hotspot& h) {
+double hotspot_radius(const Hotspot& h) {
   return h.shape == HotspotShape::gaussian ? kGaussianCut * h.size : 0.5 * h.size;
 }
-
-}  // namespace
 
 FarthestLink farthest_link(const Scenario& s) {
   const Geometry& g = s.geometry;
@@ -162,7 +158,7 @@ FarthestLink farthest_link(const Scenario& s) {
     return best;
   }
   for (const Hotspot& h : user_hotspots(s.users)) {
-    const double r = support_radius(h);
+    const double r = hotspot_radius(h);
     if (plane) {
       const double dx = std::max(std::abs(g.x_min - h.center_x), std::abs(g.x_max - h.center_x));
       const double dy = std::max(std::abs(g.y_min - h.center_y), std::abs(g.y_max - h.center_y));
@@ -175,30 +171,6 @@ FarthestLink farthest_link(const Scenario& s) {
     }
   }
   return best;
-}
-
-std::string describe_users(const Users& u, int dims) {
-  char text[160];
-  if (!u.map.file.empty()) {
-    std::snprintf(text, sizeof text, "map '%s' (%d x %d cells)", u.map.file.c_str(), u.map.cols,
-                  u.map.rows);
-    return text;
-  }
-  const std::vector<Hotspot> list = user_hotspots(u);
-  std::string out = list.size() == 1 ? "1 hotspot: " : std::to_string(list.size()) + " hotspots: ";
-  for (std::size_t k = 0; k < list.size(); ++k) {
-    const Hotspot& h = list[k];
-    const bool g = h.shape == HotspotShape::gaussian;
-    const char* what = g ? "gaussian std" : dims >= 2 ? "uniform disc" : "uniform segment";
-    if (dims >= 2)
-      std::snprintf(text, sizeof text, "%s%s %g m at (%g, %g) m, share %g", k ? "; " : "", what,
-                    h.size, h.center_x, h.center_y, h.share);
-    else
-      std::snprintf(text, sizeof text, "%s%s %g m at %g m, share %g", k ? "; " : "", what, h.size,
-                    h.center_x, h.share);
-    out += text;
-  }
-  return out;
 }
 
 namespace config_detail {

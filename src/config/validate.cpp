@@ -129,16 +129,16 @@ void check_layout(const Scenario& s, Checker& c) {
     const std::string key = "users.hotspots[" + std::to_string(k) + "]";
     sum += h.share;
     const bool gauss = h.shape == HotspotShape::gaussian;
-    const double r = gauss ? kGaussianCut * h.size : 0.5 * h.size;
+    const double r = hotspot_radius(h);
     const std::string what = gauss ? "its support (centre -/+ " + num(kGaussianCut) + " std)"
                                    : "its extent (centre -/+ extent / 2)";
     auto side = [&](const char* axis, double centre, double lo, double hi) {
       if (centre - r >= lo && centre + r <= hi) return;
       const std::string at = key + ".center_" + axis;
-      c.fail({at, key},
-             "hotspot " + std::to_string(k) + " spans " + axis + " in [" + num(centre - r) + ", " +
-                 num(centre + r) + "] m by " + what + "; it must lie inside the domain [" +
-                 num(lo) + ", " + num(hi) + "] m: move it or shrink it");
+      c.fail({at, key}, "hotspot " + std::to_string(k) + " spans " + axis + " in [" +
+                            num(centre - r) + ", " + num(centre + r) + "] m by " + what +
+                            "; it must lie inside the domain [" + num(lo) + ", " + num(hi) +
+                            "] m: move it or shrink it");
     };
     side("x", h.center_x, g.x_min, g.x_max);
     if (plane) side("y", h.center_y, g.y_min, g.y_max);

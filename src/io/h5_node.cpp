@@ -173,7 +173,8 @@ std::string describe_write_failure(const std::string& what) {
 
 void Node::fail(const std::string& object, const std::string& what) const {
   if (!reading_)
-    throw WriteError("cannot write '" + file_ + "': " + object + ": " + describe_write_failure(what));
+    throw WriteError("cannot write '" + file_ + "': " + object + ": " +
+                     describe_write_failure(what));
   const std::string hdf5 = last_hdf5_message();
   throw InputError(object, hdf5.empty() ? what : what + " (HDF5: " + hdf5 + ")",
                    SourceLocation{file_, 0, 0});

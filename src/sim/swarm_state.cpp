@@ -92,8 +92,8 @@ void draw_in_hotspot(const Hotspot& h, bool plane, const Rng& rng, std::uint32_t
 // The index of the part whose cumulative share first exceeds u in (0, 1); cum ends at ~1.
 int pick(const std::vector<double>& cum, double u) {
   const auto it = std::upper_bound(cum.begin(), cum.end(), u * cum.back());
-  return static_cast<int>(std::min<std::ptrdiff_t>(it - cum.begin(),
-                                                   static_cast<std::ptrdiff_t>(cum.size()) - 1));
+  return static_cast<int>(
+      std::min<std::ptrdiff_t>(it - cum.begin(), static_cast<std::ptrdiff_t>(cum.size()) - 1));
 }
 
 // Users before pairing (N): each drawn from the layout, its hotspot or map cell by its share.

@@ -81,8 +81,9 @@ double draw_rate(const ChannelParams& c, const LinkBudget& b, double u_los, doub
 // The expected rate averaged over the user layout (Scenario::users): the share-weighted sum over
 // the hotspots of each one's average, plus one term per cell of a user map. A uniform segment or
 // disc and a truncated Gaussian are integrated by Gauss–Legendre quadrature with `user_nodes` per
-// axis, on panels no wider than the UAV's height above the users (docs/model.md section 4). Build once; evaluating is cheap enough for every MFG grid node.
-// Throws InputError as ChannelParams::from does.
+// axis, on panels no wider than the UAV's height above the users (docs/model.md section 4). Build
+// once; evaluating is cheap enough for every MFG grid node. Throws InputError as
+// ChannelParams::from does.
 class UserAveragedRate {
  public:
   explicit UserAveragedRate(const Scenario& s);

@@ -32,11 +32,11 @@ enum class HotspotShape { uniform, gaussian };
 // One hotspot of users: a uniform segment (line) or disc (plane) of diameter `size`, or an
 // isotropic Gaussian of std `size` truncated at kGaussianCut std from its centre.
 struct Hotspot {
-  double center_x{};    // [m]
-  double center_y{};    // plane only [m]
+  double center_x{};  // [m]
+  double center_y{};  // plane only [m]
   HotspotShape shape{};
-  double size{};        // uniform: segment length or disc diameter; gaussian: std [m]
-  double share{};       // share of the users in this hotspot [-]; the shares sum to 1
+  double size{};   // uniform: segment length or disc diameter; gaussian: std [m]
+  double share{};  // share of the users in this hotspot [-]; the shares sum to 1
 };
 inline constexpr double kGaussianCut = 4.0;  // a Gaussian hotspot's support radius [std]
 
@@ -53,11 +53,11 @@ struct UserMap {
 // Ground users: one per UAV, at user_height. The layout is `hotspots`, or `map`, or, when both
 // are empty, one uniform hotspot at (center_x, center_y) of diameter `extent` (the shorthand).
 struct Users {
-  double center_x{};  // centre of the user area [m]
-  double center_y{};  // plane only [m]
-  double extent{};    // segment length (line) or disc diameter (plane) [m]
-  double height{};    // user height above ground [m]
-  Pairing pairing{};  // UAV i serves user i after a random or a sorted pairing
+  double center_x{};              // centre of the user area [m]
+  double center_y{};              // plane only [m]
+  double extent{};                // segment length (line) or disc diameter (plane) [m]
+  double height{};                // user height above ground [m]
+  Pairing pairing{};              // UAV i serves user i after a random or a sorted pairing
   std::vector<Hotspot> hotspots;  // YAML users.hotspots (a list)
   UserMap map;                    // YAML users.map (a CSV file name)
 };
@@ -66,8 +66,8 @@ struct Users {
 // empty for a map.
 std::vector<Hotspot> user_hotspots(const Users& u);
 
-// A one-line description of the layout, e.g. "2 hotspots: uniform 60 m at (150, 150) m, 0.5; ..."
-std::string describe_users(const Users& u, int dims);
+// Half the width of a hotspot's support: extent / 2, or kGaussianCut std [m].
+double hotspot_radius(const Hotspot& h);
 
 // Initial UAV density: an isotropic Gaussian.
 struct InitialDensity {
