@@ -3,7 +3,7 @@
 # 300 m from it. Keys not given keep configs/paper.yaml's value.
 # At 30 m RMa-AV's LOS probability is 1 up to d2D = 393 m and then falls slowly (p1 = 6.1 km), and
 # the expected rate falls by about half from 0 to 1 km: whether a UAV flies towards the user
-# mass is a real trade-off here (README, "Scenarios beyond the paper").
+# mass is a real trade-off here (docs/scenarios.md).
 geometry:
   altitude: 30.0          # [m] RMa-AV holds for 10 m < h <= 300 m and d2D <= 10 km
   x_min: 0.0              # [m] a 2 km line

@@ -3,8 +3,7 @@
 # Keys not given keep configs/paper.yaml's values (N = 100, B = 20 MHz / N, initial std sqrt(30)
 # m, eta_A = 0.1). At 25 m UMi-AV's LOS probability is 1 only within d1 = 18 m and E[R] falls
 # from 4.88 Mbit/s above a user to 2.26 at 300 m, convex enough that the average over both
-# hotspots' users is 8% higher near a hotspot than half-way (README, "Scenarios beyond the
-# paper").
+# hotspots' users is 8% higher near a hotspot than half-way (docs/scenarios.md).
 geometry:
   dims: 2                 # [-] the plane
   altitude: 25.0          # [m] UMi-AV holds above 22.5 m

@@ -3,7 +3,7 @@
 # centred at 150 m, the swarm starting at N(210, sqrt(30)), wind A = -3 m/s).
 # At 50 m UMa-AV's LOS probability is 1 up to d2D = d1 = 81.5 m and falls beyond it, and the path
 # loss grows with 22 log10 d3D (LOS) against 0.5 km of height at 300 m: R-bar is no longer flat
-# (README, "Scenarios beyond the paper").
+# (docs/scenarios.md).
 geometry:
   altitude: 50.0          # [m] UMa-AV holds for 22.5 m < h <= 300 m
 channel:
