@@ -93,7 +93,7 @@ endif()
 # The layers that parse untrusted input carry libFuzzer's coverage instrumentation; the numerical
 # layers (channel, mfg, sim) do not, so that the unit tests of this build (scripts/test.sh) run
 # at sanitizer speed rather than slowed by a callback on every comparison.
-set(MFSWARM_FUZZ_COVERED core config policy io cli)
+set(MFSWARM_FUZZ_COVERED core config policy io study cli)
 # --- the library, one static library per layer (ARCHITECTURE.md) ---------------------------
 # A layer links only the layers below it, so an include that runs back up fails to link.
 function(mfswarm_layer name)
@@ -142,9 +142,13 @@ endif()
 target_include_directories(mfswarm_io SYSTEM ${io_scope} ${HDF5_INCLUDE_DIRS})
 target_compile_definitions(mfswarm_io ${io_scope} ${HDF5_DEFINITIONS})
 
+# What is computed from many solves and runs: sweeps, the solve-then-fly pipeline, tuning, the
+# reliability metrics.
+mfswarm_layer(study DEPS mfswarm_core mfswarm_config mfswarm_channel mfswarm_policy mfswarm_mfg
+              mfswarm_sim mfswarm_io)
 # All of mfswarm except main(): what the executable, the tests and the benchmarks link.
 mfswarm_layer(cli DEPS mfswarm_core mfswarm_config mfswarm_channel mfswarm_policy mfswarm_mfg
-              mfswarm_sim mfswarm_io CLI11::CLI11)
+              mfswarm_sim mfswarm_io mfswarm_study CLI11::CLI11)
 get_target_property(cli_sources mfswarm_cli SOURCES)
 list(FILTER cli_sources EXCLUDE REGEX ".*/main\\.cpp$")
 if(MFSWARM_WITH_MPI)  # the ranks of an MPI job (src/cli/ranks.hpp), or one rank
@@ -164,7 +168,7 @@ target_link_libraries(mfswarm PRIVATE mfswarm_lib)
 # --- tests: one gtest executable per layer, tests/<layer>_*.cpp ----------------------------
 enable_testing()
 include(GoogleTest)
-foreach(layer core config channel policy mfg sim io cli)
+foreach(layer core config channel policy mfg sim io study cli)
   file(GLOB layer_tests CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/tests/${layer}_*.cpp)
   if(layer_tests)
     add_executable(test_${layer} ${layer_tests} tests/support/test_support.cpp)

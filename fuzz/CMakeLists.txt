@@ -13,13 +13,13 @@ function(mfswarm_fuzzer name)
 endfunction()
 
 # The YAML scenario loader, with the sweep: block of a config file.
-# The sweep spec lives in the cli layer: a variant's match: block is checked as a tune request
-# (cli/tune.hpp), so the target links the whole cli layer.
-mfswarm_fuzzer(fuzz_config_yaml DEPS mfswarm_cli)
+# The sweep spec lives in the study layer: a variant's match: block is checked as a tune request
+# (study/tune.hpp), so the target links the study layer.
+mfswarm_fuzzer(fuzz_config_yaml DEPS mfswarm_study)
 # --set key=value overrides, one per line of the input.
 mfswarm_fuzzer(fuzz_set_override DEPS mfswarm_config)
 # The value-list parser of --values, --height and --d2d.
-mfswarm_fuzzer(fuzz_value_list SOURCES ${PROJECT_SOURCE_DIR}/src/cli/value_list.cpp
+mfswarm_fuzzer(fuzz_value_list SOURCES ${PROJECT_SOURCE_DIR}/src/study/value_list.cpp
                DEPS mfswarm_core)
 # The policy and run file readers on mutated HDF5 files (structural edits of valid files).
 mfswarm_fuzzer(fuzz_output_files DEPS mfswarm_io)

@@ -5,20 +5,20 @@
 #include <cstdint>
 #include <string>
 
-#include "cli/sweep_spec.hpp"
 #include "mfswarm/config/load.hpp"
 #include "mfswarm/core/error.hpp"
+#include "mfswarm/study/sweep_spec.hpp"
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
   const std::string text(reinterpret_cast<const char*>(data), size);
   try {
     std::string scenario_yaml, block;
-    mfswarm::cli::split_sweep_block(text, scenario_yaml, block);
+    mfswarm::study::split_sweep_block(text, scenario_yaml, block);
     const mfswarm::Scenario base = mfswarm::load_scenario_string(scenario_yaml, "fuzz.yaml");
     // The canonical dump must load back to a valid scenario.
     (void)mfswarm::load_scenario_string(mfswarm::dump_yaml(base), "dump");
     if (!block.empty()) {
-      const mfswarm::cli::SweepSpec spec = mfswarm::cli::parse_sweep_block(block, "fuzz.yaml");
+      const mfswarm::study::SweepSpec spec = mfswarm::study::parse_sweep_block(block, "fuzz.yaml");
       if (spec.variants.size() * (spec.values.size() + 1) <= 64) (void)expand(spec, base);
     }
   } catch (const mfswarm::InputError&) {

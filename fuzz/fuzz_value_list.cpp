@@ -7,19 +7,19 @@
 #include <string>
 #include <vector>
 
-#include "cli/value_list.hpp"
 #include "mfswarm/core/error.hpp"
+#include "mfswarm/study/value_list.hpp"
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
   std::istringstream in(std::string(reinterpret_cast<const char*>(data), size));
   std::vector<std::string> items;
   for (std::string line; std::getline(in, line);) items.push_back(line);
   try {
-    (void)mfswarm::cli::expand_values("--values", items);
+    (void)mfswarm::study::expand_values("--values", items);
   } catch (const mfswarm::InputError&) {
   }
   try {
-    (void)mfswarm::cli::parse_numbers("--d2d", items);
+    (void)mfswarm::study::parse_numbers("--d2d", items);
   } catch (const mfswarm::InputError&) {
   }
   return 0;

@@ -1,5 +1,5 @@
-// `mfswarm tune` end to end on configs/quick.yaml with the gust coupling, the reliability metrics,
-// and the equal-reliability (`match:`) sweep points.
+// `mfswarm tune` end to end on configs/quick.yaml with the gust coupling, and the
+// equal-reliability (`match:`) sweep end to end.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -7,12 +7,11 @@
 #include <filesystem>
 #include <limits>
 
-#include "cli/reliability.hpp"
-#include "cli/sweep_spec.hpp"
 #include "mfswarm/core/error.hpp"
 #include "mfswarm/io/atomic.hpp"
 #include "mfswarm/io/h5.hpp"
 #include "mfswarm/io/run_file.hpp"
+#include "study_match_block.hpp"
 #include "support/test_support.hpp"
 
 namespace mfswarm {
@@ -162,120 +161,12 @@ TEST(Tune, BadInputFailsBeforeAnySolve) {
   EXPECT_FALSE(std::filesystem::exists(out));
 }
 
-TEST(Reliability, MetricsOfAKnownSeries) {
-  using cli::Metric;
-  using cli::MetricSpec;
-  const UniformAxis t{0.0, 1.0, 5};
-  const double nan = std::numeric_limits<double>::quiet_NaN();
-  const double c[5] = {0.3, 0.25, nan, 0.1, 0.05};  // sample 2 not counted
-  EXPECT_DOUBLE_EQ(cli::metric_of_series(c, t, {Metric::time_avg_collision_fraction, 0.2}),
-                   0.7 / 4);
-  EXPECT_DOUBLE_EQ(cli::metric_of_series(c, t, {Metric::final_collision_fraction, 0.2}), 0.05);
-  // Last down-crossing of 0.2 between t = 1 (0.25) and the next counted sample t = 3 (0.1).
-  EXPECT_DOUBLE_EQ(cli::metric_of_series(c, t, {Metric::time_below, 0.2}), 1.0 + 2.0 / 3.0);
-  EXPECT_DOUBLE_EQ(cli::metric_of_series(c, t, {Metric::time_below, 0.5}), 0.0);   // below at 0
-  EXPECT_DOUBLE_EQ(cli::metric_of_series(c, t, {Metric::time_below, 0.01}), 4.0);  // capped at T
-  EXPECT_THROW(cli::parse_metric("--target", "nope"), InputError);
-}
-
-// A sweep block with a matched baseline variant.
-std::string match_block(const std::string& extra) {
-  return "sweep:\n"
-         "  key: mfg.gamma\n"
-         "  values: [1, 10]\n"
-         "  variants:\n"
-         "    - name: gust\n"
-         "    - name: gust_matched\n"
-         "      set: {costs.w_e: 0}\n"
-         "      match: gust\n" +
-         extra;
-}
-
-TEST(SweepMatch, ExpandsOnePointPerMatchedPoint) {
-  const cli::SweepSpec spec =
-      cli::parse_sweep_block(match_block("      range: 0.01:1000\n"), "s.yaml");
-  Scenario base = paper_defaults();
-  base.costs.congestion = Congestion::gust;
-  const std::vector<cli::SweepPoint> points = cli::expand(spec, base);
-  ASSERT_EQ(points.size(), 4u);
-  EXPECT_EQ(points[2].name, "002_gust_matched_mfg.gamma=1");
-  ASSERT_TRUE(points[3].match.has_value());
-  EXPECT_EQ(points[3].match->reference, "001_gust_mfg.gamma=10");
-  EXPECT_EQ(points[3].match->reference_scenario.mfg.gamma, 10.0);
-  EXPECT_EQ(points[3].match->reference_scenario.costs.w_e, base.costs.w_e);
-  EXPECT_EQ(points[3].scenario.costs.w_e, 0.0);
-  EXPECT_TRUE(points[3].baseline);
-  EXPECT_EQ(points[3].match->request.key, "mfg.gamma");
-  EXPECT_EQ(points[3].match->request.lo, 0.01);
-  EXPECT_EQ(points[3].match->request.hi, 1000.0);
-  EXPECT_FALSE(points[1].match.has_value());
-  EXPECT_NE(spec.yaml().find("match: gust\n    range: 0.01:1000"), std::string::npos)
-      << spec.yaml();
-}
-
-TEST(SweepMatch, TakesTheMatchedVariantsOwnValues) {
-  const cli::SweepSpec spec = cli::parse_sweep_block(
-      "sweep:\n  key: mfg.gamma\n  variants:\n    - name: a\n      values: [2, 3]\n"
-      "    - name: b\n      set: {costs.w_e: 0}\n      match: a\n      key: costs.w_f\n"
-      "      range: 0.1:10\n      metric: time_below\n",
-      "s.yaml");
-  const std::vector<cli::SweepPoint> points = cli::expand(spec, paper_defaults());
-  ASSERT_EQ(points.size(), 4u);
-  EXPECT_EQ(points[3].name, "003_b_mfg.gamma=3");
-  EXPECT_EQ(points[3].match->reference, "001_a_mfg.gamma=3");
-  EXPECT_EQ(points[3].match->request.key, "costs.w_f");
-  EXPECT_EQ(points[3].match->request.metric.metric, cli::Metric::time_below);
-}
-
-// Found by fuzz_config_yaml: `sweep:#...` is a scalar, whose ["sweep"] threw a yaml-cpp error
-// instead of an InputError.
-TEST(SweepSpec, ASweepLineThatIsAScalarIsAnInputError) {
-  EXPECT_THROW(cli::parse_sweep_block("sweep:# a comment without its space\n", "s.yaml"),
-               InputError);
-  EXPECT_THROW(cli::parse_sweep_block("- sweep\n", "s.yaml"), InputError);
-}
-
-// Found by fuzz_config_yaml: `variants:` given as a map was iterated as a list, and yaml-cpp threw
-// InvalidNode on its items instead of the InputError that names sweep.variants.
-TEST(SweepSpec, VariantsThatAreAMapAreAnInputError) {
-  try {
-    cli::parse_sweep_block("sweep:\n  key: mfg.gamma\n  values: [1]\n  variants: {a: 1}\n",
-                           "s.yaml");
-    FAIL() << "no error";
-  } catch (const InputError& e) {
-    EXPECT_NE(std::string(e.what()).find("sweep.variants"), std::string::npos) << e.what();
-    EXPECT_NE(std::string(e.what()).find("s.yaml:4"), std::string::npos) << e.what();
-  }
-}
-
-TEST(SweepMatch, BadMatchesNameTheVariant) {
-  auto problems = [](const std::string& block) {
-    try {
-      cli::parse_sweep_block(block, "s.yaml");
-    } catch (const InputError& e) {
-      std::string all;
-      for (const Problem& p : e.problems()) all += p.str() + "\n";
-      return all;
-    }
-    return std::string("no error");
-  };
-  EXPECT_NE(problems(match_block("")).find("range"), std::string::npos);
-  EXPECT_NE(problems(match_block("      range: 10:1\n")).find("0 < lo < hi"), std::string::npos);
-  EXPECT_NE(problems(match_block("      range: 1:10\n      metric: nope\n"))
-                .find("unknown metric 'nope'"),
-            std::string::npos);
-  EXPECT_NE(problems(match_block("      range: 1:10\n      values: [1]\n")).find("drop values"),
-            std::string::npos);
-  std::string other = match_block("      range: 1:10\n");
-  other.replace(other.find("match: gust"), 11, "match: gusty");
-  EXPECT_NE(problems(other).find("'gusty' is not the name of another variant"), std::string::npos);
-}
-
 // The matched sweep end to end: each matched baseline's MF metric meets its MF point's.
 TEST(IntegrationSweepMatch, TunesEachBaselineToItsPointsMeanFieldMetric) {
   TempDir dir;
   const auto cfg = dir / "m.yaml";
-  test::write_file(cfg, test::read_file(quick_gust(dir)) + match_block("      range: 0.01:1000\n"));
+  test::write_file(
+      cfg, test::read_file(quick_gust(dir)) + test::match_block("      range: 0.01:1000\n"));
   const auto out = (dir / "m.h5").string();
   const auto r = run_mfswarm(
       {"sweep", "--config", cfg.string(), "--set", "sim.replications=4", "-o", out, "--quiet"});

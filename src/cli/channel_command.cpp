@@ -12,12 +12,15 @@
 #include <vector>
 
 #include "cli/common.hpp"
-#include "cli/value_list.hpp"
 #include "mfswarm/channel/channel.hpp"
 #include "mfswarm/config/fields.hpp"
 #include "mfswarm/core/error.hpp"
+#include "mfswarm/study/value_list.hpp"
 
 namespace mfswarm::cli {
+using study::expand_values;
+using study::parse_numbers;
+
 namespace {
 
 struct ChannelOptions {

@@ -8,10 +8,16 @@
 #include <sstream>
 
 #include "cli/common.hpp"
-#include "cli/sweep_spec.hpp"
 #include "mfswarm/config/load.hpp"
+#include "mfswarm/study/sweep_spec.hpp"
 
 namespace mfswarm::cli {
+using study::expand;
+using study::parse_sweep_block;
+using study::split_sweep_block;
+using study::SweepPoint;
+using study::SweepSpec;
+
 namespace {
 
 // The base scenario, the sweep block and its points; loads back as the same sweep config.

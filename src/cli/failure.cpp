@@ -3,10 +3,11 @@
 #include <new>
 
 #include "cli/common.hpp"
-#include "cli/pipeline.hpp"
 #include "mfswarm/core/error.hpp"
+#include "mfswarm/study/pipeline.hpp"
 
 namespace mfswarm::cli {
+using study::SolverDiverged;
 
 int describe_failure(std::exception_ptr e, std::string& text) {
   try {

@@ -8,13 +8,16 @@
 #include "cli/common.hpp"
 #include "cli/failure.hpp"
 #include "cli/interrupt.hpp"
-#include "cli/pipeline.hpp"
 #include "cli/ranks.hpp"
+#include "cli/terminal_steps.hpp"
 #include "mfswarm/config/load.hpp"
 #include "mfswarm/io/policy_file.hpp"
 #include "mfswarm/io/run_file.hpp"
+#include "mfswarm/study/pipeline.hpp"
 
 namespace mfswarm::cli {
+using study::describe_solve;
+
 namespace {
 
 struct RunOptions {

@@ -7,8 +7,8 @@
 
 #include "cli/common.hpp"
 #include "cli/failure.hpp"
-#include "cli/pipeline.hpp"
 #include "cli/ranks.hpp"
+#include "cli/terminal_steps.hpp"
 #include "mfswarm/config/load.hpp"
 #include "mfswarm/core/error.hpp"
 #include "mfswarm/io/policy_file.hpp"

@@ -5,12 +5,15 @@
 
 #include "cli/common.hpp"
 #include "cli/failure.hpp"
-#include "cli/pipeline.hpp"
 #include "cli/ranks.hpp"
+#include "cli/terminal_steps.hpp"
 #include "mfswarm/config/load.hpp"
 #include "mfswarm/io/policy_file.hpp"
+#include "mfswarm/study/pipeline.hpp"
 
 namespace mfswarm::cli {
+using study::describe_solve;
+
 namespace {
 
 int run_solve(const CommonOptions& o) {

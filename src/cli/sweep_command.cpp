@@ -12,15 +12,29 @@
 #include "cli/common.hpp"
 #include "cli/failure.hpp"
 #include "cli/interrupt.hpp"
-#include "cli/pipeline.hpp"
 #include "cli/ranks.hpp"
-#include "cli/sweep_point.hpp"
-#include "cli/sweep_spec.hpp"
-#include "cli/value_list.hpp"
 #include "mfswarm/config/load.hpp"
 #include "mfswarm/io/sweep_store.hpp"
+#include "mfswarm/study/pipeline.hpp"
+#include "mfswarm/study/sweep_point.hpp"
+#include "mfswarm/study/sweep_spec.hpp"
+#include "mfswarm/study/value_list.hpp"
 
 namespace mfswarm::cli {
+using study::describe_solve;
+using study::evaluate_point;
+using study::expand;
+using study::expand_values;
+using study::parse_sweep_block;
+using study::parse_variant_flag;
+using study::PointResult;
+using study::PointStorage;
+using study::save_point;
+using study::split_sweep_block;
+using study::SweepPoint;
+using study::SweepSpec;
+using study::SweepVariant;
+
 namespace {
 
 struct SweepOptions {

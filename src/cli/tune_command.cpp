@@ -1,6 +1,6 @@
 // `mfswarm tune`: the value of one config key (e.g. mfg.gamma) at which the mean-field prediction
 // of a reliability metric meets a target, found by bracketing and Brent's method on a log scale
-// (cli/tune.hpp); the chosen value is then verified by simulation. The output file holds the
+// (study/tune.hpp); the chosen value is then verified by simulation. The output file holds the
 // chosen value, its policy, the verifying run and the search history; it is written atomically,
 // and not at all when the target cannot be met (exit code 4).
 #include <CLI/CLI.hpp>
@@ -12,17 +12,30 @@
 #include "cli/common.hpp"
 #include "cli/failure.hpp"
 #include "cli/interrupt.hpp"
-#include "cli/pipeline.hpp"
 #include "cli/ranks.hpp"
-#include "cli/tune.hpp"
-#include "cli/value_list.hpp"
+#include "cli/terminal_steps.hpp"
 #include "mfswarm/config/load.hpp"
 #include "mfswarm/io/atomic.hpp"
 #include "mfswarm/io/policy_file.hpp"
 #include "mfswarm/io/provenance.hpp"
 #include "mfswarm/io/run_file.hpp"
+#include "mfswarm/study/pipeline.hpp"
+#include "mfswarm/study/tune.hpp"
+#include "mfswarm/study/value_list.hpp"
 
 namespace mfswarm::cli {
+using study::check_tune_request;
+using study::describe_miss;
+using study::g6;
+using study::parse_metric;
+using study::parse_number;
+using study::simulated_metric;
+using study::tune;
+using study::TuneOutcome;
+using study::TuneRequest;
+using study::TuneStep;
+using study::write_tune;
+
 namespace {
 
 struct TuneOptions {

@@ -1,6 +1,5 @@
-#include "cli/pipeline.hpp"
+#include "cli/terminal_steps.hpp"
 
-#include <algorithm>
 #include <cstdint>
 #include <cstdio>
 #include <iostream>
@@ -8,56 +7,11 @@
 #include "cli/interrupt.hpp"
 #include "cli/progress.hpp"
 #include "cli/ranks.hpp"
-#include "mfswarm/config/load.hpp"
-#include "mfswarm/mfg/solve.hpp"
 #include "mfswarm/sim/simulate.hpp"
+#include "mfswarm/study/pipeline.hpp"
 
 namespace mfswarm::cli {
-
-std::string describe_solve(const PolicyTable& t) {
-  const SolveReport& r = t.report;
-  const double rm = r.residual_density.empty() ? 0.0 : r.residual_density.back();
-  const double rv = r.residual_velocity.empty() ? 0.0 : r.residual_velocity.back();
-  char buf[256];
-  std::snprintf(buf, sizeof buf, "%s in %d iterations (residuals m %.2e, v %.2e; %.2f s)",
-                to_string(r.status), r.iterations, rm, rv, r.seconds);
-  return buf;
-}
-
-PolicyTable solve_checked(const Scenario& s,
-                          const std::function<void(int, double, double)>& progress,
-                          const std::function<void(const std::string&)>& warn, int threads) {
-  SolveOptions options;
-  options.progress = progress;
-  return solve_with_options(s, options, warn, threads);
-}
-
-PolicyTable solve_with_options(const Scenario& s, const SolveOptions& given,
-                               const std::function<void(const std::string&)>& warn, int threads) {
-  SolveOptions options = given;
-  options.threads = std::max(options.threads, threads);
-  PolicyTable table = solve_mfg(s, options);
-  mark_non_finite_diverged(table);  // whatever solver path ran, no non-finite table goes on
-  table.config_yaml = dump_yaml(s);
-  switch (table.report.status) {
-    case SolveStatus::converged:
-      break;
-    case SolveStatus::not_converged:
-      if (warn)
-        warn("the mean-field fixed point did not reach mfg.tolerance = " +
-             std::to_string(s.mfg.tolerance) + ": " + describe_solve(table) +
-             "; raise mfg.max_iterations, or try mfg.iteration: anderson");
-      break;
-    case SolveStatus::diverged:
-      throw SolverDiverged(
-          "the mean-field solver diverged: " +
-          (table.report.failure.empty() ? std::string("a NaN or inf") : table.report.failure) +
-          "; " + describe_solve(table) +
-          "; check the scenario's magnitudes (costs, rates, mfg.gamma), or try "
-          "a smaller mfg.dt or mfg.damping; nothing was written");
-  }
-  return table;
-}
+using study::solve_with_options;
 
 PolicyTable solve_with_progress(const Scenario& s, const CommonOptions& o) {
   Progress progress(show_progress(o), "solve");

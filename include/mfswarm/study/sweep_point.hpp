@@ -3,7 +3,7 @@
 // Shared by `sweep` and any command that evaluates points of a sweep. An ordinary point is solved
 // and simulated. A matched point (SweepPoint::match) first solves its reference point's scenario
 // for the target (the reference's mean-field metric), tunes its own key until its mean-field
-// metric meets that target (cli/tune.hpp), then simulates the tuned value: the equal-reliability
+// metric meets that target (study/tune.hpp), then simulates the tuned value: the equal-reliability
 // baseline. A matched point thus depends on no other point's result, so it may run on any rank in
 // any order and its data are the same.
 #include <atomic>
@@ -11,15 +11,15 @@
 #include <optional>
 #include <string>
 
-#include "cli/sweep_spec.hpp"
-#include "cli/tune.hpp"
 #include "mfswarm/io/h5.hpp"
 #include "mfswarm/io/provenance.hpp"
 #include "mfswarm/io/sweep_store.hpp"
 #include "mfswarm/policy/policy_table.hpp"
 #include "mfswarm/sim/run_result.hpp"
+#include "mfswarm/study/sweep_spec.hpp"
+#include "mfswarm/study/tune.hpp"
 
-namespace mfswarm::cli {
+namespace mfswarm::study {
 
 struct PointResult {
   SweepPoint point;  // a matched point: the tuned scenario, its override appended
@@ -55,4 +55,4 @@ struct PointStorage {
 void save_point(const std::string& index, const io::SweepIdentity& id, const io::Provenance& prov,
                 const PointResult& r, const PointStorage& store);
 
-}  // namespace mfswarm::cli
+}  // namespace mfswarm::study

@@ -1,11 +1,11 @@
-#include "cli/value_list.hpp"
+#include "mfswarm/study/value_list.hpp"
 
 #include <cmath>
 #include <cstdio>
 
 #include "mfswarm/core/error.hpp"
 
-namespace mfswarm::cli {
+namespace mfswarm::study {
 namespace {
 
 constexpr int kMaxValues = 100000;  // a range longer than this is a typo, not a table
@@ -83,4 +83,4 @@ std::vector<double> parse_numbers(const std::string& flag, const std::vector<std
   return out;
 }
 
-}  // namespace mfswarm::cli
+}  // namespace mfswarm::study

@@ -22,16 +22,16 @@
 //
 // Every point is (variant, value); its overrides are the variant's, then `key=value`. A matched
 // point takes its matched point's key and value (and name); its own key is found by the search
-// (cli/tune.hpp) when it is evaluated.
+// (study/tune.hpp) when it is evaluated.
 #include <optional>
 #include <string>
 #include <vector>
 
-#include "cli/tune.hpp"
 #include "mfswarm/config/scenario.hpp"
 #include "mfswarm/core/error.hpp"
+#include "mfswarm/study/tune.hpp"
 
-namespace mfswarm::cli {
+namespace mfswarm::study {
 
 struct SweepVariant {
   std::string name;                    // [A-Za-z0-9_-]+
@@ -87,4 +87,4 @@ SweepVariant parse_variant_flag(const std::string& text);
 // overrides applied and validated (a bad value throws InputError naming the point).
 std::vector<SweepPoint> expand(const SweepSpec& spec, const Scenario& base);
 
-}  // namespace mfswarm::cli
+}  // namespace mfswarm::study

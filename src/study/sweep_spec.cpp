@@ -1,14 +1,14 @@
-#include "cli/sweep_spec.hpp"
+#include "mfswarm/study/sweep_spec.hpp"
 
 #include <yaml-cpp/yaml.h>
 
 #include <cstdio>
 #include <sstream>
 
-#include "cli/value_list.hpp"
 #include "mfswarm/config/load.hpp"
+#include "mfswarm/study/value_list.hpp"
 
-namespace mfswarm::cli {
+namespace mfswarm::study {
 namespace {
 
 SourceLocation at(const std::string& source, const YAML::Node& n) {
@@ -327,4 +327,4 @@ std::vector<SweepPoint> expand(const SweepSpec& spec, const Scenario& base) {
   return points;
 }
 
-}  // namespace mfswarm::cli
+}  // namespace mfswarm::study

@@ -8,13 +8,13 @@
 #include <string>
 #include <vector>
 
-#include "cli/reliability.hpp"
 #include "mfswarm/config/scenario.hpp"
 #include "mfswarm/core/root_find.hpp"
 #include "mfswarm/io/h5.hpp"
 #include "mfswarm/policy/policy_table.hpp"
+#include "mfswarm/study/reliability.hpp"
 
-namespace mfswarm::cli {
+namespace mfswarm::study {
 
 struct TuneRequest {
   std::string key;            // a numeric config key, e.g. mfg.gamma or costs.w_c
@@ -72,4 +72,4 @@ std::string describe_miss(const TuneRequest& r, const TuneOutcome& o);
 // history/{value, metric, iterations, seconds, converged, refine}.
 void write_tune(const h5::Group& g, const TuneRequest& r, const TuneOutcome& o);
 
-}  // namespace mfswarm::cli
+}  // namespace mfswarm::study

@@ -5,7 +5,7 @@
 #include <string>
 #include <vector>
 
-namespace mfswarm::cli {
+namespace mfswarm::study {
 
 // One number, the whole token; InputError naming `flag` otherwise.
 double parse_number(const std::string& flag, const std::string& token);
@@ -20,4 +20,4 @@ std::vector<std::string> expand_values(const std::string& flag,
 // expand_values, with every token a number.
 std::vector<double> parse_numbers(const std::string& flag, const std::vector<std::string>& items);
 
-}  // namespace mfswarm::cli
+}  // namespace mfswarm::study

@@ -1,4 +1,4 @@
-#include "cli/reliability.hpp"
+#include "mfswarm/study/reliability.hpp"
 
 #include <cmath>
 #include <limits>
@@ -7,7 +7,7 @@
 #include "mfswarm/core/error.hpp"
 #include "mfswarm/sim/simulate.hpp"
 
-namespace mfswarm::cli {
+namespace mfswarm::study {
 namespace {
 
 constexpr Metric kMetrics[] = {Metric::time_avg_collision_fraction,
@@ -92,4 +92,4 @@ MeanCi simulated_metric(const RunResult& run, const MetricSpec& m) {
   return mean_ci(per.data(), run.replications);
 }
 
-}  // namespace mfswarm::cli
+}  // namespace mfswarm::study

@@ -16,7 +16,7 @@
 #include "mfswarm/sim/run_result.hpp"
 #include "mfswarm/sim/statistics.hpp"
 
-namespace mfswarm::cli {
+namespace mfswarm::study {
 
 enum class Metric { time_avg_collision_fraction, final_collision_fraction, time_below };
 
@@ -40,4 +40,4 @@ double mf_metric(const PolicyTable& policy, const Scenario& s, const MetricSpec&
 // The metric of every replication of a run, with its mean and 95% CI.
 MeanCi simulated_metric(const RunResult& run, const MetricSpec& m);
 
-}  // namespace mfswarm::cli
+}  // namespace mfswarm::study

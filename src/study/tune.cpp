@@ -1,4 +1,4 @@
-#include "cli/tune.hpp"
+#include "mfswarm/study/tune.hpp"
 
 #include <charconv>
 #include <chrono>
@@ -6,12 +6,12 @@
 #include <cstdio>
 #include <limits>
 
-#include "cli/pipeline.hpp"
 #include "mfswarm/config/load.hpp"
 #include "mfswarm/core/error.hpp"
 #include "mfswarm/io/layout.hpp"
+#include "mfswarm/study/pipeline.hpp"
 
-namespace mfswarm::cli {
+namespace mfswarm::study {
 
 std::string g6(double v) {
   char buf[32];
@@ -168,4 +168,4 @@ void write_tune(const h5::Group& g, const TuneRequest& r, const TuneOutcome& o) 
       .attach_scale(step, 0);
 }
 
-}  // namespace mfswarm::cli
+}  // namespace mfswarm::study

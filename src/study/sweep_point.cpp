@@ -1,15 +1,15 @@
-#include "cli/sweep_point.hpp"
+#include "mfswarm/study/sweep_point.hpp"
 
 #include <limits>
 
-#include "cli/pipeline.hpp"
-#include "cli/value_list.hpp"
 #include "mfswarm/config/load.hpp"
 #include "mfswarm/io/policy_file.hpp"
 #include "mfswarm/io/run_file.hpp"
 #include "mfswarm/sim/simulate.hpp"
+#include "mfswarm/study/pipeline.hpp"
+#include "mfswarm/study/value_list.hpp"
 
-namespace mfswarm::cli {
+namespace mfswarm::study {
 
 bool evaluate_point(const SweepPoint& p, int sim_threads, const std::atomic<bool>* stop,
                     const std::function<void(const std::string&)>& warn, PointResult& out) {
@@ -91,4 +91,4 @@ void save_point(const std::string& index, const io::SweepIdentity& id, const io:
   });
 }
 
-}  // namespace mfswarm::cli
+}  // namespace mfswarm::study
