@@ -19,6 +19,10 @@ Reads only the HDF5 file (layout in docs/usage.md, "Output files") and writes in
                              model's baseline at the same gamma and at an equal collision fraction
                              (interpolated between grid baselines, and against the matched baseline
                              of a `match:` variant, from which claim 4 is reported).
+A grid sweep (several axes, docs/usage.md) gets these along its first numeric axis once for each
+value of the other axes, in OUTDIR/<key>=<value>[,...]/, and for two axes also
+  grid_heatmap.{png,pdf}     time-averaged collision fraction and energy per bit of each variant
+                             over both axes.
 Needs numpy, h5py and matplotlib; when the running Python lacks them it re-runs itself with
 Debian's /usr/bin/python3 (apt-get install python3-numpy python3-h5py python3-matplotlib).
 """
@@ -444,16 +448,69 @@ def main():
     args = ap.parse_args()
     os.makedirs(args.outdir, exist_ok=True)
     points, key = load(args.sweep)
-    fig2_density(points, key, args.outdir)
-    fig3_collisions(points, key, args.outdir)
-    fig4_energy(points, key, args.outdir)
-    fig5_pareto(points, args.outdir)
-    rows = summary(points, key, args.outdir, args.threshold)
-    report = claims(points, key, rows, args.threshold)
-    with open(os.path.join(args.outdir, "claims.txt"), "w") as f:
+    groups = sorted({p.group for p in points if getattr(p, "group", None) is not None})
+    if not groups:  # one key: the figures of the whole sweep
+        figures(points, key, args.outdir, args.threshold)
+    for g in groups:  # a grid: the figures along `key` for each value of the other axes
+        figures([p for p in points if getattr(p, "group", None) == g], key,
+                os.path.join(args.outdir, g), args.threshold)
+    heat_maps(points, key, args.outdir)
+    print(f"figures.py: {len(points)} points -> {args.outdir}")
+
+
+def figures(points, key, outdir, threshold):
+    """Figures 2-5, the summary and the claims of the points along one sweep key."""
+    os.makedirs(outdir, exist_ok=True)
+    fig2_density(points, key, outdir)
+    fig3_collisions(points, key, outdir)
+    fig4_energy(points, key, outdir)
+    fig5_pareto(points, outdir)
+    rows = summary(points, key, outdir, threshold)
+    report = claims(points, key, rows, threshold)
+    with open(os.path.join(outdir, "claims.txt"), "w") as f:
         f.write(report)
     print(report, end="")
-    print(f"figures.py: {len(points)} points -> {args.outdir}")
+
+
+def heat_maps(points, key, outdir):
+    """For a grid of two axes: grid_heatmap.{png,pdf}, the time-averaged collision fraction and
+    energy per bit of every variant over the two axes (`key` across, the other axis up)."""
+    on = [p for p in points if getattr(p, "coords", None) is not None]
+    if not on or len(on[0].coords) != 2:
+        return
+    other = [k for k in on[0].coords if k != key][0]
+    xs = sorted({p.coords[key] for p in on}, key=lambda v: p_sort(v))
+    ys = sorted({p.coords[other] for p in on}, key=lambda v: p_sort(v))
+    variants = list(dict.fromkeys(p.variant for p in on))
+    metrics = (("time_avg_collision_fraction", "collision fraction [-]"),
+               ("time_avg_energy_per_bit", "energy per bit [J/bit]"))
+    fig, axes = plt.subplots(len(metrics), len(variants), figsize=(4.2 * len(variants), 3.4 * len(metrics)),
+                             squeeze=False, constrained_layout=True)
+    for j, v in enumerate(variants):
+        mine = [p for p in on if p.variant == v]
+        for i, (name, label) in enumerate(metrics):
+            z = np.full((len(ys), len(xs)), np.nan)
+            for p in mine:
+                if name in p.summaries:
+                    z[ys.index(p.coords[other]), xs.index(p.coords[key])] = p.summaries[name][0]
+            ax = axes[i][j]
+            im = ax.imshow(z, origin="lower", aspect="auto", cmap="viridis")
+            ax.set_xticks(range(len(xs)), xs, fontsize=7)
+            ax.set_yticks(range(len(ys)), ys, fontsize=7)
+            ax.set_xlabel(key)
+            ax.set_ylabel(other)
+            ax.set_title(f"{v}: {label}", fontsize=8)
+            fig.colorbar(im, ax=ax)
+    fig.suptitle("Time-averaged metrics over the grid (one panel per variant)")
+    save(fig, outdir, "grid_heatmap")
+
+
+def p_sort(v):
+    """Numbers by value, then names in order."""
+    try:
+        return (0, float(v), "")
+    except ValueError:
+        return (1, 0.0, v)
 
 
 if __name__ == "__main__":

@@ -6,6 +6,7 @@ import os
 import sys
 
 import h5py
+import numpy as np
 
 MODEL_TITLES = {
     "literal": "literal model (paper's equations)",
@@ -52,6 +53,7 @@ class Point:
         a = g.attrs
         self.name = name
         self.model = text(a["model"])
+        self.variant = text(a["variant"]) if "variant" in a else ""
         self.baseline = bool(int(a["baseline"]))
         self.value = float(a["value"])
         self.key = text(a["key"])
@@ -109,13 +111,59 @@ def load(path, point_class=Point):
         else:  # the older single-file layout: one group per point
             points = [point_class(n, g) for n, g in f["points"].items() if int(g.attrs.get("complete", 0)) == 1]
         key = text(f.attrs.get("sweep_key", "mfg.gamma"))
+        axes = grid_axes(f, points)
     if not points:
         sys.exit(f"figures.py: {path} holds no complete sweep point")
+    if len(axes) > 1:
+        key = place_on_grid(points, axes)
     for p in points:
         # An MF point of a variant with its own key (e.g. the collision coupling with w_c varied)
         # is a family of its own: it enters the Pareto figure, not the claims along the sweep key.
         p.other_key = not p.baseline and p.key != key
     return points, key
+
+
+def grid_axes(f, points):
+    """[(key, values)] of a sweep index's grid/ (one per axis), and each point's `coords`
+    {key: value text} from grid/point_index; [] for a file without a grid."""
+    if "grid" not in f or "point_index" not in f["grid"]:
+        return []
+    g = f["grid"]
+    keys = [k for k in text(f.attrs["sweep_key"]).split(",")]
+    axes = [(k, [text(v) if isinstance(v, bytes) else "%.15g" % v for v in g[k][()]]) for k in keys]
+    index = g["point_index"][()]
+    names = [text(n) for n in f["point_names"][()]]
+    cell_of = {}
+    for cell in zip(*np.nonzero(index >= 0)):
+        cell_of[names[index[cell]]] = cell[1:]
+    for p in points:
+        cell = cell_of.get(p.name)
+        p.coords = {k: vals[i] for (k, vals), i in zip(axes, cell)} if cell is not None else None
+    return axes
+
+
+def place_on_grid(points, axes):
+    """For a grid of several axes: the x axis of the figures is the first numeric axis (else the
+    first); each point on the grid takes its value on it, and `group` (the other axes' values, as
+    "k=v,k=v") selects the figures it appears in. Returns the x axis's key."""
+    numeric = [k for k, vals in axes if all(is_number(v) for v in vals)]
+    x = numeric[0] if numeric else axes[0][0]
+    for p in points:
+        if p.coords is None:
+            p.group = None
+            continue
+        p.key = x
+        p.value = float(p.coords[x]) if is_number(p.coords[x]) else float("nan")
+        p.group = ",".join(f"{k}={v}" for k, v in p.coords.items() if k != x)
+    return x
+
+
+def is_number(v):
+    try:
+        float(v)
+        return True
+    except ValueError:
+        return False
 
 
 def models_in(points):

@@ -300,5 +300,40 @@ TEST(IntegrationMpi, CtrlCToMpirunLeavesNothingHalfWritten) {
   EXPECT_EQ(test::files_in_points_folder(out).size(), 4u);
 }
 
+// A grid's cells spread over the ranks: the points and the index's grid are those of one process.
+TEST(IntegrationMpi, GridSweepOverTwoRanksEqualsOneProcess) {
+  SKIP_WITHOUT_MPI();
+  TempDir dir;
+  const std::vector<std::string> args{"sweep",
+                                      "--config",
+                                      quick(),
+                                      "--key",
+                                      "mfg.gamma",
+                                      "--values",
+                                      "1,10",
+                                      "--key",
+                                      "channel.scenario",
+                                      "--values",
+                                      "umi_av,uma_av",
+                                      "--set",
+                                      "sim.replications=2",
+                                      "--threads",
+                                      "1"};
+  const auto serial = (dir / "serial.h5").string(), ranks = (dir / "ranks.h5").string();
+  auto one = args, two = args;
+  one.insert(one.end(), {"-o", serial, "--quiet"});
+  two.insert(two.end(), {"-o", ranks});
+  ASSERT_EQ(run_mfswarm(one).exit_code, 0);
+  const auto r = mpirun(two);
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_NE(r.err.find("rank 1: ["), std::string::npos) << r.err;
+  ASSERT_EQ(points_in(ranks).size(), 4u);
+  EXPECT_EQ(points_in(ranks), points_in(serial));
+  EXPECT_EQ(sweep_numbers(ranks), sweep_numbers(serial));
+  const h5::File a = h5::File::open_read(serial), b = h5::File::open_read(ranks);
+  EXPECT_EQ(a.open_dataset("grid/point_index").read_int(),
+            b.open_dataset("grid/point_index").read_int());
+}
+
 }  // namespace
 }  // namespace mfswarm

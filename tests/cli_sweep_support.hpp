@@ -1,10 +1,17 @@
 #pragma once
 // Helpers of the sweep tests (serial and MPI): a small sweep config, the points of a sweep output
-// and its numbers bit for bit.
+// and its numbers bit for bit, a sweep started in a child process or killed and resumed.
+#include <gtest/gtest.h>
+#include <signal.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <chrono>
 #include <cstdint>
 #include <cstring>
 #include <filesystem>
 #include <string>
+#include <thread>
 #include <vector>
 
 #include "mfswarm/io/run_file.hpp"
@@ -74,6 +81,15 @@ inline void append_run_numbers(const RunResult& r, std::vector<std::uint64_t>& b
   std::memcpy(bits.data() + at, all.data(), all.size() * sizeof(double));
 }
 
+// The run numbers of point `name` of the sweep output `index`.
+inline std::vector<std::uint64_t> point_run_numbers(const std::string& index,
+                                                    const std::string& name) {
+  const h5::File f = h5::File::open_read(io::point_path(index, name));
+  std::vector<std::uint64_t> bits;
+  append_run_numbers(io::read_run(f.open_group("run")), bits);
+  return bits;
+}
+
 // The numbers of every complete point of a sweep output, point by point in name order.
 inline std::vector<std::uint64_t> sweep_numbers(const std::string& index) {
   std::vector<std::uint64_t> bits;
@@ -89,6 +105,38 @@ inline std::vector<std::uint64_t> sweep_numbers(const std::string& index) {
     }
   }
   return bits;
+}
+
+// Starts `mfswarm sweep --config cfg -o out --quiet --jobs 1` in a child process and waits until
+// its first point is complete (or 30 s pass); returns the child's pid.
+inline pid_t start_sweep_and_wait_for_a_point(const std::string& cfg, const std::string& out) {
+  const pid_t pid = fork();
+  if (pid == 0) {
+    const std::string bin = mfswarm_binary();
+    execl(bin.c_str(), bin.c_str(), "sweep", "--config", cfg.c_str(), "-o", out.c_str(), "--quiet",
+          "--jobs", "1", static_cast<char*>(nullptr));
+    _exit(127);
+  }
+  for (int i = 0; pid > 0 && i < 600 && points_in(out).empty(); ++i)
+    std::this_thread::sleep_for(std::chrono::milliseconds(50));
+  return pid;
+}
+
+// Sweeps `cfg` into `full` in one go, and into `cut` killed (SIGKILL, the harshest interruption)
+// after its first point and then resumed by the same command, for the test to compare the two.
+inline void sweep_whole_and_killed(const std::string& cfg, const std::string& full,
+                                   const std::string& cut) {
+  ASSERT_EQ(run_mfswarm({"sweep", "--config", cfg, "-o", full, "--quiet", "--jobs", "1"}).exit_code,
+            0);
+  const pid_t pid = start_sweep_and_wait_for_a_point(cfg, cut);
+  ASSERT_GT(pid, 0);
+  kill(pid, SIGKILL);
+  int status = 0;
+  waitpid(pid, &status, 0);
+  ASSERT_GE(points_in(cut).size(), 1u);
+  const auto resumed = run_mfswarm({"sweep", "--config", cfg, "-o", cut, "--jobs", "1"});
+  ASSERT_EQ(resumed.exit_code, 0) << resumed.err;
+  EXPECT_NE(resumed.err.find("already complete"), std::string::npos) << resumed.err;
 }
 
 }  // namespace mfswarm::test

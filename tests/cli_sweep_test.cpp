@@ -16,31 +16,18 @@
 namespace mfswarm {
 namespace {
 
-using test::append_run_numbers;
 using test::files_in_points_folder;
+using test::point_run_numbers;
 using test::points_in;
 using test::quick;
 using test::read_file;
 using test::run_mfswarm;
+using test::start_sweep_and_wait_for_a_point;
 using test::sweep_numbers;
+using test::sweep_whole_and_killed;
 using test::TempDir;
 using test::write_file;
 using test::write_sweep_config;
-
-// Starts `mfswarm sweep --config cfg -o out --quiet --jobs 1` in a child process and waits until
-// its first point is complete (or 30 s pass); returns the child's pid.
-pid_t start_sweep_and_wait_for_a_point(const std::string& cfg, const std::string& out) {
-  const pid_t pid = fork();
-  if (pid == 0) {
-    const std::string bin = test::mfswarm_binary();
-    execl(bin.c_str(), bin.c_str(), "sweep", "--config", cfg.c_str(), "-o", out.c_str(), "--quiet",
-          "--jobs", "1", static_cast<char*>(nullptr));
-    _exit(127);
-  }
-  for (int i = 0; pid > 0 && i < 600 && points_in(out).empty(); ++i)
-    std::this_thread::sleep_for(std::chrono::milliseconds(50));
-  return pid;
-}
 
 TEST(IntegrationRun, SolvesSimulatesAndEmbedsThePolicy) {
   TempDir dir;
@@ -122,20 +109,7 @@ TEST(IntegrationSweep, ResumeAfterAKillEqualsAnUninterruptedSweep) {
   TempDir dir;
   const std::string cfg = write_sweep_config(dir);
   const auto full = (dir / "full.h5").string(), cut = (dir / "cut.h5").string();
-  ASSERT_EQ(run_mfswarm({"sweep", "--config", cfg, "-o", full, "--quiet", "--jobs", "1"}).exit_code,
-            0);
-
-  const pid_t pid = start_sweep_and_wait_for_a_point(cfg, cut);
-  ASSERT_GT(pid, 0);
-  kill(pid, SIGKILL);
-  int status = 0;
-  waitpid(pid, &status, 0);
-  const auto kept = points_in(cut);
-  ASSERT_GE(kept.size(), 1u);
-
-  const auto resumed = run_mfswarm({"sweep", "--config", cfg, "-o", cut, "--jobs", "1"});
-  ASSERT_EQ(resumed.exit_code, 0) << resumed.err;
-  EXPECT_NE(resumed.err.find("already complete"), std::string::npos) << resumed.err;
+  ASSERT_NO_FATAL_FAILURE(sweep_whole_and_killed(cfg, full, cut));
   EXPECT_EQ(points_in(cut).size(), 4u);
   EXPECT_EQ(sweep_numbers(cut), sweep_numbers(full));
 }
@@ -284,12 +258,7 @@ TEST(IntegrationSweep, ExtendKeepsTheUnchangedPointsUnderTheirNewNames) {
   const std::string first = sweep("[1, 10]", "a.yaml"), second = sweep("[0.5, 1]", "b.yaml");
   ASSERT_EQ(run_mfswarm({"sweep", "--config", first, "-o", out, "--quiet"}).exit_code, 0)
       << "first sweep";
-  const auto read_numbers = [&](const std::string& name) {
-    const h5::File f = h5::File::open_read(io::point_path(out, name));
-    std::vector<std::uint64_t> bits;
-    append_run_numbers(io::read_run(f.open_group("run")), bits);
-    return bits;
-  };
+  const auto read_numbers = [&](const std::string& name) { return point_run_numbers(out, name); };
   const auto mf1 = read_numbers("000_mf_mfg.gamma=1");
   const auto base1 = read_numbers("002_baseline_mfg.gamma=1");
 

@@ -1,6 +1,6 @@
 // Every kind of output file opens in xarray (engine h5netcdf) group by group, with named
 // dimensions and units: scripts/check_xarray.py over a line policy and run, a plane policy and
-// run, a sweep index and its points (with and without --keep-policies) and a tune file.
+// run, a sweep index and its points (a grid, and one key with --keep-policies) and a tune file.
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -60,6 +60,8 @@ TEST(CliXarray, EveryGroupOfEveryOutputOpensWithNamedDimensionsAndUnits) {
         "sweep", "--config",           quick, "--key", "mfg.gamma", "--values", "1,10",
         "--set", "sim.replications=2", "-o",  index,   "--quiet"};
     if (keep) args.push_back("--keep-policies");
+    if (!keep)  // a grid: its index holds the axes (grid/)
+      args.insert(args.end(), {"--key", "channel.scenario", "--values", "umi_av,uma_av"});
     expect_runs(args);
     for (const std::string& p : point_files(dir / (name + ".points"))) files.push_back(p);
   }
@@ -71,7 +73,7 @@ TEST(CliXarray, EveryGroupOfEveryOutputOpensWithNamedDimensionsAndUnits) {
   expect_runs({"tune", "--config", gust.string(), "--set", "sim.replications=2", "--key",
                "mfg.gamma", "--range", "0.01:1000", "--target", "time_avg_collision_fraction=0.24",
                "-o", out("tuned.h5")});
-  ASSERT_EQ(files.size(), 11u);  // 4 line and plane, 2 indices and 4 points, 1 tune
+  ASSERT_EQ(files.size(), 13u);  // 4 line and plane, 2 indices and 6 points, 1 tune
 
   std::string cmd = "/usr/bin/python3 " + (test::source_dir() / "scripts/check_xarray.py").string();
   for (const std::string& f : files) cmd += " " + f;

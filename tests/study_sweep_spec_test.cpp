@@ -1,9 +1,10 @@
 // A sweep's definition (study/sweep_spec.hpp): the sweep: block, its errors and its points, the
-// matched (`match:`) variants among them.
+// matched (`match:`) variants among them, and a grid's cells (study/sweep_grid.hpp).
 #include <gtest/gtest.h>
 
 #include "mfswarm/config/load.hpp"
 #include "mfswarm/core/error.hpp"
+#include "mfswarm/study/sweep_grid.hpp"
 #include "mfswarm/study/sweep_spec.hpp"
 #include "study_match_block.hpp"
 
@@ -90,6 +91,52 @@ TEST(SweepMatch, BadMatchesNameTheVariant) {
   std::string other = test::match_block("      range: 1:10\n");
   other.replace(other.find("match: gust"), 11, "match: gusty");
   EXPECT_NE(problems(other).find("'gusty' is not the name of another variant"), std::string::npos);
+}
+
+// sweep.key crossed with sweep.grid, and a matched variant: one matched point per cell of the
+// variant it matches, with that cell's grid values.
+TEST(SweepGrid, ExpandsEveryCellAndMatchesEachCell) {
+  const study::SweepSpec spec = study::parse_sweep_block(
+      "sweep:\n  key: mfg.gamma\n  values: [1, 10]\n  grid:\n"
+      "    channel.scenario: [umi_av, uma_av]\n  variants:\n    - name: gust\n"
+      "    - name: gust_matched\n      set: {costs.w_e: 0}\n      match: gust\n"
+      "      range: 0.01:1000\n",
+      "s.yaml");
+  EXPECT_NE(spec.yaml().find("values: [1, 10]\ngrid:\n  channel.scenario: [umi_av, uma_av]\n"),
+            std::string::npos)
+      << spec.yaml();
+  Scenario base = paper_defaults();
+  base.costs.congestion = Congestion::gust;
+  const std::vector<study::SweepPoint> points = study::expand(spec, base);
+  ASSERT_EQ(points.size(), 8u);
+  EXPECT_EQ(points[1].name, "001_gust_mfg.gamma=1,channel.scenario=uma_av");
+  EXPECT_EQ(points[1].key, "mfg.gamma");
+  EXPECT_EQ(points[1].value, "1");
+  EXPECT_EQ(points[1].scenario.channel.scenario, ChannelScenario::uma_av);
+  const study::SweepPoint& m = points[7];
+  EXPECT_EQ(m.name, "007_gust_matched_mfg.gamma=10,channel.scenario=uma_av");
+  ASSERT_TRUE(m.match.has_value());
+  EXPECT_EQ(m.match->reference, "003_gust_mfg.gamma=10,channel.scenario=uma_av");
+  EXPECT_EQ(m.match->reference_scenario.mfg.gamma, 10.0);
+  EXPECT_EQ(m.scenario.channel.scenario, ChannelScenario::uma_av);  // the cell's grid value
+  EXPECT_EQ(m.overrides, (std::vector<std::string>{"costs.w_e=0", "channel.scenario=uma_av"}));
+
+  const io::SweepGrid grid = study::sweep_grid(spec, points);
+  ASSERT_EQ(grid.axes.size(), 2u);
+  EXPECT_EQ(grid.axes[0].numbers, (std::vector<double>{1, 10}));
+  EXPECT_EQ(grid.axes[1].units, "none");
+  EXPECT_EQ(grid.point_index, (std::vector<std::int64_t>{0, 1, 2, 3, 4, 5, 6, 7}));
+}
+
+// A grid alone: its first key names the points, as sweep.key does for a one-key sweep.
+TEST(SweepGrid, AGridAloneSweepsItsCells) {
+  const study::SweepSpec spec = study::parse_sweep_block(
+      "sweep:\n  grid:\n    mfg.gamma: [0.1, 1]\n    costs.w_e: [0, 1]\n", "s.yaml");
+  const std::vector<study::SweepPoint> points = study::expand(spec, paper_defaults());
+  ASSERT_EQ(points.size(), 4u);
+  EXPECT_EQ(points[2].name, "002_default_mfg.gamma=1,costs.w_e=0");
+  EXPECT_TRUE(points[2].baseline);
+  EXPECT_EQ(spec.keys(), (std::vector<std::string>{"mfg.gamma", "costs.w_e"}));
 }
 
 }  // namespace

@@ -205,10 +205,29 @@ void print_point_lines(const std::string& key, const std::vector<PointLine>& lin
         << std::string(10 - std::min<std::size_t>(l.state.size(), 9), ' ') << l.what << '\n';
 }
 
+// "grid:      mfg.gamma (2 values) x channel.scenario (2 values)": the axes of a grid sweep.
+void print_grid(const h5::File& f, std::ostream& out) {
+  if (!f.has_group("grid") || !f.has_attribute("sweep_key")) return;
+  const std::string keys = f.get_string("sweep_key");
+  if (keys.find(',') == std::string::npos) return;  // one key: the sweep line says it
+  const h5::Group g = f.open_group("grid");
+  out << "grid:     ";
+  std::size_t begin = 0;
+  while (begin <= keys.size()) {
+    const std::size_t comma = std::min(keys.find(',', begin), keys.size());
+    const std::string key = keys.substr(begin, comma - begin);
+    out << (begin ? " x " : " ") << key << " ("
+        << (g.has_dataset(key) ? g.open_dataset(key).size() : 0) << " values)";
+    begin = comma + 1;
+  }
+  out << '\n';
+}
+
 // The folder layout (io/sweep_store.hpp): every point of the sweep, complete when its file is.
 void print_sweep_folder(const std::string& path, const h5::File& f, std::ostream& out) {
   const std::string key = f.has_attribute("sweep_key") ? f.get_string("sweep_key") : "?";
   out << "points:    " << io::points_folder(path) << '\n';
+  print_grid(f, out);
   std::vector<std::string> names;
   if (f.has_dataset("point_names")) names = f.open_dataset("point_names").read_strings();
   std::vector<PointLine> lines;

@@ -1,8 +1,9 @@
-// mfswarm sweep: one config key over a list of values, crossed with named variants; every point is
-// solved and simulated, and lands in its own file of the sweep folder (io/sweep_store.hpp), written
-// atomically, so an interrupted sweep (Ctrl-C, a kill, a full disk) keeps every finished point and
-// re-running the same command skips them. Under MPI, rank 0 hands the points out one at a time to
-// the threads of every rank as they finish (ranks.hpp); each rank writes the points it computes.
+// mfswarm sweep: one config key over a list of values, or a grid of keys, crossed with named
+// variants; every point is solved and simulated, and lands in its own file of the sweep folder
+// (io/sweep_store.hpp), written atomically, so an interrupted sweep (Ctrl-C, a kill, a full disk)
+// keeps every finished point and re-running the same command skips them. Under MPI, rank 0 hands
+// the points out one at a time to the threads of every rank as they finish (ranks.hpp); each rank
+// writes the points it computes.
 #include <CLI/CLI.hpp>
 #include <algorithm>
 #include <iostream>
@@ -16,11 +17,13 @@
 #include "mfswarm/config/load.hpp"
 #include "mfswarm/io/sweep_store.hpp"
 #include "mfswarm/study/pipeline.hpp"
+#include "mfswarm/study/sweep_grid.hpp"
 #include "mfswarm/study/sweep_point.hpp"
 #include "mfswarm/study/sweep_spec.hpp"
 #include "mfswarm/study/value_list.hpp"
 
 namespace mfswarm::cli {
+using study::check_axes;
 using study::describe_solve;
 using study::evaluate_point;
 using study::expand;
@@ -31,6 +34,7 @@ using study::PointResult;
 using study::PointStorage;
 using study::save_point;
 using study::split_sweep_block;
+using study::sweep_grid;
 using study::SweepPoint;
 using study::SweepSpec;
 using study::SweepVariant;
@@ -39,8 +43,8 @@ namespace {
 
 struct SweepOptions {
   CommonOptions common;
-  std::string key;
-  std::string values;
+  std::vector<std::string> keys;    // --key, once per axis
+  std::vector<std::string> values;  // --values, one list per --key
   std::vector<std::string> variants;
   int jobs = 0;
   bool keep_policies = false;
@@ -59,20 +63,23 @@ void load_sweep(const SweepOptions& o, Scenario& base, SweepSpec& spec) {
     base = load_scenario_string(scenario_yaml, o.common.config, sets);
   }
   if (!block.empty()) spec = parse_sweep_block(block, o.common.config);
-  if (!o.key.empty()) spec.key = o.key;
-  if (!o.values.empty()) spec.values = expand_values("--values", {o.values});
+  if (o.keys.size() > 1 || o.values.size() > 1) {  // a grid: the flags' axes replace the file's
+    if (o.keys.size() != o.values.size())
+      throw InputError("--values", "a grid takes one --values after each --key; got " +
+                                       std::to_string(o.keys.size()) + " --key and " +
+                                       std::to_string(o.values.size()) + " --values");
+    spec.grid.clear();
+    for (size_t i = 1; i < o.keys.size(); ++i)
+      spec.grid.push_back({o.keys[i], expand_values("--values", {o.values[i]})});
+  }
+  if (!o.keys.empty()) spec.key = o.keys.front();
+  if (!o.values.empty()) spec.values = expand_values("--values", {o.values.front()});
   if (!o.variants.empty()) {
     spec.variants.clear();
     for (const std::string& v : o.variants) spec.variants.push_back(parse_variant_flag(v));
   }
-  if (spec.key.empty())
-    throw InputError("--key",
-                     "no sweep key: give --key (e.g. --key mfg.gamma --values 0.1,1,10) "
-                     "or a sweep: block in the config");
   if (spec.variants.empty()) spec.variants.push_back({"default", {}, {}, {}});
-  for (const SweepVariant& v : spec.variants)
-    if (v.match.empty() && v.values.empty() && spec.values.empty())
-      throw InputError("--values", "no values for variant '" + v.name + "'");
+  check_axes(spec);
 }
 
 // --extend: keeps every complete point of the earlier sweep in `out` that the new sweep has too,
@@ -119,6 +126,7 @@ int run_sweep(const SweepOptions& o) {
   SweepSpec spec;
   std::vector<SweepPoint> points;
   io::SweepIdentity id;
+  io::SweepGrid grid;
   std::vector<std::string> complete;
   const std::string& out = o.common.output;
   ranks::agree_on_setup(
@@ -126,7 +134,8 @@ int run_sweep(const SweepOptions& o) {
         load_sweep(o, base, spec);
         points = expand(spec, base);
         check_writable(out, "-o");
-        id = {dump_yaml(base), spec.yaml(), spec.key};
+        id = {dump_yaml(base), spec.yaml(), spec.sweep_key()};
+        grid = sweep_grid(spec, points);
         io::check_sweep_output(out, id, o.extend);
         if (o.extend) extend_output(out, id, points, o.common.quiet);
         complete = io::complete_points(out, id);
@@ -154,7 +163,7 @@ int run_sweep(const SweepOptions& o) {
   const PointStorage store{{base.output.compression, base.output.per_replication}, o.keep_policies};
   if (root) {  // claims the output: a different sweep into it is refused from now on
     io::remove_stale_temporaries(out);
-    io::write_sweep_index(out, id, prov, names, complete);
+    io::write_sweep_index(out, id, prov, names, complete, grid);
   }
   if (verbose)
     std::cerr << "sweep: " << points.size() << " points (" << skipped << " already complete), "
@@ -203,7 +212,7 @@ int run_sweep(const SweepOptions& o) {
 
   // The index lists every point complete so far, before waiting for the other ranks (which a
   // killed rank would make wait forever), and again once all are done.
-  if (root) io::write_sweep_index(out, id, prov, names, io::complete_points(out, id));
+  if (root) io::write_sweep_index(out, id, prov, names, io::complete_points(out, id), grid);
   queue.finish();
   const int status = ranks::max_over_ranks(failure              ? kFailure
                                            : interrupted.load() ? kInterrupted
@@ -211,7 +220,7 @@ int run_sweep(const SweepOptions& o) {
   std::vector<std::string> now;
   if (root) {
     now = io::complete_points(out, id);
-    io::write_sweep_index(out, id, prov, names, now);
+    io::write_sweep_index(out, id, prov, names, now, grid);
   }
 
   if (failure) std::rethrow_exception(failure);
@@ -234,8 +243,12 @@ void register_sweep(CLI::App& app, int& exit_code) {
       app.add_subcommand("sweep", "Solve and simulate every point of a parameter sweep");
   add_common_options(*cmd, opts->common,
                      "Sweep index (HDF5); the points go to one file each in <name>.points/");
-  cmd->add_option("--key", opts->key, "Config key to sweep, e.g. mfg.gamma");
-  cmd->add_option("--values", opts->values, "Values: a list 0.1,1,10 or a range start:stop:step");
+  cmd->add_option("--key", opts->keys,
+                  "Config key to sweep, e.g. mfg.gamma; repeated with --values, a grid")
+      ->allow_extra_args(false);
+  cmd->add_option("--values", opts->values,
+                  "Values of the --key before: a list 0.1,1,10 or a range start:stop:step")
+      ->allow_extra_args(false);
   cmd->add_option("--variant", opts->variants,
                   "Variant NAME[:key=value,...] crossed with the values (repeatable), "
                   "e.g. baseline:costs.w_e=0");
@@ -250,6 +263,8 @@ void register_sweep(CLI::App& app, int& exit_code) {
       "Examples:\n"
       "  mfswarm sweep --config configs/paper.yaml --key mfg.gamma --values 0.1,1,10 \\\n"
       "      --variant mf --variant baseline:costs.w_e=0 -o gamma.h5\n"
+      "  mfswarm sweep --config configs/quick.yaml --key mfg.gamma --values 1,10 \\\n"
+      "      --key channel.scenario --values umi_av,uma_av -o grid.h5\n"
       "  mfswarm sweep --config configs/study_paper.yaml -o out/paper/study.h5\n"
       "  mpirun -n 4 mfswarm sweep --config configs/study_paper.yaml -o out/paper/study.h5\n"
       "Each point is a file in <output without .h5>.points/, indexed by the output file.\n"

@@ -18,6 +18,27 @@ InputError refuse(const std::string& path, const std::string& why) {
   return InputError("-o", "'" + path + "' " + why);
 }
 
+// The group `grid` of the index (sweep_store.hpp).
+void write_grid(const h5::File& f, const SweepGrid& grid) {
+  const h5::Group g = f.create_group("grid");
+  std::vector<h5::Dataset> scales;
+  scales.push_back(g.write_strings("variant", grid.variants, {"none", "the sweep's variants", 0}));
+  scales.back().make_scale("variant");
+  std::vector<hsize_t> shape{grid.variants.size()};
+  for (const SweepGridAxis& a : grid.axes) {
+    const h5::DatasetOptions o{a.units, "the values of " + a.key, 0};
+    scales.push_back(a.numbers.size() == a.values.size() && !a.values.empty()
+                         ? g.write(a.key, {a.numbers.size()}, a.numbers, o)
+                         : g.write_strings(a.key, a.values, {"none", o.description, 0}));
+    scales.back().make_scale(a.key);
+    shape.push_back(a.values.size());
+  }
+  const h5::Dataset index = g.write(
+      "point_index", shape, grid.point_index,
+      {"1", "each grid cell's point: its position in point_names; -1 where there is none", 0});
+  for (unsigned d = 0; d < scales.size(); ++d) index.attach_scale(scales[d], d);
+}
+
 bool ends_with(const std::string& s, const std::string& tail) {
   return s.size() >= tail.size() && s.compare(s.size() - tail.size(), tail.size(), tail) == 0;
 }
@@ -170,7 +191,7 @@ void write_point_file(const std::string& index_path, const std::string& name,
 
 void write_sweep_index(const std::string& index_path, const SweepIdentity& id,
                        const Provenance& prov, const std::vector<std::string>& all_points,
-                       const std::vector<std::string>& complete) {
+                       const std::vector<std::string>& complete, const SweepGrid& grid) {
   const std::string folder = fs::path(points_folder(index_path)).filename().string();
   write_file_atomically(index_path, [&](h5::File& f) {
     Provenance p = prov;
@@ -187,6 +208,7 @@ void write_sweep_index(const std::string& index_path, const SweepIdentity& id,
     f.create_group("points");
     for (const std::string& name : complete)
       f.link_external("points/" + name, folder + "/" + name + kSuffix, "/");
+    if (!grid.axes.empty()) write_grid(f, grid);
   });
 }
 

@@ -2,9 +2,11 @@
 
 #include <yaml-cpp/yaml.h>
 
+#include <algorithm>
 #include <cstdio>
 #include <sstream>
 
+#include "mfswarm/config/fields.hpp"
 #include "mfswarm/config/load.hpp"
 #include "mfswarm/study/value_list.hpp"
 
@@ -26,7 +28,8 @@ bool valid_name(const std::string& s) {
 
 // "0.1" for a scalar node, with a problem recorded when it is not a scalar.
 std::vector<std::string> scalar_list(const YAML::Node& n, const std::string& key,
-                                     const std::string& source, std::vector<Problem>& bad) {
+                                     const std::string& source, std::vector<Problem>& bad,
+                                     std::vector<SourceLocation>* where = nullptr) {
   std::vector<std::string> out;
   if (!n.IsSequence() || n.size() == 0) {
     bad.push_back({key, "expected a non-empty list of values, e.g. [0.1, 1, 10]", at(source, n)});
@@ -37,8 +40,51 @@ std::vector<std::string> scalar_list(const YAML::Node& n, const std::string& key
       bad.push_back({key, "every value must be a scalar", at(source, v)});
     else
       out.push_back(v.Scalar());
+    if (where && v.IsScalar()) where->push_back(at(source, v));
   }
   return out;
+}
+
+// "[a, b, c]".
+std::string list_text(const std::vector<std::string>& values) {
+  std::string out = "[";
+  for (size_t i = 0; i < values.size(); ++i) out += (i ? ", " : "") + values[i];
+  return out + "]";
+}
+
+// A grid key given twice, or also as sweep.key: its points would set that key twice.
+void check_grid(const SweepSpec& spec, std::vector<Problem>& bad) {
+  for (size_t i = 0; i < spec.grid.size(); ++i) {
+    const SweepAxis& a = spec.grid[i];
+    bool twice = a.key == spec.key;
+    for (size_t j = 0; j < i; ++j) twice = twice || spec.grid[j].key == a.key;
+    if (twice)
+      bad.push_back({"sweep.grid." + a.key,
+                     "this key is already an axis of the sweep; give it once", a.where});
+  }
+}
+
+// A variant's own key that is also a grid axis.
+std::string grid_conflict(const SweepSpec& spec, const SweepVariant& v) {
+  for (const SweepAxis& a : spec.grid)
+    if (!v.key.empty() && v.key == a.key)
+      return "'" + v.key +
+             "' is also an axis of sweep.grid: a point would set it twice; drop it from the grid "
+             "or give the variant another key";
+  return "";
+}
+
+// What a variant lacks to have points, or "": values for its key, a key for its values, a key to
+// tune.
+std::string axis_gap(const SweepSpec& spec, const SweepVariant& v) {
+  const std::string key = v.key.empty() ? spec.key : v.key;
+  if (!v.match.empty())
+    return key.empty() ? "variant '" + v.name + "' has match but no key to tune: give its key" : "";
+  if (!key.empty() && v.values.empty() && spec.values.empty())
+    return "variant '" + v.name + "' has no values: give sweep.values";
+  if (key.empty() && !v.values.empty())
+    return "variant '" + v.name + "' has values but no key: give its key";
+  return "";
 }
 
 // The matching keys of a variant: range lo:hi with 0 < lo < hi, a known metric, a positive
@@ -77,13 +123,54 @@ void check_match(const SweepVariant& v, const std::string& where, const SourceLo
     }
 }
 
+// The axes of a variant's points: its own key and values or the sweep's (when there is a key),
+// then the grid's. `own` is the variant itself, or the one a matched variant takes its points of.
+std::vector<SweepAxis> axes_of(const SweepSpec& spec, const SweepVariant& own) {
+  std::vector<SweepAxis> axes;
+  const std::string key = own.key.empty() ? spec.key : own.key;
+  if (!key.empty()) axes.push_back({key, own.values.empty() ? spec.values : own.values});
+  axes.insert(axes.end(), spec.grid.begin(), spec.grid.end());
+  return axes;
+}
+
+// Steps `at` to the next cell of the grid `axes`, the last axis fastest.
+void next_cell(const std::vector<SweepAxis>& axes, std::vector<size_t>& at) {
+  for (size_t d = axes.size(); d-- > 0;) {
+    if (++at[d] < axes[d].values.size()) return;
+    at[d] = 0;
+  }
+}
+
+// A problem of a point's scenario. One that a grid value causes is reported once, at that value's
+// line (at the key's when the key does not exist); any other names the point.
+void add_point_problem(const SweepSpec& spec, const SweepPoint& p, Problem q,
+                       std::vector<Problem>& bad) {
+  for (const SweepAxis& a : spec.grid) {
+    if (a.key != q.key || a.where.line <= 0) continue;
+    size_t i = 0;  // the value of this point on the axis
+    for (const auto& [k, v] : p.coordinates)
+      if (k == a.key) i = std::find(a.values.begin(), a.values.end(), v) - a.values.begin();
+    q.key = "sweep.grid." + a.key;
+    q.where = find_field(a.key) != nullptr && i < a.value_at.size() ? a.value_at[i] : a.where;
+    if (const size_t in = q.message.find(" (in --set "); in != std::string::npos)
+      q.message.erase(in);
+    for (const Problem& b : bad)
+      if (b.str() == q.str()) return;
+    bad.push_back(q);
+    return;
+  }
+  q.message += " (sweep point " + p.name + ")";
+  bad.push_back(q);
+}
+
 }  // namespace
 
 std::string SweepSpec::yaml() const {
   std::ostringstream o;
-  o << "key: " << key << "\nvalues: [";
-  for (size_t i = 0; i < values.size(); ++i) o << (i ? ", " : "") << values[i];
-  o << "]\nvariants:\n";
+  if (!key.empty()) o << "key: " << key << "\nvalues: " << list_text(values) << "\n";
+  if (!grid.empty()) o << "grid:\n";
+  for (const SweepAxis& a : grid) o << "  " << a.key << ": " << list_text(a.values) << "\n";
+  o << "variants:\n";
   for (const SweepVariant& v : variants) {
     o << "  - name: " << v.name << "\n";
     if (!v.overrides.empty()) {
@@ -96,17 +183,26 @@ std::string SweepSpec::yaml() const {
       o << "}\n";
     }
     if (!v.key.empty()) o << "    key: " << v.key << "\n";
-    if (!v.values.empty()) {
-      o << "    values: [";
-      for (size_t i = 0; i < v.values.size(); ++i) o << (i ? ", " : "") << v.values[i];
-      o << "]\n";
-    }
+    if (!v.values.empty()) o << "    values: " << list_text(v.values) << "\n";
     if (!v.match.empty())
       o << "    match: " << v.match << "\n    range: " << v.range
         << "\n    metric: " << (v.metric.empty() ? "time_avg_collision_fraction" : v.metric)
         << "\n    tolerance: " << (v.tolerance.empty() ? "1e-4" : v.tolerance) << "\n";
   }
   return o.str();
+}
+
+std::vector<std::string> SweepSpec::keys() const {
+  std::vector<std::string> out;
+  if (!key.empty()) out.push_back(key);
+  for (const SweepAxis& a : grid) out.push_back(a.key);
+  return out;
+}
+
+std::string SweepSpec::sweep_key() const {
+  std::string out;
+  for (const std::string& k : keys()) out += (out.empty() ? "" : ",") + k;
+  return out;
 }
 
 void split_sweep_block(const std::string& text, std::string& scenario_yaml, std::string& block) {
@@ -150,16 +246,31 @@ SweepSpec parse_sweep_block(const std::string& text, const std::string& source) 
     throw InputError("sweep", "expected a map with key, values, variants", at(source, sw));
   for (const auto& kv : sw) {
     const std::string k = kv.first.Scalar();
-    if (k != "key" && k != "values" && k != "variants")
-      bad.push_back(
-          {"sweep." + k, "unknown key; allowed: key, values, variants", at(source, kv.first)});
+    if (k != "key" && k != "values" && k != "grid" && k != "variants")
+      bad.push_back({"sweep." + k, "unknown key; allowed: key, values, grid, variants",
+                     at(source, kv.first)});
   }
-  if (!sw["key"] || !sw["key"].IsScalar())
-    bad.push_back(
-        {"sweep.key", "required: the config key to sweep, e.g. mfg.gamma", at(source, sw)});
-  else
+  if (const YAML::Node g = sw["grid"]) {
+    if (!g.IsMap() || g.size() == 0)
+      bad.push_back({"sweep.grid",
+                     "expected a map of config keys to value lists, e.g. "
+                     "{mfg.gamma: [1, 10], channel.scenario: [umi_av, uma_av]}",
+                     at(source, g)});
+    for (const auto& kv : g.IsMap() ? g : YAML::Node(YAML::NodeType::Map)) {
+      SweepAxis a;
+      a.key = kv.first.Scalar();
+      a.where = at(source, kv.first);
+      a.values = scalar_list(kv.second, "sweep.grid." + a.key, source, bad, &a.value_at);
+      spec.grid.push_back(std::move(a));
+    }
+  }
+  if (sw["key"] && sw["key"].IsScalar())
     spec.key = sw["key"].Scalar();
+  else if (sw["key"] || !sw["grid"])
+    bad.push_back({"sweep.key", "required (or sweep.grid): the config key to sweep, e.g. mfg.gamma",
+                   at(source, sw)});
   if (sw["values"]) spec.values = scalar_list(sw["values"], "sweep.values", source, bad);
+  check_grid(spec, bad);
   if (const YAML::Node vs = sw["variants"]) {
     if (!vs.IsSequence())
       bad.push_back({"sweep.variants", "expected a list of variants", at(source, vs)});
@@ -192,6 +303,8 @@ SweepSpec parse_sweep_block(const std::string& text, const std::string& source) 
           var.values = scalar_list(kv.second, where + ".values", source, bad);
         } else if (k == "key" && kv.second.IsScalar()) {
           var.key = kv.second.Scalar();
+          if (const std::string why = grid_conflict(spec, var); !why.empty())
+            bad.push_back({where + ".key", why, at(source, kv.second)});
         } else if ((k == "match" || k == "range" || k == "metric" || k == "tolerance") &&
                    kv.second.IsScalar()) {
           (k == "match"    ? var.match
@@ -221,11 +334,29 @@ SweepSpec parse_sweep_block(const std::string& text, const std::string& source) 
                      at(source, sw)});
   }
   for (const SweepVariant& v : spec.variants)
-    if (v.match.empty() && v.values.empty() && spec.values.empty())
-      bad.push_back({"sweep.values", "variant '" + v.name + "' has no values: give sweep.values",
-                     at(source, sw)});
+    if (const std::string why = axis_gap(spec, v); !why.empty())
+      bad.push_back({why.find("no values") != std::string::npos
+                         ? "sweep.values"
+                         : "sweep.variants." + v.name + ".key",
+                     why, at(source, sw)});
   if (!bad.empty()) throw InputError(bad);
   return spec;
+}
+
+void check_axes(const SweepSpec& spec) {
+  if (spec.key.empty() && spec.grid.empty())
+    throw InputError("--key",
+                     "no sweep key: give --key (e.g. --key mfg.gamma --values 0.1,1,10) "
+                     "or a sweep: block in the config");
+  std::vector<Problem> bad;
+  check_grid(spec, bad);
+  for (const SweepVariant& v : spec.variants) {
+    if (const std::string why = grid_conflict(spec, v); !why.empty())
+      bad.push_back({"sweep.variants." + v.name + ".key", why, {}});
+    if (const std::string why = axis_gap(spec, v); !why.empty())
+      bad.push_back({"--values", why, {}});
+  }
+  if (!bad.empty()) throw InputError(bad);
 }
 
 SweepVariant parse_variant_flag(const std::string& text) {
@@ -255,29 +386,37 @@ std::vector<SweepPoint> expand(const SweepSpec& spec, const Scenario& base) {
       if (v.name == name) return v;
     throw InputError("sweep.variants", "no variant named '" + name + "'");
   };
-  auto values_of = [&](const SweepVariant& v) -> const std::vector<std::string>& {
-    const SweepVariant& own = v.match.empty() ? v : variant_named(v.match);
-    return own.values.empty() ? spec.values : own.values;
-  };
   for (const SweepVariant& var : spec.variants) {
-    for (const std::string& value : values_of(var)) {
+    const SweepVariant& own = var.match.empty() ? var : variant_named(var.match);
+    const std::vector<SweepAxis> axes = axes_of(spec, own);
+    size_t cells = axes.empty() ? 0 : 1;
+    for (const SweepAxis& a : axes) cells *= a.values.size();
+    std::vector<size_t> at(axes.size(), 0);  // the cell's index along each axis
+    for (size_t cell = 0; cell < cells; ++cell, next_cell(axes, at)) {
       SweepPoint p;
+      std::string coordinates;  // "k=v" of every axis, comma-separated
+      for (size_t d = 0; d < axes.size(); ++d) {
+        p.coordinates.emplace_back(axes[d].key, axes[d].values[at[d]]);
+        coordinates += (d ? "," : "") + axes[d].key + "=" + axes[d].values[at[d]];
+      }
       char idx[16];
       std::snprintf(idx, sizeof idx, "%03zu", points.size());
-      const SweepVariant& own = var.match.empty() ? var : variant_named(var.match);
-      p.key = own.key.empty() ? spec.key : own.key;
-      p.name = std::string(idx) + "_" + var.name + "_" + p.key + "=" + value;
+      p.key = p.coordinates.front().first;
+      p.value = p.coordinates.front().second;
+      p.name = std::string(idx) + "_" + var.name + "_" + coordinates;
       p.variant = var.name;
-      p.value = value;
       p.overrides = var.overrides;
-      if (var.match.empty()) {
-        p.overrides.push_back(p.key + "=" + value);
-      } else {
+      // An ordinary point sets every axis; a matched point the grid's, its own key being tuned.
+      const bool first_is_grid = spec.key.empty() && own.key.empty();
+      for (size_t d = 0; d < axes.size(); ++d)
+        if (var.match.empty() || d > 0 || first_is_grid)
+          p.overrides.push_back(p.coordinates[d].first + "=" + p.coordinates[d].second);
+      if (!var.match.empty()) {
         SweepPoint::Match m;
-        m.reference = var.match + "_" + p.key + "=" + value;  // completed with its index below
+        m.reference = var.match + "_" + coordinates;  // completed with its index below
         try {
           std::vector<std::string> ref = own.overrides;
-          ref.push_back(p.key + "=" + value);
+          for (const auto& [k, v] : p.coordinates) ref.push_back(k + "=" + v);
           m.reference_scenario = apply_overrides(base, ref);
         } catch (const InputError&) {
           continue;  // reported at the matched variant's own point
@@ -295,10 +434,7 @@ std::vector<SweepPoint> expand(const SweepSpec& spec, const Scenario& base) {
         p.scenario = apply_overrides(base, p.overrides);
         if (p.match) check_tune_request(p.scenario, p.match->request);
       } catch (const InputError& e) {
-        for (Problem q : e.problems()) {
-          q.message += " (sweep point " + p.name + ")";
-          bad.push_back(q);
-        }
+        for (const Problem& q : e.problems()) add_point_problem(spec, p, q, bad);
         continue;
       }
       const Costs& c = p.scenario.costs;

@@ -6,7 +6,10 @@
 //                          `points_folder` (relative to the index), `num_points`; dataset
 //                          `point_names` (every point of the sweep, in order); and group `points/`
 //                          with one external link `points/<name>` -> `<folder>/<name>.h5:/` per
-//                          point that was complete when the index was last written
+//                          point that was complete when the index was last written; group
+//                          `grid/` with the sweep's axes as dimension scales (`variant`, then one
+//                          dataset per key, e.g. `mfg.gamma`) and `point_index` (variant x axes:
+//                          the point's position in point_names, -1 where the grid has no point)
 //   study.points/<name>.h5 one point (kind "sweep_point"), written atomically; its root carries
 //                          the point's attributes and `complete = 1`, and groups `run` and `policy`
 //
@@ -16,6 +19,7 @@
 // may lag behind the folder after a kill; readers that want every point list the folder
 // (complete_points). With h5py, `h5py.File("study.h5")["points"][name]` opens a point through its
 // link.
+#include <cstdint>
 #include <functional>
 #include <string>
 #include <utility>
@@ -31,6 +35,19 @@ struct SweepIdentity {
   std::string config_yaml;
   std::string sweep_yaml;
   std::string sweep_key;
+};
+
+// The axes of a sweep, for readers that take its points as an array (xarray).
+struct SweepGridAxis {
+  std::string key;                  // e.g. "mfg.gamma"
+  std::string units;                // the key's unit: "1" dimensionless, "none" for names
+  std::vector<std::string> values;  // as written
+  std::vector<double> numbers;      // the values as numbers, when every one is a number
+};
+struct SweepGrid {
+  std::vector<std::string> variants;
+  std::vector<SweepGridAxis> axes;
+  std::vector<std::int64_t> point_index;  // (variant, axis 0, ...), the last fastest; -1: none
 };
 
 // The points folder of the index `index_path`: "study.h5" -> "study.points" (beside it).
@@ -84,10 +101,11 @@ void write_point_file(const std::string& index_path, const std::string& name,
                       const SweepIdentity& id, const Provenance& prov,
                       const std::function<void(h5::File&)>& writer);
 
-// Atomically (re)writes the index with links to the points named in `complete`.
+// Atomically (re)writes the index with links to the points named in `complete`, and `grid/`
+// when `grid` has axes.
 void write_sweep_index(const std::string& index_path, const SweepIdentity& id,
                        const Provenance& prov, const std::vector<std::string>& all_points,
-                       const std::vector<std::string>& complete);
+                       const std::vector<std::string>& complete, const SweepGrid& grid = {});
 
 // True when the file at `path` is an index of the folder layout (root attribute layout = folder).
 bool is_sweep_index(const h5::File& file);
