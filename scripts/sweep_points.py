@@ -101,7 +101,8 @@ def load_folder(path, f, point_class):
 
 
 def load(path, point_class=Point):
-    """The complete points of a sweep file (as point_class) and the sweep key."""
+    """The complete points of a sweep file (as point_class) and the sweep key (of a grid, the
+    figures' x axis: place_on_grid)."""
     with h5py.File(path, "r") as f:
         if text(f.attrs.get("kind", "")) != "sweep":
             sys.exit(f"{os.path.basename(sys.argv[0])}: {path} is not an mfswarm sweep file "
@@ -129,7 +130,7 @@ def grid_axes(f, points):
     if "grid" not in f or "point_index" not in f["grid"]:
         return []
     g = f["grid"]
-    keys = [k for k in text(f.attrs["sweep_key"]).split(",")]
+    keys = text(f.attrs["sweep_key"]).split(",")
     axes = [(k, [text(v) if isinstance(v, bytes) else "%.15g" % v for v in g[k][()]]) for k in keys]
     index = g["point_index"][()]
     names = [text(n) for n in f["point_names"][()]]

@@ -119,6 +119,35 @@ TEST(IntegrationSweepGrid, ExtendingOneAxisKeepsTheOtherPoints) {
   EXPECT_EQ(numbers(kNames[2]), g10);
 }
 
+// A match: variant over a grid: each matched point tunes itself to the point of its own cell.
+TEST(IntegrationSweepGrid, MatchedVariantsMatchThePointOfTheirCell) {
+  TempDir dir;
+  const auto cfg = dir / "m.yaml";
+  write_file(cfg, read_file(quick()) +
+                      "wind:\n  model: ou\n  theta: 10\n  sigma_u: 1\ncosts:\n  congestion: gust\n"
+                      "\nsweep:\n  key: mfg.gamma\n  values: [1, 10]\n  grid:\n"
+                      "    channel.scenario: [umi_av, uma_av]\n  variants:\n    - name: gust\n"
+                      "    - name: gust_matched\n      set: {costs.w_e: 0}\n      match: gust\n"
+                      "      range: 0.01:1000\n");
+  const auto out = (dir / "m.h5").string();
+  const auto r = run_mfswarm(
+      {"sweep", "--config", cfg.string(), "--set", "sim.replications=2", "-o", out, "--quiet"});
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const h5::File f = h5::File::open_read(out);
+  const std::string cells[] = {
+      "mfg.gamma=1,channel.scenario=umi_av", "mfg.gamma=1,channel.scenario=uma_av",
+      "mfg.gamma=10,channel.scenario=umi_av", "mfg.gamma=10,channel.scenario=uma_av"};
+  for (int i = 0; i < 4; ++i) {
+    const h5::Group m =
+        f.open_group("points/00" + std::to_string(4 + i) + "_gust_matched_" + cells[i]);
+    EXPECT_EQ(m.get_string("matched_to"), "00" + std::to_string(i) + "_gust_" + cells[i]);
+    EXPECT_EQ(m.get_string("match_status"), "found");
+    const std::string scenario = cells[i].substr(cells[i].find(",channel.scenario=") + 18);
+    EXPECT_NE(m.get_string("overrides").find("channel.scenario=" + scenario), std::string::npos)
+        << m.get_string("overrides");
+  }
+}
+
 TEST(SweepGrid, BadInputNamesTheKeyAndTheLine) {
   const int line = first_block_line() + 1;  // the first axis
   struct Case {
