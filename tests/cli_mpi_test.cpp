@@ -126,9 +126,7 @@ TEST(IntegrationMpi, MatchedSweepOverTwoRanksEqualsOneProcess) {
   SKIP_WITHOUT_MPI();
   TempDir dir;
   const auto cfg = dir / "m.yaml";
-  write_file(cfg, read_file(quick()) +
-                      "wind:\n  model: ou\n  theta: 10\n  sigma_u: 1\n"
-                      "costs:\n  congestion: gust\n"
+  write_file(cfg, quick_gust_yaml() +
                       "sweep:\n  key: mfg.gamma\n  values: [1, 10]\n  variants:\n"
                       "    - name: gust\n    - name: gust_matched\n"
                       "      set: {costs.w_e: 0}\n      match: gust\n      range: 0.01:1000\n");
@@ -161,9 +159,7 @@ TEST(IntegrationMpi, TuneOverTwoRanksWritesTheFileOfOneProcess) {
   SKIP_WITHOUT_MPI();
   TempDir dir;
   const auto cfg = dir / "g.yaml";
-  write_file(cfg, read_file(quick()) +
-                      "wind:\n  model: ou\n  theta: 10\n  sigma_u: 1\n"
-                      "costs:\n  congestion: gust\n");
+  write_file(cfg, quick_gust_yaml());
   const auto serial = (dir / "serial.h5").string(), ranks = (dir / "ranks.h5").string();
   auto args = [&](const std::string& out) {
     return std::vector<std::string>{"tune",

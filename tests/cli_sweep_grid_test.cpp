@@ -123,8 +123,7 @@ TEST(IntegrationSweepGrid, ExtendingOneAxisKeepsTheOtherPoints) {
 TEST(IntegrationSweepGrid, MatchedVariantsMatchThePointOfTheirCell) {
   TempDir dir;
   const auto cfg = dir / "m.yaml";
-  write_file(cfg, read_file(quick()) +
-                      "wind:\n  model: ou\n  theta: 10\n  sigma_u: 1\ncosts:\n  congestion: gust\n"
+  write_file(cfg, quick_gust_yaml() +
                       "\nsweep:\n  key: mfg.gamma\n  values: [1, 10]\n  grid:\n"
                       "    channel.scenario: [umi_av, uma_av]\n  variants:\n    - name: gust\n"
                       "    - name: gust_matched\n      set: {costs.w_e: 0}\n      match: gust\n"

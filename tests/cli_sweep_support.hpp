@@ -22,6 +22,13 @@ namespace mfswarm::test {
 
 inline std::string quick() { return (source_dir() / "configs/quick.yaml").string(); }
 
+// quick.yaml's text with the gust coupling of configs/paper_gust.yaml, where gamma matters.
+inline std::string quick_gust_yaml() {
+  return read_file(quick()) +
+         "wind:\n  model: ou\n  theta: 10\n  sigma_u: 1\n"
+         "costs:\n  congestion: gust\n";
+}
+
 // A 2-gamma x 2-variant sweep on quick.yaml with few replications, as a sweep: block.
 inline std::string write_sweep_config(const TempDir& dir) {
   const std::string text = read_file(quick()) +
