@@ -3,7 +3,7 @@
 
     scripts/figures.py SWEEP.h5 OUTDIR [--threshold 0.2]
 
-Reads only the HDF5 file (layout in docs/usage.md, "Output files") and writes into OUTDIR:
+Reads only the HDF5 file (layout in docs/outputs.md) and writes into OUTDIR:
   fig2_density.{png,pdf}     mean-field density m(t,x) per model and gamma, beside the empirical
                              density of the simulated UAVs;
   fig3_collisions.{png,pdf}  collision fraction over time, per model, each gamma and the baseline,
