@@ -182,6 +182,19 @@ foreach(layer core config channel policy mfg sim io cli)
   endif()
 endforeach()
 
+# --- docs: README.md and docs/*.md (docs/guide.md, "How the docs are checked") --------------
+# Links and anchors resolve; every shell and Python example runs against the binary unless it is
+# marked `<!-- not run: REASON -->`; docs/cli.md equals the binary's help. Label cli: they run
+# the executable, so the sanitizer pass of scripts/test.sh leaves them out.
+set(docs_check ${PROJECT_SOURCE_DIR}/scripts/check_docs.py)
+add_test(NAME Docs.Links COMMAND /usr/bin/python3 ${docs_check} --links)
+add_test(NAME Docs.Examples
+         COMMAND /usr/bin/python3 ${docs_check} --examples --binary $<TARGET_FILE:mfswarm>)
+add_test(NAME Docs.CliReferenceIsCurrent
+         COMMAND /usr/bin/python3 ${PROJECT_SOURCE_DIR}/scripts/cli_reference.py
+                 $<TARGET_FILE:mfswarm> --check ${PROJECT_SOURCE_DIR}/docs/cli.md)
+set_tests_properties(Docs.Links Docs.Examples Docs.CliReferenceIsCurrent PROPERTIES LABELS cli)
+
 # --- benchmarks: bench/bench_<layer>_*.cpp, one executable each, linking that layer ----------
 if(MFSWARM_BENCHMARKS)
   file(GLOB bench_sources CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/bench/bench_*.cpp)
