@@ -216,6 +216,7 @@ def prepare(folder, binary):
     env = dict(os.environ)
     env["PATH"] = f"{bindir}:{env.get('PATH', '/usr/bin:/bin')}"
     env["MPLBACKEND"] = "Agg"
+    env["MPLCONFIGDIR"] = str(folder / ".matplotlib")  # a writable cache without HOME
     return env
 
 
