@@ -52,11 +52,10 @@ std::vector<double> axis_density(const UniformAxis& x, double mu, double sd) {
 // its history stays within kAndersonBudget; the levels in between take the plain (damped Picard)
 // step and the coarse correction interpolated linearly in time. In effect the part of the residual
 // that is linear in time between coarse levels takes Anderson's step and the rest, which Anderson
-// cannot see, the plain step with mfg.plain_mixing: at dx = 1 m in the paper plane (`gust`) the
-// rest converged at about 0.6 per iteration with Anderson's 0.5 and at 0.45 with 0.7; a full step
-// (1.0) there had not converged after 16 minutes. A fixed point of the map is a
-// fixed point of this iteration (a zero residual gives a zero correction), and v is smooth in
-// time, so the slow modes that Anderson removes are represented on the coarse levels.
+// cannot see, the plain step with mfg.plain_mixing (its measured rates: docs/performance.md,
+// "Plane solver"). A fixed point of the map is a fixed point of this iteration (a zero residual
+// gives a zero correction), and v is smooth in time, so the slow modes that Anderson removes are
+// represented on the coarse levels.
 int anderson_stride(const Scenario& s, const Grid& g, const SolveOptions& o) {
   if (o.anderson_stride > 0) return o.anderson_stride;
   if (g.dims == 1) return 1;

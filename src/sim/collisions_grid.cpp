@@ -1,35 +1,9 @@
 // The cell list that counts without listing pairs, for the plane (and the line), whatever the
-// density.
-//
-// Cells. A square grid over the finite positions' bounding box, about one UAV a cell on average
-// (side w at most d_s and at least d_s / kMaxReach; at most ~3 kCellsPerUav cells per UAV), in
-// row-major order (row y, then x), filled by a counting sort
-// that stores the positions in cell order as a structure of arrays (sx, sy). Non-finite positions
-// are left out (they collide with nothing). A cell holds w^2 rho UAVs at areal density rho.
-//
-// Template. For a cell offset (i, j) the distances between a point of one cell and a point of the
-// other lie in [dmin(i, j), dmax(i, j)], from the offset alone. An offset is "inside" when
-// dmax < d_s: every pair of those two cells collides, and nobody checks them; "outside" when dmin
-// >= d_s: none does; else it "straddles" and its pairs are checked one by one. Per row offset j the
-// inside offsets are |i| <= in(j) and the checked ones in(j) < |i| <= out(j): for a UAV in cell
-// (cx, cy), row cy + j holds one run of inside cells, whose UAVs are counted from two cell starts
-// in O(1), and two runs of straddling cells, scanned in a loop the compiler vectorises. Only the
-// cells within ~w of the circle of radius d_s are scanned: about 8 d_s w rho checks per UAV instead
-// of pi d_s^2 rho, so the work grows like N^1.5 in a crowd whose cells shrink as N grows, and like
-// N at a fixed density.
-//
-// Exactness. dmin and dmax carry margins (a point's computed cell may be off by rounding: 1e-6 of
-// a cell; the pair predicate rounds by ~1e-16): an offset is inside only if dmax^2 <= d_s^2 (1 -
-// 1e-9) and outside only if dmin^2 >= d_s^2 (1 + 1e-9), so every pair taken wholesale collides
-// under detail::collides and every pair skipped does not; everything near d_s is checked with that
-// very predicate. Each pair is seen from both ends: pairs = (sum of counts) / 2, a UAV is in
-// collision iff its count is positive.
-//
-// Minimum distance. The scans give the smallest squared distance of the checked pairs; when no
-// pair was taken wholesale, that is the swarm's closest pair whenever some pair collides. When some
-// were, each UAV also scans its 3 x 3 cells for the minimum: two points closer than w (1 - 1e-6)
-// lie in adjacent cells, so a minimum below that is the swarm's; otherwise (a lattice spaced about
-// d_s, say) the closest-pair sweep closest_pair_distance finds it.
+// density: a grid of about one UAV a cell, side <= d_s; neighbour cells wholly within d_s are
+// counted from their starts, those straddling d_s are checked pair by pair with the brute force's
+// predicate, with margins so that count, flags and minimum distance equal brute force bit for bit.
+// The argument (template, margins, minimum distance): docs/model.md section 9, "Collision counts
+// that list no pairs".
 #include <algorithm>
 #include <cmath>
 #include <cstring>

@@ -1,22 +1,8 @@
-// The line's exact count without listing pairs: sort x, then two pointers.
-//
-// Sort. An insertion sort of the previous order is linear only while UAVs pass few others per
-// step; in the paper's flock (1e5 UAVs within ~20 m, each moving ~0.1 m a step) every UAV passes
-// thousands, so the order is rebuilt each step by a bucket sort instead: N buckets over
-// [min x, max x], bucket(x) = floor((x - min) * N / (max - min)), which is monotone in x, then each
-// bucket sorted on its own (insertion below kSmallBucket, std::sort above, so that all UAVs at one
-// point cost N log N, not N^2). A Gaussian flock puts ~3 UAVs in its fullest buckets: O(N).
-//
-// Count. In sorted order, for the pair (a, b > a) the rounded difference x_b - x_a grows with b
-// and shrinks with a (rounding is monotone), so the first b that no longer collides with a,
-// end(a), never decreases with a: pairs = sum_a (end(a) - a - 1), two pointers in O(N). A UAV
-// collides iff its nearer sorted neighbour does, and the closest pair is adjacent in sorted order.
-// Every predicate is detail::collides on the same difference as brute force (x_j - x_i, whose
-// negation is exact), so the count, flags and minimum equal the brute-force twin's bit for bit.
-//
-// Every pass of the sort and the count run in slabs over the pool; the slabs' integer sums and
-// minima do not depend on the order they are combined in, and the sorted x do not depend on the
-// thread count (equal x may trade places, which changes no predicate).
+// The line's exact count without listing pairs: a bucket sort of x each step (the paper's flock
+// reorders too much for an insertion sort), then two pointers over the sorted order, with the brute
+// force's predicate on the same differences, so the count, flags and minimum equal it bit for bit,
+// for any thread count. The argument: docs/model.md section 9, "Collision counts that list no
+// pairs".
 #include <algorithm>
 #include <array>
 #include <cmath>

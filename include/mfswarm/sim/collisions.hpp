@@ -66,10 +66,8 @@ class CollisionCounter {
 };
 
 // Swarms up to this size keep FCL under `auto` (the paper's N = 100 among them); above it the
-// exact engines that do not list pairs run. Measured on the paper's flock (bench_sim_step,
-// BM_FlockLineStep*, CPU time per whole step, FCL / sort): N = 50: 21 / 7.7 us, 100: 62 / 14,
-// 200: 0.20 / 0.029 ms, 400: 0.71 / 0.055, 800: 2.3 / 0.11. FCL lists ~0.075 N^2 pairs, so past
-// N = 200 its step exceeds 0.2 ms and 10x the exact count's, growing like N^2 [-].
+// exact engines that do not list pairs run, since FCL's step grows like N^2 in the paper's flock
+// (measurements: docs/performance.md, "Massive swarms") [-].
 inline constexpr int kAutoFclMaxUavs = 200;
 
 // The engine that runs for `engine` with n UAVs in `dims` dimensions (auto resolved; others kept).
