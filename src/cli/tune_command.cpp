@@ -169,7 +169,7 @@ void register_tune(CLI::App& app, int& exit_code) {
   cmd->footer(
       "Example:\n"
       "  mfswarm tune --config configs/paper_gust.yaml --key mfg.gamma --range 0.01:1000 \\\n"
-      "      --target time_avg_collision_fraction=0.15 -o tuned.h5\n"
+      "      --target time_avg_collision_fraction=0.19 -o tuned.h5\n"
       "The search judges on the mean-field prediction, then simulates the chosen value.\n"
       "Exit codes: 0 written, 2 bad input, 3 a solve diverged, 4 the target cannot be met in\n"
       "the range (the closest achievable value is printed), 130 interrupted; nothing is\n"
