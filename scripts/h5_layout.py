@@ -32,8 +32,8 @@ def cell(value):
     return s if "\n" not in s else "(text of several lines)"
 
 
-def attrs(obj):
-    return ", ".join(f"`{k}`" for k in obj.attrs if k not in SKIP_ATTRS)
+def attrs(obj, skip=SKIP_ATTRS):
+    return ", ".join(f"`{k}`" for k in obj.attrs if k not in skip)
 
 
 def dims_of(ds):
@@ -44,7 +44,7 @@ def dims_of(ds):
 
 
 def walk(group, prefix, skip, groups, rows):
-    groups.append((prefix or "/", attrs(group) or "—"))
+    groups.append((prefix or "/", attrs(group, SKIP_ATTRS - {"units", "description"}) or "—"))
     for name in group:
         path = f"{prefix}/{name}" if prefix else name
         link = group.get(name, getlink=True)

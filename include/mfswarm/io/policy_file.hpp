@@ -1,19 +1,8 @@
 #pragma once
-// policy.h5: the PolicyTable on its (t, x[, y]) grid, readable without the C++ code.
-//
-// Layout of a policy group (the root of a policy file, or `policy` in a run file):
-//   attributes  dims, status, iterations, config (YAML), a_m [kg], w_e [-], rate_unit [bit/s],
-//               time_stride [-] and solver_time_step [s] (the kept levels: every time_stride-th)
-//   time (nt) [s], x (nx) [m], y (ny) [m, plane only]      dimension scales
-//   velocity, grad_psi, flock_q   (nt, nx) line; (nt, nx, ny, 2) plane, components (x, y) last
-//   flock_s, density, value       (nt, nx[, ny])
-//     these six per-level fields are float64 on the line and float32 in the plane (storage.hpp);
-//     the reader accepts either and returns doubles
-//   expected_rate (nx[, ny]) [bit/s];  collision_fraction (nt) [1]
-//   solver/residual_density, solver/residual_velocity (iterations) [1];
-//   solver attributes initial_guess, seconds, status, iterations
-//   profile/ phase, seconds, calls (write_profile)
-// Every dataset has a `units` attribute. A policy file adds the root provenance (kind "policy").
+// policy.h5: the PolicyTable on its (t, x[, y]) grid, readable without the C++ code. A policy
+// group is the root of a policy file or `policy` in a run, tune or point file; its datasets,
+// dimensions, units and attributes are the tables of docs/outputs.md, "Policy file", which the
+// docs' test checks against written files.
 #include <string>
 
 #include "mfswarm/io/h5.hpp"

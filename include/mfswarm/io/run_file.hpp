@@ -1,17 +1,7 @@
 #pragma once
-// run.h5: the Monte Carlo results, readable without the C++ code (e.g. with h5py).
-//
-// Layout of a run group (the root of a run file):
-//   attributes  seed, replications, num_uavs, dims, seconds
-//   time (nt) [s], replication (R) [1]                                    dimension scales
-//   series/<name>/  mean (nt), ci95 (nt), per_replication (R, nt) when stored; the group and each
-//                   dataset carry units and description
-//   collision_fraction_mf (nt) [1]                                        when a policy was used
-//   summaries/<name> (R)  attributes mean, ci95, defined, units, description
-//   counters/<name> (R)   int64, units "1"
-//   snapshots/time (ns) [s], snapshots/positions (R, ns, N, dims) float [m]   when stored
-//   profile/ phase, seconds, calls
-// A run file adds the root provenance (kind "run"), and may embed the policy in group `policy`.
+// run.h5: the Monte Carlo results, readable without the C++ code (e.g. with h5py). A run group
+// is the root of a run file or `run` in a tune or point file; its layout is the tables of
+// docs/outputs.md, "Run file", which the docs' test checks against written files.
 #include <string>
 
 #include "mfswarm/io/h5.hpp"

@@ -1,21 +1,13 @@
 #pragma once
-// Where a sweep's results live: one HDF5 file per point in a folder, plus an index file.
-//
-//   study.h5               the index: root provenance (kind "sweep"), attributes `sweep` (the
-//                          canonical sweep definition), `sweep_key`, `layout` = "folder",
-//                          `points_folder` (relative to the index), `num_points`; dataset
-//                          `point_names` (every point of the sweep, in order); and group `points/`
-//                          with one external link `points/<name>` -> `<folder>/<name>.h5:/` per
-//                          point that was complete when the index was last written
-//   study.points/<name>.h5 one point (kind "sweep_point"), written atomically; its root carries
-//                          the point's attributes and `complete = 1`, and groups `run` and `policy`
+// Where a sweep's results live: one HDF5 file per point in a folder (study.points/<name>.h5,
+// kind "sweep_point"), plus an index (study.h5, kind "sweep") whose `points/<name>` are external
+// links to the points' roots; the layout is docs/outputs.md, "Sweep index and point files".
 //
 // Each point costs one file written once, so a sweep's I/O is linear in its number of points.
 // The folder is the truth: a point is complete when its file exists (a file appears only by an
 // atomic rename). The index is rewritten atomically at the start and the end of every run, so it
 // may lag behind the folder after a kill; readers that want every point list the folder
-// (complete_points). With h5py, `h5py.File("study.h5")["points"][name]` opens a point through its
-// link.
+// (complete_points).
 #include <functional>
 #include <string>
 #include <utility>
