@@ -12,7 +12,7 @@ The rules (docs/guide.md, "How the docs are checked"):
   earlier one wrote. The folder holds links to the repository's configs/, docs/, scripts/ and
   tests/, and build/mfswarm is the binary under test, which is also `mfswarm` on PATH. Shell runs under
   `bash -euo pipefail`, Python under /usr/bin/python3. An example fails on a non-zero exit or
-  after 60 s.
+  after 180 s (a hang; a loaded machine may take several times its CPU time).
 - Every relative link and image ([text](path#anchor)) names an existing file, and an anchor names
   a heading of that page (GitHub's rule: lower case, punctuation dropped, spaces to hyphens,
   -1, -2 for repeats). External links are checked for syntax only: there is no network.
@@ -38,7 +38,7 @@ PYTHON = {"python", "py", "python3"}
 NOT_RUN = re.compile(r"^<!--\s*not run:\s*(\S.*?)\s*-->$")
 FENCE = re.compile(r"^( {0,3})(`{3,}|~{3,})\s*([^`\s]*)")
 README_MAX_LINES = 200
-EXAMPLE_TIMEOUT = 60
+EXAMPLE_TIMEOUT = 180  # [s] a hang, not a slow machine: all of them take about 20 s of CPU
 
 
 class Block:
