@@ -10,9 +10,9 @@ The rules (docs/guide.md, "How the docs are checked"):
 - An example runs unless the line before it (blank lines aside) is `<!-- not run: REASON -->`.
   The examples of one page run in order, in one temporary folder, so a later one can use what an
   earlier one wrote. The folder holds links to the repository's configs/, docs/, scripts/ and
-  tests/, and build/mfswarm is the binary under test, which is also `mfswarm` on PATH. Shell runs under
-  `bash -euo pipefail`, Python under /usr/bin/python3. An example fails on a non-zero exit or
-  after 180 s (a hang; a loaded machine may take several times its CPU time).
+  tests/, and build/mfswarm is the binary under test, which is also `mfswarm` on PATH. Shell
+  runs under `bash -euo pipefail`, Python under /usr/bin/python3. An example fails on a non-zero
+  exit or after 180 s (a hang; a loaded machine may take several times its CPU time).
 - Every relative link and image ([text](path#anchor)) names an existing file, and an anchor names
   a heading of that page (GitHub's rule: lower case, punctuation dropped, spaces to hyphens,
   -1, -2 for repeats). External links are checked for syntax only: there is no network.
