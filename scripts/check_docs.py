@@ -25,6 +25,7 @@ import argparse
 import os
 import pathlib
 import re
+import resource
 import subprocess
 import sys
 import tempfile
@@ -220,6 +221,12 @@ def prepare(folder, binary):
     return env
 
 
+def child_cpu():
+    """User + system CPU seconds of the finished child processes so far."""
+    r = resource.getrusage(resource.RUSAGE_CHILDREN)
+    return r.ru_utime + r.ru_stime
+
+
 def run_examples(pages, binary, keep):
     problems, ran, skipped = [], 0, 0
     started = time.monotonic()
@@ -239,6 +246,7 @@ def run_examples(pages, binary, keep):
                 skipped += 1
                 continue
             t0 = time.monotonic()
+            cpu0 = child_cpu()
             if b.kind == "shell":
                 cmd = ["bash", "-euo", "pipefail", "-c", b.text]
             else:
@@ -252,17 +260,17 @@ def run_examples(pages, binary, keep):
                 code, out, err = "timeout", e.stdout or "", e.stderr or ""
                 out = out if isinstance(out, str) else out.decode(errors="replace")
                 err = err if isinstance(err, str) else err.decode(errors="replace")
-            seconds = time.monotonic() - t0
+            seconds, cpu = time.monotonic() - t0, child_cpu() - cpu0
             ran += 1
             if code == 0:
-                print(f"ran      {b.where()} ({b.kind}, {seconds:.1f} s)")
+                print(f"ran      {b.where()} ({b.kind}, {seconds:.1f} s, CPU {cpu:.1f} s)")
             else:
                 print(f"FAILED   {b.where()} ({b.kind}, {seconds:.1f} s, exit {code})")
                 tail = "\n".join((out + err).strip().splitlines()[-15:])
                 problems.append(f"{b.where()}: the example exits with {code}:\n{b.text}--- "
                                 f"its output (last lines):\n{tail}")
     total = time.monotonic() - started
-    print(f"{ran} examples ran, {skipped} not run, in {total:.1f} s")
+    print(f"{ran} examples ran, {skipped} not run, in {total:.1f} s (CPU {child_cpu():.1f} s)")
     if keep:
         print(f"their folders: {base}")
     else:
