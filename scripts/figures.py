@@ -3,7 +3,7 @@
 
     scripts/figures.py SWEEP.h5 OUTDIR [--threshold 0.2]
 
-Reads only the HDF5 file (layout in docs/usage.md, "Output files") and writes into OUTDIR:
+Reads only the HDF5 file (layout in docs/outputs.md) and writes into OUTDIR:
   fig2_density.{png,pdf}     mean-field density m(t,x) per model and gamma, beside the empirical
                              density of the simulated UAVs;
   fig3_collisions.{png,pdf}  collision fraction over time, per model, each gamma and the baseline,
@@ -19,7 +19,7 @@ Reads only the HDF5 file (layout in docs/usage.md, "Output files") and writes in
                              model's baseline at the same gamma and at an equal collision fraction
                              (interpolated between grid baselines, and against the matched baseline
                              of a `match:` variant, from which claim 4 is reported).
-A grid sweep (several axes, docs/usage.md) gets these along its first numeric axis once for each
+A grid sweep (several axes, docs/guide.md) gets these along its first numeric axis once for each
 value of the other axes, in OUTDIR/<key>=<value>[,...]/, and for two axes also
   grid_heatmap.{png,pdf}     time-averaged collision fraction and energy per bit of each variant
                              over both axes.
