@@ -26,7 +26,8 @@ TEST(CliConfig, PrintsYamlThatLoadsBackToTheSameScenario) {
   const auto r = run_mfswarm({"config", "--config", config("quick.yaml"), "--set", "mfg.gamma=1",
                               "--set", "channel.shadowing=3gpp", "--seed", "42"});
   ASSERT_EQ(r.exit_code, 0) << r.err;
-  EXPECT_TRUE(r.err.empty()) << r.err;
+  EXPECT_EQ(r.err.rfind("memory: estimated peak ", 0), 0u) << r.err;  // on stderr, one line
+  EXPECT_EQ(r.err.find('\n'), r.err.size() - 1) << r.err;
   Scenario expected = load_scenario_file(config("quick.yaml"));
   expected.mfg.gamma = 1.0;
   expected.channel.shadowing = ShadowingModel::tgpp;
@@ -34,6 +35,15 @@ TEST(CliConfig, PrintsYamlThatLoadsBackToTheSameScenario) {
   const Scenario back = load_scenario_string(r.out, "stdout");
   for (const std::string& key : differing_keys(back, expected)) ADD_FAILURE() << key;
   EXPECT_EQ(r.out, dump_yaml(expected));
+}
+
+TEST(CliConfig, PrintsTheEstimatedPeakMemoryAndTheLimit) {
+  const auto r = run_mfswarm({"config", "--config", config("paper_plane.yaml")});
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  // The plane at 1 m holds v and m at 801 levels (1.7 GB) and the table (1.3 GB).
+  for (const char* part : {"memory: estimated peak 3.", "fields 1.73 GB", "table 1.3", "; limit "})
+    EXPECT_TRUE(contains(r.err, part)) << part << " in " << r.err;
+  EXPECT_TRUE(run_mfswarm({"config", "--quiet"}).err.empty());
 }
 
 TEST(CliConfig, WithoutConfigPrintsThePaperDefaults) {

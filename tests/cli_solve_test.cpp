@@ -82,13 +82,37 @@ TEST(IntegrationSolve, QuickConfigWritesAValidPolicyFile) {
 // An allocation that fails (here under an address-space limit of 400 MB, where the plane at
 // dx = 1 m needs about 3 GB) is exit 1 with a message that names memory and the keys that set
 // it, not a bare std::bad_alloc; nothing is written.
+// An estimate above the address-space limit is refused at once, before any allocation.
+TEST(CliSolve, EstimateAboveTheLimitIsRefusedBeforeAnyWork) {
+  test::TempDir dir;
+  const std::string out = (dir / "p.h5").string();
+  const std::string plane = (test::source_dir() / "configs" / "paper_plane.yaml").string();
+  const auto start = std::chrono::steady_clock::now();
+  const test::CommandResult r =
+      test::run_program("/bin/bash", {"-c", "ulimit -v 1000000; exec " + test::mfswarm_binary() +
+                                                " solve --config " + plane + " -o " + out});
+  const double seconds =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  EXPECT_EQ(r.exit_code, 2) << r.err;
+  EXPECT_TRUE(contains(r.err, "memory: estimated peak")) << r.err;  // the line, then the refusal
+  EXPECT_TRUE(contains(r.err, "error: memory: the estimated peak is")) << r.err;
+  EXPECT_TRUE(contains(r.err, "(ulimit -v)")) << r.err;
+  EXPECT_TRUE(contains(r.err, "mfg.dx = ")) << r.err;
+  EXPECT_TRUE(contains(r.err, "time.horizon = ")) << r.err;
+  EXPECT_TRUE(contains(r.err, "geometry")) << r.err;
+  EXPECT_FALSE(std::filesystem::exists(out));
+  EXPECT_LT(seconds, 5.0);
+}
+
+// An allocation that fails anyway (here with the check skipped) is exit 1 naming memory.
 TEST(CliSolve, FailedAllocationNamesMemory) {
   test::TempDir dir;
   const std::string out = (dir / "p.h5").string();
   const std::string plane = (test::source_dir() / "configs" / "paper_plane.yaml").string();
   const test::CommandResult r =
-      test::run_program("/bin/bash", {"-c", "ulimit -v 400000; exec " + test::mfswarm_binary() +
-                                                " solve --config " + plane + " --quiet -o " + out});
+      test::run_program("/bin/bash", {"-c", "ulimit -v 400000; MFSWARM_SKIP_MEMORY_CHECK=1 exec " +
+                                                test::mfswarm_binary() + " solve --config " +
+                                                plane + " --quiet -o " + out});
   EXPECT_EQ(r.exit_code, 1) << r.err;
   EXPECT_TRUE(contains(r.err, "error: out of memory: an allocation failed")) << r.err;
   EXPECT_TRUE(contains(r.err, "mfg.dx")) << r.err;

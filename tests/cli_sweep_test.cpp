@@ -213,6 +213,38 @@ TEST(IntegrationSweep, KeepPoliciesStoresTheFullTable) {
   EXPECT_NE(info.out.find("density overview only"), std::string::npos) << info.out;
 }
 
+// Under a 2 GB address space the point with 10^6 replications (16 GB of series) is not run; the
+// other runs, and the index names the one not run.
+TEST(Sweep, PointsThatDoNotFitInMemoryAreSkippedAndRecorded) {
+  TempDir dir;
+  auto sweep = [](const std::string& values, const std::string& out) {
+    return test::run_program(
+        "/bin/bash",
+        {"-c", "ulimit -v 2000000; exec " + test::mfswarm_binary() + " sweep --config " + quick() +
+                   " --key sim.replications --jobs 1 --values " + values + " -o " + out});
+  };
+  const auto out = (dir / "s.h5").string();
+  const test::CommandResult r = sweep("2,1000000", out);
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_EQ(points_in(out), (std::vector<std::string>{"000_default_sim.replications=2"}));
+  EXPECT_NE(r.err.find("not run for memory: 001_default_sim.replications=1000000: the estimated "
+                       "peak is"),
+            std::string::npos)
+      << r.err;
+  EXPECT_NE(r.err.find("sim.replications"), std::string::npos) << r.err;
+  const h5::File f = h5::File::open_read(out);
+  EXPECT_EQ(f.open_dataset("not_run_memory").read_strings(),
+            (std::vector<std::string>{"001_default_sim.replications=1000000"}));
+  EXPECT_FALSE(f.has("points/001_default_sim.replications=1000000"));
+
+  // When no point fits, nothing runs: exit 2.
+  const auto none = (dir / "none.h5").string();
+  const test::CommandResult n = sweep("1000000", none);
+  EXPECT_EQ(n.exit_code, 2) << n.err;
+  EXPECT_NE(n.err.find("no point of the sweep fits"), std::string::npos) << n.err;
+  EXPECT_FALSE(std::filesystem::exists(none));
+}
+
 TEST(Sweep, UnwritableOutputFolderFailsBeforeAnyComputing) {
   const auto r = run_mfswarm({"sweep", "--config", quick(), "--key", "mfg.gamma", "--values",
                               "1,10", "-o", "/nonexistent-folder/s.h5"});

@@ -8,8 +8,10 @@
 #include <sstream>
 
 #include "cli/common.hpp"
+#include "cli/memory_check.hpp"
 #include "cli/sweep_spec.hpp"
 #include "mfswarm/config/load.hpp"
+#include "mfswarm/core/error.hpp"
 
 namespace mfswarm::cli {
 namespace {
@@ -29,6 +31,21 @@ std::string dump_sweep(const Scenario& base, const SweepSpec& spec,
     o << "\n";
   }
   return o.str();
+}
+
+// The memory line of `mfswarm run` on `s` (the larger of its solve and its run) on stderr, and
+// when it does not fit, why and what would (the commands that work on it refuse it).
+void print_memory(const Scenario& s, const CommonOptions& o, const std::string& which) {
+  const int threads = thread_count(o);
+  const Work w{.simulate = true, .solve_threads = threads, .sim_threads = threads};
+  const MemoryEstimate e = with_process(estimate_work(s, w));
+  const MemoryLimit limit = memory_limit(threads + 1);
+  std::cerr << memory_line(e, limit) << which << '\n';
+  try {
+    require_fit(s, w, e, limit);
+  } catch (const InputError& err) {
+    std::cerr << "warning: memory: " << err.problems().front().message << '\n';
+  }
 }
 
 }  // namespace
@@ -64,11 +81,25 @@ void register_config(CLI::App& app, int& exit_code) {
     if (block.empty()) {
       const Scenario s = load_scenario(*opts);  // throws InputError with every problem
       std::cout << dump_yaml(s) << std::flush;
+      if (!opts->quiet) print_memory(s, *opts, "");
     } else {
       const Scenario base =
           load_scenario_string(scenario_yaml, opts->config, scenario_overrides(*opts));
       const SweepSpec spec = parse_sweep_block(block, opts->config);
-      std::cout << dump_sweep(base, spec, expand(spec, base)) << std::flush;
+      const std::vector<SweepPoint> points = expand(spec, base);
+      std::cout << dump_sweep(base, spec, points) << std::flush;
+      if (!opts->quiet && !points.empty()) {  // the point that needs the most
+        size_t big = 0;
+        double most = 0.0;
+        const int t = thread_count(*opts);
+        for (size_t i = 0; i < points.size(); ++i) {
+          const double b = estimate_work(points[i].scenario,
+                                         {.simulate = true, .solve_threads = t, .sim_threads = t})
+                               .total();
+          if (b > most) most = b, big = i;
+        }
+        print_memory(points[big].scenario, *opts, " for its largest point, " + points[big].name);
+      }
     }
     exit_code = kOk;
   });

@@ -8,6 +8,7 @@
 #include "cli/common.hpp"
 #include "cli/failure.hpp"
 #include "cli/interrupt.hpp"
+#include "cli/memory_check.hpp"
 #include "cli/pipeline.hpp"
 #include "cli/ranks.hpp"
 #include "mfswarm/config/load.hpp"
@@ -29,6 +30,9 @@ int run_run(const RunOptions& o) {
         s = load_scenario(o.common);
         check_writable(o.common.output, "-o");
         if (!o.keep_policy.empty()) check_writable(o.keep_policy, "--keep-policy");
+        const int threads = thread_count(o.common);
+        check_memory(s, {.simulate = true, .solve_threads = threads, .sim_threads = threads},
+                     o.common.quiet || ranks::rank() != 0);
       },
       describe_failure);
   const std::string yaml = dump_yaml(s);

@@ -7,6 +7,7 @@
 
 #include "cli/common.hpp"
 #include "cli/failure.hpp"
+#include "cli/memory_check.hpp"
 #include "cli/pipeline.hpp"
 #include "cli/ranks.hpp"
 #include "mfswarm/config/load.hpp"
@@ -73,6 +74,12 @@ int run_simulate(const SimulateOptions& o) {
           policy = io::load_policy_file(o.policy);
           warning = check_policy_fits(*policy, s, o);
         }
+        check_memory(s,
+                     {.solve = false,
+                      .simulate = true,
+                      .sim_threads = thread_count(o.common),
+                      .policy_bytes = policy ? resident_bytes(*policy) : 0.0},
+                     o.common.quiet || ranks::rank() != 0);
       },
       describe_failure);
   if (!warning.empty() && ranks::rank() == 0) std::cerr << "simulate: warning: " << warning << "\n";

@@ -5,6 +5,7 @@
 
 #include "cli/common.hpp"
 #include "cli/failure.hpp"
+#include "cli/memory_check.hpp"
 #include "cli/pipeline.hpp"
 #include "cli/ranks.hpp"
 #include "mfswarm/config/load.hpp"
@@ -14,13 +15,14 @@ namespace mfswarm::cli {
 namespace {
 
 int run_solve(const CommonOptions& o) {
-  // Every input is checked before any work (on every rank of an MPI job): the scenario, then the
-  // output path.
+  // Every input is checked before any work (on every rank of an MPI job): the scenario, the
+  // output path, then whether the solve fits in memory.
   Scenario s;
   ranks::agree_on_setup(
       [&] {
         s = load_scenario(o);
         check_writable(o.output, "-o");
+        check_memory(s, {.solve_threads = thread_count(o)}, o.quiet || ranks::rank() != 0);
       },
       describe_failure);
   if (ranks::rank() != 0) return kOk;  // one solve is not split: rank 0 solves and writes
@@ -42,8 +44,8 @@ void register_solve(CLI::App& app, int& exit_code) {
   cmd->footer(
       "Example:\n"
       "  mfswarm solve --config configs/quick.yaml --set mfg.gamma=10 -o policy.h5\n"
-      "Exit codes: 0 written (a warning on stderr when not converged), 2 bad input,\n"
-      "3 the solver diverged (nothing written).");
+      "Exit codes: 0 written (a warning on stderr when not converged), 2 bad input or an\n"
+      "estimated peak memory above the limit, 3 the solver diverged (nothing written).");
   cmd->callback([opts, &exit_code] { exit_code = run_solve(*opts); });
 }
 

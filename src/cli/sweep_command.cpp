@@ -12,12 +12,14 @@
 #include "cli/common.hpp"
 #include "cli/failure.hpp"
 #include "cli/interrupt.hpp"
+#include "cli/memory_check.hpp"
 #include "cli/pipeline.hpp"
 #include "cli/ranks.hpp"
 #include "cli/sweep_point.hpp"
 #include "cli/sweep_spec.hpp"
 #include "cli/value_list.hpp"
 #include "mfswarm/config/load.hpp"
+#include "mfswarm/core/error.hpp"
 #include "mfswarm/io/sweep_store.hpp"
 
 namespace mfswarm::cli {
@@ -99,6 +101,32 @@ int extend_output(const std::string& out, const io::SweepIdentity& id,
   return static_cast<int>(keep.size());
 }
 
+// The memory of the points not yet complete: which do not fit alone (skipped, and the sweep refused
+// when that is all of them) and how many of the rest fit at once. A point solves on one thread;
+// a matched one keeps its search's tables (cli/tune.hpp).
+SweepFit fit_in_memory(const std::vector<SweepPoint>& points,
+                       const std::vector<std::string>& complete, int threads, int jobs) {
+  std::vector<Scenario> scenarios;
+  std::vector<Work> works;
+  std::vector<int> index;
+  for (size_t i = 0; i < points.size(); ++i) {
+    if (std::binary_search(complete.begin(), complete.end(), points[i].name)) continue;
+    const SweepPoint& p = points[i];
+    scenarios.push_back(p.scenario);
+    works.push_back({.simulate = true,
+                     .sim_threads = threads,
+                     .searches = p.match ? p.match->request.max_evaluations : 0});
+    index.push_back(static_cast<int>(i));
+  }
+  SweepFit f = fit_sweep(scenarios, works, jobs > 0 ? jobs : threads);
+  for (int& k : f.skipped) k = index[static_cast<size_t>(k)];
+  if (!scenarios.empty() && f.skipped.size() == scenarios.size())
+    throw InputError("memory", "no point of the sweep fits; the first, " +
+                                   points[static_cast<size_t>(f.skipped[0])].name + ": " +
+                                   f.reasons[0]);
+  return f;
+}
+
 int run_sweep(const SweepOptions& o) {
   // Every rank loads and checks the same input; they agree before any work (ranks.hpp).
   Scenario base;
@@ -106,6 +134,7 @@ int run_sweep(const SweepOptions& o) {
   std::vector<SweepPoint> points;
   io::SweepIdentity id;
   std::vector<std::string> complete;
+  SweepFit fit;
   const std::string& out = o.common.output;
   ranks::agree_on_setup(
       [&] {
@@ -116,14 +145,18 @@ int run_sweep(const SweepOptions& o) {
         io::check_sweep_output(out, id, o.extend);
         if (o.extend) extend_output(out, id, points, o.common.quiet);
         complete = io::complete_points(out, id);
+        fit = fit_in_memory(points, complete, thread_count(o.common), o.jobs);
       },
       describe_failure);
+  std::vector<std::string> not_run;  // for memory
+  for (int i : fit.skipped) not_run.push_back(points[static_cast<size_t>(i)].name);
 
   std::vector<std::string> names;
   for (const SweepPoint& p : points) names.push_back(p.name);
   std::vector<int> pending;
   for (size_t i = 0; i < points.size(); ++i)
-    if (!std::binary_search(complete.begin(), complete.end(), points[i].name))
+    if (!std::binary_search(complete.begin(), complete.end(), points[i].name) &&
+        !std::binary_search(fit.skipped.begin(), fit.skipped.end(), static_cast<int>(i)))
       pending.push_back(static_cast<int>(i));
   const int skipped = static_cast<int>(points.size() - pending.size());
 
@@ -133,20 +166,22 @@ int run_sweep(const SweepOptions& o) {
   const int threads = thread_count(o.common);
   // Points run in parallel; each point's Monte Carlo gets the cores its job leaves free.
   const int jobs =
-      std::max(1, std::min(o.jobs > 0 ? o.jobs : threads,
-                           static_cast<int>(pending.size() + ranks::size() - 1) / ranks::size()));
+      std::max(1, std::min({o.jobs > 0 ? o.jobs : threads, fit.jobs,
+                            static_cast<int>(pending.size() + ranks::size() - 1) / ranks::size()}));
   const int sim_threads = std::max(1, threads / jobs);
   const io::Provenance prov{id.config_yaml, "mfswarm sweep"};
   const PointStorage store{{base.output.compression, base.output.per_replication}, o.keep_policies};
   if (root) {  // claims the output: a different sweep into it is refused from now on
     io::remove_stale_temporaries(out);
-    io::write_sweep_index(out, id, prov, names, complete);
+    io::write_sweep_index(out, id, prov, names, complete, not_run);
   }
   if (verbose)
     std::cerr << "sweep: " << points.size() << " points (" << skipped << " already complete), "
               << jobs << " at a time" << (ranks::size() > 1 ? " on each of " : "")
               << (ranks::size() > 1 ? std::to_string(ranks::size()) + " ranks" : "") << " -> "
               << out << " (points in " << io::points_folder(out) << ")\n";
+  if (verbose && !fit.largest.terms.empty())
+    std::cerr << memory_line(fit.largest, fit.limit) << " for its largest point\n";
 
   const SigintGuard guard;
   std::atomic<bool>& interrupted = interrupt_flag();
@@ -189,7 +224,7 @@ int run_sweep(const SweepOptions& o) {
 
   // The index lists every point complete so far, before waiting for the other ranks (which a
   // killed rank would make wait forever), and again once all are done.
-  if (root) io::write_sweep_index(out, id, prov, names, io::complete_points(out, id));
+  if (root) io::write_sweep_index(out, id, prov, names, io::complete_points(out, id), not_run);
   queue.finish();
   const int status = ranks::max_over_ranks(failure              ? kFailure
                                            : interrupted.load() ? kInterrupted
@@ -197,7 +232,7 @@ int run_sweep(const SweepOptions& o) {
   std::vector<std::string> now;
   if (root) {
     now = io::complete_points(out, id);
-    io::write_sweep_index(out, id, prov, names, now);
+    io::write_sweep_index(out, id, prov, names, now, not_run);
   }
 
   if (failure) std::rethrow_exception(failure);
@@ -207,6 +242,15 @@ int run_sweep(const SweepOptions& o) {
                 << "; " << now.size() << " of " << points.size() << " points are complete in "
                 << out << "; run the same command to resume\n";
     return status == kInterrupted ? kInterrupted : kFailure;
+  }
+  if (!not_run.empty()) {  // the others ran: exit 0, and the index lists these as not run
+    if (root)
+      for (size_t k = 0; k < not_run.size(); ++k)
+        std::cerr << "sweep: not run for memory: " << not_run[k] << ": " << fit.reasons[k] << "\n";
+    if (root)
+      std::cerr << "sweep: " << now.size() << " of " << points.size() << " points complete in "
+                << out << "; " << not_run.size() << " not run for memory (index: not_run_memory)\n";
+    return kOk;
   }
   if (verbose) std::cerr << "sweep: all " << points.size() << " points complete in " << out << "\n";
   return kOk;

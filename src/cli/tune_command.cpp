@@ -12,6 +12,7 @@
 #include "cli/common.hpp"
 #include "cli/failure.hpp"
 #include "cli/interrupt.hpp"
+#include "cli/memory_check.hpp"
 #include "cli/pipeline.hpp"
 #include "cli/ranks.hpp"
 #include "cli/tune.hpp"
@@ -68,6 +69,12 @@ int run_tune(const TuneOptions& o) {
         r = parse_request(o);
         check_writable(o.common.output, "-o");
         check_tune_request(base, r);
+        // The search solves on one thread and keeps every evaluation's velocity (cli/tune.hpp).
+        check_memory(base,
+                     {.simulate = true,
+                      .sim_threads = thread_count(o.common),
+                      .searches = r.max_evaluations},
+                     o.common.quiet || ranks::rank() != 0);
       },
       describe_failure);
   // Under MPI every rank searches (deterministic, so all find the same value), then the ranks

@@ -170,7 +170,8 @@ void write_point_file(const std::string& index_path, const std::string& name,
 
 void write_sweep_index(const std::string& index_path, const SweepIdentity& id,
                        const Provenance& prov, const std::vector<std::string>& all_points,
-                       const std::vector<std::string>& complete) {
+                       const std::vector<std::string>& complete,
+                       const std::vector<std::string>& not_run) {
   const std::string folder = fs::path(points_folder(index_path)).filename().string();
   write_file_atomically(index_path, [&](h5::File& f) {
     Provenance p = prov;
@@ -184,6 +185,9 @@ void write_sweep_index(const std::string& index_path, const SweepIdentity& id,
     if (!all_points.empty())
       f.write_strings("point_names", all_points, {"none", "every point of the sweep, in order", 0})
           .make_scale("point_names");
+    if (!not_run.empty())
+      f.write_strings("not_run_memory", not_run,
+                      {"none", "points not run: their estimated memory exceeds the limit", 0});
     f.create_group("points");
     for (const std::string& name : complete)
       f.link_external("points/" + name, folder + "/" + name + kSuffix, "/");

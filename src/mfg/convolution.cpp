@@ -211,6 +211,15 @@ FftConvolution::FftConvolution(int nx, int ny)
   }
 }
 
+double FftConvolution::bytes(int nx, int ny, int kernels) {
+  const double lx = good_fft_size(2 * nx - 1), ly = ny > 1 ? good_fft_size(2 * ny - 1) : 1;
+  const double ncy = ny > 1 ? std::floor(ly / 2) + 1 : 1;
+  const double nc = ny > 1 ? lx * ncy : std::floor(lx / 2) + 1;  // complex values per spectrum
+  const double real = ny > 1 ? nx * ly : lx;                     // real_ and out_ each
+  const double rows = ny > 1 ? nx * ncy : 0.0;                   // complex
+  return 8.0 * 2.0 * real + 16.0 * (2.0 * nc + rows + kernels * nc);
+}
+
 FftConvolution::~FftConvolution() {
   const std::lock_guard<std::mutex> lock(planner_mutex());
   for (void* p : {plan_forward_, plan_inverse_, plan_cols_forward_, plan_cols_inverse_})

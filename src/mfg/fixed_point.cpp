@@ -45,34 +45,6 @@ std::vector<double> axis_density(const UniformAxis& x, double mu, double sd) {
   return m;
 }
 
-// What Anderson mixes. On the line: the whole control field v (nt x n), with the window of
-// mfg.anderson_window columns (a few MB). In the plane the whole field does not fit: at dx = 1 m
-// on the 300 m square one copy of v is 1.15 GB, and Anderson keeps 2 window + 3 of them. There it
-// mixes the reduced quantity R v, v at every `stride`-th time level (and the last), sized so that
-// its history stays within kAndersonBudget; the levels in between take the plain (damped Picard)
-// step and the coarse correction interpolated linearly in time. In effect the part of the residual
-// that is linear in time between coarse levels takes Anderson's step and the rest, which Anderson
-// cannot see, the plain step with mfg.plain_mixing: at dx = 1 m in the paper plane (`gust`) the
-// rest converged at about 0.6 per iteration with Anderson's 0.5 and at 0.45 with 0.7; a full step
-// (1.0) there had not converged after 16 minutes. A fixed point of the map is a
-// fixed point of this iteration (a zero residual gives a zero correction), and v is smooth in
-// time, so the slow modes that Anderson removes are represented on the coarse levels.
-int anderson_stride(const Scenario& s, const Grid& g, const SolveOptions& o) {
-  if (o.anderson_stride > 0) return o.anderson_stride;
-  if (g.dims == 1) return 1;
-  const double per_level = (6.0 + 2.0 * s.mfg.anderson_window) * g.dims * g.cells() * 8.0;
-  const int levels = std::max(2, static_cast<int>(kAndersonBudget / per_level));
-  return std::max(2, (g.steps() + levels - 2) / (levels - 1));
-}
-
-// Coarse levels of the reduced Anderson: 0, stride, 2 stride, .. and the last level.
-std::vector<int> coarse_levels(int nt, int stride) {
-  std::vector<int> c;
-  for (int k = 0; k < nt; k += stride) c.push_back(k);
-  if (c.back() != nt - 1) c.push_back(nt - 1);
-  return c;
-}
-
 // v at every level and cell from a table's velocity (the state holds a level's components
 // component-major, v[k dims n + d n + i]); the levels are split over the solver's threads.
 void warm_start(const PolicyTable& table, const Grid& g, MfgState& st) {
@@ -93,6 +65,38 @@ void warm_start(const PolicyTable& table, const Grid& g, MfgState& st) {
 }
 
 }  // namespace
+
+// What Anderson mixes. On the line: the whole control field v (nt x n), with the window of
+// mfg.anderson_window columns (a few MB). In the plane the whole field does not fit: at dx = 1 m
+// on the 300 m square one copy of v is 1.15 GB, and Anderson keeps 2 window + 3 of them. There it
+// mixes the reduced quantity R v, v at every `stride`-th time level (and the last), sized so that
+// its history stays within kAndersonBudget; the levels in between take the plain (damped Picard)
+// step and the coarse correction interpolated linearly in time. In effect the part of the residual
+// that is linear in time between coarse levels takes Anderson's step and the rest, which Anderson
+// cannot see, the plain step with mfg.plain_mixing: at dx = 1 m in the paper plane (`gust`) the
+// rest converged at about 0.6 per iteration with Anderson's 0.5 and at 0.45 with 0.7; a full step
+// (1.0) there had not converged after 16 minutes. A fixed point of the map is a
+// fixed point of this iteration (a zero residual gives a zero correction), and v is smooth in
+// time, so the slow modes that Anderson removes are represented on the coarse levels.
+int anderson_stride(const Scenario& s, const Grid& g, int requested) {
+  if (requested > 0) return requested;
+  if (g.dims == 1) return 1;
+  const double per_level = (6.0 + 2.0 * s.mfg.anderson_window) * g.dims * g.cells() * 8.0;
+  const int levels = std::max(2, static_cast<int>(kAndersonBudget / per_level));
+  return std::max(2, (g.steps() + levels - 2) / (levels - 1));
+}
+
+// Coarse levels of the reduced Anderson: 0, stride, 2 stride, .. and the last level.
+std::vector<int> coarse_levels(int nt, int stride) {
+  std::vector<int> c;
+  for (int k = 0; k < nt; k += stride) c.push_back(k);
+  if (c.back() != nt - 1) c.push_back(nt - 1);
+  return c;
+}
+
+int table_stride(const Scenario& s, int steps) {
+  return (s.mfg.table_every > 0 && steps % s.mfg.table_every == 0) ? s.mfg.table_every : 1;
+}
 
 std::vector<double> initial_density(const Scenario& s, const Grid& g) {
   const std::vector<double> mx = axis_density(g.space[0], s.initial.mean_x, s.initial.std);
@@ -152,7 +156,7 @@ PolicyTable solve_mfg_on_grid(const Scenario& s, const Grid& g, const std::vecto
         "; w_e = 0 with baseline flock is solved as the limit w_e -> 0+ at w_e = " +
         std::to_string(kFlockLimitWe);
   const bool anderson = s.mfg.iteration == Iteration::anderson;
-  const int stride = anderson ? anderson_stride(s, g, options) : 1;
+  const int stride = anderson ? anderson_stride(s, g, options.anderson_stride) : 1;
   const bool full = stride == 1;  // Anderson (or Picard) on the whole field, F(v) stored
   const std::vector<int> coarse = full ? std::vector<int>{} : coarse_levels(nt, stride);
   const size_t reduced = level * coarse.size();
@@ -274,8 +278,7 @@ PolicyTable solve_mfg_on_grid(const Scenario& s, const Grid& g, const std::vecto
   // Final pass: the control equation solved exactly at every level, with the coefficients of the
   // last v (in the plane, whose iterate moved in place during the sweep, after one more FPK
   // sweep); the table holds that v, its Q, m, psi and grad psi at every table level.
-  const int every =
-      (s.mfg.table_every > 0 && (nt - 1) % s.mfg.table_every == 0) ? s.mfg.table_every : 1;
+  const int every = table_stride(s, nt - 1);
   const int ntab = (nt - 1) / every + 1;
   t.dims = dims;
   t.time = UniformAxis::nodes(0.0, g.time.back(), ntab);

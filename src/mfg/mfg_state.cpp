@@ -82,6 +82,19 @@ MfgState::MfgState(const Scenario& s, const Grid& g, const std::vector<double>& 
   for (auto* f : {&mnew, &work[0], &work[1], &out[0], &out[1], &S, &C, &phi}) f->assign(n, 0.0);
 }
 
+double MfgState::work_bytes(int nx, int ny, int dims, int threads, bool collision) {
+  const double n = static_cast<double>(nx) * ny, line = std::max(nx, ny);
+  // energy, a, m0; two slots of 4 scalar and 3 vector fields; b0, b1; mnew, work, out, S, C, phi.
+  const double state = (3.0 + 2.0 * (4.0 + 3.0 * dims) + 2.0 * dims + 8.0) * n;
+  // FPK: face fluxes, keep, drift, three stages; HJB: acc, c, M, G, three stages; per thread
+  // the steppers' gathered lines (2 + 6 batches of kColumnBatch lines).
+  const double steppers =
+      (2.0 + 1.0 + dims + 3.0 + 3.0 + dims + 3.0) * n + threads * 8.0 * kColumnBatch * line;
+  const double control = 5.0 * n;  // the CG vectors of each thread's ControlSolver
+  return 8.0 * (state + steppers + threads * control) +
+         threads * FftConvolution::bytes(nx, ny, collision ? 2 : 1);
+}
+
 void MfgState::fpk_sweep(double& dm, double& nm) {
   t_fpk.begin();
   auto drift = [&](int k, std::vector<double>& b) {

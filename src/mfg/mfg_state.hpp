@@ -63,6 +63,11 @@ struct MfgState {
   std::vector<double> S, C, phi;        // per-level convolution results (n)
   PhaseClock t_fpk, t_hjb, t_conv, t_control, t_mix, t_table;
 
+  // Resident size of everything but the space-time fields v and m for n cells (nx x ny) and
+  // `threads` threads [bytes]: the model on the grid, the slots, the work arrays, the FPK and HJB
+  // steppers, and per thread a convolution (1 or 2 kernels) and a control solver.
+  static double work_bytes(int nx, int ny, int dims, int threads, bool collision);
+
   double* v_at(int k) { return v.data() + static_cast<size_t>(k) * dims * n; }
   double* m_at(int k) { return m.data() + static_cast<size_t>(k) * n; }
 

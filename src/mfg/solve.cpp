@@ -22,6 +22,18 @@ constexpr double kCoarseTolerance = 1e-4;
 
 }  // namespace
 
+Scenario coarser_grid(const Scenario& s) {
+  Scenario c = s;
+  c.mfg.dx = 2.0 * s.mfg.dx;
+  // The step doubles with the cell (the same CFL numbers) where the coarse table still has
+  // levels at the fine table's times.
+  const long steps = std::lround(s.horizon / s.mfg.dt);
+  if (steps % (2L * s.mfg.table_every) == 0) c.mfg.dt = 2.0 * s.mfg.dt;
+  c.mfg.coarse_grids = s.mfg.coarse_grids - 1;
+  c.mfg.tolerance = std::max(s.mfg.tolerance, kCoarseTolerance);
+  return c;
+}
+
 void mark_non_finite_diverged(PolicyTable& t) {
   if (t.report.status == SolveStatus::diverged) return;
   for (const std::string& problem : check(t)) {
@@ -45,14 +57,7 @@ PolicyTable solve_mfg(const Scenario& s, const SolveOptions& options) {
   SolveOptions here = options;
   PolicyTable coarse;
   if (continued) {
-    Scenario c = s;
-    c.mfg.dx = 2.0 * s.mfg.dx;
-    // The step doubles with the cell (the same CFL numbers) where the coarse table still has
-    // levels at the fine table's times.
-    const long steps = std::lround(s.horizon / s.mfg.dt);
-    if (steps % (2L * s.mfg.table_every) == 0) c.mfg.dt = 2.0 * s.mfg.dt;
-    c.mfg.coarse_grids = s.mfg.coarse_grids - 1;
-    c.mfg.tolerance = std::max(s.mfg.tolerance, kCoarseTolerance);
+    const Scenario c = coarser_grid(s);
     SolveOptions co = options;
     co.anderson_stride = 0;  // each grid's own stride (its history within the same budget)
     coarse = velocity_only(solve_mfg(c, co));

@@ -24,6 +24,14 @@ PolicyTable velocity_only(PolicyTable table) {
   return table;
 }
 
+double resident_bytes(const PolicyTable& t) {
+  double values = 0.0;
+  for (const auto* f : {&t.velocity, &t.grad_psi, &t.flock_q, &t.flock_s, &t.density, &t.value,
+                        &t.expected_rate, &t.collision_fraction})
+    values += static_cast<double>(f->size());
+  return values * sizeof(double);
+}
+
 std::vector<std::string> check(const PolicyTable& t) {
   std::vector<std::string> bad;
   if (t.dims != 1 && t.dims != 2) {

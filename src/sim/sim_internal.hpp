@@ -9,6 +9,9 @@
 
 namespace mfswarm::detail {
 
+// The number of time series a run collects (RunResult::series; simulate.cpp).
+int series_count();
+
 // The channel draw of UAVs [i0, i1) at t_k, k = st.step (i0 even): LOS state, rate and, for
 // `local` control on the large-scale rate, rate_ls. Returns the UAVs with a non-finite or
 // non-positive rate. `independent` (channel_draw.cpp) and `spatial` (channel_spatial.cpp, which

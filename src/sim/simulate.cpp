@@ -13,6 +13,7 @@
 
 #include "mfswarm/sim/statistics.hpp"
 #include "mfswarm/sim/step.hpp"
+#include "sim_internal.hpp"
 
 namespace mfswarm {
 namespace {
@@ -53,6 +54,14 @@ constexpr SeriesInfo kSeries[kNumSeries] = {
     {"mean_x", "m", "swarm centre, x"},
     {"var_x", "m^2", "variance of x over UAVs"},
 };
+
+}  // namespace
+
+namespace detail {
+int series_count() { return kNumSeries; }
+}  // namespace detail
+
+namespace {
 
 enum CounterId { kOutOfTable, kReflections, kNonfinite, kCompletedSteps, kNumCounters };
 constexpr SeriesInfo kCounters[kNumCounters] = {

@@ -6,7 +6,8 @@
 //                          `points_folder` (relative to the index), `num_points`; dataset
 //                          `point_names` (every point of the sweep, in order); and group `points/`
 //                          with one external link `points/<name>` -> `<folder>/<name>.h5:/` per
-//                          point that was complete when the index was last written
+//                          point that was complete when the index was last written; dataset
+//                          `not_run_memory` (when not empty): the points skipped for memory
 //   study.points/<name>.h5 one point (kind "sweep_point"), written atomically; its root carries
 //                          the point's attributes and `complete = 1`, and groups `run` and `policy`
 //
@@ -84,10 +85,12 @@ void write_point_file(const std::string& index_path, const std::string& name,
                       const SweepIdentity& id, const Provenance& prov,
                       const std::function<void(h5::File&)>& writer);
 
-// Atomically (re)writes the index with links to the points named in `complete`.
+// Atomically (re)writes the index with links to the points named in `complete`, and the names of
+// the points not run for memory in the dataset `not_run_memory` (when there are any).
 void write_sweep_index(const std::string& index_path, const SweepIdentity& id,
                        const Provenance& prov, const std::vector<std::string>& all_points,
-                       const std::vector<std::string>& complete);
+                       const std::vector<std::string>& complete,
+                       const std::vector<std::string>& not_run = {});
 
 // True when the file at `path` is an index of the folder layout (root attribute layout = folder).
 bool is_sweep_index(const h5::File& file);

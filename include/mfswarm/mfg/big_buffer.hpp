@@ -21,14 +21,17 @@ class BigBuffer {
   BigBuffer(const BigBuffer&) = delete;
   BigBuffer& operator=(const BigBuffer&) = delete;
 
+  // The bytes a buffer of n doubles takes: whole huge pages.
+  static std::size_t bytes(std::size_t n) {
+    return (n * sizeof(double) + kHuge - 1) / kHuge * kHuge;
+  }
+
   void resize(std::size_t n) {
     std::free(data_);
-    constexpr std::size_t kHuge = std::size_t{2} << 20;  // 2 MiB
-    const std::size_t bytes = (n * sizeof(double) + kHuge - 1) / kHuge * kHuge;
-    data_ = static_cast<double*>(std::aligned_alloc(kHuge, bytes));
+    data_ = static_cast<double*>(std::aligned_alloc(kHuge, bytes(n)));
     if (!data_) throw std::bad_alloc();
 #if defined(__linux__) && defined(MADV_HUGEPAGE)
-    madvise(data_, bytes, MADV_HUGEPAGE);  // a hint; without it the buffer works the same
+    madvise(data_, bytes(n), MADV_HUGEPAGE);  // a hint; without it the buffer works the same
 #endif
     size_ = n;
   }
@@ -40,6 +43,7 @@ class BigBuffer {
   bool empty() const { return size_ == 0; }
 
  private:
+  static constexpr std::size_t kHuge = std::size_t{2} << 20;  // 2 MiB
   double* data_ = nullptr;
   std::size_t size_ = 0;
 };

@@ -58,6 +58,9 @@ class FftConvolution {
     inverse(id, out);
   }
   int size() const { return nx_ * ny_; }
+  // Resident size of an object for nx x ny cells with `kernels` kernels [bytes]: the FFTW buffers
+  // and the kernels' spectra (mfg/memory.hpp counts one per solver thread).
+  static double bytes(int nx, int ny, int kernels);
   int padded_size() const { return lx_ * ly_; }
 
  private:

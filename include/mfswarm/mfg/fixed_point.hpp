@@ -32,6 +32,17 @@ inline constexpr double kFlockLimitWe = 1e-6;
 // Cell averages of the initial Gaussian on the grid, normalised to mass 1 on the domain (n).
 std::vector<double> initial_density(const Scenario& s, const Grid& g);
 
+// Time stride of what Anderson mixes: `requested` when > 0, else automatic (1 on the line; in the
+// plane the smallest stride whose history fits in 1 GB). Stride 1 mixes the whole field v.
+int anderson_stride(const Scenario& s, const Grid& g, int requested);
+
+// The levels Anderson mixes at a stride > 1: 0, stride, 2 stride, .. and the last of nt.
+std::vector<int> coarse_levels(int nt, int stride);
+
+// Steps between the table's levels for a solve of `steps` steps: mfg.table_every when it divides
+// them, else 1 (every level).
+int table_stride(const Scenario& s, int steps);
+
 // `rate` (g.cells()) is Rbar at the cell centres [bit/s]; the line or the plane.
 PolicyTable solve_mfg_on_grid(const Scenario& s, const Grid& g, const std::vector<double>& rate,
                               const SolveOptions& options = {});

@@ -34,6 +34,10 @@ struct SolveOptions {
 // Does not throw for numerical trouble; the caller inspects table.report.status.
 PolicyTable solve_mfg(const Scenario& s, const SolveOptions& options = {});
 
+// The scenario of the next coarser grid of grid continuation (mfg.coarse_grids > 0): cells twice
+// as large, the step doubled where the table's levels allow, one coarse grid fewer.
+Scenario coarser_grid(const Scenario& s);
+
 // A NaN or inf in any field of the table (velocity, grad_psi, flock terms, density, value, rate,
 // collision fraction) makes the solve `diverged`, with the fields named in report.failure, so that
 // no such table is ever written. solve_mfg calls it; a caller of another solver path should too.

@@ -63,6 +63,9 @@ struct PolicyTable {
 // are freed).
 PolicyTable velocity_only(PolicyTable table);
 
+// The bytes its fields hold in memory (what a simulation flying it keeps resident).
+double resident_bytes(const PolicyTable& table);
+
 // Shape and finiteness checks; returns a list of what is wrong (empty when the table is valid).
 std::vector<std::string> check(const PolicyTable& table);
 

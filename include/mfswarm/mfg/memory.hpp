@@ -1,0 +1,28 @@
+#pragma once
+// The resident memory a solve will need at its peak, from the validated scenario alone, before
+// any allocation: the solver's arrays counted as functions of the cells, the time levels and the
+// dimension (fixed_point.cpp, mfg_state.hpp, anderson.hpp, convolution.hpp, transport.hpp). The
+// process itself (code, libraries, heap) is not included: the CLI adds what it measures.
+#include "mfswarm/config/scenario.hpp"
+#include "mfswarm/core/memory.hpp"
+
+namespace mfswarm {
+
+// The peak of solve_mfg(s) with `threads` threads, as the terms alive at that moment:
+//   fields   the control v and the density m at every time level (nt (dims + 1) n doubles)
+//   mixing   Anderson's history: x, f and their previous values plus 2 window columns of the
+//            mixed quantity (the whole v on the line, v on every stride-th level in the plane),
+//            and F(v) or the reduced copies; freed before the table is filled
+//   table    the policy table (3 dims + 3 fields at every mfg.table_every-th level), filled
+//            while the fields are still held
+//   levels   the per-level slots, convolution and transport work arrays, FFT buffers and kernel
+//            spectra per thread (O(n) each)
+//   coarse   with mfg.coarse_grids, the coarser grid's velocity, held as the warm start
+// The peak is the larger of the iteration (fields + mixing) and the final pass (fields + table).
+MemoryEstimate estimate_solve_memory(const Scenario& s, int threads);
+
+// The resident size of the table solve_mfg(s) returns [bytes]; with velocity_only, of its
+// velocity alone (what a tune search keeps of each evaluation, policy_table.hpp velocity_only).
+double estimate_table_bytes(const Scenario& s, bool velocity_only = false);
+
+}  // namespace mfswarm

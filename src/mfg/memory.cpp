@@ -1,0 +1,69 @@
+#include "mfswarm/mfg/memory.hpp"
+
+#include <algorithm>
+
+#include "mfg_state.hpp"
+#include "mfswarm/mfg/big_buffer.hpp"
+#include "mfswarm/mfg/fixed_point.hpp"
+#include "mfswarm/mfg/grid.hpp"
+#include "mfswarm/mfg/solve.hpp"
+
+namespace mfswarm {
+namespace {
+
+constexpr double kDouble = sizeof(double);
+
+// Levels the table keeps and the values per level of its vector and scalar fields.
+struct TableShape {
+  double levels = 0.0, cells = 0.0, dims = 1.0;
+};
+
+TableShape table_shape(const Scenario& s) {
+  const Grid g = make_grid(s);
+  return {static_cast<double>(g.steps() / table_stride(s, g.steps()) + 1),
+          static_cast<double>(g.cells()), static_cast<double>(g.dims)};
+}
+
+}  // namespace
+
+double estimate_table_bytes(const Scenario& s, bool velocity_only) {
+  const TableShape t = table_shape(s);
+  if (velocity_only) return kDouble * t.levels * t.dims * t.cells;
+  // velocity, grad_psi, flock_q (dims each), flock_s, density, value; expected_rate and the
+  // collision fraction besides.
+  return kDouble * (t.levels * (3.0 * t.dims + 3.0) * t.cells + t.cells + t.levels);
+}
+
+MemoryEstimate estimate_solve_memory(const Scenario& s, int threads) {
+  const Grid g = make_grid(s);
+  const double n = g.cells(), nt = g.time.size, dims = g.dims;
+  const double total = nt * dims * n;  // values of v
+  const bool anderson = s.mfg.iteration == Iteration::anderson;
+  const int stride = anderson ? anderson_stride(s, g, 0) : 1;
+  // What the mixer holds (fixed_point.cpp): x_prev, f_prev and f of the mixed quantity, its
+  // 2 window difference columns (allocated as the history fills), and F(v) (stride 1) or the
+  // reduced R v, R F(v) and step (stride > 1).
+  const double window = anderson ? s.mfg.anderson_window : 0.0;
+  const double mixed =
+      stride == 1 ? total
+                  : dims * n * static_cast<double>(coarse_levels(g.time.size, stride).size());
+  const double columns = detail::BigBuffer::bytes(static_cast<std::size_t>(mixed));
+  const double mixing =
+      (3.0 + 2.0 * window) * columns + kDouble * (stride == 1 ? total : 3.0 * mixed);
+  const double table = estimate_table_bytes(s);
+
+  MemoryEstimate e;
+  e.add("fields", kDouble * (total + nt * n));
+  if (mixing >= table)
+    e.add("mixing", mixing);
+  else
+    e.add("table", table);
+  const bool collision = s.costs.congestion == Congestion::collision && s.costs.w_c != 0.0;
+  e.add("levels", detail::MfgState::work_bytes(g.space[0].size, g.dims == 2 ? g.space[1].size : 1,
+                                               g.dims, std::max(1, threads), collision) +
+                      kDouble * n);  // and the rate on the grid
+  if (s.mfg.coarse_grids > 0) e.add("coarse", estimate_table_bytes(coarser_grid(s), true));
+  return e;
+}
+
+}  // namespace mfswarm
