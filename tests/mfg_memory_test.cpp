@@ -25,8 +25,12 @@ TEST(MfgMemory, FieldsGrowWithCellsTimesTimeLevels) {
   EXPECT_DOUBLE_EQ(base.bytes("fields"), 8.0 * 801 * 3 * 150 * 150);
   EXPECT_DOUBLE_EQ(fine.bytes("fields"), 4.0 * base.bytes("fields"));
   EXPECT_NEAR(longer.bytes("fields") / base.bytes("fields"), 1601.0 / 801.0, 1e-12);
-  EXPECT_GT(fine.total(), 3.5 * base.total());
-  EXPECT_GT(longer.total(), 1.5 * base.total());
+  // Anderson's history stays within its budget of 1 GiB (the stride grows instead), so the
+  // total grows by at least the fields' growth.
+  for (const MemoryEstimate* e : {&base, &fine, &longer})
+    EXPECT_LT(e->bytes("mixing"), 1.1 * 1024 * 1024 * 1024);
+  EXPECT_GT(fine.total() - base.total(), 3.0 * base.bytes("fields"));
+  EXPECT_GT(longer.total() - base.total(), longer.bytes("fields") - base.bytes("fields"));
   // The per-level work grows with the cells alone.
   EXPECT_NEAR(fine.bytes("levels") / base.bytes("levels"), 4.0, 0.5);
   EXPECT_DOUBLE_EQ(longer.bytes("levels"), base.bytes("levels"));

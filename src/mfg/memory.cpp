@@ -12,6 +12,7 @@ namespace mfswarm {
 namespace {
 
 constexpr double kDouble = sizeof(double);
+constexpr double kSlack = 0.03;  // [-] of the arrays' total
 
 // Levels the table keeps and the values per level of its vector and scalar fields.
 struct TableShape {
@@ -63,6 +64,9 @@ MemoryEstimate estimate_solve_memory(const Scenario& s, int threads) {
                                                g.dims, std::max(1, threads), collision) +
                       kDouble * n);  // and the rate on the grid
   if (s.mfg.coarse_grids > 0) e.add("coarse", estimate_table_bytes(coarser_grid(s), true));
+  // What the process holds beyond the counted arrays at the peak (freed transients the allocator
+  // keeps, partial pages, library buffers): 1-4% in the measurements of docs/robustness.md.
+  e.add("slack", kSlack * e.total());
   return e;
 }
 

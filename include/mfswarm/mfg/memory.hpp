@@ -18,6 +18,7 @@ namespace mfswarm {
 //   levels   the per-level slots, convolution and transport work arrays, FFT buffers and kernel
 //            spectra per thread (O(n) each)
 //   coarse   with mfg.coarse_grids, the coarser grid's velocity, held as the warm start
+//   slack    3% of the above: what the allocator and the libraries keep beyond the arrays
 // The peak is the larger of the iteration (fields + mixing) and the final pass (fields + table).
 MemoryEstimate estimate_solve_memory(const Scenario& s, int threads);
 
