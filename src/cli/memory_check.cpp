@@ -6,6 +6,7 @@
 #include <cstdlib>
 #include <iostream>
 
+#include "cli/ranks.hpp"
 #include "mfswarm/config/load.hpp"
 #include "mfswarm/core/error.hpp"
 #include "mfswarm/mfg/memory.hpp"
@@ -127,20 +128,22 @@ void require_fit(const Scenario& s, const Work& w, const MemoryEstimate& e,
                  " s (now " + num(s.horizon) + " s)";
   }
   const std::string sim =
-      w.simulate ? ", sim.replications, sim.snapshot_every, geometry.num_uavs" : "";
+      w.simulate ? "; the run's on sim.replications, sim.snapshot_every and geometry.num_uavs" : "";
   throw InputError(
       "memory", "the estimated peak is " + describe(e) + ", more than the " +
                     format_bytes(limit.bytes) + " this process may use (" + limit.source + "); " +
                     (instead.empty() ? "no coarser mfg.dx or shorter time.horizon alone fits"
                                      : "it fits with " + instead) +
                     ", or on a smaller domain (geometry: " + domain(s) + " now)" +
-                    (w.solve ? "; mfg.table_every also sets the table's size" : "") + sim +
+                    (w.solve ? "; the table's size also depends on mfg.table_every" : "") + sim +
                     "; nothing was started");
 }
 
 void check_memory(const Scenario& s, const Work& w, bool quiet) {
   const MemoryEstimate e = with_process(estimate_work(s, w), w.solve ? 0.0 : w.policy_bytes);
-  const MemoryLimit limit = memory_limit(std::max(w.solve_threads, w.sim_threads) + 1);
+  // Under MPI every rank on the machine holds the same work, except `solve`'s (rank 0 alone).
+  const int sharers = w.simulate ? ranks::local_size() : 1;
+  const MemoryLimit limit = memory_limit(std::max(w.solve_threads, w.sim_threads) + 1, sharers);
   if (!quiet) std::cerr << memory_line(e, limit) << '\n';
   if (std::getenv("MFSWARM_SKIP_MEMORY_CHECK") == nullptr) require_fit(s, w, e, limit);
 }
@@ -150,7 +153,7 @@ SweepFit fit_sweep(const std::vector<Scenario>& scenarios, const std::vector<Wor
   SweepFit f;
   int threads = 1;
   for (const Work& w : works) threads = std::max({threads, w.solve_threads, w.sim_threads});
-  f.limit = memory_limit(threads * std::max(1, jobs) + 1);
+  f.limit = memory_limit(threads * std::max(1, jobs) + 1, ranks::local_size());
   const double process = process_size().resident_bytes;
   std::vector<double> sizes;
   for (size_t i = 0; i < scenarios.size(); ++i) {

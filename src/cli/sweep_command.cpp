@@ -158,7 +158,7 @@ int run_sweep(const SweepOptions& o) {
     if (!std::binary_search(complete.begin(), complete.end(), points[i].name) &&
         !std::binary_search(fit.skipped.begin(), fit.skipped.end(), static_cast<int>(i)))
       pending.push_back(static_cast<int>(i));
-  const int skipped = static_cast<int>(points.size() - pending.size());
+  const int skipped = static_cast<int>(points.size() - pending.size() - not_run.size());
 
   const bool root = ranks::rank() == 0;
   const bool verbose = !o.common.quiet && root;
@@ -284,7 +284,9 @@ void register_sweep(CLI::App& app, int& exit_code) {
       "  mpirun -n 4 mfswarm sweep --config configs/study_paper.yaml -o out/paper/study.h5\n"
       "Each point is a file in <output without .h5>.points/, indexed by the output file.\n"
       "Re-running the same command resumes: complete points are kept. Ctrl-C stops cleanly.\n"
-      "After adding points or variants to a sweep, --extend keeps the points that did not change.");
+      "After adding points or variants to a sweep, --extend keeps the points that did not change.\n"
+      "A point whose estimated memory exceeds the limit is not run: it is listed at the end and\n"
+      "in the index's not_run_memory (exit 2 only when no point fits).");
   cmd->callback([opts, &exit_code] { exit_code = run_sweep(*opts); });
 }
 

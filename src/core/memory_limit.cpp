@@ -113,19 +113,21 @@ double address_space_margin(const ProcessSize& now, int threads) {
          std::max(1, threads) * (stack + kArena);
 }
 
-MemoryLimit memory_limit(int threads) {
+MemoryLimit memory_limit(int threads, int sharers) {
+  const double share = std::max(1, sharers);
+  const std::string each = sharers > 1 ? " / " + std::to_string(sharers) + " ranks" : "";
   MemoryLimit m;
-  m.bytes = parse_meminfo_available(read_text("/proc/meminfo")).value_or(1e300);
-  m.source = "available";
+  m.bytes = parse_meminfo_available(read_text("/proc/meminfo")).value_or(1e300) / share;
+  m.source = "available" + each;
   const CgroupPaths cg = parse_proc_cgroup(read_text("/proc/self/cgroup"));
   std::optional<double> cgroup = smallest_cgroup_limit(kV1Root, cg.v1, "memory.limit_in_bytes");
   for (const char* root : kV2Roots) {
     const std::optional<double> v2 = smallest_cgroup_limit(root, cg.v2, "memory.max");
     if (v2 && (!cgroup || *v2 < *cgroup)) cgroup = v2;
   }
-  if (cgroup && *cgroup < m.bytes) {
-    m.bytes = *cgroup;
-    m.source = "cgroup";
+  if (cgroup && *cgroup / share < m.bytes) {
+    m.bytes = *cgroup / share;
+    m.source = "cgroup" + each;
   }
   rlimit rl{};
   if (getrlimit(RLIMIT_AS, &rl) == 0 && rl.rlim_cur != RLIM_INFINITY) {

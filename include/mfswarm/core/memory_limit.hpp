@@ -46,7 +46,8 @@ struct MemoryLimit {
 double address_space_margin(const ProcessSize& now, int threads);
 
 // The three limits read from /proc and /sys now; an address-space limit is turned into resident
-// bytes by subtracting address_space_margin(process_size(), threads).
-MemoryLimit memory_limit(int threads);
+// bytes by subtracting address_space_margin(process_size(), threads). The machine's and the
+// cgroup's memory are shared by `sharers` processes alike (the MPI ranks on this machine).
+MemoryLimit memory_limit(int threads, int sharers = 1);
 
 }  // namespace mfswarm
