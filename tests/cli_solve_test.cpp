@@ -82,15 +82,16 @@ TEST(IntegrationSolve, QuickConfigWritesAValidPolicyFile) {
 // An allocation that fails (here under an address-space limit of 400 MB, where the plane at
 // dx = 1 m needs about 3 GB) is exit 1 with a message that names memory and the keys that set
 // it, not a bare std::bad_alloc; nothing is written.
-// An estimate above the address-space limit is refused at once, before any allocation.
+// An estimate above the address-space limit is refused at once, before any allocation. Two
+// threads: the limit less their stacks and arenas leaves room for the suggestions on any machine.
 TEST(CliSolve, EstimateAboveTheLimitIsRefusedBeforeAnyWork) {
   test::TempDir dir;
   const std::string out = (dir / "p.h5").string();
   const std::string plane = (test::source_dir() / "configs" / "paper_plane.yaml").string();
   const auto start = std::chrono::steady_clock::now();
-  const test::CommandResult r =
-      test::run_program("/bin/bash", {"-c", "ulimit -v 1000000; exec " + test::mfswarm_binary() +
-                                                " solve --config " + plane + " -o " + out});
+  const test::CommandResult r = test::run_program(
+      "/bin/bash", {"-c", "ulimit -v 1000000; exec " + test::mfswarm_binary() +
+                              " solve --threads 2 --config " + plane + " -o " + out});
   const double seconds =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   EXPECT_EQ(r.exit_code, 2) << r.err;
