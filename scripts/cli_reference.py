@@ -30,7 +30,7 @@ command fails when it is stale (`Docs.CliReferenceIsCurrent`), so edit the optio
 | --- | --- |
 | 0 | ok |
 | 1 | runtime failure, such as I/O, a full disk or too little memory |
-| 2 | bad config, flag or input file; nothing is written |
+| 2 | bad config, flag or input file, or an estimated peak memory above what the process may use; nothing is written |
 | 3 | the solver diverged; nothing is written |
 | 4 | `tune`: the target cannot be met in the range (the closest achievable value is printed); nothing is written |
 | 130 | interrupted (Ctrl-C, SIGTERM); finished work is kept |

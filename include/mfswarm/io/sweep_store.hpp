@@ -90,11 +90,12 @@ void write_point_file(const std::string& index_path, const std::string& name,
                       const SweepIdentity& id, const Provenance& prov,
                       const std::function<void(h5::File&)>& writer);
 
-// Atomically (re)writes the index with links to the points named in `complete`, and `grid/`
-// when `grid` has axes.
+// Atomically (re)writes the index with links to the points named in `complete`, `grid/` when
+// `grid` has axes, and the names of the points not run for memory in `not_run_memory` (when any).
 void write_sweep_index(const std::string& index_path, const SweepIdentity& id,
                        const Provenance& prov, const std::vector<std::string>& all_points,
-                       const std::vector<std::string>& complete, const SweepGrid& grid = {});
+                       const std::vector<std::string>& complete, const SweepGrid& grid = {},
+                       const std::vector<std::string>& not_run = {});
 
 // True when the file at `path` is an index of the folder layout (root attribute layout = folder).
 bool is_sweep_index(const h5::File& file);
