@@ -12,13 +12,16 @@ Reads only the HDF5 file (layout in docs/usage.md, "Output files") and writes in
                              mean over UAVs of e_i/R_i in a second row;
   fig5_pareto.{png,pdf}      time-averaged energy per bit against the time-averaged collision
                              fraction, one curve per policy family (MF points, grid baselines,
-                             matched baselines), 95% CIs;
+                             matched baselines), 95% CIs, and the energy-per-bit floor
+                             (P_u + a_e) / R_best as a line (docs/model.md section 13);
   claims.txt                 each of the paper's four claims, per model, with our numbers;
   summary.md, summary.csv    per point: time-averaged collision fraction, time to fall below the
                              threshold, time-averaged energy per bit, saving against the same
                              model's baseline at the same gamma and at an equal collision fraction
                              (interpolated between grid baselines, and against the matched baseline
-                             of a `match:` variant, from which claim 4 is reported).
+                             of a `match:` variant, from which claim 4 is reported), each with
+                             its ceiling 1 - E_floor / E_baseline beside it.
+The script checks that every saving is at most its ceiling and says so on its last lines.
 A grid sweep (several axes, docs/usage.md) gets these along its first numeric axis once for each
 value of the other axes, in OUTDIR/<key>=<value>[,...]/, and for two axes also
   grid_heatmap.{png,pdf}     time-averaged collision fraction and energy per bit of each variant
@@ -200,11 +203,17 @@ def fig5_pareto(points, outdir):
                 else dict(marker="o", linestyle="-")
             ax.errorbar(c[:, 0], e[:, 0], xerr=c[:, 1], yerr=e[:, 1], capsize=2, markersize=4,
                         linewidth=1, label=label, **style)
+        floors = sorted({p.energy_floor for _, fam in pareto_families(points, m) for p in fam
+                         if np.isfinite(p.energy_floor)})
+        for k, fl in enumerate(floors):  # no policy's expected energy per bit lies below it
+            ax.axhline(fl, color="tab:red", linestyle="-.", linewidth=1,
+                       label="floor (P_u + a_e) / R_best" if k == 0 else None)
         ax.set_title(MODEL_TITLES.get(m, m), fontsize=9)
         ax.set_xlabel("time-averaged collision fraction [-]")
         ax.set_ylabel("time-averaged energy per bit  sum e / sum R [J/bit]", fontsize=8)
         ax.legend(fontsize=6)
-    fig.suptitle("Pareto: energy per bit against reliability, per policy family (simulated, 95% CIs)")
+    fig.suptitle("Pareto: energy per bit against reliability, per policy family (simulated, 95% CIs; "
+                 "dash-dot: the floor no policy goes below)")
     fig.tight_layout()
     save(fig, outdir, "fig5_pareto")
 
@@ -255,6 +264,15 @@ def paired_saving(p, b, name="time_avg_energy_per_bit"):
     return 1.0 - r, float(t * se)
 
 
+def ceiling(floor, b, b_ci):
+    """The ceiling 1 - E_floor / E_b on any saving against a baseline of energy per bit b, and its
+    95% CI half-width by the delta method, E_floor b_ci / b^2 (docs/model.md section 13); NaN, NaN
+    without a floor or baseline."""
+    if not (np.isfinite(floor) and np.isfinite(b) and b > 0):
+        return float("nan"), float("nan")
+    return 1.0 - floor / b, float(floor * b_ci / b ** 2) if np.isfinite(b_ci) else float("nan")
+
+
 def interpolated_baseline_energy(base, c_mean, c_ci):
     """The baselines' time-averaged energy per bit interpolated (linear) at the time-averaged
     collision fraction c_mean along the converged grid baselines, with a 95% CI from the two
@@ -290,9 +308,13 @@ def summary(points, key, outdir, threshold):
                    "collision_time_avg": c_mean, "collision_time_avg_ci95": c_ci,
                    f"time_below_{threshold:g}_s": time_below(p, threshold),
                    "energy_per_bit_time_avg_J_per_bit": e_mean, "energy_per_bit_ci95": e_ci,
+                   "energy_floor_J_per_bit": p.energy_floor,
                    "saving_same_setting": float("nan"), "saving_same_setting_ci95": float("nan"),
+                   "ceiling_same_setting": float("nan"), "ceiling_same_setting_ci95": float("nan"),
                    "saving_equal_collision": float("nan"), "saving_equal_collision_ci95": float("nan"),
+                   "ceiling_equal_collision": float("nan"), "ceiling_equal_collision_ci95": float("nan"),
                    "saving_matched": float("nan"), "saving_matched_ci95": float("nan"),
+                   "ceiling_matched": float("nan"), "ceiling_matched_ci95": float("nan"),
                    "matched_key": "", "matched_value": float("nan"), "matched_collision_time_avg": float("nan"),
                    "matched_collision_ci95": float("nan")}
             if p.tuned is not None:
@@ -302,16 +324,22 @@ def summary(points, key, outdir, threshold):
                 if same:
                     # saving 1 - E/E_b; delta method for the CI, paired replications
                     row["saving_same_setting"], row["saving_same_setting_ci95"] = paired_saving(p, same[0])
+                    row["ceiling_same_setting"], row["ceiling_same_setting_ci95"] = \
+                        ceiling(p.energy_floor, *same[0].summaries["time_avg_energy_per_bit"][:2])
                 # equal time-averaged collision fraction: interpolate the baseline's energy at
                 # this point's collision level, along the baseline settings (must bracket it)
                 e_at, e_at_ci = interpolated_baseline_energy(base, c_mean, c_ci)
                 if np.isfinite(e_at):
                     row["saving_equal_collision"], row["saving_equal_collision_ci95"] = \
                         ratio_saving(e_mean, e_ci, e_at, e_at_ci)
+                    row["ceiling_equal_collision"], row["ceiling_equal_collision_ci95"] = \
+                        ceiling(p.energy_floor, e_at, e_at_ci)
                 # the matched baseline: tuned to this point's mean-field collision level
                 b = by_ref.get(p.name)
                 if b is not None and b.tuned[2] == "found":
                     row["saving_matched"], row["saving_matched_ci95"] = paired_saving(p, b)
+                    row["ceiling_matched"], row["ceiling_matched_ci95"] = \
+                        ceiling(p.energy_floor, *b.summaries["time_avg_energy_per_bit"][:2])
                     row["matched_key"], row["matched_value"] = short(b.tuned[0]), b.tuned[1]
                     row["matched_collision_time_avg"], row["matched_collision_ci95"], _ = \
                         b.summaries["time_avg_collision_fraction"]
@@ -335,8 +363,38 @@ def summary(points, key, outdir, threshold):
                 "`matched_collision_time_avg` is that baseline's simulated value. CIs are 95%, by the "
                 "delta method; `saving_same_setting` and `saving_matched` pair the replications (both "
                 "points fly the same random streams, replication by replication), the interpolated "
-                "saving treats its points as independent.\n")
+                "saving treats its points as independent. Each `ceiling_*` is 1 - E_floor / E_baseline "
+                "for that saving's baseline: no policy can save more, because no policy's energy per bit "
+                "lies below the floor E_floor = (P_u + a_e) / R_best (`energy_floor_J_per_bit`; "
+                "docs/model.md section 13); its CI maps the baseline's CI by the delta method.\n")
     return rows
+
+
+SAVINGS = ("same_setting", "equal_collision", "matched")
+
+
+def check_ceilings(rows):
+    """Every saving against its ceiling: the lines that say whether each saving <= its ceiling,
+    and whether any exceeds it beyond the combined 95% CIs (which would contradict the floor)."""
+    checked, above, beyond = 0, [], []
+    for r in rows:
+        for kind in SAVINGS:
+            s, c = r[f"saving_{kind}"], r[f"ceiling_{kind}"]
+            if not (np.isfinite(s) and np.isfinite(c)):
+                continue
+            checked += 1
+            if s > c:
+                above.append(f"{r['point']} {kind}: saving {percent(s)} > ceiling {percent(c)}")
+                ci = np.hypot(r[f"saving_{kind}_ci95"], r[f"ceiling_{kind}_ci95"])
+                if s - c > ci:
+                    beyond.append(above[-1])
+    if checked == 0:
+        return ["ceilings: no saving with a known floor to check"], True
+    lines = [f"ceilings: every saving <= its ceiling ({checked} savings checked)" if not above else
+             f"ceilings: {len(above)} of {checked} savings above their ceiling, "
+             f"{len(beyond)} beyond the combined 95% CIs"]
+    lines += ["     " + t for t in above]
+    return lines, not beyond
 
 
 def mf_std(p):
@@ -367,15 +425,21 @@ def claim4(top, mf_rows, key):
     time-averaged collision fraction, from the matched baseline when the sweep has one (else from
     the interpolation between the grid baselines), with the same-setting saving beside it; one line
     per MF point comparing the matched saving with the interpolated one where the grid brackets it."""
-    same = percent(top["saving_same_setting"], top["saving_same_setting_ci95"])
-    interp = percent(top["saving_equal_collision"], top["saving_equal_collision_ci95"])
+    def with_ceiling(row, kind):
+        text = percent(row[f"saving_{kind}"], row[f"saving_{kind}_ci95"])
+        if np.isfinite(row[f"saving_{kind}"]) and np.isfinite(row[f"ceiling_{kind}"]):
+            text += f" (ceiling {percent(row[f'ceiling_{kind}'], row[f'ceiling_{kind}_ci95'])})"
+        return text
+
+    same = with_ceiling(top, "same_setting")
+    interp = with_ceiling(top, "equal_collision")
     head = f"4. 55% energy saving against the w_e = 0 baseline at {short(key)}={top[key]:g}: "
     if not np.isfinite(top["saving_matched"]):
         return [head + f"at the same setting {same}; at an equal time-averaged collision fraction "
                 f"{interp} (interpolated between the grid baselines; summary.md; n/a: no baseline or "
                 "the baselines do not bracket it)"]
     lines = [head + f"at an equal time-averaged collision fraction "
-             f"{percent(top['saving_matched'], top['saving_matched_ci95'])} (matched baseline, "
+             f"{with_ceiling(top, 'matched')} (matched baseline, "
              f"tuned to the MF prediction); at the same setting {same} (summary.md)"]
     for row in mf_rows:
         if not np.isfinite(row["saving_matched"]):
@@ -386,10 +450,10 @@ def claim4(top, mf_rows, key):
             ok = "; agree within the CIs" if d <= np.hypot(row["saving_matched_ci95"],
                                                            row["saving_equal_collision_ci95"]) \
                 else "; DIFFER beyond the CIs"
-        lines.append(f"     {short(key)}={row[key]:g}: matched {percent(row['saving_matched'], row['saving_matched_ci95'])} "
+        lines.append(f"     {short(key)}={row[key]:g}: matched {with_ceiling(row, 'matched')} "
                      f"(baseline {row['matched_key']}={row['matched_value']:.4g}; simulated c {row['collision_time_avg']:.4f} +- "
                      f"{row['collision_time_avg_ci95']:.4f}, baseline {row['matched_collision_time_avg']:.4f} +- "
-                     f"{row['matched_collision_ci95']:.4f}); interpolated {percent(row['saving_equal_collision'], row['saving_equal_collision_ci95'])}{ok}")
+                     f"{row['matched_collision_ci95']:.4f}); interpolated {with_ceiling(row, 'equal_collision')}{ok}")
     return lines
 
 
@@ -449,17 +513,22 @@ def main():
     os.makedirs(args.outdir, exist_ok=True)
     points, key = load(args.sweep)
     groups = sorted({p.group for p in points if getattr(p, "group", None) is not None})
+    ok = True
     if not groups:  # one key: the figures of the whole sweep
-        figures(points, key, args.outdir, args.threshold)
+        ok = figures(points, key, args.outdir, args.threshold)
     for g in groups:  # a grid: the figures along `key` for each value of the other axes
-        figures([p for p in points if getattr(p, "group", None) == g], key,
-                os.path.join(args.outdir, g), args.threshold)
+        ok = figures([p for p in points if getattr(p, "group", None) == g], key,
+                     os.path.join(args.outdir, g), args.threshold) and ok
     heat_maps(points, key, args.outdir)
     print(f"figures.py: {len(points)} points -> {args.outdir}")
+    if not ok:
+        sys.exit("figures.py: a saving exceeds its ceiling beyond the CIs: the energy-per-bit floor "
+                 "is violated (docs/model.md section 13)")
 
 
 def figures(points, key, outdir, threshold):
-    """Figures 2-5, the summary and the claims of the points along one sweep key."""
+    """Figures 2-5, the summary and the claims of the points along one sweep key; False when a
+    saving exceeds its ceiling beyond the CIs."""
     os.makedirs(outdir, exist_ok=True)
     fig2_density(points, key, outdir)
     fig3_collisions(points, key, outdir)
@@ -467,9 +536,12 @@ def figures(points, key, outdir, threshold):
     fig5_pareto(points, outdir)
     rows = summary(points, key, outdir, threshold)
     report = claims(points, key, rows, threshold)
+    lines, ok = check_ceilings(rows)
+    report += "\n".join(lines) + "\n"
     with open(os.path.join(outdir, "claims.txt"), "w") as f:
         f.write(report)
     print(report, end="")
+    return ok
 
 
 def heat_maps(points, key, outdir):

@@ -189,10 +189,15 @@ def main():
         report = report.replace(line_name, plane_name)
     report += "== the mean-field prediction against the agents (fig_plane_collisions)\n"
     report += "\n".join(mf_agreement(points)) + "\n"
+    ceiling_lines, ok = F.check_ceilings(rows)
+    report += "\n".join(ceiling_lines) + "\n"
     with open(os.path.join(args.outdir, "claims.txt"), "w") as f:
         f.write(report)
     print(report, end="")
     print(f"figures_plane.py: {len(points)} points -> {args.outdir}")
+    if not ok:
+        sys.exit("figures_plane.py: a saving exceeds its ceiling beyond the CIs: the energy-per-bit "
+                 "floor is violated (docs/model.md section 13)")
 
 
 if __name__ == "__main__":

@@ -64,6 +64,9 @@ class Point:
             grp = run["series"][s]
             self.series[s] = (grp["mean"][()], grp["ci95"][()])
         self.mf_collision = run["collision_fraction_mf"][()] if "collision_fraction_mf" in run else None
+        # the energy-per-bit floor (P_u + a_e) / R_best [J/bit] (docs/model.md section 13); NaN in
+        # files from before it was stored
+        self.energy_floor = float(run.attrs.get("energy_floor", float("nan")))
         self.summaries = {}
         for s in run.get("summaries", {}):
             ds = run["summaries"][s]  # (R), attributes mean, ci95

@@ -74,6 +74,9 @@ TEST(IntegrationTune, FindsTheGammaThatMeetsTheTargetAndVerifiesItBySimulation) 
   EXPECT_EQ(hv[1], 1000.0);
   EXPECT_NE(f.get_string("config").find("gamma: " + f.get_string("value_text")), std::string::npos);
   EXPECT_TRUE(f.has_group("policy"));
+  EXPECT_GT(f.get_double("energy_floor"), 0.0);  // the floor at the root; w_e > 0: no ceiling
+  EXPECT_EQ(f.get_string("energy_floor_units"), "J/bit");
+  EXPECT_FALSE(f.has_attribute("saving_ceiling"));
   // `simulate --policy tuned.h5` reads its policy.
   const auto again =
       run_mfswarm({"simulate", "--config", cfg, "--set", "mfg.gamma=" + f.get_string("value_text"),
@@ -84,6 +87,7 @@ TEST(IntegrationTune, FindsTheGammaThatMeetsTheTargetAndVerifiesItBySimulation) 
   EXPECT_NE(info.out.find("tune:      mfg.gamma = " + f.get_string("value_text")),
             std::string::npos)
       << info.out;
+  EXPECT_NE(info.out.find("floor:     energy per bit >= "), std::string::npos) << info.out;
 }
 
 TEST(IntegrationTune, SameInputsGiveTheSameSearchHistory) {
@@ -191,6 +195,14 @@ TEST(IntegrationSweepMatch, TunesEachBaselineToItsPointsMeanFieldMetric) {
                   .find("mfg.gamma=" + b.open_group("tune").get_string("value_text")),
               std::string::npos);
     EXPECT_TRUE(b.has_dataset("tune/history/value"));
+    // The energy-per-bit floor at both roots; the ceiling only against the (w_e = 0) baseline.
+    EXPECT_EQ(mf.get_double("energy_floor"), b.get_double("energy_floor"));
+    EXPECT_EQ(b.get_string("energy_floor_units"), "J/bit");
+    EXPECT_EQ(b.get_string("rate_best_units"), "bit/s");
+    EXPECT_FALSE(mf.has_attribute("saving_ceiling"));
+    EXPECT_GT(b.get_double("saving_ceiling"), 0.0);
+    EXPECT_LT(b.get_double("saving_ceiling"), 0.2);
+    EXPECT_EQ(b.get_string("saving_ceiling_units"), "1");
   }
   // The figures script reports claim 4 from the matched baselines and draws the Pareto figure.
   if (std::system("/usr/bin/python3 -c 'import numpy, h5py, matplotlib' 2>/dev/null") != 0)
@@ -204,6 +216,9 @@ TEST(IntegrationSweepMatch, TunesEachBaselineToItsPointsMeanFieldMetric) {
   EXPECT_NE(claims.find("(matched baseline, tuned to the MF prediction)"), std::string::npos)
       << claims;
   EXPECT_NE(test::read_file(dir / "fig" / "summary.md").find("saving_matched"), std::string::npos);
+  EXPECT_NE(test::read_file(dir / "fig" / "summary.md").find("ceiling_matched"), std::string::npos);
+  EXPECT_NE(claims.find("(ceiling "), std::string::npos) << claims;
+  EXPECT_NE(claims.find("ceilings: every saving <= its ceiling"), std::string::npos) << claims;
 }
 
 }  // namespace

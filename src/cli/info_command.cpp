@@ -134,10 +134,24 @@ void print_policy(const h5::Group& g, std::ostream& out) {
   out << '\n';
 }
 
+// The energy-per-bit floor, and the saving ceiling of a baseline (io/floor_attributes.hpp).
+void print_floor(const h5::Node& g, std::ostream& out) {
+  if (!g.has_attribute("energy_floor")) return;
+  out << "floor:     energy per bit >= " << fmt("%.5g", g.get_double("energy_floor"))
+      << " J/bit for any policy (P_u + a_e over R_best = " << fmt("%.5g", g.get_double("rate_best"))
+      << " bit/s)\n";
+  if (g.has_attribute("saving_ceiling"))
+    out << "ceiling:   no policy saves more than "
+        << fmt("%.3g", 100.0 * g.get_double("saving_ceiling")) << "% +- "
+        << fmt("%.2g", 100.0 * g.get_double("saving_ceiling_ci95"))
+        << "% against this w_e = 0 baseline\n";
+}
+
 void print_run(const h5::Group& g, std::ostream& out) {
   const std::int64_t reps = g.get_int("replications");
   out << "run:       " << reps << " replications of " << g.get_int("num_uavs") << " UAVs, seed "
       << g.get_int("seed") << ", " << fmt("%.3g", g.get_double("seconds")) << " s\n";
+  print_floor(g, out);
   if (g.has_attribute("collision_engine"))
     out << "collisions: " << g.get_string("collision_engine") << " engine\n";
   if (!g.has_group("summaries")) return;
@@ -293,7 +307,10 @@ int run_info(const std::string& path) {
       << (f.has_attribute("version") ? f.get_string("version") : "?") << ", created "
       << (f.has_attribute("created") ? f.get_string("created") : "?") << '\n';
   if (f.has_attribute("config")) out << scenario_lines(f.get_string("config"));
-  if (kind == "policy") print_policy(f, out);
+  if (kind == "policy") {
+    print_policy(f, out);
+    print_floor(f, out);
+  }
   if (embedded) print_policy(f.open_group("policy"), out);
   if (kind == "run") print_run(f, out);
   if (kind == "sweep" && io::is_sweep_index(f)) print_sweep_folder(path, f, out);
@@ -306,6 +323,7 @@ int run_info(const std::string& path) {
       out << "policy:    density overview only (the sweep ran without --keep-policies)\n";
     else if (f.has_group("policy"))
       print_policy(f.open_group("policy"), out);
+    if (f.has_group("run")) print_floor(f.open_group("run"), out);
   }
   if (kind == "tune") print_tune(f, out);
   if (kind != "policy" && kind != "run" && kind != "sweep" && kind != "sweep_point" &&

@@ -16,6 +16,7 @@
 #include "cli/terminal_steps.hpp"
 #include "mfswarm/config/load.hpp"
 #include "mfswarm/io/atomic.hpp"
+#include "mfswarm/io/floor_attributes.hpp"
 #include "mfswarm/io/policy_file.hpp"
 #include "mfswarm/io/provenance.hpp"
 #include "mfswarm/io/run_file.hpp"
@@ -141,6 +142,7 @@ int run_tune(const TuneOptions& o) {
     f.set_double("sim_metric_ci95", sim.ci95);
     f.set_int("sim_metric_defined", sim.defined);
     f.set_int("verified", agrees ? 1 : 0);
+    io::write_run_floor(f, run);
     io::write_policy(f.create_group("policy"), t.policy, store.compression);
     io::write_run(f.create_group("run"), run, store);
   });

@@ -5,6 +5,7 @@
 
 #include "mfswarm/core/error.hpp"
 #include "mfswarm/io/atomic.hpp"
+#include "mfswarm/io/floor_attributes.hpp"
 #include "mfswarm/io/layout.hpp"
 #include "mfswarm/policy/storage.hpp"
 
@@ -60,6 +61,7 @@ void write_policy_attributes(const h5::Group& g, const PolicyTable& t, const std
   g.set_double("w_e", t.w_e);
   g.set_double("rate_unit", t.rate_unit);
   g.set_double("solver_time_step", t.time.step);
+  if (t.rate_best > 0.0) write_energy_floor(g, t.rate_best, t.energy_floor);
   g.set_string("description",
                "mean-field policy table; Proposition 1 with a UAV's own rate R [bit/s]: "
                "v = (flock_q - grad_psi) / (a_m * w_e * rate_unit / R + flock_s); "
@@ -236,6 +238,7 @@ PolicyTable read_policy(const h5::Group& g) {
   t.a_m = g.get_double("a_m");
   t.w_e = g.get_double("w_e");
   t.rate_unit = g.get_double("rate_unit");
+  read_energy_floor(g, t.rate_best, t.energy_floor);
 
   t.time = read_axis(g, "time");
   t.space[0] = read_axis(g, "x");

@@ -5,6 +5,7 @@
 
 #include "mfswarm/core/error.hpp"
 #include "mfswarm/io/atomic.hpp"
+#include "mfswarm/io/floor_attributes.hpp"
 #include "mfswarm/io/layout.hpp"
 #include "mfswarm/io/policy_file.hpp"
 
@@ -27,6 +28,7 @@ void write_run(const h5::Group& g, const RunResult& r, const StorageOptions& opt
   g.set_int("dims", r.dims);
   g.set_double("seconds", r.seconds);
   if (!r.collision_engine.empty()) g.set_string("collision_engine", r.collision_engine);
+  write_run_floor(g, r);
 
   const h5::Dataset time = write_axis(g, "time", r.time, "s", "sample times of the series");
   std::vector<std::int64_t> ids(reps);
@@ -103,6 +105,8 @@ RunResult read_run(const h5::Group& g) {
   r.dims = static_cast<int>(g.get_int("dims"));
   r.seconds = g.get_double("seconds");
   if (g.has_attribute("collision_engine")) r.collision_engine = g.get_string("collision_engine");
+  read_energy_floor(g, r.floor.rate_best, r.floor.energy_floor);
+  r.baseline = g.has_attribute("saving_ceiling");
   if (r.replications < 1 || r.num_uavs < 1 || (r.dims != 1 && r.dims != 2))
     throw bad(g,
               "replications, num_uavs and dims must be positive (dims 1 or 2); the file is "

@@ -7,6 +7,7 @@
 #include <utility>
 
 #include "mfswarm/channel/channel.hpp"
+#include "mfswarm/channel/energy_floor.hpp"
 #include "mfswarm/core/error.hpp"
 #include "mfswarm/mfg/fixed_point.hpp"
 #include "mfswarm/mfg/grid.hpp"
@@ -107,6 +108,9 @@ PolicyTable solve_mfg(const Scenario& s, const SolveOptions& options) {
       std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
 
   PolicyTable t = solve_mfg_on_grid(s, g, rate, here);
+  const EnergyFloor floor = energy_floor(s);  // stored beside R-bar (docs/model.md section 13)
+  t.rate_best = floor.rate_best;
+  t.energy_floor = floor.energy_floor;
   t.report.profile.add("rate", rate_seconds);
   t.report.seconds += rate_seconds;
   if (continued) {

@@ -132,6 +132,8 @@ RunResult simulate(const Scenario& s, const PolicyTable* policy, const SimOption
   res.num_uavs = n;
   res.dims = p.dims;
   res.seed = s.sim.seed;
+  res.floor = energy_floor(s);
+  res.baseline = s.costs.w_e == 0.0;
   res.series.resize(kNumSeries);
   for (int j = 0; j < kNumSeries; ++j) {
     Series& sr = res.series[j];

@@ -3,6 +3,7 @@
 #include <limits>
 
 #include "mfswarm/config/load.hpp"
+#include "mfswarm/io/floor_attributes.hpp"
 #include "mfswarm/io/policy_file.hpp"
 #include "mfswarm/io/run_file.hpp"
 #include "mfswarm/sim/simulate.hpp"
@@ -87,6 +88,7 @@ void save_point(const std::string& index, const io::SweepIdentity& id, const io:
     else
       io::write_policy_overview(g.create_group("policy"), r.policy, z);
     io::write_run(g.create_group("run"), r.run, store.run);
+    io::write_run_floor(g, r.run);  // the floor (and a baseline's ceiling) at the root too
     write_match(g, r);
   });
 }

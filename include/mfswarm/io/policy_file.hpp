@@ -3,7 +3,9 @@
 //
 // Layout of a policy group (the root of a policy file, or `policy` in a run file):
 //   attributes  dims, status, iterations, config (YAML), a_m [kg], w_e [-], rate_unit [bit/s],
-//               time_stride [-] and solver_time_step [s] (the kept levels: every time_stride-th)
+//               time_stride [-] and solver_time_step [s] (the kept levels: every time_stride-th),
+//               rate_best [bit/s] and energy_floor [J/bit] with their *_units
+//               (floor_attributes.hpp)
 //   time (nt) [s], x (nx) [m], y (ny) [m, plane only]      dimension scales
 //   velocity, grad_psi, flock_q   (nt, nx) line; (nt, nx, ny, 2) plane, components (x, y) last
 //   flock_s, density, value       (nt, nx[, ny])

@@ -2,7 +2,9 @@
 // run.h5: the Monte Carlo results, readable without the C++ code (e.g. with h5py).
 //
 // Layout of a run group (the root of a run file):
-//   attributes  seed, replications, num_uavs, dims, seconds
+//   attributes  seed, replications, num_uavs, dims, seconds; rate_best [bit/s], energy_floor
+//               [J/bit] and, for a w_e = 0 run, saving_ceiling and saving_ceiling_ci95 [1], each
+//               with a *_units attribute (floor_attributes.hpp)
 //   time (nt) [s], replication (R) [1]                                    dimension scales
 //   series/<name>/  mean (nt), ci95 (nt), per_replication (R, nt) when stored; the group and each
 //                   dataset carry units and description

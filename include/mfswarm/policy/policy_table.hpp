@@ -53,6 +53,11 @@ struct PolicyTable {
   double w_e = 1.0;        // [-]
   double rate_unit = 1e6;  // [bit/s]
 
+  // The scenario's best expected rate of one link and energy-per-bit floor (docs/model.md
+  // section 13); 0 when unknown (a file from before they were stored).
+  double rate_best = 0.0;     // [bit/s]
+  double energy_floor = 0.0;  // [J/bit]
+
   SolveReport report;
   std::string config_yaml;  // effective config that produced the table (provenance)
 

@@ -6,6 +6,7 @@
 #include <string>
 #include <vector>
 
+#include "mfswarm/channel/energy_floor.hpp"
 #include "mfswarm/core/axis.hpp"
 #include "mfswarm/core/profile.hpp"
 
@@ -51,6 +52,12 @@ struct RunResult {
   std::vector<Summary> summaries;
   std::vector<Counter> counters;
   std::vector<double> collision_fraction_mf;  // MF prediction on `time` (empty without a policy)
+
+  // The scenario's energy-per-bit floor (docs/model.md section 13); rate_best = 0 when unknown
+  // (a file from before it was stored). `baseline`: w_e = 0, so its file also states the
+  // ceiling 1 - E_floor / E on any saving against this run.
+  EnergyFloor floor;
+  bool baseline = false;
 
   // Position snapshots every k steps (empty when off): (R x ns x N x dims), float to save space.
   std::vector<double> snapshot_times;  // [s] (ns)

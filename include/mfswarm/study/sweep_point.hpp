@@ -50,8 +50,9 @@ struct PointStorage {
 };
 
 // Writes the file of point `r.point` of the sweep `index` atomically: attributes variant, model,
-// baseline, key, value_text, value (NaN for a non-numeric value), overrides, config; groups `run`
-// and `policy` (full or overview); a matched point's record (write_match).
+// baseline, key, value_text, value (NaN for a non-numeric value), overrides, config, and the
+// floor of its run (io/floor_attributes.hpp); groups `run` and `policy` (full or overview); a
+// matched point's record (write_match).
 void save_point(const std::string& index, const io::SweepIdentity& id, const io::Provenance& prov,
                 const PointResult& r, const PointStorage& store);
 

@@ -1,0 +1,26 @@
+#pragma once
+// The energy-per-bit floor and the saving ceiling as attributes (docs/model.md section 13), each
+// beside a `<name>_units` attribute: rate_best [bit/s], energy_floor [J/bit], and for a w_e = 0
+// baseline saving_ceiling and saving_ceiling_ci95 [1]. Shared by the policy, run, point and tune
+// layouts.
+#include "mfswarm/channel/energy_floor.hpp"
+#include "mfswarm/io/h5.hpp"
+#include "mfswarm/sim/run_result.hpp"
+
+namespace mfswarm::io {
+
+void write_energy_floor(const h5::Node& n, double rate_best, double energy_floor);
+void write_saving_ceiling(const h5::Node& n, const SavingCeiling& c);
+
+// The ceiling on any saving against `run`, from its time-averaged swarm energy per bit and CI;
+// NaN unless the run is a baseline with a known floor.
+SavingCeiling run_saving_ceiling(const RunResult& run);
+
+// The floor, the ceiling (when the run is a baseline) of a run: what a point or tune file's root
+// repeats of its `run` group.
+void write_run_floor(const h5::Node& n, const RunResult& run);
+
+// Reads rate_best and energy_floor; 0 when absent (files from before they were stored).
+void read_energy_floor(const h5::Node& n, double& rate_best, double& energy_floor);
+
+}  // namespace mfswarm::io
