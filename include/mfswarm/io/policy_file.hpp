@@ -2,7 +2,7 @@
 // policy.h5: the PolicyTable on its (t, x[, y]) grid, readable without the C++ code. A policy
 // group is the root of a policy file or `policy` in a run, tune or point file; its datasets,
 // dimensions, units and attributes are the tables of docs/outputs.md, "Policy file", which the
-// docs' test checks against written files.
+// docs' test checks against written files. Its floor attributes: floor_attributes.hpp.
 #include <string>
 
 #include "mfswarm/io/h5.hpp"
