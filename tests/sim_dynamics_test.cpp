@@ -65,9 +65,8 @@ TEST(SimDynamics, NoNoiseNoControlFollowsTheDrift) {
   for (double& u : g.st.ux) u = s.wind.mean_x + 1.0;
   const std::vector<double> y0 = g.st.x;
   g.fly(200);
-  // Euler positions: x = x0 + A t + dt sum_k e^{-theta k dt} (a geometric sum).
-  const double q = std::exp(-0.7 * s.sim.dt);
-  const double drift = s.wind.mean_x * 10.0 + s.sim.dt * (1.0 - std::pow(q, 200)) / (1.0 - q);
+  // The exact transition integrates the decaying gust: x = x0 + A t + (1 - e^{-theta t}) / theta.
+  const double drift = s.wind.mean_x * 10.0 + (1.0 - std::exp(-0.7 * 10.0)) / 0.7;
   for (int i = 0; i < 50; ++i) {
     EXPECT_NEAR(g.st.ux[i], s.wind.mean_x + std::exp(-0.7 * 10.0), 1e-12);
     EXPECT_NEAR(g.st.x[i], y0[i] + drift, 1e-9);
@@ -108,11 +107,75 @@ TEST(SimDynamics, OuStationaryGustVariance) {
   EXPECT_NEAR(variance(g.st.ux), want, 5.0 * std::sqrt(2.0 / n) * want);
 }
 
+// Moments of (u(t), z(t) - z(0)) from a stationary gust, no control (docs/model.md section 3):
+// E dz = A t, Var u = s_u^2 = sigma_u^2 / (2 theta), Var dz = (sigma_u / theta)^2 (t - (1 -
+// e^{-theta t}) / theta), Cov(u, dz) = sigma_u^2 (1 - e^{-theta t}) / (2 theta^2).
+struct OuMoments {
+  double mean_dz, var_u, var_dz, cov;
+};
+OuMoments ou_exact(double theta, double sigma_u, double a, double t) {
+  const double e = std::exp(-theta * t), r = sigma_u / theta;
+  return {a * t, sigma_u * sigma_u / (2.0 * theta), r * r * (t - (1.0 - e) / theta),
+          sigma_u * sigma_u * (1.0 - e) / (2.0 * theta * theta)};
+}
+OuMoments ou_sampled(const std::vector<double>& u, const std::vector<double>& x,
+                     const std::vector<double>& x0) {
+  std::vector<double> dz(x.size());
+  for (std::size_t i = 0; i < x.size(); ++i) dz[i] = x[i] - x0[i];
+  const double mu = mean(u), md = mean(dz);
+  double c = 0.0;
+  for (std::size_t i = 0; i < x.size(); ++i) c += (u[i] - mu) * (dz[i] - md);
+  return {md, variance(u), variance(dz), c / x.size()};
+}
+
+TEST(SimDynamics, OuJointTransitionHasTheClosedFormMomentsOverAStepAndOverT) {
+  // theta dt = 0.5 (paper_gust.yaml): the Euler position step it replaces had Var dz 41% low over
+  // one step and 2% high per unit time in the long run, both far outside these bounds.
+  const int n = 200000;
+  Scenario s = wide_line(n);
+  s.wind.model = WindModel::ou;
+  s.wind.theta = 10.0;
+  s.wind.sigma_u = 1.0;
+  for (int steps : {1, 40}) {  // one step; T = 2 s, 20 relaxation times
+    Flight f(s);
+    const std::vector<double> x0 = f.st.x;
+    f.fly(steps);
+    const double t = steps * s.sim.dt;
+    const OuMoments want = ou_exact(10.0, 1.0, s.wind.mean_x, t);
+    const OuMoments got = ou_sampled(f.st.ux, f.st.x, x0);
+    const double se = std::sqrt(2.0 / n);  // relative standard error of a sample variance
+    EXPECT_NEAR(got.mean_dz, want.mean_dz, 5.0 * std::sqrt(want.var_dz / n)) << "t = " << t;
+    EXPECT_NEAR(got.var_u, want.var_u, 5.0 * se * want.var_u) << "t = " << t;
+    EXPECT_NEAR(got.var_dz, want.var_dz, 5.0 * se * want.var_dz) << "t = " << t;
+    // Var of the sample covariance: (var_u var_dz + cov^2) / n.
+    const double se_cov = std::sqrt((want.var_u * want.var_dz + want.cov * want.cov) / n);
+    EXPECT_NEAR(got.cov, want.cov, 5.0 * se_cov) << "t = " << t;
+    EXPECT_EQ(f.st.reflections, 0);
+  }
+}
+
+TEST(SimDynamics, OuPositionNoiseIsContinuousWhereItsSeriesTakesOver) {
+  // r^2 theta^3 / sigma_u^2 = tau - 2 tanh(tau / 2): a series below tau = 0.1, the formula above.
+  Scenario s = wide_line(2);
+  s.wind.model = WindModel::ou;
+  s.wind.sigma_u = 1.0;
+  s.wind.theta = 1.0;
+  auto r_at = [&](double dt) {
+    s.sim.dt = dt;
+    return StepParams::make(s, nullptr, ChannelParams{}).ou_position_noise;
+  };
+  const double below = r_at(0.1 * (1.0 - 1e-9)), above = r_at(0.1 * (1.0 + 1e-9));
+  EXPECT_NEAR(below / above, 1.0, 1e-8);
+  // Small tau: r^2 -> sigma_u^2 dt^3 / 12 (a Brownian bridge's area).
+  const double tiny = r_at(1e-4);
+  EXPECT_NEAR(tiny * tiny / (1e-12 / 12.0), 1.0, 1e-7);
+}
+
 // Slow: 8e7 UAV-steps; skipped in the sanitizer run.
 TEST(SimDynamicsSlow, OuTendsToBrownianForFastGusts) {
   // theta -> infinity with sigma_u / theta = eta: Var z(t) -> eta^2 t. With a stationary start the
   // integrated OU has Var = eta^2 (t - (1 - e^{-theta t}) / theta); at theta = 50, t = 2 the
-  // correction is 1%, and Euler with theta dt = 0.05 adds about theta^2 dt^2 / 12 = 0.02%.
+  // correction is 1%.
   const int n = 20000;
   const double eta = 0.1, t = 2.0;
   auto var_at = [&](double theta) {

@@ -49,6 +49,17 @@ inline double own_expected(const StepParams& p, double d2d) {
   return (1.0 - w) * f[k] + w * f[k + 1];
 }
 
+// tau - 2 tanh(tau / 2): the variance of the integrated OU gust over a step given the gust's own
+// increment, in units of sigma_u^2 / theta^3; its series below 0.1, where the difference cancels.
+double ou_conditional_variance(double tau) {
+  if (tau >= 0.1) return tau - 2.0 * std::tanh(0.5 * tau);
+  const double t2 = tau * tau;
+  return tau * t2 *
+         (1.0 / 12.0 +
+          t2 * (-1.0 / 120.0 +
+                t2 * (17.0 / 20160.0 + t2 * (-31.0 / 362880.0 + t2 * 691.0 / 79833600.0))));
+}
+
 }  // namespace
 
 StepParams StepParams::make(const Scenario& s, const PolicyTable* policy, const ChannelParams& c) {
@@ -65,8 +76,13 @@ StepParams StepParams::make(const Scenario& s, const PolicyTable* policy, const 
   const Wind& w = s.wind;
   p.ou = w.model == WindModel::ou;
   if (p.ou) {
-    p.ou_decay = std::exp(-w.theta * p.dt);
-    p.noise = w.sigma_u * std::sqrt(-std::expm1(-2.0 * w.theta * p.dt) / (2.0 * w.theta));
+    const double tau = w.theta * p.dt;
+    p.ou_decay = std::exp(-tau);
+    p.noise = w.sigma_u * std::sqrt(-std::expm1(-2.0 * tau) / (2.0 * w.theta));
+    p.ou_gust_gain = -std::expm1(-tau) / w.theta;
+    p.ou_noise_gain = std::tanh(0.5 * tau) / w.theta;
+    p.ou_position_noise =
+        w.sigma_u * std::pow(w.theta, -1.5) * std::sqrt(ou_conditional_variance(tau));
   } else {
     p.noise = w.eta * std::sqrt(p.dt);
   }
@@ -268,7 +284,12 @@ void wind_sde_phase(const StepParams& p, const Rng& rng, SwarmState& st, SlabPoo
   // The gust common to all UAVs (zero weight when rho = 0).
   const auto c = rng.normal2(0, k, Purpose::common_wind);
   const double cx = p.share_common * c[0], cy = p.share_common * c[1];
+  // OU only: the common part of the positions' own noise xi2 (sub-stream 2 of the common gust;
+  // sub-stream 1 at step 0 is the initial gust).
+  const auto c2 = p.ou ? rng.normal2(0, k, Purpose::common_wind, 2) : std::array<double, 2>{};
+  const double cx2 = p.share_common * c2[0], cy2 = p.share_common * c2[1];
   const double dt = p.dt, q = p.noise, own = p.share_own;
+  const double b = p.ou_noise_gain, r = p.ou_position_noise;
   const bool plane = p.dims == 2;
   std::atomic<std::int64_t> reflected{0}, nonfinite{0};
   // One Box–Muller pair per UAV in the plane (x and y); on the line one pair serves the UAVs
@@ -277,25 +298,26 @@ void wind_sde_phase(const StepParams& p, const Rng& rng, SwarmState& st, SlabPoo
   for_slabs(pool, st.n, [&](int, int i0, int i1) {
     constexpr int kBlock = 256;  // UAVs per block (even) [-]
     alignas(64) double z[2 * kBlock];
+    alignas(64) double z2[2 * kBlock];  // OU only: the positions' own normals xi2
     std::int64_t refl = 0, bad = 0;
     for (int b0 = i0; b0 < i1; b0 += kBlock) {
       const int b1 = std::min(i1, b0 + kBlock);
-      if (plane) {
-        detail::draw_normals(rng, k, Purpose::wind, static_cast<std::uint32_t>(b0), b1 - b0, z);
-      } else {
-        detail::draw_normals(rng, k, Purpose::wind, static_cast<std::uint32_t>(b0 >> 1),
-                             (b1 - b0 + 1) / 2, z);
-      }
+      const auto m0 = static_cast<std::uint32_t>(plane ? b0 : b0 >> 1);
+      const int pairs = plane ? b1 - b0 : (b1 - b0 + 1) / 2;
+      detail::draw_normals(rng, k, Purpose::wind, m0, pairs, z);
+      if (p.ou) detail::draw_normals(rng, k, Purpose::wind_position, m0, pairs, z2);
       for (int i = b0; i < b1; ++i) {
         const int j = i - b0;
         const double nx = cx + own * (plane ? z[2 * j] : z[j]);
         const double ny = cy + own * (plane ? z[2 * j + 1] : 0.0);
         double x = st.x[i], y = st.y[i];
-        if (p.ou) {  // Euler–Maruyama for z with the current gust, exact OU transition for u
-          x += (st.vx[i] + st.ux[i]) * dt;
+        if (p.ou) {  // the exact joint transition of (u, z)
+          const double mx = cx2 + own * (plane ? z2[2 * j] : z2[j]);
+          x += (st.vx[i] + ax) * dt + p.ou_gust_gain * (st.ux[i] - ax) + b * q * nx + r * mx;
           st.ux[i] = ax + (st.ux[i] - ax) * p.ou_decay + q * nx;
           if (plane) {
-            y += (st.vy[i] + st.uy[i]) * dt;
+            const double my = cy2 + own * z2[2 * j + 1];
+            y += (st.vy[i] + ay) * dt + p.ou_gust_gain * (st.uy[i] - ay) + b * q * ny + r * my;
             st.uy[i] = ay + (st.uy[i] - ay) * p.ou_decay + q * ny;
           }
         } else {  // the paper's SDE: dz = (v + A) dt + eta dW

@@ -35,14 +35,18 @@ struct StepParams {
   int steps = 0;    // time steps; samples t_k = k dt for k = 0 .. steps [-]
   double dt = 0.0;  // [s]
 
-  // Wind (Scenario::wind): brownian dz = (v + A) dt + eta sqrt(dt) xi; ou: exact transition
-  // u' = A + (u - A) e^{-theta dt} + sigma_u sqrt((1 - e^{-2 theta dt}) / (2 theta)) xi and
-  // dz = (v + u) dt; xi = sqrt(rho) xi_common + sqrt(1 - rho) xi_i.
+  // Wind (Scenario::wind): brownian dz = (v + A) dt + eta sqrt(dt) xi; ou: the exact joint
+  // Gaussian transition of (u, z) over a step with v held (docs/model.md section 3):
+  // u' = A + (u - A) e^{-theta dt} + q xi, z' = z + (v + A) dt + g (u - A) + b q xi + r xi2;
+  // each xi = sqrt(rho) xi_common + sqrt(1 - rho) xi_i.
   bool ou = false;
-  double ou_decay = 0.0;      // e^{-theta dt} [-]
-  double noise = 0.0;         // eta sqrt(dt) [m] (brownian) or the OU transition std [m/s]
-  double share_common = 0.0;  // sqrt(rho) [-]
-  double share_own = 1.0;     // sqrt(1 - rho) [-]
+  double ou_decay = 0.0;           // e^{-theta dt} [-]
+  double noise = 0.0;              // q: eta sqrt(dt) [m] (brownian) or the OU transition std [m/s]
+  double ou_gust_gain = 0.0;       // g = (1 - e^{-theta dt}) / theta [s]
+  double ou_noise_gain = 0.0;      // b = tanh(theta dt / 2) / theta: E[dz noise | u noise] [s]
+  double ou_position_noise = 0.0;  // r = sigma_u theta^-1.5 sqrt(tau - 2 tanh(tau / 2)) [m]
+  double share_common = 0.0;       // sqrt(rho) [-]
+  double share_own = 1.0;          // sqrt(1 - rho) [-]
 
   // Energy: e_i = 1/2 a_m |v_i|^2 + P_u + a_e [W], energy per bit e_i / R_i [J/bit].
   double a_m = 0.0, power_w = 0.0;  // [kg], P_u + a_e [W]
