@@ -210,6 +210,10 @@ TEST(Sweep, PointsThatDoNotFitInMemoryAreSkippedAndRecorded) {
   EXPECT_EQ(f.open_dataset("not_run_memory").read_strings(),
             (std::vector<std::string>{"001_default_sim.replications=1000000"}));
   EXPECT_FALSE(f.has("points/001_default_sim.replications=1000000"));
+  // The index, not_run_memory included, still opens in xarray with named dimensions.
+  const test::CommandResult x = test::run_program(
+      "/usr/bin/python3", {(test::source_dir() / "scripts/check_xarray.py").string(), out});
+  EXPECT_EQ(x.exit_code, 0) << x.out << x.err;
 
   // When no point fits, nothing runs: exit 2.
   const auto none = (dir / "none.h5").string();

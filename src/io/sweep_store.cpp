@@ -208,7 +208,8 @@ void write_sweep_index(const std::string& index_path, const SweepIdentity& id,
           .make_scale("point_names");
     if (!not_run.empty())
       f.write_strings("not_run_memory", not_run,
-                      {"none", "points not run: their estimated memory exceeds the limit", 0});
+                      {"none", "points not run: their estimated memory exceeds the limit", 0})
+          .make_scale("not_run_memory");
     f.create_group("points");
     for (const std::string& name : complete)
       f.link_external("points/" + name, folder + "/" + name + kSuffix, "/");
