@@ -247,7 +247,8 @@ int run_sweep(const SweepOptions& o) {
 
   // The index lists every point complete so far, before waiting for the other ranks (which a
   // killed rank would make wait forever), and again once all are done.
-  if (root) io::write_sweep_index(out, id, prov, names, io::complete_points(out, id), grid, not_run);
+  if (root)
+    io::write_sweep_index(out, id, prov, names, io::complete_points(out, id), grid, not_run);
   queue.finish();
   const int status = ranks::max_over_ranks(failure              ? kFailure
                                            : interrupted.load() ? kInterrupted

@@ -1,8 +1,8 @@
 #pragma once
 // run.h5: the Monte Carlo results, readable without the C++ code (e.g. with h5py). A run group
 // is the root of a run file or `run` in a tune or point file; its layout is the tables of
-// docs/outputs.md, "Run file", which the docs' test checks against written files. Its floor and ceiling attributes:
-// floor_attributes.hpp.
+// docs/outputs.md, "Run file", which the docs' test checks against written files. Its floor and
+// ceiling attributes: floor_attributes.hpp.
 #include <string>
 
 #include "mfswarm/io/h5.hpp"
