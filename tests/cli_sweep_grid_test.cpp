@@ -166,6 +166,8 @@ TEST(SweepGrid, BadInputNamesTheKeyAndTheLine) {
       {"  grid:\n    mfg.gamma: [1]\n  variants:\n    - name: a\n      key: mfg.gamma\n"
        "      values: [2]\n",
        line + 3, "", "sweep.variants[0].key: 'mfg.gamma' is also an axis of sweep.grid"},
+      {"  grid:\n    mfg.gamma: [1]\n  variants:\n    - name: a\n      set: {mfg.gamma: 2}\n",
+       line + 3, "", "sweep.variants[0].set.mfg.gamma: 'mfg.gamma' is an axis of sweep.grid"},
   };
   for (const Case& c : cases) {
     TempDir dir;
@@ -185,6 +187,15 @@ TEST(SweepGrid, BadInputNamesTheKeyAndTheLine) {
                               "1,10", "--key", "channel.scenario", "-o", "/tmp/never.h5"});
   EXPECT_EQ(r.exit_code, 2) << r.err;
   EXPECT_NE(r.err.find("one --values after each --key"), std::string::npos) << r.err;
+  // A variant that sets a grid axis would be overridden by the grid: refused, not ignored.
+  const auto v = run_mfswarm({"sweep", "--config", quick(), "--key", "mfg.gamma", "--values",
+                              "1,10", "--key", "channel.scenario", "--values", "umi_av",
+                              "--variant", "b:channel.scenario=uma_av", "-o", "/tmp/never.h5"});
+  EXPECT_EQ(v.exit_code, 2) << v.err;
+  EXPECT_NE(v.err.find("--variant b: 'channel.scenario' is an axis of sweep.grid"),
+            std::string::npos)
+      << v.err;
+  EXPECT_FALSE(std::filesystem::exists("/tmp/never.h5"));
 }
 
 }  // namespace

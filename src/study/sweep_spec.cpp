@@ -74,6 +74,17 @@ std::string grid_conflict(const SweepSpec& spec, const SweepVariant& v) {
   return "";
 }
 
+// A variant's `set:` of a grid axis: the grid's value would override it.
+std::string set_conflict(const SweepSpec& spec, const std::string& override_text) {
+  const std::string key = override_text.substr(0, override_text.find('='));
+  for (const SweepAxis& a : spec.grid)
+    if (key == a.key)
+      return "'" + key +
+             "' is an axis of sweep.grid, whose value would override this one; drop it from the "
+             "variant's set or from the grid";
+  return "";
+}
+
 // What a variant lacks to have points, or "": values for its key, a key for its values, a key to
 // tune.
 std::string axis_gap(const SweepSpec& spec, const SweepVariant& v) {
@@ -298,6 +309,8 @@ SweepSpec parse_sweep_block(const std::string& text, const std::string& source) 
                              at(source, o.second)});
             else
               var.overrides.push_back(o.first.Scalar() + "=" + o.second.Scalar());
+            if (const std::string why = set_conflict(spec, o.first.Scalar()); !why.empty())
+              bad.push_back({where + ".set." + o.first.Scalar(), why, at(source, o.first)});
           }
         } else if (k == "values") {
           var.values = scalar_list(kv.second, where + ".values", source, bad);
@@ -353,6 +366,9 @@ void check_axes(const SweepSpec& spec) {
   for (const SweepVariant& v : spec.variants) {
     if (const std::string why = grid_conflict(spec, v); !why.empty())
       bad.push_back({"sweep.variants." + v.name + ".key", why, {}});
+    for (const std::string& o : v.overrides)
+      if (const std::string why = set_conflict(spec, o); !why.empty())
+        bad.push_back({"--variant " + v.name, why, {}});
     if (const std::string why = axis_gap(spec, v); !why.empty())
       bad.push_back({"--values", why, {}});
   }
