@@ -108,8 +108,11 @@ TEST(IntegrationMpi, SweepOverTwoRanksEqualsOneProcess) {
   TempDir dir;
   const std::string cfg = write_sweep_config(dir);
   const auto serial = (dir / "serial.h5").string(), ranks = (dir / "ranks.h5").string();
-  ASSERT_EQ(run_mfswarm({"sweep", "--config", cfg, "-o", serial, "--quiet"}).exit_code, 0);
-  const auto r = mpirun({"sweep", "--config", cfg, "-o", ranks, "--threads", "1"});
+  // 40 replications make a point last long enough that a rank starting late still finds one.
+  const std::string reps = "sim.replications=40";
+  ASSERT_EQ(
+      run_mfswarm({"sweep", "--config", cfg, "-o", serial, "--quiet", "--set", reps}).exit_code, 0);
+  const auto r = mpirun({"sweep", "--config", cfg, "-o", ranks, "--threads", "1", "--set", reps});
   ASSERT_EQ(r.exit_code, 0) << r.err;
   // Both ranks took points (dynamic scheduling), and the data are those of one process.
   EXPECT_NE(r.err.find("rank 0: ["), std::string::npos) << r.err;
