@@ -64,24 +64,28 @@ void check_grid(const SweepSpec& spec, std::vector<Problem>& bad) {
   }
 }
 
+bool is_grid_axis(const SweepSpec& spec, const std::string& key) {
+  for (const SweepAxis& a : spec.grid)
+    if (key == a.key) return true;
+  return false;
+}
+
 // A variant's own key that is also a grid axis.
 std::string grid_conflict(const SweepSpec& spec, const SweepVariant& v) {
-  for (const SweepAxis& a : spec.grid)
-    if (!v.key.empty() && v.key == a.key)
-      return "'" + v.key +
-             "' is also an axis of sweep.grid: a point would set it twice; drop it from the grid "
-             "or give the variant another key";
+  if (!v.key.empty() && is_grid_axis(spec, v.key))
+    return "'" + v.key +
+           "' is also an axis of sweep.grid: a point would set it twice; drop it from the grid "
+           "or give the variant another key";
   return "";
 }
 
 // A variant's `set:` of a grid axis: the grid's value would override it.
 std::string set_conflict(const SweepSpec& spec, const std::string& override_text) {
   const std::string key = override_text.substr(0, override_text.find('='));
-  for (const SweepAxis& a : spec.grid)
-    if (key == a.key)
-      return "'" + key +
-             "' is an axis of sweep.grid, whose value would override this one; drop it from the "
-             "variant's set or from the grid";
+  if (is_grid_axis(spec, key))
+    return "'" + key +
+           "' is an axis of sweep.grid, whose value would override this one; drop it from the "
+           "variant's set or from the grid";
   return "";
 }
 
