@@ -15,6 +15,7 @@
 #include "cli/interrupt.hpp"
 #include "cli/memory_check.hpp"
 #include "cli/ranks.hpp"
+#include "cli/sweep_axes.hpp"
 #include "mfswarm/config/load.hpp"
 #include "mfswarm/core/error.hpp"
 #include "mfswarm/io/sweep_store.hpp"
@@ -22,67 +23,27 @@
 #include "mfswarm/study/sweep_grid.hpp"
 #include "mfswarm/study/sweep_point.hpp"
 #include "mfswarm/study/sweep_spec.hpp"
-#include "mfswarm/study/value_list.hpp"
 
 namespace mfswarm::cli {
-using study::check_axes;
 using study::describe_solve;
 using study::evaluate_point;
 using study::expand;
-using study::expand_values;
-using study::parse_sweep_block;
-using study::parse_variant_flag;
 using study::PointResult;
 using study::PointStorage;
 using study::save_point;
-using study::split_sweep_block;
 using study::sweep_grid;
 using study::SweepPoint;
 using study::SweepSpec;
-using study::SweepVariant;
 
 namespace {
 
 struct SweepOptions {
   CommonOptions common;
-  std::vector<std::string> keys;    // --key, once per axis
-  std::vector<std::string> values;  // --values, one list per --key
-  std::vector<std::string> variants;
+  SweepAxesOptions axes;
   int jobs = 0;
   bool keep_policies = false;
   bool extend = false;
 };
-
-// The base scenario and the sweep, from --config (with or without a sweep: block) and the flags.
-void load_sweep(const SweepOptions& o, Scenario& base, SweepSpec& spec) {
-  const std::vector<std::string> sets = scenario_overrides(o.common);
-  std::string block;
-  if (o.common.config.empty()) {
-    base = apply_overrides(paper_defaults(), sets);
-  } else {
-    std::string scenario_yaml;
-    split_sweep_block(read_config_text(o.common.config), scenario_yaml, block);
-    base = load_scenario_string(scenario_yaml, o.common.config, sets);
-  }
-  if (!block.empty()) spec = parse_sweep_block(block, o.common.config);
-  if (o.keys.size() > 1 || o.values.size() > 1) {  // a grid: the flags' axes replace the file's
-    if (o.keys.size() != o.values.size())
-      throw InputError("--values", "a grid takes one --values after each --key; got " +
-                                       std::to_string(o.keys.size()) + " --key and " +
-                                       std::to_string(o.values.size()) + " --values");
-    spec.grid.clear();
-    for (size_t i = 1; i < o.keys.size(); ++i)
-      spec.grid.push_back({o.keys[i], expand_values("--values", {o.values[i]})});
-  }
-  if (!o.keys.empty()) spec.key = o.keys.front();
-  if (!o.values.empty()) spec.values = expand_values("--values", {o.values.front()});
-  if (!o.variants.empty()) {
-    spec.variants.clear();
-    for (const std::string& v : o.variants) spec.variants.push_back(parse_variant_flag(v));
-  }
-  if (spec.variants.empty()) spec.variants.push_back({"default", {}, {}, {}});
-  check_axes(spec);
-}
 
 // --extend: keeps every complete point of the earlier sweep in `out` that the new sweep has too,
 // under its new name (names carry the point's position), and removes the others. A point is the
@@ -160,7 +121,7 @@ int run_sweep(const SweepOptions& o) {
   const std::string& out = o.common.output;
   ranks::agree_on_setup(
       [&] {
-        load_sweep(o, base, spec);
+        load_sweep(o.common, o.axes, base, spec);
         points = expand(spec, base);
         check_writable(out, "-o");
         id = {dump_yaml(base), spec.yaml(), spec.sweep_key()};
@@ -288,15 +249,7 @@ void register_sweep(CLI::App& app, int& exit_code) {
       app.add_subcommand("sweep", "Solve and simulate every point of a parameter sweep");
   add_common_options(*cmd, opts->common,
                      "Sweep index (HDF5); the points go to one file each in <name>.points/");
-  cmd->add_option("--key", opts->keys,
-                  "Config key to sweep, e.g. mfg.gamma; repeated with --values, a grid")
-      ->allow_extra_args(false);
-  cmd->add_option("--values", opts->values,
-                  "Values of the --key before: a list 0.1,1,10 or a range start:stop:step")
-      ->allow_extra_args(false);
-  cmd->add_option("--variant", opts->variants,
-                  "Variant NAME[:key=value,...] crossed with the values (repeatable), "
-                  "e.g. baseline:costs.w_e=0");
+  add_sweep_axes_options(*cmd, opts->axes);
   cmd->add_flag("--extend", opts->extend,
                 "Run a changed sweep into an existing output of the same base config: keep its "
                 "points that are unchanged (same variant and config), remove the others");
