@@ -18,9 +18,14 @@ InputError refuse(const std::string& path, const std::string& why) {
   return InputError("-o", "'" + path + "' " + why);
 }
 
-// The group `grid` of the index (sweep_store.hpp).
-void write_grid(const h5::File& f, const SweepGrid& grid) {
-  const h5::Group g = f.create_group("grid");
+bool ends_with(const std::string& s, const std::string& tail) {
+  return s.size() >= tail.size() && s.compare(s.size() - tail.size(), tail.size(), tail) == 0;
+}
+
+}  // namespace
+
+void write_sweep_grid(const h5::Group& parent, const SweepGrid& grid) {
+  const h5::Group g = parent.create_group("grid");
   std::vector<h5::Dataset> scales;
   scales.push_back(g.write_strings("variant", grid.variants, {"none", "the sweep's variants", 0}));
   scales.back().make_scale("variant");
@@ -38,12 +43,6 @@ void write_grid(const h5::File& f, const SweepGrid& grid) {
       {"1", "each grid cell's point: its position in point_names; -1 where there is none", 0});
   for (unsigned d = 0; d < scales.size(); ++d) index.attach_scale(scales[d], d);
 }
-
-bool ends_with(const std::string& s, const std::string& tail) {
-  return s.size() >= tail.size() && s.compare(s.size() - tail.size(), tail.size(), tail) == 0;
-}
-
-}  // namespace
 
 std::string points_folder(const std::string& index_path) {
   const fs::path p(index_path);
@@ -213,7 +212,7 @@ void write_sweep_index(const std::string& index_path, const SweepIdentity& id,
     f.create_group("points");
     for (const std::string& name : complete)
       f.link_external("points/" + name, folder + "/" + name + kSuffix, "/");
-    if (!grid.axes.empty()) write_grid(f, grid);
+    if (!grid.axes.empty()) write_sweep_grid(f, grid);
   });
 }
 

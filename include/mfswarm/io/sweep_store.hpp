@@ -39,6 +39,10 @@ struct SweepGrid {
   std::vector<std::int64_t> point_index;  // (variant, axis 0, ...), the last fastest; -1: none
 };
 
+// The group `grid` below `parent`: `variant` and one dimension scale per axis, and point_index
+// over (variant, axis 0, ...) (docs/outputs.md).
+void write_sweep_grid(const h5::Group& parent, const SweepGrid& grid);
+
 // The points folder of the index `index_path`: "study.h5" -> "study.points" (beside it).
 std::string points_folder(const std::string& index_path);
 
