@@ -152,19 +152,23 @@ void check_layout(const Scenario& s, Checker& c) {
                               "value per x cell");
 }
 
+// The phrases of check_channel's two messages, which outside_channel_model() recognises.
+constexpr const char* kAltitudeRange = " model's range ";
+constexpr const char* kDistanceRange = " model holds for d2D <= ";
+
 void check_channel(const Scenario& s, Checker& c) {
   const ChannelValidity& v = channel_validity(s.channel.scenario);
-  const std::string model = std::string("3GPP ") + v.name + " model";
+  const std::string model = std::string("3GPP ") + v.name;
   const double h = s.geometry.altitude;
   if (!(h > v.altitude_min && h <= v.altitude_max))
     c.fail({"geometry.altitude", "channel.scenario"},
-           "value " + num(h) + " is outside the " + model + "'s range " + num(v.altitude_min) +
+           "value " + num(h) + " is outside the " + model + kAltitudeRange + num(v.altitude_min) +
                " < h <= " + num(v.altitude_max) + " [m]");
   const FarthestLink far = farthest_link(s);
   if (!(far.d2d <= v.d2d_max))
     c.fail({far.key, "geometry.x_max", "geometry.x_min", "users.center_x", "users.extent"},
            "the largest horizontal UAV-user distance over the domain and the user area is " +
-               approx(far.d2d) + " m; the " + model + " holds for d2D <= " + num(v.d2d_max) + " m");
+               approx(far.d2d) + " m; the " + model + kDistanceRange + num(v.d2d_max) + " m");
 }
 
 // The grid: dx divides each side into a whole number of cells, and not too few or too many.
@@ -252,5 +256,11 @@ std::vector<Problem> validate(const Scenario& s, const KeyLocator& where) {
 }
 
 std::vector<Problem> validate(const Scenario& s) { return validate(s, KeyLocator{}); }
+
+bool outside_channel_model(const Problem& p) {
+  return p.message.find(" the 3GPP ") != std::string::npos &&
+         (p.message.find(kAltitudeRange) != std::string::npos ||
+          p.message.find(kDistanceRange) != std::string::npos);
+}
 
 }  // namespace mfswarm

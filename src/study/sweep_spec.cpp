@@ -398,7 +398,8 @@ SweepVariant parse_variant_flag(const std::string& text) {
   return v;
 }
 
-std::vector<SweepPoint> expand(const SweepSpec& spec, const Scenario& base) {
+std::vector<SweepPoint> expand(const SweepSpec& spec, const Scenario& base,
+                               const std::function<bool(const Problem&)>& keep_invalid) {
   std::vector<SweepPoint> points;
   std::vector<Problem> bad;
   auto variant_named = [&](const std::string& name) -> const SweepVariant& {
@@ -454,6 +455,13 @@ std::vector<SweepPoint> expand(const SweepSpec& spec, const Scenario& base) {
         p.scenario = apply_overrides(base, p.overrides);
         if (p.match) check_tune_request(p.scenario, p.match->request);
       } catch (const InputError& e) {
+        if (keep_invalid && std::all_of(e.problems().begin(), e.problems().end(), keep_invalid)) {
+          for (const Problem& q : e.problems())
+            p.problem += (p.problem.empty() ? "" : "; ") + q.key + ": " + q.message;
+          p.scenario = base;
+          points.push_back(std::move(p));
+          continue;
+        }
         for (const Problem& q : e.problems()) add_point_problem(spec, p, q, bad);
         continue;
       }

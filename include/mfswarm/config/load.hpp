@@ -46,4 +46,8 @@ using KeyLocator = std::function<SourceLocation(const std::string& key)>;
 std::vector<Problem> validate(const Scenario& s, const KeyLocator& where);
 std::vector<Problem> validate(const Scenario& s);
 
+// True for a problem of validate() that says the scenario lies outside its channel model's range
+// (an altitude, or a UAV-user distance the 3GPP model does not cover), not that a value is bad.
+bool outside_channel_model(const Problem& p);
+
 }  // namespace mfswarm

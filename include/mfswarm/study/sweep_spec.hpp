@@ -27,6 +27,7 @@
 // axis (the variant's key or the sweep's first, then the grid's, the last varying fastest). A
 // matched point takes its matched point's cell (and name) and that cell's grid values; its own
 // key is found by the search (study/tune.hpp) when it is evaluated.
+#include <functional>
 #include <optional>
 #include <string>
 #include <utility>
@@ -77,9 +78,10 @@ struct SweepPoint {
   std::string value;  // the swept value's text
   std::vector<std::pair<std::string, std::string>> coordinates;  // (key, value) of every axis
   std::vector<std::string> overrides;  // everything applied on top of the base config
-  Scenario scenario;                   // effective, validated
-  std::string model;                   // "literal", "upwind", "gust" or "collision"
-  bool baseline = false;               // costs.w_e == 0
+  Scenario scenario;                   // effective, validated (the base when `problem` is set)
+  std::string problem{};  // expand(.., keep_invalid): why the overrides do not validate
+  std::string model;      // "literal", "upwind", "gust" or "collision"
+  bool baseline = false;  // costs.w_e == 0
   // A matched point: `scenario` is the one whose `request.key` is tuned so that its MF metric
   // equals that of `reference_scenario` (the point `reference`).
   struct Match {
@@ -107,7 +109,10 @@ void check_axes(const SweepSpec& spec);
 
 // Every point, in order: variants outer, then the grid's cells (the last axis fastest). Each
 // scenario is `base` with the point's overrides applied and validated (a bad value throws
-// InputError naming the point, or the grid value's line).
-std::vector<SweepPoint> expand(const SweepSpec& spec, const Scenario& base);
+// InputError naming the point, or the grid value's line). A point whose every problem passes
+// `keep_invalid` is kept instead, with its `problem` set: a map over every cell (`mfswarm
+// ceiling`) reports the cells outside a channel model's range rather than refusing the grid.
+std::vector<SweepPoint> expand(const SweepSpec& spec, const Scenario& base,
+                               const std::function<bool(const Problem&)>& keep_invalid = {});
 
 }  // namespace mfswarm::study
