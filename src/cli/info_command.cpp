@@ -3,6 +3,7 @@
 
 #include <CLI/CLI.hpp>
 #include <algorithm>
+#include <cmath>
 #include <cstdio>
 #include <filesystem>
 #include <iostream>
@@ -296,6 +297,24 @@ void print_tune(const h5::File& f, std::ostream& out) {
   print_run(f.open_group("run"), out);
 }
 
+// A ceiling map: its cells, how many have a ceiling, and the largest.
+void print_ceiling(const h5::File& f, std::ostream& out) {
+  const h5::Group g = f.open_group("cells");
+  const std::vector<std::string> names = g.open_dataset("cell").read_strings();
+  const std::vector<double> c = g.open_dataset("saving_ceiling").read_double();
+  std::size_t with = 0, top = 0;
+  for (std::size_t i = 0; i < c.size(); ++i) {
+    if (!std::isfinite(c[i])) continue;
+    if (with == 0 || c[i] > c[top]) top = i;
+    ++with;
+  }
+  out << "ceiling:   " << names.size() << " cells of " << f.get_string("sweep_key") << ", " << with
+      << " with a ceiling";
+  if (with > 0)
+    out << "; the largest is " << fmt("%.3f", 100.0 * c[top]) << "% (" << names[top] << ")";
+  out << '\n';
+}
+
 int run_info(const std::string& path) {
   const h5::File f = h5::File::open_read(path);
   const std::string kind = io::read_kind(f);
@@ -326,12 +345,13 @@ int run_info(const std::string& path) {
     if (f.has_group("run")) print_floor(f.open_group("run"), out);
   }
   if (kind == "tune") print_tune(f, out);
+  if (kind == "ceiling") print_ceiling(f, out);
   if (kind != "policy" && kind != "run" && kind != "sweep" && kind != "sweep_point" &&
-      kind != "tune")
+      kind != "tune" && kind != "ceiling")
     throw InputError("/",
                      "has an unknown kind '" + kind +
                          "'; this mfswarm reads policy, run, "
-                         "sweep, sweep point and tune files",
+                         "sweep, sweep point, tune and ceiling files",
                      SourceLocation{path, 0, 0});
   return kOk;
 }
@@ -340,8 +360,8 @@ int run_info(const std::string& path) {
 
 void register_info(CLI::App& app, int& exit_code) {
   auto path = std::make_shared<std::string>();
-  CLI::App* cmd =
-      app.add_subcommand("info", "Summarise an mfswarm output file (policy, run, sweep)");
+  CLI::App* cmd = app.add_subcommand(
+      "info", "Summarise an mfswarm output file (policy, run, sweep, tune, ceiling)");
   cmd->add_option("file", *path, "HDF5 file written by mfswarm")->required();
   cmd->footer("Example:\n  mfswarm info run.h5");
   cmd->callback([path, &exit_code] { exit_code = run_info(*path); });

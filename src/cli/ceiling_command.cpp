@@ -1,0 +1,164 @@
+// mfswarm ceiling: the energy floor and the drift baseline's saving ceiling of every cell of a
+// sweep (or of one scenario), from the channel alone (study/ceiling_map.hpp): the cheap first
+// stage of a regime study, which says where a full study can find a saving at all.
+#include <CLI/CLI.hpp>
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <iostream>
+#include <memory>
+
+#include "cli/common.hpp"
+#include "cli/sweep_axes.hpp"
+#include "mfswarm/config/load.hpp"
+#include "mfswarm/io/ceiling_file.hpp"
+#include "mfswarm/study/ceiling_map.hpp"
+#include "mfswarm/study/sweep_grid.hpp"
+#include "mfswarm/study/value_list.hpp"
+
+namespace mfswarm::cli {
+namespace {
+
+struct CeilingOptions {
+  CommonOptions common;
+  SweepAxesOptions axes;
+};
+
+// The table of the file: names, coordinates, the ceiling's columns (NaN where a cell has none).
+io::CeilingTable table_of(const study::SweepSpec& spec,
+                          const std::vector<study::CeilingCell>& cells,
+                          const std::vector<study::SweepPoint>& points) {
+  io::CeilingTable t;
+  t.grid = study::sweep_grid(spec, points);
+  for (const std::string& key : spec.keys()) {
+    io::CellCoordinate c;
+    c.key = key;
+    for (const study::CeilingCell& cell : cells)
+      for (const auto& [k, v] : cell.point.coordinates)
+        if (k == key) c.values.push_back(v);
+    c.units = "none";
+    for (const io::SweepGridAxis& a : t.grid.axes)
+      if (a.key == key) c.units = a.units;
+    try {
+      for (const std::string& v : c.values) c.numbers.push_back(study::parse_number(key, v));
+    } catch (const InputError&) {
+      c.numbers.clear();
+    }
+    if (c.values.size() == cells.size()) t.coordinates.push_back(std::move(c));
+  }
+  struct Column {
+    const char* name;
+    const char* units;
+    const char* description;
+    double (*get)(const study::DriftCeiling&);
+  };
+  static const Column columns[] = {
+      {"rate_best", "bit/s", "R_best: the best expected rate of a UAV's own link",
+       [](const study::DriftCeiling& d) { return d.floor.rate_best; }},
+      {"energy_floor", "J/bit",
+       "E_floor = (P_u + a_e) / R_best: no policy's energy per bit is lower",
+       [](const study::DriftCeiling& d) { return d.floor.energy_floor; }},
+      {"rate_start", "bit/s", "user-averaged expected rate over the initial density",
+       [](const study::DriftCeiling& d) { return d.rate_start; }},
+      {"rate_drift", "bit/s",
+       "the drift baseline's user-averaged expected rate, averaged over the samples",
+       [](const study::DriftCeiling& d) { return d.rate_drift; }},
+      {"energy_drift", "J/bit",
+       "the drift baseline's mean-field energy per bit (w_e = 0, no control), averaged over the "
+       "samples",
+       [](const study::DriftCeiling& d) { return d.energy_drift; }},
+      {"saving_ceiling", "1",
+       "1 - E_floor / E_drift: no policy saves more against the drift baseline",
+       [](const study::DriftCeiling& d) { return d.saving_ceiling; }},
+      {"mass_outside", "1", "the drift density's largest share outside the domain over the horizon",
+       [](const study::DriftCeiling& d) { return d.mass_outside; }},
+  };
+  for (const Column& col : columns) {
+    io::CellColumn c{col.name, col.units, col.description, {}};
+    for (const study::CeilingCell& cell : cells)
+      c.values.push_back(cell.problem.empty() ? col.get(cell.ceiling) : NAN);
+    t.columns.push_back(std::move(c));
+  }
+  for (const study::CeilingCell& cell : cells) {
+    t.cells.push_back(cell.point.name);
+    t.variants.push_back(cell.point.variant);
+    t.problems.push_back(cell.problem);
+    std::string lines;
+    for (const std::string& o : cell.point.overrides) lines += o + "\n";
+    t.overrides.push_back(lines);
+  }
+  return t;
+}
+
+int run_ceiling(const CeilingOptions& o) {
+  Scenario base;
+  study::SweepSpec spec;
+  load_sweep(o.common, o.axes, base, spec, false);
+  check_writable(o.common.output, "-o");
+  std::vector<study::CeilingCell> cells;
+  if (spec.keys().empty()) {  // one scenario: one cell
+    study::CeilingCell c;
+    c.point.name = "000_" + spec.variants.front().name;
+    c.point.variant = spec.variants.front().name;
+    c.point.overrides = spec.variants.front().overrides;
+    c.point.scenario = apply_overrides(base, c.point.overrides);
+    c.ceiling = study::drift_ceiling(c.point.scenario);
+    cells.push_back(std::move(c));
+  } else {
+    cells = study::ceiling_map(spec, base);
+  }
+  std::vector<study::SweepPoint> points;
+  for (const study::CeilingCell& c : cells) points.push_back(c.point);
+  io::write_ceiling_file(o.common.output, {dump_yaml(base), spec.yaml(), spec.sweep_key()},
+                         {dump_yaml(base), "mfswarm ceiling"}, table_of(spec, cells, points));
+  if (o.common.quiet) return kOk;
+  std::printf("%-44s %12s %12s %12s %9s\n", "cell", "R_best", "E_floor", "E_drift", "ceiling");
+  std::printf("%-44s %12s %12s %12s %9s\n", "", "[bit/s]", "[J/bit]", "[J/bit]", "[%]");
+  const study::CeilingCell* top = nullptr;
+  for (const study::CeilingCell& c : cells) {
+    if (!c.problem.empty()) {
+      std::printf("%-44s %s\n", c.point.name.c_str(), c.problem.c_str());
+      continue;
+    }
+    const study::DriftCeiling& d = c.ceiling;
+    std::printf("%-44s %12.5g %12.5g %12.5g %9.3f\n", c.point.name.c_str(), d.floor.rate_best,
+                d.floor.energy_floor, d.energy_drift, 100.0 * d.saving_ceiling);
+    if (top == nullptr || d.saving_ceiling > top->ceiling.saving_ceiling) top = &c;
+  }
+  const long without = std::count_if(
+      cells.begin(), cells.end(), [](const study::CeilingCell& c) { return !c.problem.empty(); });
+  std::cout << "ceiling: " << cells.size() << " cells" << (without ? ", " : "")
+            << (without ? std::to_string(without) + " without a ceiling" : "");
+  if (top != nullptr)
+    std::printf("; the largest ceiling is %.3f%% (%s)", 100.0 * top->ceiling.saving_ceiling,
+                top->point.name.c_str());
+  std::cout << " -> " << o.common.output << "\n";
+  return kOk;
+}
+
+}  // namespace
+
+void register_ceiling(CLI::App& app, int& exit_code) {
+  auto opts = std::make_shared<CeilingOptions>();
+  CLI::App* cmd = app.add_subcommand(
+      "ceiling",
+      "Energy floor and saving ceiling of every cell of a sweep, from the channel alone");
+  add_common_options(*cmd, opts->common, "Ceiling map to write (HDF5), e.g. map.h5");
+  add_sweep_axes_options(*cmd, opts->axes);
+  cmd->footer(
+      "Examples:\n"
+      "  mfswarm ceiling --config configs/study_regimes.yaml -o map.h5\n"
+      "  mfswarm ceiling --config configs/paper.yaml --key geometry.altitude --values "
+      "25,50,100,300 \\\n"
+      "      --key channel.bandwidth_per_uav_hz --values 2e5,2e7 \\\n"
+      "      --set channel.bandwidth_mode=per_uav -o altitude.h5\n"
+      "Each cell gets R_best and the floor E_floor = (P_u + a_e) / R_best, and the ceiling\n"
+      "1 - E_floor / E_drift on any saving against the literal model's w_e = 0 baseline, which\n"
+      "flies no control and drifts with the wind (docs/model.md section 13). No solve, no run:\n"
+      "milliseconds per cell on the line. A cell outside its channel model's range is listed,\n"
+      "not refused. --set applies to every cell; the config's sweep: block (or --key/--values and\n"
+      "--variant, as for sweep) gives the cells.");
+  cmd->callback([opts, &exit_code] { exit_code = run_ceiling(*opts); });
+}
+
+}  // namespace mfswarm::cli

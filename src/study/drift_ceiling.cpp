@@ -1,0 +1,80 @@
+// The drift baseline's energy per bit and saving ceiling (drift_ceiling.hpp).
+#include "mfswarm/study/drift_ceiling.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <vector>
+
+#include "mfswarm/channel/channel.hpp"
+#include "mfswarm/channel/special.hpp"
+
+namespace mfswarm::study {
+namespace {
+
+// Variance added by the wind's noise over [0, t] to one axis of a UAV's position [m^2]:
+// brownian eta^2 t; ou, from the stationary gust the simulator starts in (sim/swarm_state.hpp),
+// Var int_0^t (u - A) = sigma_u^2 / theta^2 (t - (1 - e^{-theta t}) / theta).
+double wind_variance(const Wind& w, double t) {
+  if (w.model == WindModel::brownian) return w.eta * w.eta * t;
+  const double a = w.theta * t;
+  const double tail = a < 1e-4 ? a * a / 2.0 - a * a * a / 6.0 : a + std::expm1(-a);
+  return w.sigma_u * w.sigma_u / (w.theta * w.theta * w.theta) * tail;
+}
+
+// Share of N(mean, std^2) outside [lo, hi] [-].
+double outside(double mean, double std, double lo, double hi) {
+  const double r = 1.0 / (std * std::sqrt(2.0));
+  return 0.5 * std::erfc((mean - lo) * r) + 0.5 * std::erfc((hi - mean) * r);
+}
+
+}  // namespace
+
+DriftCeiling drift_ceiling(const Scenario& s, int nodes, int time_nodes) {
+  DriftCeiling d;
+  d.floor = energy_floor(s);
+  const UserAveragedRate rbar(s);
+  const QuadratureRule q = gauss_hermite_normal(nodes);
+  const bool plane = s.geometry.dims == 2;
+  const double horizon = s.horizon;
+  const int samples = static_cast<int>(std::lround(horizon / s.sim.dt));  // t_k, k = 0..samples
+  const int m = std::max(1, std::min(time_nodes, samples));
+  std::vector<double> g(static_cast<std::size_t>(m) + 1);  // <R-bar> at t_j = j T / m [bit/s]
+  for (int j = 0; j <= m; ++j) {
+    const double t = horizon * j / m;
+    const double std = std::sqrt(s.initial.std * s.initial.std + wind_variance(s.wind, t));
+    const double mx = s.initial.mean_x + s.wind.mean_x * t;
+    const double my = s.initial.mean_y + s.wind.mean_y * t;
+    double sum = 0.0;
+    for (int a = 0; a < q.n; ++a) {
+      const double x = mx + std * q.x[a];
+      if (!plane) {
+        sum += q.w[a] * rbar.at(x);
+        continue;
+      }
+      for (int b = 0; b < q.n; ++b) sum += q.w[a] * q.w[b] * rbar.at(x, my + std * q.x[b]);
+    }
+    g[static_cast<std::size_t>(j)] = sum;
+    double out = outside(mx, std, s.geometry.x_min, s.geometry.x_max);
+    if (plane)
+      out = 1.0 - (1.0 - out) * (1.0 - outside(my, std, s.geometry.y_min, s.geometry.y_max));
+    d.mass_outside = std::max(d.mass_outside, out);
+  }
+  // The samples' average of <R-bar>_t and of P / <R-bar>_t, <R-bar> linear between the nodes.
+  double rate = 0.0, energy = 0.0;
+  for (int k = 0; k <= samples; ++k) {
+    const double u = static_cast<double>(k) * m / std::max(samples, 1);
+    const int j = std::min(static_cast<int>(u), m - 1);
+    const double f = u - j;
+    const double r =
+        (1.0 - f) * g[static_cast<std::size_t>(j)] + f * g[static_cast<std::size_t>(j) + 1];
+    rate += r;
+    energy += d.floor.power_w / r;
+  }
+  d.rate_start = g.front();
+  d.rate_drift = rate / (samples + 1);
+  d.energy_drift = energy / (samples + 1);
+  d.saving_ceiling = 1.0 - d.floor.energy_floor / d.energy_drift;
+  return d;
+}
+
+}  // namespace mfswarm::study
