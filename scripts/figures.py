@@ -60,8 +60,8 @@ import matplotlib.pyplot as plt  # noqa: E402
 import numpy as np  # noqa: E402
 
 from sweep_points import (  # noqa: E402  (the loader and the point selections)
-    MODEL_TITLES, Point, baselines, load, load_folder, matched, mf_points, models_in, parse_dump,
-    same_but_energy_weight, short, text)
+    CONTROL_KEYS, MODEL_TITLES, Point, baselines, load, load_folder, local_points, matched, mf_points,
+    models_in, parse_dump, same_but_energy_weight, short, text)
 
 
 def save(fig, outdir, name):
@@ -184,6 +184,9 @@ def pareto_families(points, model):
     tuned = sorted(matched(points, model).values(), key=lambda p: p.tuned[1])
     if tuned:
         fams.append((f"{model} baseline w_e=0, {short(tuned[0].tuned[0])} tuned to each MF point", tuned))
+    local = local_points(points, model)
+    if local:
+        fams.append((f"{model}, local control (own rate)", local))
     return fams
 
 
@@ -301,7 +304,12 @@ def summary(points, key, outdir, threshold):
     for m in models_in(points):
         base = baselines(points, m)
         by_ref = matched(points, m)
-        for p in mf_points(points, m) + base + sorted(by_ref.values(), key=lambda b: b.name):
+        table = mf_points(points, m)
+        for p in table + base + sorted(by_ref.values(), key=lambda b: b.name) + local_points(points, m):
+            # a point flown by `local` control is compared with the baselines of its table twin
+            local = p.control != "table"
+            also = CONTROL_KEYS if local else ()
+            twin = next((t for t in table if local and same_but_energy_weight(p.config, t.config, CONTROL_KEYS)), None)
             c_mean, c_ci, _ = p.summaries["time_avg_collision_fraction"]
             e_mean, e_ci, e_reps = p.summaries["time_avg_energy_per_bit"]
             row = {"point": p.name, "model": m, "baseline": int(p.baseline), key: p.value,
@@ -316,11 +324,11 @@ def summary(points, key, outdir, threshold):
                    "saving_matched": float("nan"), "saving_matched_ci95": float("nan"),
                    "ceiling_matched": float("nan"), "ceiling_matched_ci95": float("nan"),
                    "matched_key": "", "matched_value": float("nan"), "matched_collision_time_avg": float("nan"),
-                   "matched_collision_ci95": float("nan")}
+                   "matched_collision_ci95": float("nan"), "control": p.control}
             if p.tuned is not None:
                 row[key] = p.tuned[1]
             if not p.baseline:
-                same = [b for b in base if same_but_energy_weight(p.config, b.config)]
+                same = [b for b in base if same_but_energy_weight(p.config, b.config, also)]
                 if same:
                     # saving 1 - E/E_b; delta method for the CI, paired replications
                     row["saving_same_setting"], row["saving_same_setting_ci95"] = paired_saving(p, same[0])
@@ -335,7 +343,7 @@ def summary(points, key, outdir, threshold):
                     row["ceiling_equal_collision"], row["ceiling_equal_collision_ci95"] = \
                         ceiling(p.energy_floor, e_at, e_at_ci)
                 # the matched baseline: tuned to this point's mean-field collision level
-                b = by_ref.get(p.name)
+                b = by_ref.get(twin.name if twin is not None else p.name)
                 if b is not None and b.tuned[2] == "found":
                     row["saving_matched"], row["saving_matched_ci95"] = paired_saving(p, b)
                     row["ceiling_matched"], row["ceiling_matched_ci95"] = \
@@ -495,7 +503,7 @@ def claims(points, key, rows, threshold):
         out.append(f"3. energy per bit is higher for a higher {short(key)}: {verdict(ok3)} (fig4_energy); "
                    "time-averaged sum e / sum R: " +
                    ", ".join(f"{short(key)}={v:g}: {x:.5g} +- {ci:.2g} J/bit" for v, x, ci in e))
-        r = [row for row in rows if row["model"] == m and not row["baseline"]]
+        r = [row for row in rows if row["model"] == m and not row["baseline"] and row["control"] == "table"]
         top = max(r, key=lambda row: row[key]) if r else None
         if top is not None:
             out += claim4(top, r, key)

@@ -39,9 +39,10 @@ def parse_dump(yaml_text):
     return out
 
 
-def same_but_energy_weight(a, b):
-    """True when two configs differ at most in costs.w_e (and the w_e = 0 selection rule)."""
-    skip = {"costs.w_e", "costs.baseline"}
+def same_but_energy_weight(a, b, also=()):
+    """True when two configs differ at most in costs.w_e (and the w_e = 0 selection rule), and
+    in the keys `also`."""
+    skip = {"costs.w_e", "costs.baseline"} | set(also)
     keys = (set(a) | set(b)) - skip
     return bool(a) and all(a.get(k) == b.get(k) for k in keys)
 
@@ -76,6 +77,8 @@ class Point:
             self.snap_t = run["snapshots"]["time"][()]
             self.snap = run["snapshots"]["positions"][()]  # (R, ns, N, dims)
         self.config = parse_dump(text(a["config"])) if "config" in a else {}
+        # how the run flew: the table, or `local` control (each UAV's own rate in Proposition 1)
+        self.control = self.config.get("sim.control", "table")
         # an equal-reliability baseline (`match:` in the sweep): the point it matches, its tuned value
         self.matched_to = text(a["matched_to"]) if "matched_to" in a else ""
         self.tuned = (text(a["tuned_key"]), float(a["tuned_value"]), text(a["match_status"])) if self.matched_to else None
@@ -178,8 +181,17 @@ def models_in(points):
 def mf_points(points, model, every_key=False):
     """The MF (w_e > 0) points of a model along the sweep key (with every_key: those of variants
     with a key of their own too)."""
-    return sorted([p for p in points if p.model == model and not p.baseline and (every_key or not p.other_key)],
+    return sorted([p for p in points if p.model == model and not p.baseline and p.control == "table"
+                   and (every_key or not p.other_key)], key=lambda p: p.value)
+
+
+def local_points(points, model):
+    """The w_e > 0 points of a model flown by `local` control rather than the table."""
+    return sorted([p for p in points if p.model == model and not p.baseline and p.control != "table"],
                   key=lambda p: p.value)
+
+
+CONTROL_KEYS = ("sim.control", "sim.local_rate")  # what a local point's table twin differs in
 
 
 def baselines(points, model):
