@@ -199,6 +199,16 @@ add_test(NAME Docs.CliReferenceIsCurrent
                  $<TARGET_FILE:mfswarm> --check ${PROJECT_SOURCE_DIR}/docs/cli.md)
 set_tests_properties(Docs.Links Docs.Examples Docs.CliReferenceIsCurrent PROPERTIES LABELS cli)
 
+# The regime study's quick version end to end (scripts/regimes.py --quick, docs/regimes.md): the
+# ceiling map, one studied cell, the tables and figures; it fails when a saving exceeds its
+# ceiling.
+set(regimes_quick ${PROJECT_BINARY_DIR}/regimes-quick)
+add_test(NAME Regimes.Quick
+         COMMAND sh -c "rm -rf '${regimes_quick}' && /usr/bin/python3 '${PROJECT_SOURCE_DIR}/scripts/regimes.py' \
+                        '$<TARGET_FILE:mfswarm>' '${regimes_quick}' --quick \
+                        && test -s '${regimes_quick}/regimes.md' && test -s '${regimes_quick}/fig_regime_ceiling.png'")
+set_tests_properties(Regimes.Quick PROPERTIES LABELS cli)
+
 # --- benchmarks: bench/bench_<layer>_*.cpp, one executable each, linking that layer ----------
 if(MFSWARM_BENCHMARKS)
   file(GLOB bench_sources CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/bench/bench_*.cpp)
