@@ -3,6 +3,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <memory>
 #include <vector>
 
 #include "mfswarm/channel/channel.hpp"
@@ -27,6 +28,42 @@ double outside(double mean, double std, double lo, double hi) {
   return 0.5 * std::erfc((mean - lo) * r) + 0.5 * std::erfc((hi - mean) * r);
 }
 
+// R-bar in the plane from a table per hotspot: a hotspot's own average depends only on the
+// distance q from its centre (UserAveragedRate::hotspot_at_distance), so it is tabulated once on
+// kPlaneNodes + 1 distances up to the farthest the density reaches (linear between them: relative
+// error ~ (step / h)^2 / 8 < 1e-7 here) instead of hundreds of link averages per evaluation.
+class PlaneRate {
+ public:
+  PlaneRate(const UserAveragedRate& rbar, double reach) : rbar_(rbar) {
+    for (int k = 0; k < rbar.hotspots(); ++k) {
+      const Hotspot& h = rbar.hotspot(k);
+      Table t{h.center_x, h.center_y, h.share, reach / kPlaneNodes, {}};
+      for (int j = 0; j <= kPlaneNodes; ++j)
+        t.rate.push_back(rbar.hotspot_at_distance(k, j * t.step));
+      tables_.push_back(std::move(t));
+    }
+  }
+  double at(double x, double y) const {
+    double r = rbar_.has_map() ? rbar_.map_at(x, y) : 0.0;
+    for (const Table& t : tables_) {
+      const double u = std::hypot(x - t.cx, y - t.cy) / t.step;
+      const int j = std::min(static_cast<int>(u), kPlaneNodes - 1);
+      const double f = std::min(u - j, 1.0);
+      r += t.share * ((1.0 - f) * t.rate[j] + f * t.rate[j + 1]);
+    }
+    return r;
+  }
+
+ private:
+  static constexpr int kPlaneNodes = 4096;
+  struct Table {
+    double cx, cy, share, step;
+    std::vector<double> rate;  // [bit/s]
+  };
+  const UserAveragedRate& rbar_;
+  std::vector<Table> tables_;
+};
+
 }  // namespace
 
 DriftCeiling drift_ceiling(const Scenario& s, int nodes, int time_nodes) {
@@ -38,6 +75,19 @@ DriftCeiling drift_ceiling(const Scenario& s, int nodes, int time_nodes) {
   const double horizon = s.horizon;
   const int samples = static_cast<int>(std::lround(horizon / s.sim.dt));  // t_k, k = 0..samples
   const int m = std::max(1, std::min(time_nodes, samples));
+  std::unique_ptr<PlaneRate> plane_rate;
+  if (plane) {  // the farthest a node gets from any hotspot centre, over every time
+    const double top = std::sqrt(s.initial.std * s.initial.std + wind_variance(s.wind, horizon));
+    const double spread = (q.x[q.n - 1] + 1.0) * top * std::sqrt(2.0);
+    double reach = 0.0;
+    for (int k = 0; k < rbar.hotspots(); ++k)
+      for (const double t : {0.0, horizon}) {
+        const Hotspot& h = rbar.hotspot(k);
+        reach = std::max(reach, std::hypot(s.initial.mean_x + s.wind.mean_x * t - h.center_x,
+                                           s.initial.mean_y + s.wind.mean_y * t - h.center_y));
+      }
+    plane_rate = std::make_unique<PlaneRate>(rbar, reach + spread);
+  }
   std::vector<double> g(static_cast<std::size_t>(m) + 1);  // <R-bar> at t_j = j T / m [bit/s]
   for (int j = 0; j <= m; ++j) {
     const double t = horizon * j / m;
@@ -51,7 +101,7 @@ DriftCeiling drift_ceiling(const Scenario& s, int nodes, int time_nodes) {
         sum += q.w[a] * rbar.at(x);
         continue;
       }
-      for (int b = 0; b < q.n; ++b) sum += q.w[a] * q.w[b] * rbar.at(x, my + std * q.x[b]);
+      for (int b = 0; b < q.n; ++b) sum += q.w[a] * q.w[b] * plane_rate->at(x, my + std * q.x[b]);
     }
     g[static_cast<std::size_t>(j)] = sum;
     double out = outside(mx, std, s.geometry.x_min, s.geometry.x_max);
