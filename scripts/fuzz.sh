@@ -40,8 +40,11 @@ trap 'rm -rf "$TMPDIR"' EXIT
 dir=build/fuzz
 targets=(fuzz_config_yaml fuzz_set_override fuzz_value_list fuzz_output_files)
 
-CC=clang CXX=clang++ cmake -S . -B "$dir" -DCMAKE_BUILD_TYPE=RelWithDebInfo -DMFSWARM_FUZZ=ON \
-  -DMFSWARM_BENCHMARKS=OFF >/dev/null
+# Ninja as in scripts/build.sh: when installed and the folder is new.
+generator=()
+command -v ninja >/dev/null 2>&1 && [ ! -f "$dir/CMakeCache.txt" ] && generator=(-G Ninja)
+CC=clang CXX=clang++ cmake -S . -B "$dir" "${generator[@]}" -DCMAKE_BUILD_TYPE=RelWithDebInfo \
+  -DMFSWARM_FUZZ=ON -DMFSWARM_BENCHMARKS=OFF >/dev/null
 cmake --build "$dir" -j "$(nproc)" --target "${targets[@]}" "${extra[@]}"
 [ "$build_only" = 0 ] || exit 0
 
