@@ -168,17 +168,24 @@ target_link_libraries(mfswarm PRIVATE mfswarm_lib)
 # --- tests: one gtest executable per layer, tests/<layer>_*.cpp ----------------------------
 enable_testing()
 include(GoogleTest)
+# The paths the tests look up (tests/support/test_support.hpp).
+set(mfswarm_test_paths
+    MFSWARM_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+    MFSWARM_TEST_DATA_DIR="${PROJECT_SOURCE_DIR}/tests/data"
+    MFSWARM_BINARY="$<TARGET_FILE:mfswarm>"
+    MFSWARM_MPIEXEC="$<$<BOOL:${MFSWARM_WITH_MPI}>:${MPIEXEC_EXECUTABLE}>")
+# The tests' shared helpers, compiled once for all the test executables.
+add_library(mfswarm_test_support STATIC tests/support/test_support.cpp)
+target_include_directories(mfswarm_test_support PUBLIC ${PROJECT_SOURCE_DIR}/tests)
+target_link_libraries(mfswarm_test_support PRIVATE mfswarm_flags)
+target_compile_definitions(mfswarm_test_support PRIVATE ${mfswarm_test_paths})
 foreach(layer core config channel policy mfg sim io study cli)
   file(GLOB layer_tests CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/tests/${layer}_*.cpp)
   if(layer_tests)
-    add_executable(test_${layer} ${layer_tests} tests/support/test_support.cpp)
-    target_include_directories(test_${layer} PRIVATE ${PROJECT_SOURCE_DIR}/tests)
-    target_link_libraries(test_${layer} PRIVATE mfswarm_${layer} GTest::gtest_main)
-    target_compile_definitions(test_${layer} PRIVATE
-      MFSWARM_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
-      MFSWARM_TEST_DATA_DIR="${PROJECT_SOURCE_DIR}/tests/data"
-      MFSWARM_BINARY="$<TARGET_FILE:mfswarm>"
-      MFSWARM_MPIEXEC="$<$<BOOL:${MFSWARM_WITH_MPI}>:${MPIEXEC_EXECUTABLE}>")
+    add_executable(test_${layer} ${layer_tests})
+    target_link_libraries(test_${layer} PRIVATE mfswarm_${layer} mfswarm_test_support
+                          GTest::gtest_main)
+    target_compile_definitions(test_${layer} PRIVATE ${mfswarm_test_paths})
     if(layer STREQUAL "cli")
       add_dependencies(test_${layer} mfswarm)  # the CLI tests run the executable
     endif()
