@@ -186,12 +186,26 @@ foreach(layer core config channel policy mfg sim io study cli)
     target_link_libraries(test_${layer} PRIVATE mfswarm_${layer} mfswarm_test_support
                           GTest::gtest_main)
     target_compile_definitions(test_${layer} PRIVATE ${mfswarm_test_paths})
+    # The test files of a layer compiled a few to a translation unit: each alone spends most of
+    # its time on the same gtest and library headers and their inline code.
+    set_target_properties(test_${layer} PROPERTIES UNITY_BUILD ON)
     if(layer STREQUAL "cli")
       add_dependencies(test_${layer} mfswarm)  # the CLI tests run the executable
     endif()
     gtest_discover_tests(test_${layer} DISCOVERY_TIMEOUT 60 PROPERTIES LABELS ${layer})
   endif()
 endforeach()
+
+# Test files kept out of the unity sources: file-local helpers of the same name as another
+# file's (problems_of, only, contains, quick, quick_gust), or gtest fixtures in an anonymous
+# namespace, which gcc flags (-Wsubobject-linkage) in an included file.
+set_source_files_properties(
+  tests/config_layout_test.cpp tests/config_overrides_test.cpp
+  tests/channel_models_test.cpp tests/channel_path_loss_test.cpp tests/channel_rate_test.cpp
+  tests/cli_config_test.cpp tests/cli_energy_floor_test.cpp tests/cli_info_test.cpp
+  tests/cli_simulate_test.cpp tests/cli_solve_test.cpp tests/cli_full_disk_test.cpp
+  tests/cli_tune_test.cpp
+  PROPERTIES SKIP_UNITY_BUILD_INCLUSION ON)
 
 # --- docs: README.md and docs/*.md (docs/guide.md, "How the docs are checked") --------------
 # Links and anchors resolve; every shell and Python example runs against the binary unless it is
