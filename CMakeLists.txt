@@ -158,6 +158,11 @@ else()
   list(FILTER cli_sources EXCLUDE REGEX ".*/ranks_mpi\\.cpp$")
 endif()
 set_property(TARGET mfswarm_cli PROPERTY SOURCES ${cli_sources})
+# The command files compiled a few to a translation unit: each alone spends most of its time on
+# the header-only CLI11 and the same library headers.
+set_target_properties(mfswarm_cli PROPERTIES UNITY_BUILD ON)
+# memory_check.cpp and channel_command.cpp each have a file-local num(double).
+set_source_files_properties(src/cli/memory_check.cpp PROPERTIES SKIP_UNITY_BUILD_INCLUSION ON)
 target_include_directories(mfswarm_cli PUBLIC ${PROJECT_SOURCE_DIR}/src)
 add_library(mfswarm_lib INTERFACE)
 target_link_libraries(mfswarm_lib INTERFACE mfswarm_cli)
