@@ -158,6 +158,11 @@ else()
   list(FILTER cli_sources EXCLUDE REGEX ".*/ranks_mpi\\.cpp$")
 endif()
 set_property(TARGET mfswarm_cli PROPERTY SOURCES ${cli_sources})
+# The command files compiled a few to a translation unit: each alone spends most of its time on
+# the header-only CLI11 and the same library headers.
+set_target_properties(mfswarm_cli PROPERTIES UNITY_BUILD ON)
+# memory_check.cpp and channel_command.cpp each have a file-local num(double).
+set_source_files_properties(src/cli/memory_check.cpp PROPERTIES SKIP_UNITY_BUILD_INCLUSION ON)
 target_include_directories(mfswarm_cli PUBLIC ${PROJECT_SOURCE_DIR}/src)
 add_library(mfswarm_lib INTERFACE)
 target_link_libraries(mfswarm_lib INTERFACE mfswarm_cli)
@@ -168,23 +173,44 @@ target_link_libraries(mfswarm PRIVATE mfswarm_lib)
 # --- tests: one gtest executable per layer, tests/<layer>_*.cpp ----------------------------
 enable_testing()
 include(GoogleTest)
+# The paths the tests look up (tests/support/test_support.hpp).
+set(mfswarm_test_paths
+    MFSWARM_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+    MFSWARM_TEST_DATA_DIR="${PROJECT_SOURCE_DIR}/tests/data"
+    MFSWARM_BINARY="$<TARGET_FILE:mfswarm>"
+    MFSWARM_MPIEXEC="$<$<BOOL:${MFSWARM_WITH_MPI}>:${MPIEXEC_EXECUTABLE}>")
+# The tests' shared helpers, compiled once for all the test executables.
+add_library(mfswarm_test_support STATIC tests/support/test_support.cpp)
+target_include_directories(mfswarm_test_support PUBLIC ${PROJECT_SOURCE_DIR}/tests)
+target_link_libraries(mfswarm_test_support PRIVATE mfswarm_flags)
+target_compile_definitions(mfswarm_test_support PRIVATE ${mfswarm_test_paths})
 foreach(layer core config channel policy mfg sim io study cli)
   file(GLOB layer_tests CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/tests/${layer}_*.cpp)
   if(layer_tests)
-    add_executable(test_${layer} ${layer_tests} tests/support/test_support.cpp)
-    target_include_directories(test_${layer} PRIVATE ${PROJECT_SOURCE_DIR}/tests)
-    target_link_libraries(test_${layer} PRIVATE mfswarm_${layer} GTest::gtest_main)
-    target_compile_definitions(test_${layer} PRIVATE
-      MFSWARM_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
-      MFSWARM_TEST_DATA_DIR="${PROJECT_SOURCE_DIR}/tests/data"
-      MFSWARM_BINARY="$<TARGET_FILE:mfswarm>"
-      MFSWARM_MPIEXEC="$<$<BOOL:${MFSWARM_WITH_MPI}>:${MPIEXEC_EXECUTABLE}>")
+    add_executable(test_${layer} ${layer_tests})
+    target_link_libraries(test_${layer} PRIVATE mfswarm_${layer} mfswarm_test_support
+                          GTest::gtest_main)
+    target_compile_definitions(test_${layer} PRIVATE ${mfswarm_test_paths})
+    # The test files of a layer compiled a few to a translation unit: each alone spends most of
+    # its time on the same gtest and library headers and their inline code.
+    set_target_properties(test_${layer} PROPERTIES UNITY_BUILD ON)
     if(layer STREQUAL "cli")
       add_dependencies(test_${layer} mfswarm)  # the CLI tests run the executable
     endif()
     gtest_discover_tests(test_${layer} DISCOVERY_TIMEOUT 60 PROPERTIES LABELS ${layer})
   endif()
 endforeach()
+
+# Test files kept out of the unity sources: file-local helpers of the same name as another
+# file's (problems_of, only, contains, quick, quick_gust), or gtest fixtures in an anonymous
+# namespace, which gcc flags (-Wsubobject-linkage) in an included file.
+set_source_files_properties(
+  tests/config_layout_test.cpp tests/config_overrides_test.cpp
+  tests/channel_models_test.cpp tests/channel_path_loss_test.cpp tests/channel_rate_test.cpp
+  tests/cli_config_test.cpp tests/cli_energy_floor_test.cpp tests/cli_info_test.cpp
+  tests/cli_simulate_test.cpp tests/cli_solve_test.cpp tests/cli_full_disk_test.cpp
+  tests/cli_tune_test.cpp
+  PROPERTIES SKIP_UNITY_BUILD_INCLUSION ON)
 
 # --- docs: README.md and docs/*.md (docs/guide.md, "How the docs are checked") --------------
 # Links and anchors resolve; every shell and Python example runs against the binary unless it is
