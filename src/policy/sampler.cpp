@@ -105,6 +105,54 @@ bool PolicySampler::velocity(double t, const double* z, double* v) const {
   return clamped;
 }
 
+void PolicySampler::velocities(double t, const double* x, const double* y, int n, double* vx,
+                               double* vy) const {
+  bool clamped = false;
+  const Bracket bt = bracket(table_.time, t, clamped);
+  const UniformAxis& ax = table_.space[0];
+  const long nc = table_.cells();
+  const double wt0 = 1.0 - bt.w, wt1 = bt.w;
+  if (table_.dims == 1) {
+    const double* f0 = table_.velocity.data() + bt.i * nc;  // the two time levels
+    const double* f1 = f0 + nc;
+    for (int i = 0; i < n; ++i) {
+      const Bracket bx = bracket(ax, x[i], clamped);
+      const double w0 = 1.0 - bx.w, w1 = bx.w;
+      // stencil() order: (t0, x0), (t0, x1), (t1, x0), (t1, x1), each weight wt * wx.
+      double v = 0.0;
+      v += wt0 * w0 * f0[bx.i];
+      v += wt0 * w1 * f0[bx.i + 1];
+      v += wt1 * w0 * f1[bx.i];
+      v += wt1 * w1 * f1[bx.i + 1];
+      vx[i] = v;
+    }
+    return;
+  }
+  const UniformAxis& ay = table_.space[1];
+  const double* f0 = table_.velocity.data() + bt.i * nc * 2;
+  const double* f1 = f0 + nc * 2;
+  for (int i = 0; i < n; ++i) {
+    const Bracket bx = bracket(ax, x[i], clamped);
+    const Bracket by = bracket(ay, y[i], clamped);
+    const long y0 = by.i, y1 = by.i + 1;
+    const long c[4] = {bx.i * ay.size + y0, bx.i * ay.size + y1, (bx.i + 1) * ay.size + y0,
+                       (bx.i + 1) * ay.size + y1};
+    const double ws[4] = {(1.0 - bx.w) * (1.0 - by.w), (1.0 - bx.w) * by.w, bx.w * (1.0 - by.w),
+                          bx.w * by.w};
+    double u = 0.0, v = 0.0;
+    for (int k = 0; k < 4; ++k) {
+      u += wt0 * ws[k] * f0[c[k] * 2];
+      v += wt0 * ws[k] * f0[c[k] * 2 + 1];
+    }
+    for (int k = 0; k < 4; ++k) {
+      u += wt1 * ws[k] * f1[c[k] * 2];
+      v += wt1 * ws[k] * f1[c[k] * 2 + 1];
+    }
+    vx[i] = u;
+    vy[i] = v;
+  }
+}
+
 void local_control(const PolicyTable& table, const PolicySample& s, double own_rate, double* v) {
   const double m = table.a_m * table.w_e * table.rate_unit / own_rate + s.flock_s;
   for (int d = 0; d < table.dims; ++d) v[d] = (s.flock_q[d] - s.grad_psi[d]) / m;

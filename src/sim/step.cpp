@@ -181,21 +181,24 @@ std::int64_t control_slab(const StepParams& p, const UserLinks& users, SwarmStat
   const bool late = t > p.table_t_end;
   const Sim& sim = p.scenario->sim;
   std::int64_t outside = 0;
+  if (sim.control == ControlMode::table) {  // the whole slab at once (PolicySampler::velocities)
+    sampler.velocities(t, st.x.data() + i0, plane ? st.y.data() + i0 : nullptr, i1 - i0,
+                       st.vx.data() + i0, plane ? st.vy.data() + i0 : nullptr);
+    if (!plane) std::fill(st.vy.begin() + i0, st.vy.begin() + i1, 0.0);
+  }
   for (int i = i0; i < i1; ++i) {
-    const double z[2] = {st.x[i], st.y[i]};
-    double v[2] = {0.0, 0.0};
-    if (sim.control == ControlMode::table) {
-      sampler.velocity(t, z, v);
-    } else {  // `local`: Proposition 1 with the UAV's own rate
+    const double z[2] = {st.x[i], plane ? st.y[i] : 0.0};
+    if (sim.control != ControlMode::table) {  // `local`: Proposition 1 with the UAV's own rate
+      double v[2] = {0.0, 0.0};
       const PolicySample smp = sampler.sample(t, z);
       const double r = sim.local_rate == LocalRate::instantaneous ? st.rate[i]
                        : sim.local_rate == LocalRate::large_scale
                            ? st.rate_ls[i]
                            : own_expected(p, d2d_of(st, users, i, plane));
       local_control(table, smp, r, v);
+      st.vx[i] = v[0];
+      st.vy[i] = plane ? v[1] : 0.0;
     }
-    st.vx[i] = v[0];
-    st.vy[i] = plane ? v[1] : 0.0;
     const bool in = z[0] >= p.table_lo[0] && z[0] <= p.table_hi[0] &&
                     (!plane || (z[1] >= p.table_lo[1] && z[1] <= p.table_hi[1]));
     outside += (!in || late) ? 1 : 0;

@@ -23,8 +23,13 @@ class PolicySampler {
 
   // All stored terms at (t, z); z has table.dims components.
   PolicySample sample(double t, const double* z) const;
-  // Only v*(t, z) (the hot path of `table` control); returns true when clamped.
+  // Only v*(t, z); returns true when clamped.
   bool velocity(double t, const double* z, double* v) const;
+  // v*(t, z_i) of n UAVs at one time (the hot path of `table` control): x[i] (and y[i] in the
+  // plane) in, vx[i] (and vy[i]) out; y and vy are not touched on the line. Bit for bit what
+  // velocity() gives for each UAV (the same weights, summed in the same order), with the time
+  // bracket found once and no per-UAV stencil.
+  void velocities(double t, const double* x, const double* y, int n, double* vx, double* vy) const;
 
   const PolicyTable& table() const { return table_; }
 
