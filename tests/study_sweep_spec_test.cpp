@@ -33,6 +33,26 @@ TEST(SweepMatch, ExpandsOnePointPerMatchedPoint) {
       << spec.yaml();
 }
 
+TEST(SweepMatch, FindsItsReferenceBeyondAThousandPoints) {
+  // 600 values x (gust_matched, gust): the gust points are numbered 600 .. 1199, so a matched
+  // point's reference has an index of three digits or four.
+  study::SweepSpec spec;
+  spec.key = "mfg.gamma";
+  for (int k = 1; k <= 600; ++k) spec.values.push_back(std::to_string(k));
+  spec.variants = {{"gust_matched", {"costs.w_e=0"}, {}, {}}, {"gust", {}, {}, {}}};
+  spec.variants[0].match = "gust";
+  spec.variants[0].range = "0.01:1000";
+  Scenario base = paper_defaults();
+  base.costs.congestion = Congestion::gust;
+  const std::vector<study::SweepPoint> points = study::expand(spec, base);
+  ASSERT_EQ(points.size(), 1200u);
+  EXPECT_EQ(points[1000].name, "1000_gust_mfg.gamma=401");
+  ASSERT_TRUE(points[400].match.has_value());
+  EXPECT_EQ(points[0].match->reference, "600_gust_mfg.gamma=1");
+  EXPECT_EQ(points[400].match->reference, "1000_gust_mfg.gamma=401");
+  EXPECT_EQ(points[599].match->reference, "1199_gust_mfg.gamma=600");
+}
+
 TEST(SweepMatch, TakesTheMatchedVariantsOwnValues) {
   const study::SweepSpec spec = study::parse_sweep_block(
       "sweep:\n  key: mfg.gamma\n  variants:\n    - name: a\n      values: [2, 3]\n"

@@ -482,11 +482,12 @@ std::vector<SweepPoint> expand(const SweepSpec& spec, const Scenario& base,
     }
   }
   if (!bad.empty()) throw InputError(bad);
-  // A matched point names the point it matches, index included.
+  // A matched point names the point it matches, index included (of any width: the name after
+  // the first '_').
   for (SweepPoint& p : points)
     if (p.match)
       for (const SweepPoint& q : points)
-        if (!q.match && q.name.size() > 4 && q.name.substr(4) == p.match->reference)
+        if (!q.match && q.name.substr(q.name.find('_') + 1) == p.match->reference)
           p.match->reference = q.name;
   return points;
 }
