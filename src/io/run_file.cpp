@@ -47,8 +47,11 @@ void write_run(const h5::Group& g, const RunResult& r, const StorageOptions& opt
              {s.units, "half-width of the 95% confidence interval of the mean", z})
         .attach_scale(time, 0);
     if (opt.per_replication) {
-      const h5::Dataset d = sg.write("per_replication", {reps, nt}, s.per_replication,
-                                     {s.units, s.description + "; NaN where not sampled", z});
+      // A series that already says where it is NaN (e.g. "NaN where not counted") keeps that.
+      const bool says_nan = s.description.find("NaN where") != std::string::npos;
+      const h5::Dataset d =
+          sg.write("per_replication", {reps, nt}, s.per_replication,
+                   {s.units, s.description + (says_nan ? "" : "; NaN where not sampled"), z});
       d.attach_scale(rep, 0);
       d.attach_scale(time, 1);
     }
