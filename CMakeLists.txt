@@ -161,8 +161,6 @@ set_property(TARGET mfswarm_cli PROPERTY SOURCES ${cli_sources})
 # The command files compiled a few to a translation unit: each alone spends most of its time on
 # the header-only CLI11 and the same library headers.
 set_target_properties(mfswarm_cli PROPERTIES UNITY_BUILD ON)
-# memory_check.cpp and channel_command.cpp each have a file-local num(double).
-set_source_files_properties(src/cli/memory_check.cpp PROPERTIES SKIP_UNITY_BUILD_INCLUSION ON)
 target_include_directories(mfswarm_cli PUBLIC ${PROJECT_SOURCE_DIR}/src)
 add_library(mfswarm_lib INTERFACE)
 target_link_libraries(mfswarm_lib INTERFACE mfswarm_cli)
@@ -201,16 +199,6 @@ foreach(layer core config channel policy mfg sim io study cli)
   endif()
 endforeach()
 
-# Test files kept out of the unity sources: file-local helpers of the same name as another
-# file's (problems_of, only, contains, quick, quick_gust), or gtest fixtures in an anonymous
-# namespace, which gcc flags (-Wsubobject-linkage) in an included file.
-set_source_files_properties(
-  tests/config_layout_test.cpp tests/config_overrides_test.cpp
-  tests/channel_models_test.cpp tests/channel_path_loss_test.cpp tests/channel_rate_test.cpp
-  tests/cli_config_test.cpp tests/cli_energy_floor_test.cpp tests/cli_info_test.cpp
-  tests/cli_simulate_test.cpp tests/cli_solve_test.cpp tests/cli_full_disk_test.cpp
-  tests/cli_tune_test.cpp
-  PROPERTIES SKIP_UNITY_BUILD_INCLUSION ON)
 
 # --- docs: README.md and docs/*.md (docs/guide.md, "How the docs are checked") --------------
 # Links and anchors resolve; every shell and Python example runs against the binary unless it is

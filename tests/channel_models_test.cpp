@@ -34,13 +34,15 @@ std::vector<double> heights_of(ChannelScenario m) {
   return {};
 }
 
-class ChannelModel : public ::testing::TestWithParam<ChannelScenario> {};
-
 std::string model_name(const ::testing::TestParamInfo<ChannelScenario>& info) {
   return std::string(channel_validity(info.param).name).substr(0, 3);
 }
 
 }  // namespace
+
+// Outside the anonymous namespace: gcc flags a fixture there once the file is part of a unity
+// build (-Wsubobject-linkage).
+class ChannelModel : public ::testing::TestWithParam<ChannelScenario> {};
 
 // Over 0 <= d2D <= the model's limit: losses increase with distance, P_LOS stays in [0, 1] and
 // does not increase. PL_NLOS >= PL_LOS: a max in UMi-AV's and RMa-AV's formulas; for UMa-AV,

@@ -16,6 +16,19 @@
 #include "support/test_support.hpp"
 
 namespace mfswarm {
+// Outside the anonymous namespace: gcc flags a fixture (and its parameter) there once the
+// file is part of a unity build (-Wsubobject-linkage).
+struct VectorFile {
+  const char* file;
+  ChannelScenario scenario;
+  int rows;
+  double rel;        // relative tolerance of every column [-]
+  double half_db;    // half a printed digit of d3D, the losses and P_LOS (0: rel only)
+  double half_rate;  // of the rates [bit/s]
+};
+
+class ChannelReference : public ::testing::TestWithParam<VectorFile> {};
+
 namespace {
 
 // The paper's link: fc = 2 GHz, Pu = 23 dBm, N0 = -173 dBm/Hz, B = 200 kHz, user on the ground.
@@ -33,14 +46,6 @@ void expect_close(double got, double want, double rel, double half_ulp, const st
 }
 
 // One reference file of tests/data/ and how exactly it was printed.
-struct VectorFile {
-  const char* file;
-  ChannelScenario scenario;
-  int rows;
-  double rel;        // relative tolerance of every column [-]
-  double half_db;    // half a printed digit of d3D, the losses and P_LOS (0: rel only)
-  double half_rate;  // of the rates [bit/s]
-};
 
 // A CSV with '#' comments and a header line naming the columns; rows as maps from the names.
 std::vector<std::map<std::string, double>> read_vectors(const std::filesystem::path& path) {
@@ -65,8 +70,6 @@ std::vector<std::map<std::string, double>> read_vectors(const std::filesystem::p
   }
   return rows;
 }
-
-class ChannelReference : public ::testing::TestWithParam<VectorFile> {};
 
 }  // namespace
 

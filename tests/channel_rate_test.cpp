@@ -9,6 +9,19 @@
 #include "mfswarm/core/rng.hpp"
 
 namespace mfswarm {
+// Outside the anonymous namespace: gcc flags a fixture (and its parameter) there once the
+// file is part of a unity build (-Wsubobject-linkage).
+struct McCase {
+  ChannelScenario model;
+  double h, d2d;  // [m]
+  ShadowingModel sh;
+  FadingModel fa;
+  std::uint32_t seed;
+  const char* name;
+};
+
+class ChannelRateMc : public ::testing::TestWithParam<McCase> {};
+
 namespace {
 
 ChannelParams link_at(double h, ShadowingModel shadowing, FadingModel fading,
@@ -54,16 +67,6 @@ McEstimate monte_carlo(const ChannelParams& c, double d2d, int n, std::uint32_t 
 }
 
 // One Monte Carlo case: a model's link at (h, d2d) under a shadowing and a fading model.
-struct McCase {
-  ChannelScenario model;
-  double h, d2d;  // [m]
-  ShadowingModel sh;
-  FadingModel fa;
-  std::uint32_t seed;
-  const char* name;
-};
-
-class ChannelRateMc : public ::testing::TestWithParam<McCase> {};
 
 }  // namespace
 

@@ -12,14 +12,12 @@
 namespace mfswarm {
 namespace {
 
+using test::contains;
+
 using test::run_mfswarm;
 
 std::string config(const std::string& name) {
   return (test::source_dir() / "configs" / name).string();
-}
-
-bool contains(const std::string& text, const std::string& part) {
-  return text.find(part) != std::string::npos;
 }
 
 TEST(CliConfig, PrintsYamlThatLoadsBackToTheSameScenario) {

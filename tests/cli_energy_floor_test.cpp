@@ -22,6 +22,8 @@
 namespace mfswarm {
 namespace {
 
+using test::contains;
+
 // configs/NAME.yaml with its `sweep:` block (the last top-level key) cut off, shortened.
 Scenario shortened(const std::filesystem::path& path, std::vector<std::string> more = {}) {
   std::string text = read_config_text(path.string());
@@ -43,10 +45,6 @@ std::vector<std::filesystem::path> shipped_configs() {
     if (e.path().extension() == ".yaml") out.push_back(e.path());
   std::sort(out.begin(), out.end());
   return out;
-}
-
-bool contains(const std::string& s, const std::string& part) {
-  return s.find(part) != std::string::npos;
 }
 
 }  // namespace

@@ -17,6 +17,8 @@
 
 namespace mfswarm {
 namespace {
+
+using test::quick;
 namespace fs = std::filesystem;
 using test::run_mfswarm;
 
@@ -88,8 +90,6 @@ void expect_same_datasets(const h5::Group& a, const h5::Group& b) {
     }
   }
 }
-
-std::string quick() { return (test::source_dir() / "configs/quick.yaml").string(); }
 
 void expect_full_disk_failure(const test::CommandResult& r, const std::string& output,
                               const SmallDisk& disk) {

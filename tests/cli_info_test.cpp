@@ -10,9 +10,7 @@
 namespace mfswarm {
 namespace {
 
-bool contains(const std::string& s, const std::string& part) {
-  return s.find(part) != std::string::npos;
-}
+using test::contains;
 
 const char* kConfig =
     "geometry:\n  num_uavs: 20\nmfg:\n  gamma: 10\ncosts:\n  w_e: 1\n"

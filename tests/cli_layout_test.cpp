@@ -10,9 +10,7 @@
 namespace mfswarm {
 namespace {
 
-bool contains(const std::string& s, const std::string& part) {
-  return s.find(part) != std::string::npos;
-}
+using test::contains;
 
 // configs/quick.yaml's 100 m line with a layout instead of its shorthand.
 std::string quick_with(const test::TempDir& dir, const std::string& users) {

@@ -18,13 +18,10 @@
 
 namespace mfswarm {
 namespace {
+
+using test::contains;
+using test::quick;
 namespace fs = std::filesystem;
-
-std::string quick() { return (test::source_dir() / "configs" / "quick.yaml").string(); }
-
-bool contains(const std::string& s, const std::string& part) {
-  return s.find(part) != std::string::npos;
-}
 
 TEST(Progress, BarShowsShareElapsedAndEta) {
   // 5 of 20 after 10 s: a quarter of the bar, and 15 more at 2 s each gives ETA 0:30.

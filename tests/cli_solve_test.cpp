@@ -10,11 +10,8 @@
 namespace mfswarm {
 namespace {
 
-std::string quick() { return (test::source_dir() / "configs" / "quick.yaml").string(); }
-
-bool contains(const std::string& s, const std::string& part) {
-  return s.find(part) != std::string::npos;
-}
+using test::contains;
+using test::quick;
 
 TEST(CliSolve, UnwritableOutputFolderFailsBeforeComputing) {
   test::TempDir dir;

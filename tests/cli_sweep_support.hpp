@@ -20,8 +20,6 @@
 
 namespace mfswarm::test {
 
-inline std::string quick() { return (source_dir() / "configs/quick.yaml").string(); }
-
 // quick.yaml's text with the gust coupling of configs/paper_gust.yaml, where gamma matters.
 inline std::string quick_gust_yaml() {
   return read_file(quick()) +

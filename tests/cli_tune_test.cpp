@@ -21,7 +21,7 @@ using test::run_mfswarm;
 using test::TempDir;
 
 // quick.yaml with the gust coupling of configs/paper_gust.yaml.
-std::string quick_gust(const TempDir& dir) {
+std::string quick_gust_file(const TempDir& dir) {
   const auto path = dir / "quick_gust.yaml";
   test::write_file(path, test::read_file(test::source_dir() / "configs/quick.yaml") +
                              "wind:\n  model: ou\n  theta: 10\n  sigma_u: 1\n"
@@ -41,7 +41,7 @@ size_t files_in(const TempDir& dir) {
 
 TEST(IntegrationTune, FindsTheGammaThatMeetsTheTargetAndVerifiesItBySimulation) {
   TempDir dir;
-  const std::string cfg = quick_gust(dir);
+  const std::string cfg = quick_gust_file(dir);
   const auto out = (dir / "tuned.h5").string();
   const auto r = run_mfswarm({"tune", "--config", cfg, "--key", "mfg.gamma", "--range", "0.01:1000",
                               "--target", "time_avg_collision_fraction=0.24", "-o", out});
@@ -92,7 +92,7 @@ TEST(IntegrationTune, FindsTheGammaThatMeetsTheTargetAndVerifiesItBySimulation) 
 
 TEST(IntegrationTune, SameInputsGiveTheSameSearchHistory) {
   TempDir dir;
-  const std::string cfg = quick_gust(dir);
+  const std::string cfg = quick_gust_file(dir);
   std::vector<std::vector<double>> values, metrics, iterations;
   for (const char* threads : {"1", "2"}) {
     const auto out = (dir / (std::string("t") + threads + ".h5")).string();
@@ -115,7 +115,7 @@ TEST(IntegrationTune, SameInputsGiveTheSameSearchHistory) {
 
 TEST(IntegrationTune, AnUnreachableTargetNamesTheClosestValueAndWritesNothing) {
   TempDir dir;
-  const std::string cfg = quick_gust(dir);
+  const std::string cfg = quick_gust_file(dir);
   const size_t before = files_in(dir);
   const auto out = (dir / "tuned.h5").string();
   // Below the floor: over 10 s the time-averaged fraction of quick.yaml stays above 0.22.
@@ -170,7 +170,7 @@ TEST(IntegrationSweepMatch, TunesEachBaselineToItsPointsMeanFieldMetric) {
   TempDir dir;
   const auto cfg = dir / "m.yaml";
   test::write_file(
-      cfg, test::read_file(quick_gust(dir)) + test::match_block("      range: 0.01:1000\n"));
+      cfg, test::read_file(quick_gust_file(dir)) + test::match_block("      range: 0.01:1000\n"));
   const auto out = (dir / "m.h5").string();
   const auto r = run_mfswarm(
       {"sweep", "--config", cfg.string(), "--set", "sim.replications=4", "-o", out, "--quiet"});

@@ -16,7 +16,8 @@ namespace {
 using test::only;
 
 // The problems of loading `yaml` from a file named `source`.
-std::vector<Problem> problems_of(const std::string& yaml, const std::string& source = "t.yaml") {
+std::vector<Problem> layout_problems(const std::string& yaml,
+                                     const std::string& source = "t.yaml") {
   return test::problems_of(yaml, {}, source);
 }
 
@@ -55,16 +56,16 @@ TEST(ConfigLayout, OneHotspotNeedsNoShare) {
 
 TEST(ConfigLayout, SharesMustSumToOne) {
   const std::string e =
-      only(problems_of("users:\n  hotspots:\n    - {center_x: 100, extent: 10, share: 0.5}\n"
-                       "    - {center_x: 200, extent: 10, share: 0.4}\n"));
+      only(layout_problems("users:\n  hotspots:\n    - {center_x: 100, extent: 10, share: 0.5}\n"
+                           "    - {center_x: 200, extent: 10, share: 0.4}\n"));
   EXPECT_NE(e.find("t.yaml:2:"), std::string::npos) << e;
   EXPECT_NE(e.find("users.hotspots: the hotspots' shares sum to 0.9"), std::string::npos) << e;
 }
 
 TEST(ConfigLayout, HotspotOutsideTheDomainNamesItsCentre) {
   const std::string e =
-      only(problems_of("users:\n  hotspots:\n    - {center_x: 100, extent: 10, share: 0.5}\n"
-                       "    - {center_x: 290, extent: 30, share: 0.5}\n"));
+      only(layout_problems("users:\n  hotspots:\n    - {center_x: 100, extent: 10, share: 0.5}\n"
+                           "    - {center_x: 290, extent: 30, share: 0.5}\n"));
   EXPECT_NE(e.find("t.yaml:4:"), std::string::npos) << e;
   EXPECT_NE(e.find("users.hotspots[1].center_x: hotspot 1 spans x in [275, 305] m"),
             std::string::npos)
@@ -72,32 +73,33 @@ TEST(ConfigLayout, HotspotOutsideTheDomainNamesItsCentre) {
 }
 
 TEST(ConfigLayout, GaussianSupportMustFitTheDomain) {
-  const std::string e =
-      only(problems_of("users:\n  hotspots:\n    - {center_x: 100, shape: gaussian, std: 30}\n"));
+  const std::string e = only(
+      layout_problems("users:\n  hotspots:\n    - {center_x: 100, shape: gaussian, std: 30}\n"));
   EXPECT_NE(e.find("users.hotspots[0].center_x"), std::string::npos) << e;
   EXPECT_NE(e.find("4 std"), std::string::npos) << e;
 }
 
 TEST(ConfigLayout, NegativeSizeAndUnknownKeysAndWrongShapeKey) {
-  EXPECT_NE(only(problems_of("users:\n  hotspots:\n    - {center_x: 100, extent: -5}\n"))
+  EXPECT_NE(only(layout_problems("users:\n  hotspots:\n    - {center_x: 100, extent: -5}\n"))
                 .find("t.yaml:3:31: users.hotspots[0].extent: value -5 is out of range"),
             std::string::npos);
-  EXPECT_NE(only(problems_of("users:\n  hotspots:\n    - {center_x: 100, extent: 5, colour: 1}\n"))
-                .find("users.hotspots[0].colour: unknown hotspot key"),
-            std::string::npos);
-  EXPECT_NE(only(problems_of("users:\n  hotspots:\n    - {center_x: 100, shape: gaussian, "
-                             "extent: 5}\n"))
+  EXPECT_NE(
+      only(layout_problems("users:\n  hotspots:\n    - {center_x: 100, extent: 5, colour: 1}\n"))
+          .find("users.hotspots[0].colour: unknown hotspot key"),
+      std::string::npos);
+  EXPECT_NE(only(layout_problems("users:\n  hotspots:\n    - {center_x: 100, shape: gaussian, "
+                                 "extent: 5}\n"))
                 .find("users.hotspots[0].extent: a gaussian hotspot takes std"),
             std::string::npos);
-  EXPECT_NE(only(problems_of("users:\n  hotspots: []\n"))
+  EXPECT_NE(only(layout_problems("users:\n  hotspots: []\n"))
                 .find("users.hotspots: expected a "
                       "non-empty list"),
             std::string::npos);
 }
 
 TEST(ConfigLayout, ShorthandKeysBesideAListAreAnError) {
-  const std::string e =
-      only(problems_of("users:\n  extent: 20\n  hotspots:\n    - {center_x: 100, extent: 5}\n"));
+  const std::string e = only(
+      layout_problems("users:\n  extent: 20\n  hotspots:\n    - {center_x: 100, extent: 5}\n"));
   EXPECT_NE(e.find("t.yaml:2:11: users.extent: describes the one-hotspot shorthand"),
             std::string::npos)
       << e;
@@ -131,37 +133,38 @@ TEST(ConfigLayout, BadMapsNameTheFileAndLine) {
   const std::string yaml = "geometry:\n  dims: 2\nusers:\n  map: m.csv\n";
   const std::string csv = (dir / "m.csv").lexically_normal().string();
   // Missing: the config's line.
-  std::string e = only(problems_of(yaml, cfg));
+  std::string e = only(layout_problems(yaml, cfg));
   EXPECT_NE(e.find(cfg + ":4:3: users.map: cannot open the user map"), std::string::npos) << e;
   // Ragged, negative, NaN, not a number: the CSV's own line and column.
   test::write_file(dir / "m.csv", "1, 2\n3\n");
-  e = only(problems_of(yaml, cfg));
+  e = only(layout_problems(yaml, cfg));
   EXPECT_NE(e.find(csv + ":2:1: users.map: this row has 1 values"), std::string::npos) << e;
   test::write_file(dir / "m.csv", "1, 2\n3, -1\n");
-  e = only(problems_of(yaml, cfg));
+  e = only(layout_problems(yaml, cfg));
   EXPECT_NE(e.find(csv + ":2:4: users.map: value -1 is not a finite density"), std::string::npos)
       << e;
   test::write_file(dir / "m.csv", "1, nan\n");
-  EXPECT_NE(only(problems_of(yaml, cfg)).find(csv + ":1:4: users.map: value nan"),
+  EXPECT_NE(only(layout_problems(yaml, cfg)).find(csv + ":1:4: users.map: value nan"),
             std::string::npos);
   test::write_file(dir / "m.csv", "1, x\n");
-  EXPECT_NE(only(problems_of(yaml, cfg)).find("'x' is not a number"), std::string::npos);
+  EXPECT_NE(only(layout_problems(yaml, cfg)).find("'x' is not a number"), std::string::npos);
   test::write_file(dir / "m.csv", "0, 0\n");
-  EXPECT_NE(only(problems_of(yaml, cfg)).find("every density"), std::string::npos);
+  EXPECT_NE(only(layout_problems(yaml, cfg)).find("every density"), std::string::npos);
   // Not a regular file (a folder, a device): refused before reading.
   for (const char* odd : {"/dev/zero", "."}) {
-    e = only(problems_of("geometry:\n  dims: 2\nusers:\n  map: " + std::string(odd) + "\n", cfg));
+    e = only(
+        layout_problems("geometry:\n  dims: 2\nusers:\n  map: " + std::string(odd) + "\n", cfg));
     EXPECT_NE(e.find("not a regular file"), std::string::npos) << e;
   }
   // On the line the map is one column.
   test::write_file(dir / "m.csv", "1, 2\n");
-  e = only(problems_of("users:\n  map: m.csv\n", cfg));
+  e = only(layout_problems("users:\n  map: m.csv\n", cfg));
   EXPECT_NE(e.find("users.map: the map"), std::string::npos) << e;
   EXPECT_NE(e.find("one column"), std::string::npos) << e;
   // A map and hotspots together.
   test::write_file(dir / "m.csv", "1\n2\n");
-  e = only(
-      problems_of("users:\n  map: m.csv\n  hotspots:\n    - {center_x: 100, extent: 5}\n", cfg));
+  e = only(layout_problems("users:\n  map: m.csv\n  hotspots:\n    - {center_x: 100, extent: 5}\n",
+                           cfg));
   EXPECT_NE(e.find("give users.hotspots or users.map, not both"), std::string::npos) << e;
 }
 

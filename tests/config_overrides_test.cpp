@@ -4,13 +4,16 @@
 #include <string>
 #include <vector>
 
+#include "config_problems.hpp"
 #include "mfswarm/config/fields.hpp"
 #include "mfswarm/config/load.hpp"
 
 namespace mfswarm {
 namespace {
 
-std::vector<Problem> problems_of(const std::vector<std::string>& sets) {
+using test::only;
+
+std::vector<Problem> override_problems(const std::vector<std::string>& sets) {
   try {
     apply_overrides(paper_defaults(), sets);
   } catch (const InputError& e) {
@@ -18,11 +21,6 @@ std::vector<Problem> problems_of(const std::vector<std::string>& sets) {
   }
   ADD_FAILURE() << "overrides accepted";
   return {};
-}
-
-std::string only(const std::vector<Problem>& p) {
-  EXPECT_EQ(p.size(), 1u);
-  return p.empty() ? "" : p.front().str();
 }
 
 TEST(ConfigOverrides, ValidOverridesApplyInOrder) {
@@ -38,27 +36,28 @@ TEST(ConfigOverrides, ValidOverridesApplyInOrder) {
 }
 
 TEST(ConfigOverrides, UnknownKey) {
-  EXPECT_EQ(only(problems_of({"mfg.gama=1"})),
+  EXPECT_EQ(only(override_problems({"mfg.gama=1"})),
             "--set: mfg.gama: unknown key; did you mean mfg.gamma?");
-  EXPECT_EQ(only(problems_of({"gamma=1"})), "--set: gamma: unknown key; did you mean mfg.gamma?");
-  EXPECT_EQ(only(problems_of({"mfg.gamma"})), "--set: expected key=value, got 'mfg.gamma'");
+  EXPECT_EQ(only(override_problems({"gamma=1"})),
+            "--set: gamma: unknown key; did you mean mfg.gamma?");
+  EXPECT_EQ(only(override_problems({"mfg.gamma"})), "--set: expected key=value, got 'mfg.gamma'");
 }
 
 TEST(ConfigOverrides, BadValues) {
-  EXPECT_EQ(only(problems_of({"mfg.gamma=abc"})),
+  EXPECT_EQ(only(override_problems({"mfg.gamma=abc"})),
             "--set: mfg.gamma: expected a number [1/m^2], got 'abc' (in --set mfg.gamma=abc)");
   EXPECT_EQ(
-      only(problems_of({"mfg.gamma="})),
+      only(override_problems({"mfg.gamma="})),
       "--set: mfg.gamma: expected a number [1/m^2], got nothing (null) (in --set mfg.gamma=)");
-  EXPECT_EQ(only(problems_of({"sim.replications=2.5"})),
+  EXPECT_EQ(only(override_problems({"sim.replications=2.5"})),
             "--set: sim.replications: expected an integer, got '2.5' (in --set "
             "sim.replications=2.5)");
-  EXPECT_EQ(only(problems_of({"mfg.gamma=[1"})).substr(0, 46),
+  EXPECT_EQ(only(override_problems({"mfg.gamma=[1"})).substr(0, 46),
             "--set: mfg.gamma: cannot read '[1' as a YAML v");
   // Range and combination checks: the same validation as a file.
-  EXPECT_EQ(only(problems_of({"mfg.beta=0.6"})),
+  EXPECT_EQ(only(override_problems({"mfg.beta=0.6"})),
             "--set: mfg.beta: value 0.6 is out of range; allowed: (0, 0.5]");
-  EXPECT_EQ(only(problems_of({"geometry.x_max=200"})),
+  EXPECT_EQ(only(override_problems({"geometry.x_max=200"})),
             "--set: initial.mean_x: value 210 must lie inside the domain [0, 200] [m]");
 }
 

@@ -47,6 +47,14 @@ inline std::string cat(std::initializer_list<std::string_view> parts) {
 
 // Writes `text` to `path`.
 void write_file(const std::filesystem::path& path, const std::string& text);
+
+// True when `text` holds `part`.
+inline bool contains(const std::string& text, const std::string& part) {
+  return text.find(part) != std::string::npos;
+}
+
+// configs/quick.yaml, the small scenario most CLI tests run.
+inline std::string quick() { return (source_dir() / "configs" / "quick.yaml").string(); }
 std::string read_file(const std::filesystem::path& path);
 
 }  // namespace mfswarm::test
