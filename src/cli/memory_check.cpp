@@ -11,6 +11,7 @@
 #include "mfswarm/core/error.hpp"
 #include "mfswarm/mfg/memory.hpp"
 #include "mfswarm/sim/memory.hpp"
+#include "mfswarm/study/tune.hpp"
 
 namespace mfswarm::cli {
 namespace {
@@ -18,12 +19,6 @@ namespace {
 // Candidates tried by a suggestion before it gives up, and of those at most this many validated.
 constexpr int kMaxCandidates = 100000;
 constexpr int kMaxValidations = 50;
-
-std::string num(double v) {
-  char buf[32];
-  std::snprintf(buf, sizeof buf, "%.6g", v);
-  return buf;
-}
 
 bool fits(const Scenario& s, const Work& w, double process, const MemoryLimit& limit) {
   return estimate_work(s, w).total() + process <= limit.bytes;
@@ -80,8 +75,8 @@ std::optional<double> smallest_dx(const Scenario& s, const Work& w, double proce
 
 std::string domain(const Scenario& s) {
   const Geometry& g = s.geometry;
-  std::string d = num(g.x_max - g.x_min) + " m";
-  if (g.dims == 2) d += " x " + num(g.y_max - g.y_min) + " m";
+  std::string d = study::g6(g.x_max - g.x_min) + " m";
+  if (g.dims == 2) d += " x " + study::g6(g.y_max - g.y_min) + " m";
   return d;
 }
 
@@ -122,10 +117,10 @@ void require_fit(const Scenario& s, const Work& w, const MemoryEstimate& e,
   std::string instead;
   if (w.solve) {
     if (const std::optional<double> dx = smallest_dx(s, w, process, limit))
-      instead += "mfg.dx = " + num(*dx) + " m (now " + num(s.mfg.dx) + " m)";
+      instead += "mfg.dx = " + study::g6(*dx) + " m (now " + study::g6(s.mfg.dx) + " m)";
     if (const std::optional<double> h = largest_horizon(s, w, process, limit))
-      instead += (instead.empty() ? "" : ", or ") + std::string("time.horizon = ") + num(*h) +
-                 " s (now " + num(s.horizon) + " s)";
+      instead += (instead.empty() ? "" : ", or ") + std::string("time.horizon = ") + study::g6(*h) +
+                 " s (now " + study::g6(s.horizon) + " s)";
   }
   const std::string sim =
       w.simulate ? "; the run's on sim.replications, sim.snapshot_every and geometry.num_uavs" : "";
