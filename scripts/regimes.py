@@ -56,8 +56,18 @@ MODELS = ("literal", "gust", "collision")
 
 
 def run(cmd):
+    """Runs one step; a step that cannot start or fails ends the study with its exit code and what
+    to do (mfswarm has printed its own error above)."""
     print("+ " + " ".join(cmd), flush=True)
-    subprocess.run(cmd, check=True)
+    try:
+        done = subprocess.run(cmd)
+    except OSError as e:
+        sys.exit(f"regimes.py: cannot run {cmd[0]}: {e.strerror}; give the mfswarm executable "
+                 "(scripts/reproduce-paper --regimes builds it)")
+    if done.returncode != 0:
+        print(f"regimes.py: {os.path.basename(cmd[0])} {cmd[1]} failed (exit {done.returncode}); "
+              "fix what it says and re-run: finished sweep points are kept", file=sys.stderr)
+        sys.exit(done.returncode)
 
 
 def read_map(path):
@@ -226,7 +236,10 @@ def main():
     top = args.top if args.top is not None else 1
     if top < 1:
         sys.exit("regimes.py: --top must be at least 1")
-    os.makedirs(args.outdir, exist_ok=True)
+    try:
+        os.makedirs(args.outdir, exist_ok=True)
+    except OSError as e:
+        sys.exit(f"regimes.py: cannot create the output folder {args.outdir}: {e.strerror}")
     map_path = os.path.join(args.outdir, "map.h5")
     run([args.mfswarm, "ceiling", "--config", MAP_CONFIG, "-o", map_path, "--quiet"]
         + (QUICK_AXES if args.quick else []))
