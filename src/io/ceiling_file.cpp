@@ -10,11 +10,7 @@ namespace mfswarm::io {
 void write_ceiling_file(const std::string& path, const SweepIdentity& id, const Provenance& prov,
                         const CeilingTable& table) {
   write_file_atomically(path, [&](h5::File& f) {
-    Provenance p = prov;
-    p.config_yaml = id.config_yaml;
-    write_provenance(f, "ceiling", p);
-    f.set_string("sweep", id.sweep_yaml);
-    f.set_string("sweep_key", id.sweep_key);
+    write_sweep_root(f, "ceiling", id, prov);
     f.set_int("num_cells", static_cast<std::int64_t>(table.cells.size()));
     const h5::Group g = f.create_group("cells");
     const std::vector<hsize_t> shape{table.cells.size()};

@@ -24,6 +24,15 @@ bool ends_with(const std::string& s, const std::string& tail) {
 
 }  // namespace
 
+void write_sweep_root(const h5::File& f, const std::string& kind, const SweepIdentity& id,
+                      const Provenance& prov) {
+  Provenance p = prov;
+  p.config_yaml = id.config_yaml;
+  write_provenance(f, kind, p);
+  f.set_string("sweep", id.sweep_yaml);
+  f.set_string("sweep_key", id.sweep_key);
+}
+
 void write_sweep_grid(const h5::Group& parent, const SweepGrid& grid) {
   const h5::Group g = parent.create_group("grid");
   std::vector<h5::Dataset> scales;
@@ -194,11 +203,7 @@ void write_sweep_index(const std::string& index_path, const SweepIdentity& id,
                        const std::vector<std::string>& not_run) {
   const std::string folder = fs::path(points_folder(index_path)).filename().string();
   write_file_atomically(index_path, [&](h5::File& f) {
-    Provenance p = prov;
-    p.config_yaml = id.config_yaml;
-    write_provenance(f, "sweep", p);
-    f.set_string("sweep", id.sweep_yaml);
-    f.set_string("sweep_key", id.sweep_key);
+    write_sweep_root(f, "sweep", id, prov);
     f.set_string("layout", "folder");
     f.set_string("points_folder", folder);
     f.set_int("num_points", static_cast<std::int64_t>(all_points.size()));

@@ -31,8 +31,8 @@ struct CeilingTable {
   SweepGrid grid;  // point_index: positions in `cells`
 };
 
-// Writes `table` atomically at `path`: root provenance (kind "ceiling"), the attributes `sweep`
-// and `sweep_key` of `id` and `num_cells`, then `cells/` and (when it has axes) `grid/`.
+// Writes `table` atomically at `path`: the sweep root (write_sweep_root, kind "ceiling") and
+// `num_cells`, then `cells/` and (when it has axes) `grid/`.
 void write_ceiling_file(const std::string& path, const SweepIdentity& id, const Provenance& prov,
                         const CeilingTable& table);
 

@@ -39,6 +39,12 @@ struct SweepGrid {
   std::vector<std::int64_t> point_index;  // (variant, axis 0, ...), the last fastest; -1: none
 };
 
+// The root of a file that describes a whole sweep (the index, a ceiling map): provenance of
+// `kind` with `id`'s base config (prov.config_yaml is ignored), and the attributes `sweep` and
+// `sweep_key`.
+void write_sweep_root(const h5::File& f, const std::string& kind, const SweepIdentity& id,
+                      const Provenance& prov);
+
 // The group `grid` below `parent`: `variant` and one dimension scale per axis, and point_index
 // over (variant, axis 0, ...) (docs/outputs.md).
 void write_sweep_grid(const h5::Group& parent, const SweepGrid& grid);
