@@ -26,9 +26,10 @@ struct CeilingOptions {
 
 // The table of the file: names, coordinates, the ceiling's columns (NaN where a cell has none).
 io::CeilingTable table_of(const study::SweepSpec& spec,
-                          const std::vector<study::CeilingCell>& cells,
-                          const std::vector<study::SweepPoint>& points) {
+                          const std::vector<study::CeilingCell>& cells) {
   io::CeilingTable t;
+  std::vector<study::SweepPoint> points;
+  for (const study::CeilingCell& c : cells) points.push_back(c.point);
   t.grid = study::sweep_grid(spec, points);
   for (const std::string& key : spec.keys()) {
     io::CellCoordinate c;
@@ -95,22 +96,9 @@ int run_ceiling(const CeilingOptions& o) {
   study::SweepSpec spec;
   load_sweep(o.common, o.axes, base, spec, false);
   check_writable(o.common.output, "-o");
-  std::vector<study::CeilingCell> cells;
-  if (spec.keys().empty()) {  // one scenario: one cell
-    study::CeilingCell c;
-    c.point.name = "000_" + spec.variants.front().name;
-    c.point.variant = spec.variants.front().name;
-    c.point.overrides = spec.variants.front().overrides;
-    c.point.scenario = apply_overrides(base, c.point.overrides);
-    c.ceiling = study::drift_ceiling(c.point.scenario);
-    cells.push_back(std::move(c));
-  } else {
-    cells = study::ceiling_map(spec, base);
-  }
-  std::vector<study::SweepPoint> points;
-  for (const study::CeilingCell& c : cells) points.push_back(c.point);
+  const std::vector<study::CeilingCell> cells = study::ceiling_map(spec, base);
   io::write_ceiling_file(o.common.output, {dump_yaml(base), spec.yaml(), spec.sweep_key()},
-                         {dump_yaml(base), "mfswarm ceiling"}, table_of(spec, cells, points));
+                         {"", "mfswarm ceiling"}, table_of(spec, cells));
   if (o.common.quiet) return kOk;
   std::printf("%-44s %12s %12s %12s %9s\n", "cell", "R_best", "E_floor", "E_drift", "ceiling");
   std::printf("%-44s %12s %12s %12s %9s\n", "", "[bit/s]", "[J/bit]", "[J/bit]", "[%]");

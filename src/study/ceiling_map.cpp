@@ -7,9 +7,30 @@
 
 namespace mfswarm::study {
 
+namespace {
+
+// The points of a sweep without axes: each variant is one cell of `base` with its overrides.
+std::vector<SweepPoint> variant_points(const SweepSpec& spec, const Scenario& base) {
+  std::vector<SweepPoint> points;
+  for (const SweepVariant& v : spec.variants) {
+    SweepPoint p;
+    char idx[16];
+    std::snprintf(idx, sizeof idx, "%03zu", points.size());
+    p.name = std::string(idx) + "_" + v.name;
+    p.variant = v.name;
+    p.overrides = v.overrides;
+    p.scenario = apply_overrides(base, p.overrides);
+    points.push_back(std::move(p));
+  }
+  return points;
+}
+
+}  // namespace
+
 std::vector<CeilingCell> ceiling_map(const SweepSpec& spec, const Scenario& base) {
   std::vector<CeilingCell> cells;
-  for (SweepPoint& p : expand(spec, base, outside_channel_model)) {
+  for (SweepPoint& p : spec.keys().empty() ? variant_points(spec, base)
+                                           : expand(spec, base, outside_channel_model)) {
     CeilingCell c;
     c.problem = p.problem;
     if (c.problem.empty()) {

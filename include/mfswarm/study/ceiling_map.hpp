@@ -18,8 +18,9 @@ struct CeilingCell {
   std::string problem;
 };
 
-// Every point of `spec` on `base`, in the sweep's order. A bad value throws InputError as
-// expand() does; a cell outside its channel model's range is kept with its problem.
+// Every point of `spec` on `base`, in the sweep's order; a sweep without axes gives one cell per
+// variant. A bad value throws InputError as expand() does; a cell outside its channel model's
+// range is kept with its problem.
 std::vector<CeilingCell> ceiling_map(const SweepSpec& spec, const Scenario& base);
 
 }  // namespace mfswarm::study
