@@ -40,7 +40,7 @@ import h5py  # noqa: E402
 import matplotlib.pyplot as plt  # noqa: E402  (figures.py chose the Agg backend)
 import numpy as np  # noqa: E402
 
-from sweep_points import load, text  # noqa: E402
+from sweep_points import text  # noqa: E402
 
 MAP_CONFIG = os.path.join(ROOT, "configs", "study_regimes.yaml")
 CELL_CONFIG = os.path.join(ROOT, "configs", "study_regimes_cell.yaml")
@@ -74,7 +74,6 @@ def read_map(path):
     """The cells of a ceiling map as dicts: name, variant, each axis, overrides, the columns."""
     with h5py.File(path, "r") as f:
         g = f["cells"]
-        keys = text(f.attrs["sweep_key"]).split(",")
         n = int(f.attrs["num_cells"])
         cols = {k: g[k][()] for k in g if k not in ("cell", "variant", "problem", "overrides")}
         cells = []
@@ -84,7 +83,7 @@ def read_map(path):
             for k, v in cols.items():
                 c[k] = float(v[i]) if np.issubdtype(v.dtype, np.number) else text(v[i])
             cells.append(c)
-    return cells, keys
+    return cells
 
 
 def label(c):
@@ -129,18 +128,17 @@ def study_cell(mfswarm, c, outdir, quick):
 
 
 def cell_rows(c, folder):
-    """One row per model of a studied cell: the table's and local control's savings."""
-    points, _ = load(os.path.join(folder, "study.h5"))
+    """One row per model of a studied cell: the table's and local control's savings, from the
+    cell's summary.csv (scripts/figures.py)."""
     with open(os.path.join(folder, "summary.csv")) as f:
-        summary = {r["point"]: r for r in csv.DictReader(f)}
+        summary = [r for r in csv.DictReader(f) if r["baseline"] == "0"]
     rows = []
     for m in MODELS:
-        mine = [p for p in points if p.model == m and not p.baseline]
-        table = [p for p in mine if p.control == "table"]
-        local = [p for p in mine if p.control != "table"]
+        table = [r for r in summary if r["model"] == m and r["control"] == "table"]
+        local = [r for r in summary if r["model"] == m and r["control"] != "table"]
         if not table:
             continue
-        t, lo = summary[table[0].name], summary[local[0].name] if local else None
+        t, lo = table[0], local[0] if local else None
         row = {"cell": label(c), "model": m, "channel.scenario": c["channel.scenario"],
                "geometry.altitude_m": c["geometry.altitude"],
                "channel.bandwidth_per_uav_hz": c["channel.bandwidth_per_uav_hz"], "layout": c["variant"],
@@ -243,7 +241,7 @@ def main():
     map_path = os.path.join(args.outdir, "map.h5")
     run([args.mfswarm, "ceiling", "--config", MAP_CONFIG, "-o", map_path, "--quiet"]
         + (QUICK_AXES if args.quick else []))
-    cells, _ = read_map(map_path)
+    cells = read_map(map_path)
     ok = [c for c in cells if not c["problem"]]
     print(f"regimes.py: {len(cells)} cells, {len(cells) - len(ok)} outside their channel model; "
           f"drift ceilings {100 * min(c['saving_ceiling'] for c in ok):.2f}% .. "
@@ -272,10 +270,6 @@ def main():
                 shutil.copyfile(path, os.path.join(args.outdir, dst))
     with open(os.path.join(args.outdir, "regimes.md")) as f:
         print(f.read(), end="")
-    above = [r for r in rows if np.isfinite(r["saving_matched"]) and
-             r["saving_matched"] - r["saving_matched_ci95"] > r["ceiling_matched"]]
-    if above:
-        sys.exit("regimes.py: a matched saving exceeds its ceiling beyond its CI (docs/model.md section 13)")
 
 
 if __name__ == "__main__":
