@@ -49,14 +49,14 @@ sweep:
     - name: gust
       set: {wind.mean_x: 0, costs.congestion: gust, wind.model: ou, wind.theta: 10, wind.sigma_u: 1}
       values: [10, 1]
-    - name: gust_baseline
-      set: {wind.mean_x: 0, costs.congestion: gust, wind.model: ou, wind.theta: 10, wind.sigma_u: 1, costs.w_e: 0}
-      values: [10, 1]
     # T = 200 s, to compare both horizons over their common first 200 s.
     - name: literal_t200
       set: {wind.mean_x: 0, time.horizon: 200}
     - name: gust_t200
       set: {wind.mean_x: 0, costs.congestion: gust, wind.model: ou, wind.theta: 10, wind.sigma_u: 1, time.horizon: 200}
+    - name: gust_baseline
+      set: {wind.mean_x: 0, costs.congestion: gust, wind.model: ou, wind.theta: 10, wind.sigma_u: 1, costs.w_e: 0}
+      values: [10, 1]
     - name: wind_gust
       set: {costs.congestion: gust, wind.model: ou, wind.theta: 10, wind.sigma_u: 1}
     - name: collision
