@@ -10,7 +10,6 @@
 #include "mfswarm/mfg/anderson.hpp"
 #include "mfswarm/mfg/big_buffer.hpp"
 #include "mfswarm/mfg/collision.hpp"
-#include "mfswarm/policy/sampler.hpp"
 
 namespace mfswarm {
 namespace {
@@ -43,26 +42,6 @@ std::vector<double> axis_density(const UniformAxis& x, double mu, double sd) {
            x.step;
   }
   return m;
-}
-
-// v at every level and cell from a table's velocity (the state holds a level's components
-// component-major, v[k dims n + d n + i]); the levels are split over the solver's threads.
-void warm_start(const PolicyTable& table, const Grid& g, MfgState& st) {
-  const PolicySampler sampler(table);
-  const int n = st.n, ny = st.ny, dims = st.dims;
-  st.workers.range(st.nt, [&](int k0, int k1, int) {
-    std::vector<double> vk(static_cast<size_t>(dims) * n);
-    for (int k = k0; k < k1; ++k) {
-      for (int i = 0; i < n; ++i) {
-        const double z[2] = {g.space[0].at(dims == 2 ? i / ny : i),
-                             dims == 2 ? g.space[1].at(i % ny) : 0.0};
-        double v[2] = {0.0, 0.0};
-        sampler.velocity(g.time.at(k), z, v);
-        for (int d = 0; d < dims; ++d) vk[static_cast<size_t>(d) * n + i] = v[d];
-      }
-      st.v_put(k, vk.data());
-    }
-  });
 }
 
 }  // namespace
@@ -144,7 +123,7 @@ PolicyTable solve_mfg_on_grid(const Scenario& s, const Grid& g, const std::vecto
       "solution of that drift";
   if (const PolicyTable* warm = options.initial_policy) {
     if (warm->dims == dims && !warm->velocity.empty() && all_finite(warm->velocity)) {
-      warm_start(*warm, g, st);
+      st.sample_velocity(*warm, g);
       char what[160];
       std::snprintf(what, sizeof what,
                     "warm start: v sampled from a policy table with cells of %g m and %d time "

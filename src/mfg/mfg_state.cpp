@@ -7,6 +7,7 @@
 #include "mfswarm/core/units.hpp"
 #include "mfswarm/mfg/big_buffer.hpp"
 #include "mfswarm/mfg/fixed_point.hpp"
+#include "mfswarm/policy/sampler.hpp"
 
 namespace mfswarm::detail {
 namespace {
@@ -152,6 +153,23 @@ void MfgState::advance(int k0, int k1, OnLevel&& on_level) {
     fpk.step(mnew.data(), b0.data(), b1.data(), dt);
     on_level(k + 1, mnew.data());
   }
+}
+
+void MfgState::sample_velocity(const PolicyTable& table, const Grid& g) {
+  const PolicySampler sampler(table);
+  workers.range(nt, [&](int k0, int k1, int) {
+    std::vector<double> vk(static_cast<size_t>(dims) * n);
+    for (int k = k0; k < k1; ++k) {
+      for (int i = 0; i < n; ++i) {
+        const double z[2] = {g.space[0].at(dims == 2 ? i / ny : i),
+                             dims == 2 ? g.space[1].at(i % ny) : 0.0};
+        double vz[2] = {0.0, 0.0};
+        sampler.velocity(g.time.at(k), z, vz);
+        for (int d = 0; d < dims; ++d) vk[static_cast<size_t>(d) * n + i] = vz[d];
+      }
+      v_put(k, vk.data());
+    }
+  });
 }
 
 void MfgState::fpk_sweep(double& dm, double& nm) {

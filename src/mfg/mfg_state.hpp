@@ -18,6 +18,7 @@
 #include "mfswarm/mfg/grid.hpp"
 #include "mfswarm/mfg/transport.hpp"
 #include "mfswarm/mfg/workers.hpp"
+#include "mfswarm/policy/policy_table.hpp"
 
 namespace mfswarm::detail {
 
@@ -116,6 +117,12 @@ struct MfgState {
     else
       std::copy(in, in + len, v.begin() + static_cast<std::ptrdiff_t>(o));
   }
+  // Every level of v from a table's velocity, sampled at the level's time and each cell centre
+  // (policy/sampler.hpp: exact at the table's own levels and cells); levels split over the threads.
+  void sample_velocity(const PolicyTable& table, const Grid& g);
+  // S, Q, C and the Hamiltonian's coefficients c, M, s2, q2 of level k (into `sl`) from m and v.
+  void coefficients(int k, LevelSlot& sl);
+
   // Level k of the density: with checkpoints, k must be a checkpoint or in the loaded block.
   double* m_at(int k) {
     if (checkpoint == 1) return m.data() + static_cast<size_t>(k) * n;
@@ -146,7 +153,6 @@ struct MfgState {
   void drift(int k, std::vector<double>& b);  // A + v at level k (dims n)
   double* v_at(int k) { return v.data() + static_cast<size_t>(k) * dims * n; }
   std::vector<double> vdrift, vcoef, vedit;  // levels of v read from single precision (dims n)
-  void coefficients(int k, LevelSlot& sl);
   void control_level(int k, LevelSlot& sl, bool exact, double tol, int max_it,
                      ControlResult* worst);
 };
