@@ -8,12 +8,12 @@
 #include "cli/common.hpp"
 #include "cli/failure.hpp"
 #include "cli/memory_check.hpp"
+#include "cli/policy_fit.hpp"
 #include "cli/ranks.hpp"
 #include "cli/terminal_steps.hpp"
 #include "mfswarm/config/load.hpp"
 #include "mfswarm/core/error.hpp"
 #include "mfswarm/io/policy_file.hpp"
-#include "mfswarm/io/policy_match.hpp"
 #include "mfswarm/io/run_file.hpp"
 
 namespace mfswarm::cli {
@@ -23,37 +23,6 @@ struct SimulateOptions {
   CommonOptions common;
   std::string policy;  // --policy FILE
 };
-
-// Refuses a policy solved for another scenario, naming every differing key with both values.
-// Returns the warning (empty when none) when only N or the per-UAV bandwidth differ.
-std::string check_policy_fits(const PolicyTable& policy, const Scenario& s,
-                              const SimulateOptions& o) {
-  const SourceLocation policy_file{o.policy, 0, 0};
-  io::check_policy_dims(policy.dims, s.geometry.dims, o.policy,
-                        o.common.config.empty() ? "defaults and --set" : o.common.config);
-  if (policy.config_yaml.empty())
-    throw InputError("--policy",
-                     "'" + o.policy +
-                         "' has no config attribute, so it cannot be "
-                         "checked against the scenario; solve again with mfswarm solve",
-                     policy_file);
-  const Scenario solved = load_scenario_string(policy.config_yaml, o.policy + " (config)");
-  const std::vector<io::KeyDifference> diffs =
-      io::policy_key_differences(dump_yaml(solved), dump_yaml(s));
-  if (diffs.empty()) return io::policy_scale_warning(solved, s);
-  const SourceLocation config{o.common.config.empty() ? "defaults and --set" : o.common.config, 0,
-                              0};
-  std::vector<Problem> problems;
-  for (const io::KeyDifference& d : diffs)
-    problems.push_back({d.key,
-                        "the policy '" + o.policy + "' was solved with " + d.policy_value +
-                            ", the scenario has " + d.current_value +
-                            "; solve again for this scenario, or simulate with the policy's config "
-                            "(mfswarm info " +
-                            o.policy + " shows it)",
-                        config});
-  throw InputError(std::move(problems));
-}
 
 int run_simulate(const SimulateOptions& o) {
   // Every input is checked before any work, on every rank: scenario, output path, policy and its
@@ -72,7 +41,7 @@ int run_simulate(const SimulateOptions& o) {
                              "with `mfswarm solve`, or add --set sim.control=none");
         } else {
           policy = io::load_policy_file(o.policy);
-          warning = check_policy_fits(*policy, s, o);
+          warning = check_policy_fits(*policy, s, o.policy, o.common.config);
         }
         check_memory(s,
                      {.solve = false,
