@@ -335,4 +335,23 @@ TEST(IntegrationMpi, GridSweepOverTwoRanksEqualsOneProcess) {
 }
 
 }  // namespace
+TEST(IntegrationMpi, NashOverTwoRanksEqualsOneProcess) {
+  SKIP_WITHOUT_MPI();
+  TempDir dir;
+  const auto serial = (dir / "serial.h5").string(), ranks = (dir / "ranks.h5").string();
+  const std::vector<std::string> args = {"nash", "--config",       test::quick(), "--sizes",
+                                         "3,7",  "--replications", "9",           "--quiet"};
+  auto with_out = [&](const std::string& out) {
+    std::vector<std::string> a = args;
+    a.insert(a.end(), {"-o", out, "--threads", "1"});
+    return a;
+  };
+  ASSERT_EQ(run_mfswarm(with_out(serial)).exit_code, 0);
+  const auto r = mpirun(with_out(ranks));
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const h5::File a = h5::File::open_read(serial), b = h5::File::open_read(ranks);
+  for (const char* d : {"rows", "gain", "gain_ci95", "gap_mf", "cost_conform"})
+    EXPECT_EQ(a.open_dataset(d).read_double(), b.open_dataset(d).read_double()) << d;
+}
+
 }  // namespace mfswarm

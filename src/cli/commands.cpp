@@ -13,6 +13,7 @@ void register_all(CLI::App& app, int& exit_code) {
   register_sweep(app, exit_code);
   register_tune(app, exit_code);
   register_ceiling(app, exit_code);
+  register_nash(app, exit_code);
   register_info(app, exit_code);
 }
 

@@ -65,6 +65,7 @@ void register_run(CLI::App& app, int& exit_code);
 void register_sweep(CLI::App& app, int& exit_code);
 void register_tune(CLI::App& app, int& exit_code);
 void register_ceiling(CLI::App& app, int& exit_code);
+void register_nash(CLI::App& app, int& exit_code);
 void register_info(CLI::App& app, int& exit_code);
 
 // Registers every subcommand (commands.cpp).

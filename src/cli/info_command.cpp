@@ -315,6 +315,25 @@ void print_ceiling(const h5::File& f, std::ostream& out) {
   out << '\n';
 }
 
+void print_nash(const h5::File& f, std::ostream& out) {
+  const std::vector<std::int64_t> n = f.open_dataset("size").read_int();
+  const std::vector<double> gap = f.open_dataset("gap_mf").read_double(),
+                            gain = f.open_dataset("gain").read_double(),
+                            ci = f.open_dataset("gain_ci95").read_double();
+  out << "nash:      " << n.size() << " sizes; the mean-field floor (N -> infinity) "
+      << fmt("%.3g", f.get_double("gap_floor_mf")) << " cost*s\n";
+  for (std::size_t i = 0; i < n.size(); ++i)
+    out << "  N = " << n[i] << ": gap " << fmt("%.4g", gap[i]) << ", gain " << fmt("%.4g", gain[i])
+        << " +- " << fmt("%.2g", ci[i]) << " cost*s\n";
+  for (const char* w : {"mf", "mc"}) {
+    const std::string p = std::string("fit_") + w;
+    if (f.get_double(p + "_points") >= 2)
+      out << "  " << (w[1] == 'f' ? "mean-field gap" : "Monte Carlo gain") << " ~ N^("
+          << fmt("%.3f", f.get_double(p + "_slope")) << " +- "
+          << fmt("%.3f", f.get_double(p + "_slope_ci95")) << ")\n";
+  }
+}
+
 int run_info(const std::string& path) {
   const h5::File f = h5::File::open_read(path);
   const std::string kind = io::read_kind(f);
@@ -346,12 +365,13 @@ int run_info(const std::string& path) {
   }
   if (kind == "tune") print_tune(f, out);
   if (kind == "ceiling") print_ceiling(f, out);
+  if (kind == "nash") print_nash(f, out);
   if (kind != "policy" && kind != "run" && kind != "sweep" && kind != "sweep_point" &&
-      kind != "tune" && kind != "ceiling")
+      kind != "tune" && kind != "ceiling" && kind != "nash")
     throw InputError("/",
                      "has an unknown kind '" + kind +
                          "'; this mfswarm reads policy, run, "
-                         "sweep, sweep point, tune and ceiling files",
+                         "sweep, sweep point, tune, ceiling and nash files",
                      SourceLocation{path, 0, 0});
   return kOk;
 }

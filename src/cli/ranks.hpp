@@ -84,4 +84,8 @@ void replication_block(int total, int& first, int& count);
 // Other ranks' `run` are unchanged.
 void gather_replications(RunResult& run, int first, int count);
 
+// Collective: rank 0 receives every rank's block of `total` rows of `width` values (row r at
+// r width) into `rows`; other ranks' rows are unchanged.
+void gather_rows(std::vector<double>& rows, int total, int width, int first, int count);
+
 }  // namespace mfswarm::cli::ranks

@@ -284,4 +284,18 @@ void gather_replications(RunResult& run, int first, int count) {
   }
 }
 
+void gather_rows(std::vector<double>& rows, int total, int width, int first, int count) {
+  if (g_size == 1) return;
+  const std::size_t w = static_cast<std::size_t>(width);
+  if (g_rank != 0) {
+    transfer(true, rows.data() + first * w, count * w, MPI_DOUBLE, 0);
+    return;
+  }
+  for (int peer = 1; peer < g_size; ++peer) {
+    int f = 0, c = 0;
+    block_of(total, peer, f, c);
+    transfer(false, rows.data() + f * w, c * w, MPI_DOUBLE, peer);
+  }
+}
+
 }  // namespace mfswarm::cli::ranks

@@ -52,4 +52,6 @@ void replication_block(int total, int& first, int& count) {
 
 void gather_replications(RunResult&, int, int) {}
 
+void gather_rows(std::vector<double>&, int, int, int, int) {}
+
 }  // namespace mfswarm::cli::ranks
