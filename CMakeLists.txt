@@ -131,6 +131,9 @@ target_compile_options(mfswarm_sim PRIVATE -ffp-contract=off -fopenmp-simd)
 set_source_files_properties(src/sim/vector_math_avx.cpp PROPERTIES COMPILE_OPTIONS -mavx)
 set_source_files_properties(src/sim/vector_math_avx512.cpp PROPERTIES COMPILE_OPTIONS -mavx512f)
 set_source_files_properties(src/sim/philox_avx2.cpp PROPERTIES COMPILE_OPTIONS -mavx2)
+# The deviator's pair sums take square roots of positive numbers only: without errno the loop
+# vectorises (the same bits, see deviator_cost.cpp).
+set_source_files_properties(src/study/deviator_cost.cpp PROPERTIES COMPILE_OPTIONS -fno-math-errno)
 # The Cucker–Smale pair loops vectorise their square roots only without errno (the arguments are
 # positive, so nothing changes but the speed).
 set_source_files_properties(src/sim/cucker_smale.cpp PROPERTIES COMPILE_OPTIONS -fno-math-errno)

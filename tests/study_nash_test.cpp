@@ -7,7 +7,10 @@
 #include <cmath>
 #include <vector>
 
+#include "mfswarm/core/rng.hpp"
 #include "mfswarm/mfg/solve.hpp"
+#include "mfswarm/sim/swarm_state.hpp"
+#include "mfswarm/study/deviator_cost.hpp"
 #include "mfswarm/study/nash.hpp"
 
 namespace mfswarm {
@@ -110,6 +113,44 @@ TEST(Nash, StopsWhenAsked) {
   o.stop = &stop;
   study::NashResult r;
   EXPECT_FALSE(study::nash_gap(nash_line(), nash_table(), o, r));
+}
+
+TEST(Nash, FastPairSumsEqualTheReference) {
+  // A random swarm of 37 (not a multiple of the 4 lanes), both copies against the others of UAV
+  // 0, 5 and 36, on the line and in the plane, the paper's kernel and beta = 0.3, with and
+  // without the collision coupling.
+  for (int dims : {1, 2})
+    for (double beta : {0.5, 0.3})
+      for (Congestion c : {Congestion::gust, Congestion::collision}) {
+        Scenario s = nash_line();
+        s.geometry.dims = dims;
+        s.mfg.beta = beta;
+        s.costs.congestion = c;
+        const int n = 37;
+        SwarmState sw;
+        sw.resize(n, dims);
+        const Rng rng(3, 0);
+        for (int j = 0; j < n; ++j) {
+          const auto a = rng.normal2(j, 0, Purpose::test), b = rng.normal2(j, 1, Purpose::test);
+          sw.x[j] = 50.0 + 4.0 * a[0];
+          sw.y[j] = dims == 2 ? 50.0 + 4.0 * a[1] : 0.0;
+          sw.vx[j] = b[0];
+          sw.vy[j] = dims == 2 ? b[1] : 0.0;
+        }
+        const study::DeviatorCost cost(s, nash_table(), n);
+        for (int self : {0, 5, 36}) {
+          const study::DeviatorPoint p[2] = {
+              {49.0, 51.0, 0.3, -0.2, 2e6},
+              {sw.x[self], sw.y[self], sw.vx[self], sw.vy[self], 3e6}};
+          double out[2];
+          cost.both(p, sw, self, out);
+          for (int k = 0; k < 2; ++k) {
+            const double ref = cost.at(p[k], sw, self);
+            EXPECT_NEAR(out[k], ref, 1e-13 * std::abs(ref))
+                << "dims " << dims << ", beta " << beta << ", self " << self;
+          }
+        }
+      }
 }
 
 TEST(PowerFit, RecoversAKnownSlope) {

@@ -10,68 +10,13 @@
 
 #include "mfswarm/channel/channel.hpp"
 #include "mfswarm/core/rng.hpp"
-#include "mfswarm/core/units.hpp"
 #include "mfswarm/mfg/best_response.hpp"
 #include "mfswarm/policy/sampler.hpp"
 #include "mfswarm/sim/step.hpp"
 #include "mfswarm/sim/swarm_state.hpp"
+#include "mfswarm/study/deviator_cost.hpp"
 
 namespace mfswarm::study {
-namespace {
-
-// The deviator's running cost at one sample time, term by term as the mean field's
-// c + M |alpha|^2 / 2 - G . alpha (mfg/best_response.hpp), with the others' empirical measure
-// (1/N) sum_{j != i} in place of int m.
-struct RunningCost {
-  double energy = 0.0;   // w_e (P_u + a_e) rate_unit [cost*bit/s]: / R-bar gives the energy term
-  double kinetic = 0.0;  // w_e a_m rate_unit [cost*bit/m^2]: / R-bar gives a
-  double w_f = 0.0, gust = 0.0, w_c = 0.0;
-  double inv_gamma = 0.0, beta = 0.0, inv_two_width2 = 0.0;
-  double inv_n = 0.0;
-  bool plane = false;
-
-  RunningCost(const Scenario& s, const PolicyTable& table, int n) {
-    const Costs& k = s.costs;
-    const double power = dbm_to_watt(s.channel.tx_power_dbm) + k.a_e;  // [W]
-    energy = table.w_e * power * k.rate_unit;
-    kinetic = table.w_e * k.a_m * k.rate_unit;
-    w_f = k.w_f;
-    plane = s.geometry.dims == 2;
-    // As the solver's `gust` term (mfg_state.cpp): E|u_i - u_j|^2 per axis, times dims.
-    gust = k.congestion == Congestion::gust
-               ? (plane ? 2.0 : 1.0) * k.w_f * s.wind.sigma_u * s.wind.sigma_u / s.wind.theta *
-                     (1.0 - s.wind.common_share)
-               : 0.0;
-    w_c = k.congestion == Congestion::collision ? k.w_c : 0.0;
-    inv_gamma = 1.0 / s.mfg.gamma;
-    beta = s.mfg.beta;
-    inv_two_width2 = 0.5 / (k.collision_width * k.collision_width);
-    inv_n = 1.0 / n;
-  }
-
-  double inverse_kernel(double r2) const {  // 1/K = (1/gamma + r^2)^-beta
-    const double e = inv_gamma + r2;
-    return beta == 0.5 ? 1.0 / std::sqrt(e) : beta == 1.0 ? 1.0 / e : std::pow(e, -beta);
-  }
-
-  // UAV at (x, y) with control (ax, ay) and expected rate `rate` [bit/s], against the swarm's
-  // UAVs other than `self`.
-  double at(double x, double y, double ax, double ay, double rate, const SwarmState& sw,
-            int self) const {
-    double flock = 0.0, pairs = 0.0;
-    for (int j = 0; j < sw.n; ++j) {
-      if (j == self) continue;
-      const double dx = sw.x[j] - x, dy = plane ? sw.y[j] - y : 0.0;
-      const double r2 = dx * dx + dy * dy;
-      const double ux = sw.vx[j] - ax, uy = plane ? sw.vy[j] - ay : 0.0;
-      flock += (w_f * (ux * ux + uy * uy) + gust) * inverse_kernel(r2);
-      if (w_c != 0.0) pairs += std::exp(-r2 * inv_two_width2);
-    }
-    return (energy + 0.5 * kinetic * (ax * ax + ay * ay)) / rate + inv_n * (flock + w_c * pairs);
-  }
-};
-
-}  // namespace
 
 Estimate column_estimate(const std::vector<double>& rows, int column) {
   double sum = 0.0, sq = 0.0;
@@ -119,8 +64,8 @@ namespace {
 // One replication of size n: the swarm `sw` flies the table, the deviators `dev` (UAVs 0 .. D-1
 // of the same streams) fly the best response; writes the row's three means.
 void replication(const Scenario& sn, const StepParams& p, const StepParams& pd,
-                 const RunningCost& cost, const PolicySampler& rate, const Rng& rng, SwarmState& sw,
-                 SwarmState& dev, double* row) {
+                 const DeviatorCost& cost, const PolicySampler& rate, const Rng& rng,
+                 SwarmState& sw, SwarmState& dev, double* row) {
   const UserLinks none;  // `table` control reads no user
   init_swarm(sn, rng, sw);
   Scenario sd = sn;
@@ -133,10 +78,13 @@ void replication(const Scenario& sn, const StepParams& p, const StepParams& pd,
     const double t = k * p.dt;
     for (int d = 0; d < dev.n; ++d) {
       const double zc[2] = {sw.x[d], sw.y[d]}, zd[2] = {dev.x[d], dev.y[d]};
-      conform[d] +=
-          cost.at(zc[0], zc[1], sw.vx[d], sw.vy[d], rate.sample(t, zc).expected_rate, sw, d);
-      deviate[d] +=
-          cost.at(zd[0], zd[1], dev.vx[d], dev.vy[d], rate.sample(t, zd).expected_rate, sw, d);
+      const DeviatorPoint both[2] = {
+          {zc[0], zc[1], sw.vx[d], sw.vy[d], rate.sample(t, zc).expected_rate},
+          {zd[0], zd[1], dev.vx[d], dev.vy[d], rate.sample(t, zd).expected_rate}};
+      double j[2];
+      cost.both(both, sw, d, j);
+      conform[d] += j[0];
+      deviate[d] += j[1];
     }
     wind_sde_phase(p, rng, sw);
     wind_sde_phase(pd, rng, dev);
@@ -260,7 +208,7 @@ bool nash_gap(const Scenario& s, const PolicyTable& table, const NashOptions& o,
     const PolicyTable& flown = o.deviation ? *o.deviation : br.table;
     const StepParams p = StepParams::make(sn, &table, channel);
     const StepParams pd = StepParams::make(sd, &flown, channel);
-    const RunningCost cost(s, table, n);
+    const DeviatorCost cost(s, table, n);
     const PolicySampler rate(table);
     std::vector<SwarmState> sw(threads), dev(threads);
     for (int t = 0; t < threads; ++t) {
