@@ -256,6 +256,15 @@ add_test(NAME PlaneLong.Quick
                         && test -s '${plane_long_quick}/plane_long.md' && test -s '${plane_long_quick}/fig_long_horizon.png'")
 set_tests_properties(PlaneLong.Quick PROPERTIES LABELS cli)
 
+# The ε-Nash study's pipeline end to end (scripts/nash.py --quick, docs/nash.md): mfswarm nash for
+# both couplings on configs/quick.yaml's line, the table and the figure.
+set(nash_quick ${PROJECT_BINARY_DIR}/nash-quick)
+add_test(NAME Nash.Quick
+         COMMAND sh -c "rm -rf '${nash_quick}' && /usr/bin/python3 '${PROJECT_SOURCE_DIR}/scripts/nash.py' \
+                        '${nash_quick}' --quick --mfswarm '$<TARGET_FILE:mfswarm>' --threads 1 \
+                        && grep -q 'mean-field gap -2' '${nash_quick}/nash.md' && test -s '${nash_quick}/fig_nash.png'")
+set_tests_properties(Nash.Quick PROPERTIES LABELS cli)
+
 # --- benchmarks: bench/bench_<layer>_*.cpp, one executable each, linking that layer ----------
 if(MFSWARM_BENCHMARKS)
   file(GLOB bench_sources CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/bench/bench_*.cpp)

@@ -4,7 +4,7 @@ mean-field prediction, over N, at a fixed number of UAV-runs per N (docs/model.m
 against N").
 
     scripts/mf_vs_n.py OUTDIR [--sizes 25,100,400,1600,6400] [--uav-runs 400000]
-                       [--models gust,collision] [--plane] [--mfswarm PATH]
+                       [--models gust,collision] [--plane | --plane-only] [--mfswarm PATH]
 
 Per model it solves one policy (per-UAV bandwidth, so the table does not depend on N), then flies
 it at every N with R = uav-runs / N replications and a seed of its own per N (independent samples:
@@ -107,6 +107,7 @@ def main():
     ap.add_argument("--uav-runs", type=int, default=400000)
     ap.add_argument("--models", default="gust,collision")
     ap.add_argument("--plane", action="store_true", help="also the plane (paper_plane_*.yaml)")
+    ap.add_argument("--plane-only", action="store_true", help="the plane alone")
     ap.add_argument("--mfswarm", default=os.path.join(ROOT, "build/release/mfswarm"))
     ap.add_argument("--set", action="append", default=[], help="extra KEY=VALUE for every run")
     args = ap.parse_args()
@@ -119,7 +120,7 @@ def main():
         extra += ["--set", kv]
     table = []
     with tempfile.TemporaryDirectory(dir=args.outdir) as work:
-        for dims in [1, 2] if args.plane else [1]:
+        for dims in [2] if args.plane_only else [1, 2] if args.plane else [1]:
             for model in args.models.split(","):
                 config = os.path.join(ROOT, "configs", CONFIGS[(model, dims)])
                 policy = os.path.join(work, f"{model}_{dims}.h5")

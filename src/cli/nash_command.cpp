@@ -118,7 +118,9 @@ io::NashTable table_of(const study::NashResult& r) {
        [](const study::NashSize& z) { return z.cost_conform.mean; }},
       {"cost_conform_ci95", "cost*s", "95% CI half-width of cost_conform",
        [](const study::NashSize& z) { return z.cost_conform.ci95; }},
-      {"cost_deviate", "cost*s", "Monte Carlo J over [0, T] of one UAV flying its best response",
+      {"cost_deviate", "cost*s",
+       "Monte Carlo J over [0, T] of one UAV flying the deviation (its best response or "
+       "--deviation)",
        [](const study::NashSize& z) { return z.cost_deviate.mean; }},
       {"cost_deviate_ci95", "cost*s", "95% CI half-width of cost_deviate",
        [](const study::NashSize& z) { return z.cost_deviate.ci95; }},

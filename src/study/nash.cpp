@@ -158,7 +158,8 @@ void nash_statistics(NashResult& r) {
     z.cost_deviate = column_estimate(z.rows, 1);
     z.gain = column_estimate(z.rows, 2);
     ns.push_back(z.num_uavs);
-    mf.push_back(z.gap_mf);
+    // A gap within 10 times the floor measures the numerics, not N.
+    mf.push_back(z.gap_mf > kFloorMargin * std::abs(r.gap_floor_mf) ? z.gap_mf : NAN);
     mc.push_back(z.gain.mean);
     mc_ci.push_back(z.gain.ci95);
   }

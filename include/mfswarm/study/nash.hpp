@@ -37,6 +37,7 @@ struct NashOptions {
   std::function<void(int size, int done, int total)> progress;
 };
 inline constexpr int kDefaultDeviators = 16;
+inline constexpr double kFloorMargin = 10.0;  // [-] see NashResult::fit_mf
 
 // Mean and 95% CI half-width (1.96 standard errors over replications).
 struct Estimate {
@@ -84,10 +85,12 @@ struct NashSize {
 
 struct NashResult {
   std::vector<NashSize> sizes;
-  double gap_floor_mf =
-      0.0;                  // the mean-field gap at share 1 (N -> infinity): the numerics' [cost*s]
-  PowerFit fit_mf, fit_mc;  // ε(N) against N: the mean-field gap, the Monte Carlo gain
-  double seconds = 0.0;
+  // The mean-field gap at share 1 (N -> infinity): the numerics' floor [cost*s].
+  double gap_floor_mf = 0.0;
+  // ε(N) against N: the mean-field gap over the sizes where it exceeds kFloorMargin times the
+  // floor, and the Monte Carlo gain over the sizes where it is resolved from zero.
+  PowerFit fit_mf, fit_mc;
+  double seconds = 0.0;  // [s]
 };
 
 // Replications of size n under `o` (replications, uav_runs, else s.sim.replications).
