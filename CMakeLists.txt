@@ -116,7 +116,7 @@ endfunction()
 
 configure_file(include/mfswarm/core/version.hpp.in include/mfswarm/core/version.hpp @ONLY)
 
-mfswarm_layer(core DEPS Eigen3::Eigen Threads::Threads)
+mfswarm_layer(core DEPS Eigen3::Eigen Threads::Threads PkgConfig::FFTW3)
 target_include_directories(mfswarm_core SYSTEM PUBLIC ${RANDOM123_INCLUDE_DIR})
 mfswarm_layer(config DEPS mfswarm_core yaml-cpp)
 mfswarm_layer(channel DEPS mfswarm_core mfswarm_config)
