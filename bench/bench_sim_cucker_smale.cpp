@@ -2,7 +2,7 @@
 // paper plane's initial flock N((210, 150), 30 I) with the paper's kernel (gamma = 10, beta = 1/2:
 // a square root per pair) and with beta = 0.3, theta = 2 (SLEEF's exp and log per pair), repulsion
 // on; and the default classic flock (the paper's kernel, no repulsion). Arguments: N, and the
-// threads of the replication's SlabPool.
+// threads of the replication's SlabPool. Beside them the mesh at N = 10^4 and 10^5.
 #include <benchmark/benchmark.h>
 
 #include <memory>
@@ -55,6 +55,37 @@ void BM_CuckerSmaleStepClassic(benchmark::State& s) { cs_step(s, CsVariant::clas
 BENCHMARK(BM_CuckerSmaleStep)->Args({100, 1})->Args({2000, 1})->Args({2000, 2})->UseRealTime();
 BENCHMARK(BM_CuckerSmaleStepGeneral)->Args({100, 1})->Args({2000, 1})->UseRealTime();
 BENCHMARK(BM_CuckerSmaleStepClassic)->Args({100, 1})->Args({2000, 1})->UseRealTime();
+
+// The mesh (sim.cs_method: mesh) on the paper's line flock N(210, 30), the paper's kernel, no
+// repulsion, in UAV-steps per second: arguments N and the pool's threads.
+void BM_CuckerSmaleMesh(benchmark::State& state) {
+  const int n = static_cast<int>(state.range(0));
+  const int threads = static_cast<int>(state.range(1));
+  Scenario s = paper_defaults();
+  s.geometry.num_uavs = n;
+  s.sim.control = ControlMode::cucker_smale;
+  s.sim.cs_method = CsMethod::mesh;
+  const StepParams p = StepParams::make(s, nullptr, ChannelParams{});
+  SwarmState st;
+  st.resize(n, 1, ChannelConsistency::independent, true);
+  init_swarm(s, Rng(1, 0), st);
+  st.step = 1;
+  UserLinks users;
+  std::unique_ptr<SlabPool> pool;
+  if (threads > 1) pool = std::make_unique<SlabPool>(threads);
+  for (auto _ : state) {
+    control_phase(p, users, st, pool.get());
+    benchmark::DoNotOptimize(st.vx.data());
+  }
+  state.counters["UAV-steps/s"] =
+      benchmark::Counter(static_cast<double>(n) * static_cast<double>(state.iterations()),
+                         benchmark::Counter::kIsRate);
+}
+BENCHMARK(BM_CuckerSmaleMesh)
+    ->Args({10000, 1})
+    ->Args({100000, 1})
+    ->Args({100000, 2})
+    ->UseRealTime();
 
 }  // namespace
 }  // namespace mfswarm

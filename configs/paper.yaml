@@ -118,6 +118,8 @@ sim:
   cs_repulsion: 0.0       # [m^(2 theta)/s^2] control: cucker_smale only: no Cucker-Dong repulsion
   cs_repulsion_exponent: 1.5  # [-] control: cucker_smale only: repulsive force ~ 1 / r^2
   cs_velocity_std: 0.5    # [m/s] control: cucker_smale only: initial velocity std per axis
+  cs_method: auto         # control: cucker_smale only: exact pair sums up to 10000 UAVs, else the
+                          #     alignment on a mesh (the line, no repulsion)
 
 output:
   compression: 4          # [-] not in the paper: gzip level 4 of the HDF5 datasets

@@ -91,6 +91,7 @@ TEST(ConfigDefaults, EveryFieldHasThePapersValue) {
       {"sim.cs_repulsion", 0},
       {"sim.cs_repulsion_exponent", 1.5},
       {"sim.cs_velocity_std", 0.5},
+      {"sim.cs_method", 0},
       {"output.compression", 4},
       {"output.per_replication", 1},
   };

@@ -69,7 +69,8 @@ Scenario every_field_changed() {
            0.75,
            2.5,
            2.25,
-           1.25};
+           1.25,
+           CsMethod::mesh};
   s.output = {0, false};
   return s;
 }

@@ -45,7 +45,7 @@ TEST(ConfigFields, EveryMemberHasExactlyOneRow) {
   EXPECT_EQ(rows_of("mfg"), member_count<Mfg>());
   EXPECT_EQ(rows_of("sim"), member_count<Sim>());
   EXPECT_EQ(rows_of("output"), member_count<Output>());
-  EXPECT_EQ(scenario_fields().size(), 78u);
+  EXPECT_EQ(scenario_fields().size(), 79u);
 }
 
 TEST(ConfigFields, KeysAreUniqueAndSectionsComeInCanonicalOrder) {

@@ -235,11 +235,25 @@ TEST(ConfigLoad, CuckerSmaleStrengthsStepAndSizeAreChecked) {
   };
   for (const auto& [yaml, message] : cases) EXPECT_EQ(only(problems_of(yaml)), message);
   EXPECT_NO_THROW(load_scenario_string("sim:\n  cs_alignment: 30\n", "t.yaml"));  // table
-  const std::vector<Problem> big =
-      problems_of("geometry:\n  num_uavs: 10001\nsim:\n  control: cucker_smale\n");
-  ASSERT_EQ(big.size(), 1u);
-  EXPECT_EQ(big[0].key, "geometry.num_uavs");
-  EXPECT_NE(big[0].message.find("no approximation is offered"), std::string::npos);
+  // Above 10000 UAVs: exact sums are refused, the mesh (auto's choice) takes the line without
+  // repulsion only.
+  EXPECT_NO_THROW(load_scenario_string(
+      "geometry:\n  num_uavs: 10001\nsim:\n  control: cucker_smale\n", "t.yaml"));
+  const std::vector<Problem> exact = problems_of(
+      "geometry:\n  num_uavs: 10001\nsim:\n  control: cucker_smale\n  cs_method: exact\n");
+  ASSERT_EQ(exact.size(), 1u);
+  EXPECT_EQ(exact[0].key, "geometry.num_uavs");
+  EXPECT_NE(exact[0].message.find("set sim.cs_method: mesh"), std::string::npos);
+  const std::vector<Problem> plane =
+      problems_of("geometry:\n  dims: 2\n  num_uavs: 10001\nsim:\n  control: cucker_smale\n");
+  ASSERT_EQ(plane.size(), 1u);
+  EXPECT_EQ(plane[0].key, "sim.cs_method");
+  EXPECT_NE(plane[0].message.find("on the line only"), std::string::npos);
+  const std::vector<Problem> repulsion =
+      problems_of("sim:\n  control: cucker_smale\n  cs_method: mesh\n  cs_repulsion: 0.1\n");
+  ASSERT_EQ(repulsion.size(), 1u);
+  EXPECT_EQ(repulsion[0].key, "sim.cs_method");
+  EXPECT_NE(repulsion[0].message.find("set sim.cs_repulsion: 0"), std::string::npos);
 }
 
 TEST(ConfigLoad, SyntaxErrorHasItsPosition) {

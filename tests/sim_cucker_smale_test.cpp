@@ -273,5 +273,84 @@ TEST(SimCuckerSmale, OneAndTwoThreadsGiveTheSameBits) {
   EXPECT_GT(one.find_series("mean_speed")->mean[0], 0.0);
 }
 
+// The mesh (sim.cs_method = mesh) against the exact sums, one velocity step on the paper's crowded
+// line flock (std 5.5 m, velocities of std 1 m/s): every UAV's change is within the stated bound
+// dt K_a / N (h^2 / 2) beta gamma^(beta + 1) sum_j |v_j - v_i|, for the paper's kernel and for
+// beta = 0.3, gamma = 10 and 1.
+TEST(SimCuckerSmale, MeshAlignmentIsWithinItsStatedBound) {
+  for (const auto& [beta, gamma] : {std::pair{0.5, 10.0}, std::pair{0.3, 10.0}, {0.5, 1.0}}) {
+    Scenario s = flock_scene(3000, 1, 0.05, 1.0, 0.0);
+    s.mfg.beta = beta;
+    s.mfg.gamma = gamma;
+    s.sim.cs_method = CsMethod::exact;
+    Flock exact(s);
+    s.sim.cs_method = CsMethod::mesh;
+    Flock mesh(s);
+    ASSERT_TRUE(mesh.p.cs_mesh);
+    ASSERT_FALSE(exact.p.cs_mesh);
+    scatter_flock(exact, 5.5, 11);
+    scatter_flock(mesh, 5.5, 11);
+    const std::vector<double> v0 = exact.st.vx;
+    exact.st.step = mesh.st.step = 1;  // step 0 keeps the drawn velocities
+    control_phase(exact.p, exact.users, exact.st);
+    control_phase(mesh.p, mesh.users, mesh.st);
+    const double h = mesh.p.cs_mesh_step;
+    const double per_pair = 0.5 * h * h * beta * std::pow(gamma, beta + 1.0);
+    EXPECT_NEAR(per_pair / std::pow(gamma, beta), kCsMeshTolerance, 1e-12);
+    double worst = 0.0, largest = 0.0;  // error / bound, and the largest change
+    for (int i = 0; i < 3000; ++i) {
+      double spread = 0.0;
+      for (int j = 0; j < 3000; ++j) spread += std::abs(v0[j] - v0[i]);
+      const double bound = mesh.p.cs_align_gain * per_pair * spread;
+      const double err = std::abs(mesh.st.vx[i] - exact.st.vx[i]);
+      ASSERT_LE(err, bound) << "UAV " << i << ", beta " << beta << ", gamma " << gamma;
+      worst = std::max(worst, err / bound);
+      largest = std::max(largest, std::abs(exact.st.vx[i] - v0[i]));
+    }
+    // The mesh is an approximation, and the test sees it; the bound is about 100 times the
+    // worst error measured (0.7-1.3%).
+    EXPECT_GT(worst, 1e-3);
+    // Against the step itself the error is small: 1.2-2.4e-6 of the largest change measured.
+    double err_max = 0.0;
+    for (int i = 0; i < 3000; ++i)
+      err_max = std::max(err_max, std::abs(mesh.st.vx[i] - exact.st.vx[i]));
+    EXPECT_LT(err_max, 1e-5 * largest) << "beta " << beta << ", gamma " << gamma;
+  }
+}
+
+TEST(SimCuckerSmale, MeshFlockDecaysAndThreadsGiveTheSameBits) {
+  // No noise: the mesh's flock contracts its velocity spread as the exact one does (to 1e-3 of it
+  // after 200 steps), and a pool of 2 gives the same bits.
+  Scenario s = flock_scene(1000, 1, 0.05, 1.0, 0.0);
+  s.mfg.gamma = 1.0;
+  s.sim.cs_method = CsMethod::exact;
+  Flock exact(s);
+  s.sim.cs_method = CsMethod::mesh;
+  Flock one(s), two(s);
+  for (Flock* f : {&exact, &one, &two}) scatter_flock(*f, 5.5, 5);
+  const double v0 = exact.spread();
+  SlabPool pool(2);
+  for (int step = 0; step < 200; ++step) {
+    exact.step();
+    one.step();
+    two.step(&pool);
+  }
+  EXPECT_LT(exact.spread(), 0.5 * v0);
+  EXPECT_NEAR(one.spread(), exact.spread(), 1e-3 * exact.spread());
+  EXPECT_TRUE(std::equal(one.st.vx.begin(), one.st.vx.end(), two.st.vx.begin()));
+  EXPECT_TRUE(std::equal(one.st.x.begin(), one.st.x.end(), two.st.x.begin()));
+}
+
+TEST(SimCuckerSmale, AboveTenThousandUavsTheLineFliesOnTheMesh) {
+  Scenario s = test::small_line(20000, 1.0, 1);
+  s.sim.control = ControlMode::cucker_smale;
+  s.horizon = 0.5;
+  const StepParams p = StepParams::make(s, nullptr, ChannelParams::from(s));
+  EXPECT_TRUE(p.cs_mesh);
+  const RunResult r = simulate(s, nullptr, {});
+  EXPECT_EQ(r.messages_per_uav_step, 19999.0);
+  EXPECT_TRUE(std::isfinite(r.find_series("mean_speed")->mean.back()));
+}
+
 }  // namespace
 }  // namespace mfswarm

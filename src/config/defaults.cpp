@@ -104,6 +104,7 @@ Scenario paper_defaults() {
   m.cs_repulsion = 0.0;           // the classic flock; Cucker–Dong's repulsion is opt-in
   m.cs_repulsion_exponent = 1.5;  // a force ~ 1 / r^2
   m.cs_velocity_std = 0.5;        // [m/s]
+  m.cs_method = CsMethod::automatic;
 
   s.output.compression = 4;
   s.output.per_replication = true;

@@ -86,6 +86,7 @@ constexpr std::array<std::string_view, 2> kIteration{"picard", "anderson"};
 constexpr std::array<std::string_view, 3> kVelocityStorage{"auto", "double", "single"};
 constexpr std::array<std::string_view, 4> kControl{"table", "local", "none", "cucker_smale"};
 constexpr std::array<std::string_view, 3> kLocalRate{"expected", "large_scale", "instantaneous"};
+constexpr std::array<std::string_view, 3> kCsMethod{"auto", "exact", "mesh"};
 constexpr std::array<std::string_view, 5> kEngine{"fcl", "sort", "brute", "grid", "auto"};
 constexpr std::array<std::string_view, 2> kBool{"false", "true"};
 
@@ -189,6 +190,7 @@ const std::array kFields{
   num<&S::sim, &X::cs_repulsion>("sim.cs_repulsion", "m^(2 theta)/s^2", at_least(0), "cucker_smale: repulsion strength K_r of K_r sum_j (z_i - z_j) / r_ij^(2 theta); 0 = none"),
   num<&S::sim, &X::cs_repulsion_exponent>("sim.cs_repulsion_exponent", "-", above(1), "cucker_smale: repulsion exponent theta (force ~ r^(1 - 2 theta))"),
   num<&S::sim, &X::cs_velocity_std>("sim.cs_velocity_std", "m/s", at_least(0), "cucker_smale: std of each UAV's initial velocity per axis (mean 0)"),
+  choice<&S::sim, &X::cs_method>("sim.cs_method", kCsMethod, "cucker_smale: how the alignment is summed: exact pairs, or on a mesh (line, no repulsion; relative error per pair <= 1e-4 of psi(0)); auto = exact up to 10000 UAVs, else the mesh"),
 
   num<&S::output, &O::compression>("output.compression", "-", closed(0, 9), "gzip level of HDF5 datasets, 0 = none"),
   choice<&S::output, &O::per_replication>("output.per_replication", kBool, "store per-replication series besides mean and CI"),

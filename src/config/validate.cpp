@@ -232,8 +232,9 @@ void check_step(const Scenario& s, Checker& c, std::string_view key, double dt) 
 }
 
 // `cucker_smale` control: the explicit alignment step contracts every velocity mode only when
-// dt K_a psi(0) <= 1 (psi(0) = gamma^beta bounds the kernel), and the exact O(N^2) sums are
-// refused above kCuckerSmaleMaxUavs (no approximate method exists yet).
+// dt K_a psi(0) <= 1 (psi(0) = gamma^beta bounds the kernel). The exact O(N^2) sums are refused
+// above kCuckerSmaleMaxUavs; the mesh sums the alignment on the line only, and not the singular
+// repulsion.
 void check_cucker_smale(const Scenario& s, Checker& c) {
   if (s.sim.control != ControlMode::cucker_smale) return;
   const double rate = s.sim.dt * s.sim.cs_alignment * std::pow(s.mfg.gamma, s.mfg.beta);
@@ -243,12 +244,30 @@ void check_cucker_smale(const Scenario& s, Checker& c) {
                " gives sim.dt * K_a * mfg.gamma^mfg.beta = " + approx(rate) +
                "; the explicit alignment step needs at most 1: lower sim.cs_alignment or "
                "sim.dt");
-  if (s.geometry.num_uavs > kCuckerSmaleMaxUavs)
-    c.fail({"geometry.num_uavs", "sim.control"},
+  const bool many = s.geometry.num_uavs > kCuckerSmaleMaxUavs;
+  const CsMethod m = s.sim.cs_method;
+  if (m == CsMethod::mesh || (m == CsMethod::automatic && many)) {
+    const std::string why = m == CsMethod::mesh
+                                ? std::string("sim.cs_method = mesh")
+                                : "above " + std::to_string(kCuckerSmaleMaxUavs) +
+                                      " UAVs sim.cs_method = auto takes the mesh, which";
+    if (s.geometry.dims != 1)
+      c.fail({"sim.cs_method", "geometry.dims", "geometry.num_uavs"},
+             "value " + std::string(m == CsMethod::mesh ? "mesh" : "auto") + ": " + why +
+                 " sums the alignment on the line only; in the plane fly at most " +
+                 std::to_string(kCuckerSmaleMaxUavs) + " UAVs with exact sums");
+    if (s.sim.cs_repulsion != 0.0)
+      c.fail({"sim.cs_method", "sim.cs_repulsion"},
+             "value " + std::string(m == CsMethod::mesh ? "mesh" : "auto") + ": " + why +
+                 " has no singular repulsion; set sim.cs_repulsion: 0, or fly at most " +
+                 std::to_string(kCuckerSmaleMaxUavs) + " UAVs with exact sums");
+  }
+  if (m == CsMethod::exact && many)
+    c.fail({"geometry.num_uavs", "sim.cs_method"},
            "value " + std::to_string(s.geometry.num_uavs) + " is above the " +
                std::to_string(kCuckerSmaleMaxUavs) +
-               " UAVs that sim.control = cucker_smale flies: its sums over all pairs are exact, "
-               "O(N^2) per step, and no approximation is offered");
+               " UAVs that sim.cs_method = exact flies (its sums over all pairs are O(N^2) per "
+               "step); on the line set sim.cs_method: mesh or auto");
 }
 
 }  // namespace

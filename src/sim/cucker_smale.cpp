@@ -112,6 +112,12 @@ void cucker_smale_update(const StepParams& p, SwarmState& st, SlabPool* pool) {
   k.repulse = p.cs_repulse_gain > 0.0;
   k.isa = best_vec_isa();
   const int n = st.n;
+  if (p.cs_mesh) {  // the line without repulsion (validated): v_i + dt K_a / N A_i
+    cucker_smale_mesh(p, st, st.cs_vx.data(), pool);
+    for (int i = 0; i < n; ++i) st.cs_vx[i] = st.vx[i] + p.cs_align_gain * st.cs_vx[i];
+    st.vx.swap(st.cs_vx);
+    return;
+  }
   const int tasks = (n + kCuckerSmaleRows - 1) / kCuckerSmaleRows;
   const bool plane = p.dims == 2;
   std::atomic<std::int64_t> unresolved{0};

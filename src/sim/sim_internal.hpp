@@ -88,6 +88,15 @@ void draw_normals32(const Rng& rng, std::uint32_t k, Purpose purpose, std::uint3
 inline constexpr int kCuckerSmaleRows = 128;  // [-]
 void cucker_smale_update(const StepParams& p, SwarmState& st, SlabPool* pool);
 
+// The alignment sums A_i = sum_j psi~(x_i, x_j) (v_j - v_i) of every UAV on the line, into out
+// (n), by the mesh of cucker_smale_mesh.cpp: cloud-in-cell deposit of 1 and v on cells of
+// p.cs_mesh_step, the kernel's point values convolved by FFT, interpolated back with the same
+// weights. psi~ is the bilinear interpolation of psi(xi - eta) on the mesh, so each pair errs by
+// at most step^2 / 4 max |psi''| = step^2 beta gamma^(beta + 1) / 2 and
+// |A~_i - A_i| <= that times sum_j |v_j - v_i|. The deposit is serial and the interpolation split
+// on `pool`: the sums do not depend on the thread count.
+void cucker_smale_mesh(const StepParams& p, SwarmState& st, double* out, SlabPool* pool);
+
 // The median of v[0, n) (the middle order statistic, or the mean of the two middle ones for even
 // n), selected on `pool`; m was allocated for n (median_select.cpp).
 double median(const double* v, int n, SlabPool* pool, MedianScratch& m);

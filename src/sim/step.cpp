@@ -99,6 +99,9 @@ StepParams StepParams::make(const Scenario& s, const PolicyTable* policy, const 
     p.cs_align_gain = p.n > 0 ? p.dt * s.sim.cs_alignment / p.n : 0.0;
     p.cs_repulse_gain = p.dt * s.sim.cs_repulsion;
     p.cs_stiffness = p.dt * p.dt * (2.0 * p.cs_theta - 1.0) * s.sim.cs_repulsion;
+    p.cs_mesh = s.sim.cs_method == CsMethod::mesh ||
+                (s.sim.cs_method == CsMethod::automatic && p.n > kCuckerSmaleMaxUavs);
+    p.cs_mesh_step = std::sqrt(2.0 * kCsMeshTolerance / (s.mfg.beta * s.mfg.gamma));
   }
 
   if (p.policy) {

@@ -162,8 +162,11 @@ struct Mfg {
 
 // cucker_smale: the full-information Cucker–Smale flock (docs/model.md section 9), no table.
 enum class ControlMode { table, local, none, cucker_smale };
-// The most UAVs `cucker_smale` flies: its pair sums are exact, O(N^2) per step [-].
+// The most UAVs `cucker_smale` flies by exact sums, O(N^2) per step [-].
 inline constexpr int kCuckerSmaleMaxUavs = 10000;
+// How `cucker_smale` sums the alignment: exact pairs, or on a mesh (line, no repulsion: docs/
+// model.md section 9); automatic ("auto"): exact up to kCuckerSmaleMaxUavs, else the mesh.
+enum class CsMethod { automatic, exact, mesh };
 enum class LocalRate { expected, large_scale, instantaneous };
 // grid: exact uniform cell list; automatic ("auto"): fcl for small swarms, else sort or grid.
 enum class CollisionEngine { fcl, sort, brute, grid, automatic };
@@ -183,6 +186,7 @@ struct Sim {
   double cs_repulsion{};           // K_r [m^(2 theta)/s^2]; 0: no repulsion
   double cs_repulsion_exponent{};  // theta [-], > 1
   double cs_velocity_std{};        // std of the initial velocity per axis, mean 0 [m/s]
+  CsMethod cs_method{};            // exact pair sums or the mesh
 };
 
 struct Output {

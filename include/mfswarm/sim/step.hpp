@@ -88,6 +88,10 @@ struct StepParams {
   // dt^2 (2 theta - 1) K_r [m^(2 theta)]: the repulsion of a pair at distance r is unresolved by
   // the explicit step (dt omega > 1, omega^2 its radial stiffness) when this times r^-2theta > 1.
   double cs_stiffness = 0.0;
+  // sim.cs_method: the alignment on the mesh (cucker_smale_mesh.cpp), cells of cs_mesh_step so
+  // that a pair's kernel errs by at most kCsMeshTolerance psi(0): step^2 beta gamma / 2 <= it.
+  bool cs_mesh = false;
+  double cs_mesh_step = 0.0;  // [m]
 
   // `local` control with local_rate = expected: the UAV's own-link E[R] tabulated on d2d.
   std::vector<double> own_expected_rate;  // [bit/s] (nodes), at d2d = k * d2d_step
@@ -96,6 +100,9 @@ struct StepParams {
   // Throws nothing: the Scenario is validated, `channel` comes from ChannelParams::from.
   static StepParams make(const Scenario& s, const PolicyTable* policy, const ChannelParams& c);
 };
+
+// The mesh's bound on one pair's kernel error, relative to psi(0) = gamma^beta [-].
+inline constexpr double kCsMeshTolerance = 1e-4;
 
 // Correlation distances of the spatially consistent channel [m]: shadowing in LOS and NLOS (3GPP
 // TR 38.901 Table 7.5-6 Part-1, SF) and the LOS/NLOS state (Table 7.6.3.1-2).

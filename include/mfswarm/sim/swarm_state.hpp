@@ -2,12 +2,16 @@
 // The state of one replication's swarm, structure-of-arrays, allocated once (docs/model.md section
 // 9). Every UAV flies at the scenario's altitude h, so a position is (x, y, h); on the line y = 0.
 #include <cstdint>
+#include <memory>
 #include <vector>
 
 #include "mfswarm/config/scenario.hpp"
 #include "mfswarm/core/rng.hpp"
 
 namespace mfswarm {
+namespace detail {
+class CsMesh;  // the Cucker–Smale mesh's buffers (sim/cucker_smale_mesh.cpp)
+}
 
 // Each UAV's ground user, fixed for the run: read every step, never written (N entries each).
 struct UserLinks {
@@ -26,6 +30,9 @@ struct SwarmState {
   // `cucker_smale` only (empty otherwise): the next velocities, written while the step's pair
   // sums still read vx, vy, then swapped in [m/s] (N each).
   std::vector<double> cs_vx, cs_vy;
+  // `cucker_smale` on the mesh only: its grid and FFT, made on the first step and grown with the
+  // swarm's extent.
+  std::shared_ptr<detail::CsMesh> cs_mesh;
   std::vector<double> rate;       // drawn instantaneous rate R_i at t_k [bit/s] (N)
   std::vector<double> rate_ls;    // large-scale rate (drawn LOS + shadowing, gain 1) [bit/s] (N)
   std::vector<std::uint8_t> los;  // drawn LOS state at t_k, 1 = LOS (N)
