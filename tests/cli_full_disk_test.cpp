@@ -111,7 +111,10 @@ TEST(CliFullDisk, EveryWritingCommandFailsCleanlyAndASweepResumes) {
             "sim.replications=2", "-o", disk / "s.h5"},
            {"tune", "--config", quick(), "--set", "costs.congestion=gust", "--set",
             "sim.replications=2", "--key", "mfg.gamma", "--range", "0.01:1000", "--target",
-            "time_avg_collision_fraction=0.251", "-o", disk / "t.h5"}}) {
+            "time_avg_collision_fraction=0.251", "-o", disk / "t.h5"},
+           // 4000 replications: rows of 96 kB, more than the disk has left.
+           {"nash", "--config", quick(), "--sizes", "4", "--replications", "4000", "-o",
+            disk / "n.h5"}}) {
     SCOPED_TRACE(cmd[0]);
     expect_full_disk_failure(run_mfswarm(cmd), cmd.back(), disk);
     EXPECT_FALSE(fs::exists(cmd.back()));

@@ -2,6 +2,7 @@
 // size, one UAV's best response while the others fly the table, its mean-field gap and its
 // Monte Carlo gain with common random numbers -> nash.h5.
 #include <CLI/CLI.hpp>
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <iostream>
@@ -11,6 +12,7 @@
 #include "cli/common.hpp"
 #include "cli/failure.hpp"
 #include "cli/interrupt.hpp"
+#include "cli/memory_check.hpp"
 #include "cli/policy_fit.hpp"
 #include "cli/progress.hpp"
 #include "cli/ranks.hpp"
@@ -149,7 +151,8 @@ io::NashTable table_of(const study::NashResult& r) {
 }
 
 void print_summary(const study::NashResult& r, const std::string& path) {
-  std::printf("nash: %zu sizes in %.1f s -> %s\n", r.sizes.size(), r.seconds, path.c_str());
+  std::printf("nash: %zu size%s in %.1f s -> %s\n", r.sizes.size(), r.sizes.size() == 1 ? "" : "s",
+              r.seconds, path.c_str());
   std::printf("  mean-field gap at N -> infinity (the numerics' floor): %.4g cost*s\n",
               r.gap_floor_mf);
   std::printf("  %8s %12s %12s %12s %12s %10s\n", "N", "J table", "gap MF", "gain MC", "+-95%",
@@ -187,6 +190,18 @@ int run_nash(const NashCliOptions& o) {
           policy = io::load_policy_file(o.policy);
           warning = check_policy_fits(*policy, s, o.policy, o.common.config);
         }
+        // The best response holds what a solve does (the control and density at every level),
+        // beside the table; the agents, the largest N on every thread.
+        Scenario largest = s;
+        largest.geometry.num_uavs = *std::max_element(sizes.begin(), sizes.end());
+        const int threads = thread_count(o.common);
+        check_memory(largest,
+                     {.solve = true,
+                      .simulate = true,
+                      .solve_threads = threads,
+                      .sim_threads = threads,
+                      .policy_bytes = policy ? resident_bytes(*policy) : 0.0},
+                     o.common.quiet || ranks::rank() != 0);
         if (!o.deviation.empty()) {
           deviation = io::load_policy_file(o.deviation);
           io::check_policy_dims(deviation->dims, s.geometry.dims, o.deviation,
