@@ -60,6 +60,34 @@ TEST(Nash, DeviatorFlyingTheTableGainsExactlyNothing) {
   }
 }
 
+TEST(Nash, InThePlaneTheTableGainsNothingAndTheBestResponseIsFlown) {
+  Scenario s = nash_line();
+  s.geometry.dims = 2;
+  s.geometry.y_max = 100.0;
+  s.users.center_y = s.initial.mean_y = 50.0;
+  s.horizon = 2.0;
+  s.mfg.dx = 5.0;
+  s.mfg.dt = 0.2;
+  s.sim.dt = 0.2;
+  const PolicyTable t = solve_mfg(s);
+  ASSERT_EQ(t.report.status, SolveStatus::converged);
+  study::NashOptions o;
+  o.sizes = {3};
+  o.replications = 4;
+  o.threads = 2;
+  study::NashResult same, best;
+  o.deviation = &t;
+  ASSERT_TRUE(study::nash_gap(s, t, o, same));
+  for (size_t i = 2; i < same.sizes[0].rows.size(); i += study::kNashRowWidth)
+    EXPECT_EQ(same.sizes[0].rows[i], 0.0);
+  o.deviation = nullptr;
+  ASSERT_TRUE(study::nash_gap(s, t, o, best));
+  EXPECT_GT(best.sizes[0].gap_mf, 0.0);
+  EXPECT_GT(best.sizes[0].max_deviation, 0.0);
+  EXPECT_TRUE(std::isfinite(best.sizes[0].gain.mean));
+  EXPECT_NE(best.sizes[0].gain.mean, 0.0);  // the deviators flew the best response
+}
+
 TEST(Nash, MonteCarloGainAgreesWithTheMeanFieldGap) {
   // N = 2 and 4, 4000 paired UAV-runs each: the gain is resolved from zero, and the simulated
   // cost of the table agrees with the mean field's within its CI plus the agents' O(dt) error.
