@@ -53,6 +53,27 @@ TEST(CliNash, WritesTheGapPerSizeWithUnits) {
   EXPECT_EQ(x.exit_code, 0) << x.out << x.err;
 }
 
+TEST(CliNash, OnThePaperGustLineTheGapFallsWithNAndItsSlopeHasACi) {
+  // configs/paper_gust.yaml as it stands (the paper's line, 0.5 m cells, 40 s), three sizes: the
+  // mean-field gap falls at every step, and the fit reports a slope near -2 with a CI.
+  TempDir dir;
+  const std::string out = (dir / "nash.h5").string();
+  const auto r = run_mfswarm(
+      {"nash", "--config", (test::source_dir() / "configs/paper_gust.yaml").string(), "--sizes",
+       "10,100,1000", "--replications", "4", "--deviators", "2", "-o", out, "--quiet"});
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const h5::File f = h5::File::open_read(out);
+  const std::vector<double> gap = f.open_dataset("gap_mf").read_double();
+  ASSERT_EQ(gap.size(), 3u);
+  EXPECT_GT(gap[0], gap[1]);
+  EXPECT_GT(gap[1], gap[2]);
+  EXPECT_GT(gap[2], 10.0 * std::abs(f.get_double("gap_floor_mf")));
+  EXPECT_EQ(f.get_double("fit_mf_points"), 3.0);
+  EXPECT_NEAR(f.get_double("fit_mf_slope"), -1.9, 0.2);
+  EXPECT_GT(f.get_double("fit_mf_slope_ci95"), 0.0);
+  EXPECT_LT(f.get_double("fit_mf_slope_ci95"), 0.5);
+}
+
 TEST(CliNash, TheTableAsItsOwnDeviationGainsNothing) {
   TempDir dir;
   const std::string policy = (dir / "policy.h5").string(), out = (dir / "nash.h5").string();
