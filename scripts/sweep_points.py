@@ -43,8 +43,9 @@ def parse_dump(yaml_text):
 
 def same_config_except(a, b, ignore):
     """True when two parsed configs (a not empty) agree on every key for which ignore(key) is
-    false."""
-    return bool(a) and all(a.get(k) == b.get(k) for k in set(a) | set(b) if not ignore(k))
+    false. A key that only one of them has is a key the other's file predates (mfswarm gives it
+    its default then, as same_config() in config/load.hpp does), and is not compared."""
+    return bool(a) and all(a.get(k) == b.get(k) for k in set(a) & set(b) if not ignore(k))
 
 
 def same_but_energy_weight(a, b, also=()):
