@@ -256,6 +256,26 @@ TEST(ConfigLoad, CuckerSmaleStrengthsStepAndSizeAreChecked) {
   EXPECT_NE(repulsion[0].message.find("set sim.cs_repulsion: 0"), std::string::npos);
 }
 
+TEST(ConfigLoad, LongUnknownKeysAndSectionsAreRefusedWithoutASuggestion) {
+  // A found input: a sweep's override keys mutated into long junk; every point asked for the
+  // closest of 79 keys by full edit distance and the fuzzer's 10 s ran out. Keys whose length
+  // differs by more than the suggestion's reach are no longer compared.
+  const std::string junk(20000, 'q');
+  for (const std::string& bad : {"mfg." + junk, junk + "." + junk}) {
+    try {
+      (void)apply_overrides(paper_defaults(), {bad + "=1"});
+      ADD_FAILURE() << "accepted";
+    } catch (const InputError& e) {
+      ASSERT_EQ(e.problems().size(), 1u);
+      EXPECT_NE(e.problems()[0].message.find("unknown"), std::string::npos);
+      EXPECT_EQ(e.problems()[0].message.find("did you mean"), std::string::npos);
+    }
+  }
+  // A long misspelling still gets its suggestion (a fifth of its length in edits).
+  EXPECT_NE(only(problems_of("channel:\n  bandwidth_per_uav_hzz: 1\n")).find("did you mean"),
+            std::string::npos);
+}
+
 TEST(ConfigLoad, SyntaxErrorHasItsPosition) {
   EXPECT_EQ(only(problems_of("mfg:\n  gamma: [1, 2\nsim:\n  seed: 1\n")),
             "t.yaml:3:4: YAML syntax error: end of sequence flow not found");
