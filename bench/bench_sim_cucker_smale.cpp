@@ -12,13 +12,19 @@
 namespace mfswarm {
 namespace {
 
-enum class CsVariant { paper, general, classic };
+// mesh: the paper's line flock N(210, 30) with sim.cs_method: mesh, the paper's kernel, no
+// repulsion; the others the plane's flock with exact sums.
+enum class CsVariant { paper, general, classic, mesh };
 
 Scenario cs_flock(int n, CsVariant v) {
   Scenario s = paper_defaults();
   s.geometry.num_uavs = n;
-  s.geometry.dims = 2;
   s.sim.control = ControlMode::cucker_smale;
+  if (v == CsVariant::mesh) {
+    s.sim.cs_method = CsMethod::mesh;
+    return s;
+  }
+  s.geometry.dims = 2;
   s.sim.cs_repulsion = v == CsVariant::classic ? 0.0 : 0.01;
   if (v == CsVariant::general) {
     s.mfg.beta = 0.3;
@@ -27,13 +33,15 @@ Scenario cs_flock(int n, CsVariant v) {
   return s;
 }
 
+// One velocity step; counted in pair interactions per second for the exact sums, in UAV-steps
+// per second for the mesh.
 void cs_step(benchmark::State& state, CsVariant v) {
   const int n = static_cast<int>(state.range(0));
   const int threads = static_cast<int>(state.range(1));
   const Scenario s = cs_flock(n, v);
   const StepParams p = StepParams::make(s, nullptr, ChannelParams{});
   SwarmState st;
-  st.resize(n, 2, ChannelConsistency::independent, true);
+  st.resize(n, s.geometry.dims, ChannelConsistency::independent, true);
   init_swarm(s, Rng(1, 0), st);
   st.step = 1;  // step 0 keeps the drawn velocities
   UserLinks users;
@@ -43,44 +51,19 @@ void cs_step(benchmark::State& state, CsVariant v) {
     control_phase(p, users, st, pool.get());
     benchmark::DoNotOptimize(st.vx.data());
   }
-  const double pairs = static_cast<double>(n) * n;
-  state.counters["pairs/s"] = benchmark::Counter(pairs * static_cast<double>(state.iterations()),
-                                                 benchmark::Counter::kIsRate);
+  const double per_step = v == CsVariant::mesh ? n : static_cast<double>(n) * n;
+  state.counters[v == CsVariant::mesh ? "UAV-steps/s" : "pairs/s"] = benchmark::Counter(
+      per_step * static_cast<double>(state.iterations()), benchmark::Counter::kIsRate);
 }
 
 void BM_CuckerSmaleStep(benchmark::State& s) { cs_step(s, CsVariant::paper); }
 void BM_CuckerSmaleStepGeneral(benchmark::State& s) { cs_step(s, CsVariant::general); }
 void BM_CuckerSmaleStepClassic(benchmark::State& s) { cs_step(s, CsVariant::classic); }
+void BM_CuckerSmaleMesh(benchmark::State& s) { cs_step(s, CsVariant::mesh); }
 
 BENCHMARK(BM_CuckerSmaleStep)->Args({100, 1})->Args({2000, 1})->Args({2000, 2})->UseRealTime();
 BENCHMARK(BM_CuckerSmaleStepGeneral)->Args({100, 1})->Args({2000, 1})->UseRealTime();
 BENCHMARK(BM_CuckerSmaleStepClassic)->Args({100, 1})->Args({2000, 1})->UseRealTime();
-
-// The mesh (sim.cs_method: mesh) on the paper's line flock N(210, 30), the paper's kernel, no
-// repulsion, in UAV-steps per second: arguments N and the pool's threads.
-void BM_CuckerSmaleMesh(benchmark::State& state) {
-  const int n = static_cast<int>(state.range(0));
-  const int threads = static_cast<int>(state.range(1));
-  Scenario s = paper_defaults();
-  s.geometry.num_uavs = n;
-  s.sim.control = ControlMode::cucker_smale;
-  s.sim.cs_method = CsMethod::mesh;
-  const StepParams p = StepParams::make(s, nullptr, ChannelParams{});
-  SwarmState st;
-  st.resize(n, 1, ChannelConsistency::independent, true);
-  init_swarm(s, Rng(1, 0), st);
-  st.step = 1;
-  UserLinks users;
-  std::unique_ptr<SlabPool> pool;
-  if (threads > 1) pool = std::make_unique<SlabPool>(threads);
-  for (auto _ : state) {
-    control_phase(p, users, st, pool.get());
-    benchmark::DoNotOptimize(st.vx.data());
-  }
-  state.counters["UAV-steps/s"] =
-      benchmark::Counter(static_cast<double>(n) * static_cast<double>(state.iterations()),
-                         benchmark::Counter::kIsRate);
-}
 BENCHMARK(BM_CuckerSmaleMesh)
     ->Args({10000, 1})
     ->Args({100000, 1})

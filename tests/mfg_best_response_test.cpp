@@ -10,41 +10,19 @@
 
 #include "mfswarm/mfg/best_response.hpp"
 #include "mfswarm/mfg/solve.hpp"
+#include "nash_case.hpp"
+#include "support/test_support.hpp"
 
 namespace mfswarm {
 namespace {
 
-// The paper's line shortened (100 m, 10 s, 1 m cells) under the `collision` coupling, whose
-// interaction moves the best response by centimetres per second at small N.
-Scenario collision_line() {
-  Scenario s = paper_defaults();
-  s.geometry.x_max = 100.0;
-  s.users.center_x = 50.0;
-  s.users.extent = 20.0;
-  s.initial.mean_x = 70.0;
-  s.horizon = 10.0;
-  s.mfg.dx = 1.0;
-  s.mfg.dt = 0.1;
-  s.costs.congestion = Congestion::collision;
-  s.costs.w_c = 3.0;
-  return s;
-}
+using test::collision_line;
+using test::max_abs;
+using test::max_abs_difference;
 
 const PolicyTable& collision_table() {
   static const PolicyTable t = solve_mfg(collision_line());
   return t;
-}
-
-double br_max_abs(const std::vector<double>& a) {
-  double m = 0.0;
-  for (double x : a) m = std::max(m, std::abs(x));
-  return m;
-}
-
-double br_max_difference(const std::vector<double>& a, const std::vector<double>& b) {
-  double m = 0.0;
-  for (size_t i = 0; i < a.size(); ++i) m = std::max(m, std::abs(a[i] - b[i]));
-  return m;
 }
 
 }  // namespace
@@ -55,7 +33,7 @@ TEST(BestResponse, AtShareOneIsTheTable) {
   const BestResponse br = best_response(collision_line(), t, 1.0);
   // The table is the fixed point to mfg.tolerance (1e-6 relative): its own best response to a
   // few times that.
-  EXPECT_LT(br_max_difference(br.table.velocity, t.velocity), 1e-5 * br_max_abs(t.velocity));
+  EXPECT_LT(max_abs_difference(br.table.velocity, t.velocity), 1e-5 * max_abs(t.velocity));
   // The gap is second order in that difference.
   EXPECT_LT(std::abs(br.gap()), 1e-9 * br.cost_table);
   EXPECT_GT(br.cost_table, 0.0);
@@ -85,7 +63,7 @@ TEST(BestResponse, IsALocalMinimumOfTheDeviatorsCost) {
   ASSERT_GT(br.gap(), 0.0);
   // Brute force: J at v_BR + a delta for smooth deltas of either sign, in time and space, each
   // scaled to the step that separates the table from v_BR.
-  const double scale = br_max_difference(br.table.velocity, t.velocity);
+  const double scale = max_abs_difference(br.table.velocity, t.velocity);
   const int nx = t.space[0].size, nt = t.time.size;
   for (int shape = 0; shape < 3; ++shape)
     for (double sign : {-1.0, 1.0}) {
@@ -121,22 +99,17 @@ TEST(BestResponse, ThreadsDoNotChangeIt) {
 }
 
 TEST(BestResponse, InThePlaneItBeatsTheTable) {
-  Scenario s = paper_defaults();
+  Scenario s = collision_line();
   s.geometry.dims = 2;
-  s.geometry.x_max = s.geometry.y_max = 100.0;
-  s.users.center_x = s.users.center_y = 50.0;
-  s.users.extent = 20.0;
-  s.initial.mean_x = 70.0;
-  s.initial.mean_y = 50.0;
+  s.geometry.y_max = 100.0;
+  s.users.center_y = s.initial.mean_y = 50.0;
   s.horizon = 4.0;
   s.mfg.dx = 4.0;
   s.mfg.dt = 0.2;
-  s.costs.congestion = Congestion::collision;
-  s.costs.w_c = 3.0;
   const PolicyTable t = solve_mfg(s);
   ASSERT_EQ(t.report.status, SolveStatus::converged);
   const BestResponse one = best_response(s, t, 1.0, 2);
-  EXPECT_LT(br_max_difference(one.table.velocity, t.velocity), 1e-5 * br_max_abs(t.velocity));
+  EXPECT_LT(max_abs_difference(one.table.velocity, t.velocity), 1e-5 * max_abs(t.velocity));
   const BestResponse br = best_response(s, t, 0.5, 2);
   EXPECT_GT(br.gap(), 0.0);
   EXPECT_EQ(br.table.velocity.size(), t.velocity.size());

@@ -16,21 +16,13 @@
 #include "mfswarm/config/scenario.hpp"
 #include "mfswarm/mfg/memory.hpp"
 #include "mfswarm/mfg/solve.hpp"
+#include "support/test_support.hpp"
 
 namespace mfswarm {
 namespace {
 
-double max_abs(const std::vector<double>& v) {
-  double m = 0.0;
-  for (double x : v) m = std::max(m, std::abs(x));
-  return m;
-}
-
-double max_gap(const std::vector<double>& a, const std::vector<double>& b) {
-  double m = 0.0;
-  for (size_t i = 0; i < a.size(); ++i) m = std::max(m, std::abs(a[i] - b[i]));
-  return m;
-}
+using test::max_abs;
+using test::max_abs_difference;
 
 // Every field of two tables of the same grid, within `rel` of each field's largest value (0: the
 // same bits).
@@ -45,7 +37,7 @@ void expect_same_table(const PolicyTable& a, const PolicyTable& b, double rel) {
     if (rel == 0.0)
       EXPECT_TRUE(a.*f == b.*f);
     else
-      EXPECT_LE(max_gap(a.*f, b.*f), rel * max_abs(a.*f));
+      EXPECT_LE(max_abs_difference(a.*f, b.*f), rel * max_abs(a.*f));
   }
 }
 
@@ -113,7 +105,7 @@ TEST(MfgCheckpoint, PlaneSolveMatchesThePlainOne) {
   ASSERT_EQ(conv_ck.report.status, SolveStatus::converged);
   std::printf("plane to tolerance: %d iterations plain, %d checkpointed; max |dv| %.2e m/s\n",
               conv.report.iterations, conv_ck.report.iterations,
-              max_gap(conv.velocity, conv_ck.velocity));
+              max_abs_difference(conv.velocity, conv_ck.velocity));
   EXPECT_LE(std::abs(conv.report.iterations - conv_ck.report.iterations), 1);
   expect_same_table(conv, conv_ck, 10.0 * c.mfg.tolerance);
 }
@@ -145,10 +137,11 @@ TEST(MfgSingleVelocity, ReachesTheDoubleFixedPointToTheTolerance) {
   std::printf(
       "single precision: %d iterations (double %d); max |dv| %.2e of %.2e m/s, max |dm| "
       "%.2e of %.2e\n",
-      once.report.iterations, twice.report.iterations, max_gap(once.velocity, twice.velocity),
-      max_abs(twice.velocity), max_gap(once.density, twice.density), max_abs(twice.density));
+      once.report.iterations, twice.report.iterations,
+      max_abs_difference(once.velocity, twice.velocity), max_abs(twice.velocity),
+      max_abs_difference(once.density, twice.density), max_abs(twice.density));
   expect_same_table(twice, once, 10.0 * s.mfg.tolerance);
-  EXPECT_GT(max_gap(once.velocity, twice.velocity), 0.0);  // the storage is in effect
+  EXPECT_GT(max_abs_difference(once.velocity, twice.velocity), 0.0);  // the storage is in effect
   expect_same_table(once, once2, 0.0);
   EXPECT_EQ(once.report.residual_velocity, once2.report.residual_velocity);
 }

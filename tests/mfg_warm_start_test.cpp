@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "mfswarm/mfg/solve.hpp"
+#include "support/test_support.hpp"
 
 namespace mfswarm {
 namespace {
@@ -21,17 +22,8 @@ Scenario gust(double gamma) {
   return s;
 }
 
-double max_abs_difference(const std::vector<double>& a, const std::vector<double>& b) {
-  double d = 0.0;
-  for (size_t i = 0; i < a.size(); ++i) d = std::max(d, std::abs(a[i] - b[i]));
-  return d;
-}
-
-double max_abs(const std::vector<double>& a) {
-  double d = 0.0;
-  for (double x : a) d = std::max(d, std::abs(x));
-  return d;
-}
+using test::max_abs;
+using test::max_abs_difference;
 
 // gust(10) warm-started from `start`: converged, in fewer iterations than from v = 0, at the cold
 // fixed point (both stop at mfg.tolerance = 1e-6 relative: the fields agree to a small multiple

@@ -12,34 +12,21 @@
 #include "mfswarm/sim/swarm_state.hpp"
 #include "mfswarm/study/deviator_cost.hpp"
 #include "mfswarm/study/nash.hpp"
+#include "nash_case.hpp"
 
 namespace mfswarm {
 namespace {
 
-// The paper's line shortened (100 m, 10 s, 1 m cells) under the `collision` coupling.
-Scenario nash_line() {
-  Scenario s = paper_defaults();
-  s.geometry.x_max = 100.0;
-  s.users.center_x = 50.0;
-  s.users.extent = 20.0;
-  s.initial.mean_x = 70.0;
-  s.horizon = 10.0;
-  s.mfg.dx = 1.0;
-  s.mfg.dt = 0.1;
-  s.sim.dt = 0.1;
-  s.costs.congestion = Congestion::collision;
-  s.costs.w_c = 3.0;
-  return s;
-}
+using test::collision_line;
 
 const PolicyTable& nash_table() {
-  static const PolicyTable t = solve_mfg(nash_line());
+  static const PolicyTable t = solve_mfg(collision_line());
   return t;
 }
 
 study::NashResult run(const study::NashOptions& o) {
   study::NashResult r;
-  EXPECT_TRUE(study::nash_gap(nash_line(), nash_table(), o, r));
+  EXPECT_TRUE(study::nash_gap(collision_line(), nash_table(), o, r));
   return r;
 }
 
@@ -61,7 +48,7 @@ TEST(Nash, DeviatorFlyingTheTableGainsExactlyNothing) {
 }
 
 TEST(Nash, InThePlaneTheTableGainsNothingAndTheBestResponseIsFlown) {
-  Scenario s = nash_line();
+  Scenario s = collision_line();
   s.geometry.dims = 2;
   s.geometry.y_max = 100.0;
   s.users.center_y = s.initial.mean_y = 50.0;
@@ -125,7 +112,7 @@ TEST(Nash, RowsDoNotDependOnThreadsOrBlocks) {
       count = (part + 1) * total / 2 - first;
     };
     study::NashResult b;
-    ASSERT_TRUE(study::nash_gap(nash_line(), nash_table(), o, b));
+    ASSERT_TRUE(study::nash_gap(collision_line(), nash_table(), o, b));
     const std::vector<double>& rows = b.sizes[0].rows;
     for (size_t i = 0; i < rows.size(); ++i)
       if (!std::isnan(rows[i])) merged[i] = rows[i];
@@ -140,7 +127,7 @@ TEST(Nash, StopsWhenAsked) {
   o.replications = 4;
   o.stop = &stop;
   study::NashResult r;
-  EXPECT_FALSE(study::nash_gap(nash_line(), nash_table(), o, r));
+  EXPECT_FALSE(study::nash_gap(collision_line(), nash_table(), o, r));
 }
 
 TEST(Nash, FastPairSumsEqualTheReference) {
@@ -150,7 +137,7 @@ TEST(Nash, FastPairSumsEqualTheReference) {
   for (int dims : {1, 2})
     for (double beta : {0.5, 0.3})
       for (Congestion c : {Congestion::gust, Congestion::collision}) {
-        Scenario s = nash_line();
+        Scenario s = collision_line();
         s.geometry.dims = dims;
         s.mfg.beta = beta;
         s.costs.congestion = c;

@@ -48,17 +48,22 @@ struct Deviator {
     m_others = st.m;
   }
 
-  // J of the control `alpha` (every level, as st.v): its own FPK density mu, then the trapezoidal
-  // sum over levels of int mu (c + M |alpha|^2 / 2 - G . alpha), the running cost of Proposition
-  // 1's completed square with the others' coefficients.
+  // J of the control `alpha` (every level, as st.v): its own FPK density, then price().
   double cost(std::vector<double>& alpha) {
-    const int n = st.n, dims = st.dims;
     std::swap(st.v, alpha);
     double dm = 0.0, nm = 0.0;
     st.fpk_sweep(dm, nm);
     std::swap(st.v, alpha);
     const std::vector<double> mu = std::move(st.m);
     st.m = m_others;
+    return price(mu, alpha);
+  }
+
+  // The trapezoidal sum over levels of int mu (c + M |alpha|^2 / 2 - G . alpha), the running cost
+  // of Proposition 1's completed square with the others' coefficients, for a control alpha whose
+  // own density is mu (the table's is m_others).
+  double price(const std::vector<double>& mu, const std::vector<double>& alpha) {
+    const int n = st.n, dims = st.dims;
     LevelSlot sl = st.slot[0];
     double total = 0.0;
     for (int k = 0; k < st.nt; ++k) {
@@ -128,8 +133,7 @@ BestResponse best_response(const Scenario& s, const PolicyTable& others, double 
     }
   });
   out.cost_best = dev.cost(best);
-  std::vector<double> table_v = st.v;
-  out.cost_table = dev.cost(table_v);
+  out.cost_table = dev.price(dev.m_others, st.v);  // the table's own density is the others' law
   return out;
 }
 

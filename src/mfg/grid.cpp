@@ -29,4 +29,10 @@ double position_diffusion(const Scenario& s) {
   return 0.5 * s.wind.eta * s.wind.eta;
 }
 
+double gust_coupling(const Scenario& s) {
+  if (s.costs.congestion != Congestion::gust) return 0.0;
+  return s.geometry.dims * s.costs.w_f * s.wind.sigma_u * s.wind.sigma_u / s.wind.theta *
+         (1.0 - s.wind.common_share);
+}
+
 }  // namespace mfswarm

@@ -49,11 +49,7 @@ MfgState::MfgState(const Scenario& s, const Grid& g, const std::vector<double>& 
   wind[1] = dims == 2 ? s.wind.mean_y : 0.0;
   w_f = k.w_f;
   w_c = k.congestion == Congestion::collision ? k.w_c : 0.0;
-  // gust: independent OU gusts give E|u_i - u_j|^2 = 2 Var(u) = sigma_u^2 / theta per axis, less
-  // the shared part of the noise.
-  gust = k.congestion == Congestion::gust ? dims * k.w_f * s.wind.sigma_u * s.wind.sigma_u /
-                                                s.wind.theta * (1.0 - s.wind.common_share)
-                                          : 0.0;
+  gust = gust_coupling(s);
   const double power = dbm_to_watt(s.channel.tx_power_dbm) + k.a_e;  // [W]
   energy.resize(n);
   a.resize(n);

@@ -4,6 +4,7 @@
 #include <type_traits>
 
 #include "mfswarm/core/units.hpp"
+#include "mfswarm/mfg/grid.hpp"
 
 namespace mfswarm::study {
 
@@ -14,11 +15,7 @@ DeviatorCost::DeviatorCost(const Scenario& s, const PolicyTable& table, int n) {
   kinetic_ = table.w_e * k.a_m * k.rate_unit;
   w_f_ = k.w_f;
   plane_ = s.geometry.dims == 2;
-  // As the solver's `gust` term (mfg_state.cpp): E|u_i - u_j|^2 per axis, times dims.
-  gust_ = k.congestion == Congestion::gust
-              ? (plane_ ? 2.0 : 1.0) * k.w_f * s.wind.sigma_u * s.wind.sigma_u / s.wind.theta *
-                    (1.0 - s.wind.common_share)
-              : 0.0;
+  gust_ = gust_coupling(s);  // as the solver prices it
   w_c_ = k.congestion == Congestion::collision ? k.w_c : 0.0;
   inv_gamma_ = 1.0 / s.mfg.gamma;
   beta_ = s.mfg.beta;

@@ -68,9 +68,7 @@ void replication(const Scenario& sn, const StepParams& p, const StepParams& pd,
                  SwarmState& sw, SwarmState& dev, double* row) {
   const UserLinks none;  // `table` control reads no user
   init_swarm(sn, rng, sw);
-  Scenario sd = sn;
-  sd.geometry.num_uavs = dev.n;
-  init_swarm(sd, rng, dev);
+  init_swarm(sn, rng, dev);  // the first dev.n of the same draws
   std::vector<double> conform(dev.n, 0.0), deviate(dev.n, 0.0);
   for (int k = 0; k < p.steps; ++k) {
     control_phase(p, none, sw);

@@ -1,5 +1,7 @@
 #pragma once
 // Shared helpers of the test executables: temporary folders, running the mfswarm binary, paths.
+#include <algorithm>
+#include <cmath>
 #include <filesystem>
 #include <initializer_list>
 #include <string>
@@ -51,6 +53,18 @@ void write_file(const std::filesystem::path& path, const std::string& text);
 // True when `text` holds `part`.
 inline bool contains(const std::string& text, const std::string& part) {
   return text.find(part) != std::string::npos;
+}
+
+// The largest |v_i|, and the largest |a_i - b_i| over a's entries (b at least as long).
+inline double max_abs(const std::vector<double>& v) {
+  double m = 0.0;
+  for (double x : v) m = std::max(m, std::abs(x));
+  return m;
+}
+inline double max_abs_difference(const std::vector<double>& a, const std::vector<double>& b) {
+  double m = 0.0;
+  for (std::size_t i = 0; i < a.size(); ++i) m = std::max(m, std::abs(a[i] - b[i]));
+  return m;
 }
 
 // configs/quick.yaml, the small scenario most CLI tests run.

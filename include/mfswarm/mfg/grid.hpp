@@ -31,4 +31,10 @@ Grid make_grid(const Scenario& s);
 // an OU gust u (equal to eta^2 / 2 when sigma_u / theta = eta).
 double position_diffusion(const Scenario& s);
 
+// The `gust` coupling's weight g of S(z) in the running cost [cost*s^2/m^2 per 1/K]: the flocking
+// cost on actual velocities, with independent OU gusts E|u_i - u_j|^2 = sigma_u^2 / theta per
+// axis, less the shared part of the noise: dims w_f sigma_u^2 / theta (1 - common share); 0 under
+// the other couplings. The solver and the ε-Nash estimator's agents both price it.
+double gust_coupling(const Scenario& s);
+
 }  // namespace mfswarm
