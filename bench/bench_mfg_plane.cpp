@@ -6,6 +6,7 @@
 // 2 collision). Run with --benchmark_filter and --benchmark_repetitions=3 for a median.
 #include <benchmark/benchmark.h>
 
+#include <algorithm>
 #include <cmath>
 #include <memory>
 #include <vector>
@@ -115,8 +116,9 @@ BENCHMARK(BM_PaperPlane)
     ->Iterations(1);
 
 // One time level of each transport equation on the paper plane's initial Gaussian (std sqrt(30) m
-// at (210, 150)) with the wind's drift, WENO5, dt = 0.05 s: the per-level cost of the phases and
-// how it grows with the number of cells. Arguments: dx in mm, threads.
+// at (210, 150), zero below 1e-30 of its peak) with the wind's drift, WENO5, dt = 0.05 s: the
+// per-level cost of the phases and how it grows with the number of cells. Arguments: dx in mm,
+// threads.
 struct PlaneLevel {
   int nx, ny;
   double dx;
@@ -137,6 +139,9 @@ struct PlaneLevel {
         b[n + k] = -0.01 * y;
         c[k] = 1.0 + 1e-4 * (x * x + y * y);
       }
+    // The FPK's tail cut, as every solved level has it: m = 0 beyond about 64 m of the centre.
+    const double cut = 1e-30 * *std::max_element(m.begin(), m.end());
+    for (double& v : m) v = v < cut ? 0.0 : v;
   }
 };
 

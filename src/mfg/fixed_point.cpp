@@ -189,12 +189,17 @@ PolicyTable solve_mfg_on_grid(const Scenario& s, const Grid& g, const std::vecto
           std::copy(vk, vk + level, xr.begin() + static_cast<std::ptrdiff_t>(c * level));
           std::copy(sl.g.begin(), sl.g.end(), gr.begin() + static_cast<std::ptrdiff_t>(c * level));
         }
-        for (size_t i = 0; i < level; ++i) {
-          const double f = sl.g[i] - vk[i];
-          dv += f * f;
-          nv += sl.g[i] * sl.g[i];
-          vk[i] += plain * f;
-        }
+        double sum[2] = {0.0, 0.0};
+        st.sums.run(st.cell_team(), level, sum, [&](size_t i0, size_t i1, double* part) {
+          for (size_t i = i0; i < i1; ++i) {
+            const double f = sl.g[i] - vk[i];
+            part[0] += f * f;
+            part[1] += sl.g[i] * sl.g[i];
+            vk[i] += plain * f;
+          }
+        });
+        dv += sum[0];
+        nv += sum[1];
         st.v_commit(lv);
       });
     }
@@ -311,7 +316,7 @@ PolicyTable solve_mfg_on_grid(const Scenario& s, const Grid& g, const std::vecto
           v32_done.from(static_cast<size_t>(lv) * level);
           if (st.checkpoint == 1) m_done.from(static_cast<size_t>(lv) * n);
         },
-        true, s.mfg.control_tolerance, s.mfg.control_max_iterations, &worst);
+        every, s.mfg.control_tolerance, s.mfg.control_max_iterations, &worst);
     rep.control_residual = worst.residual;
     rep.control_iterations = worst.iterations;
     if (!all_finite(t.velocity) || !all_finite(t.density)) {

@@ -3,6 +3,7 @@
 #include <functional>
 
 #include "denormals.hpp"
+#include "mfswarm/core/clones.hpp"
 #include "mfswarm/mfg/transport.hpp"
 #include "mfswarm/mfg/workers.hpp"
 #include "reconstruct.hpp"
@@ -10,6 +11,7 @@
 namespace mfswarm {
 namespace {
 constexpr double kTailCut = 1e-30;  // [-], relative to the peak density
+constexpr int kRowPiece = 4;        // rows the members take at a time [-]
 }  // namespace
 
 FpkStepper::FpkStepper(FpkScheme scheme, int nx, int ny, double dx, double dy, double nu)
@@ -40,11 +42,12 @@ void FpkStepper::set_workers(Workers* w) {
     s.pad.resize(L + 6);
     s.lo.resize(L);
     s.hi.resize(L);
+    s.f.resize(kColumnBatch * (L + 1));
   }
 }
 
-void FpkStepper::line_fluxes(const double* m, const double* b, int n, double h, double* f,
-                             Line& s) const {
+MFSWARM_CLONES void FpkStepper::line_fluxes(const double* m, const double* b, int n, double h,
+                                            double* f, Line& s) const {
   const double dnu = nu_ / h;
   // Only faces near the occupied cells carry flux: face k sees cells k-3 .. k+2, so with
   // m = 0 outside [first, last] every other face flux is exactly zero (walls included).
@@ -110,93 +113,123 @@ void FpkStepper::euler(const double* m, const double* b, double dt, double* out)
     for (int i = 0; i < n; ++i) out[i] = m[i] - rx * (f[i + 1] - f[i]);
     return;
   }
-  double* fy = fy_.data();
   const double ry = dt / dy_;
-  // x faces along every column j (gathered kColumnBatch columns at a time, a cache line of every
-  // row), y faces along every row i (contiguous).
-  run_range(workers_, ny, [&](int j0, int j1, int t) {
-    Line& s = lines_[t];
-    for (int jb = j0; jb < j1; jb += kColumnBatch) {
-      const int w = std::min(kColumnBatch, j1 - jb);
-      bool any[kColumnBatch] = {};
-      for (int i = 0; i < nx; ++i) {
-        const size_t k = static_cast<size_t>(i) * ny + jb;
-        for (int q = 0; q < w; ++q) {
-          const size_t o = static_cast<size_t>(q) * nx + i;
-          s.m[o] = m[k + q];
-          s.b[o] = b[k + q];
-          any[q] = any[q] || s.m[o] != 0.0;
-        }
-      }
+  // x faces along every column, y faces along every row, then the update. The face passes take
+  // pieces in turn: only the lines through the swarm carry work.
+  run_pieces(workers_, ny, kColumnBatch,
+             [&](int j0, int j1, int t) { x_faces(m, b, j0, j1, lines_[t]); });
+  run_pieces(workers_, nx, kRowPiece,
+             [&](int i0, int i1, int t) { y_faces(m, b, rx, ry, i0, i1, lines_[t]); });
+  run_range(workers_, nx, [&](int i0, int i1, int) { update(m, rx, ry, i0, i1, out); });
+}
+
+// Columns gathered kColumnBatch at a time (a cache line of every row) and their faces scattered
+// back by face row, fx[k ny + j] for face k of column j, so that the row passes read them
+// contiguously.
+MFSWARM_CLONES void FpkStepper::x_faces(const double* m, const double* b, int j0, int j1, Line& s) {
+  const int nx = nx_, ny = ny_;
+  double* fx = fx_.data();
+  for (int jb = j0; jb < j1; jb += kColumnBatch) {
+    const int w = std::min(kColumnBatch, j1 - jb);
+    bool any[kColumnBatch] = {};
+    for (int i = 0; i < nx; ++i) {
+      const size_t k = static_cast<size_t>(i) * ny + jb;
       for (int q = 0; q < w; ++q) {
-        double* f = fx + static_cast<size_t>(jb + q) * (nx + 1);
-        const size_t o = static_cast<size_t>(q) * nx;
-        if (any[q])
-          line_fluxes(s.m.data() + o, s.b.data() + o, nx, dx_, f, s);
-        else
-          std::fill(f, f + nx + 1, 0.0);
+        const size_t o = static_cast<size_t>(q) * nx + i;
+        s.m[o] = m[k + q];
+        s.b[o] = b[k + q];
+        any[q] = any[q] || s.m[o] != 0.0;
       }
     }
-  });
-  // y faces along every row, then the row's outflow scaling (its x faces are all known by now).
-  run_range(workers_, nx, [&](int i0, int i1, int t) {
-    for (int i = i0; i < i1; ++i) {
-      line_fluxes(m + static_cast<size_t>(i) * ny, b + n + static_cast<size_t>(i) * ny, ny, dy_,
-                  fy + static_cast<size_t>(i) * (ny + 1), lines_[t]);
-      const double* fyi = fy + static_cast<size_t>(i) * (ny + 1);
-      for (int j = 0; j < ny; ++j) {
-        const size_t c = static_cast<size_t>(i) * ny + j;
-        const double* fxj = fx + static_cast<size_t>(j) * (nx + 1);
-        const double out_flow = rx * (std::max(fxj[i + 1], 0.0) + std::max(-fxj[i], 0.0)) +
-                                ry * (std::max(fyi[j + 1], 0.0) + std::max(-fyi[j], 0.0));
-        keep_[c] = out_flow > m[c] ? (1.0 - 1e-12) * std::max(m[c], 0.0) / out_flow : 1.0;
-      }
+    for (int q = 0; q < w; ++q) {
+      double* f = s.f.data() + static_cast<size_t>(q) * (nx + 1);
+      const size_t o = static_cast<size_t>(q) * nx;
+      if (any[q])
+        line_fluxes(s.m.data() + o, s.b.data() + o, nx, dx_, f, s);
+      else
+        std::fill(f, f + nx + 1, 0.0);
     }
-  });
-  // Each face flux scaled by its donor cell's factor, and the update, row by row. The x faces
-  // are shared with the neighbouring rows, so they are scaled where they are read (the same
-  // product as in place) and fx itself is left as it is.
-  run_range(workers_, nx, [&](int i0, int i1, int) {
-    const double* ki = keep_.data();
-    auto scaled_x = [&](int j, int k) {
-      const double f = fx[static_cast<size_t>(j) * (nx + 1) + k];
-      if (k < 1 || k >= nx) return f;
-      return f * (f > 0.0 ? ki[static_cast<size_t>(k - 1) * ny + j]
-                          : ki[static_cast<size_t>(k) * ny + j]);
-    };
-    for (int i = i0; i < i1; ++i) {
-      double* f = fy + static_cast<size_t>(i) * (ny + 1);
-      const double* kp = ki + static_cast<size_t>(i) * ny;
-      for (int k = 1; k < ny; ++k) f[k] *= f[k] > 0.0 ? kp[k - 1] : kp[k];
-      for (int j = 0; j < ny; ++j) {
-        const size_t c = static_cast<size_t>(i) * ny + j;
-        out[c] = m[c] - rx * (scaled_x(j, i + 1) - scaled_x(j, i)) - ry * (f[j + 1] - f[j]);
-      }
+    for (int k = 0; k <= nx; ++k)
+      for (int q = 0; q < w; ++q)
+        fx[static_cast<size_t>(k) * ny + jb + q] = s.f[static_cast<size_t>(q) * (nx + 1) + k];
+  }
+}
+
+// The y faces of each row, then its cells' outflow scaling (their x faces are all known).
+MFSWARM_CLONES void FpkStepper::y_faces(const double* m, const double* b, double rx, double ry,
+                                        int i0, int i1, Line& s) {
+  const int ny = ny_, n = nx_ * ny_;
+  const double* fx = fx_.data();
+  for (int i = i0; i < i1; ++i) {
+    double* fyi = fy_.data() + static_cast<size_t>(i) * (ny + 1);
+    line_fluxes(m + static_cast<size_t>(i) * ny, b + n + static_cast<size_t>(i) * ny, ny, dy_, fyi,
+                s);
+    const double* left = fx + static_cast<size_t>(i) * ny;  // face i of every column
+    const double* right = left + ny;                        // face i + 1
+    for (int j = 0; j < ny; ++j) {
+      const size_t c = static_cast<size_t>(i) * ny + j;
+      const double out_flow = rx * (std::max(right[j], 0.0) + std::max(-left[j], 0.0)) +
+                              ry * (std::max(fyi[j + 1], 0.0) + std::max(-fyi[j], 0.0));
+      keep_[c] = out_flow > m[c] ? (1.0 - 1e-12) * std::max(m[c], 0.0) / out_flow : 1.0;
     }
-  });
+  }
+}
+
+// Each face flux scaled by its donor cell's factor, and the update, row by row. The x faces are
+// shared with the neighbouring rows, so they are scaled where they are read (the same product as
+// in place) and fx itself is left as it is.
+MFSWARM_CLONES void FpkStepper::update(const double* m, double rx, double ry, int i0, int i1,
+                                       double* out) {
+  const int nx = nx_, ny = ny_;
+  const double* fx = fx_.data();
+  const double* ki = keep_.data();
+  auto scaled_x = [&](int j, int k) {  // face k of column j
+    const double f = fx[static_cast<size_t>(k) * ny + j];
+    if (k < 1 || k >= nx) return f;
+    return f * (f > 0.0 ? ki[static_cast<size_t>(k - 1) * ny + j]
+                        : ki[static_cast<size_t>(k) * ny + j]);
+  };
+  for (int i = i0; i < i1; ++i) {
+    double* f = fy_.data() + static_cast<size_t>(i) * (ny + 1);
+    const double* kp = ki + static_cast<size_t>(i) * ny;
+    for (int k = 1; k < ny; ++k) f[k] *= f[k] > 0.0 ? kp[k - 1] : kp[k];
+    for (int j = 0; j < ny; ++j) {
+      const size_t c = static_cast<size_t>(i) * ny + j;
+      out[c] = m[c] - rx * (scaled_x(j, i + 1) - scaled_x(j, i)) - ry * (f[j + 1] - f[j]);
+    }
+  }
 }
 
 int FpkStepper::step(double* m, const double* b0, const double* b1, double dt) {
   const detail::FlushDenormals flush;
   const int n = nx_ * ny_;
-  double cfl = 0.0;
-  if (dims_ == 1) {
-    double bmax = 0.0;
-    for (int i = 0; i < n; ++i) bmax = std::max({bmax, std::abs(b0[i]), std::abs(b1[i])});
-    cfl = bmax * dt / dx_ + 2.0 * nu_ * dt / (dx_ * dx_);
-  } else {
+  // Every loop below writes only its own cells (the maxima are exact in any order), so the
+  // plane's run on the team gives the same bits for any thread count.
+  Workers* team = cell_workers();
+  for (Line& l : lines_) l.drift_x = l.drift_y = l.peak = 0.0;
+  run_range(team, n, [&](int i0, int i1, int t) {
     double bx = 0.0, by = 0.0;
-    for (int i = 0; i < n; ++i) {
-      bx = std::max({bx, std::abs(b0[i]), std::abs(b1[i])});
-      by = std::max({by, std::abs(b0[n + i]), std::abs(b1[n + i])});
-    }
-    cfl = bx * dt / dx_ + by * dt / dy_ + 2.0 * nu_ * dt * (1.0 / (dx_ * dx_) + 1.0 / (dy_ * dy_));
+    for (int i = i0; i < i1; ++i) bx = std::max({bx, std::abs(b0[i]), std::abs(b1[i])});
+    if (dims_ == 2)
+      for (int i = i0; i < i1; ++i) by = std::max({by, std::abs(b0[n + i]), std::abs(b1[n + i])});
+    lines_[t].drift_x = bx;
+    lines_[t].drift_y = by;
+  });
+  double bx = 0.0, by = 0.0;
+  for (const Line& l : lines_) {
+    bx = std::max(bx, l.drift_x);
+    by = std::max(by, l.drift_y);
   }
+  const double cfl = dims_ == 1 ? bx * dt / dx_ + 2.0 * nu_ * dt / (dx_ * dx_)
+                                : bx * dt / dx_ + by * dt / dy_ +
+                                      2.0 * nu_ * dt * (1.0 / (dx_ * dx_) + 1.0 / (dy_ * dy_));
   const int sub = std::max(1, static_cast<int>(std::ceil(cfl / max_cfl)));
   const double h = dt / sub;
-  const int nb = dims_ * n;
   auto drift_at = [&](double s) {  // s in [0, 1] over the whole step
-    for (int i = 0; i < nb; ++i) b_[i] = b0[i] + s * (b1[i] - b0[i]);
+    run_range(team, n, [&](int i0, int i1, int) {
+      for (int d = 0; d < dims_; ++d)
+        for (int i = d * n + i0; i < d * n + i1; ++i) b_[i] = b0[i] + s * (b1[i] - b0[i]);
+    });
     return b_.data();
   };
   for (int q = 0; q < sub; ++q) {
@@ -209,17 +242,31 @@ int FpkStepper::step(double* m, const double* b0, const double* b1, double dt) {
     // SSP-RK3 (Shu & Osher): convex combinations of forward-Euler stages.
     euler(m, drift_at(s0), h, u1_.data());
     euler(u1_.data(), drift_at(s1), h, u2_.data());
-    for (int i = 0; i < n; ++i) u2_[i] = 0.75 * m[i] + 0.25 * u2_[i];
+    run_range(team, n, [&](int i0, int i1, int) {
+      for (int i = i0; i < i1; ++i) u2_[i] = 0.75 * m[i] + 0.25 * u2_[i];
+    });
     euler(u2_.data(), drift_at(0.5 * (s0 + s1)), h, u3_.data());
-    for (int i = 0; i < n; ++i) m[i] = m[i] / 3.0 + 2.0 / 3.0 * u3_[i];
+    run_range(team, n, [&](int i0, int i1, int t) {
+      double peak = 0.0;
+      for (int i = i0; i < i1; ++i) {
+        m[i] = m[i] / 3.0 + 2.0 / 3.0 * u3_[i];
+        peak = std::max(peak, m[i]);
+      }
+      lines_[t].peak = peak;
+    });
   }
   // Tails below 1e-30 of the peak are set to zero: WENO's stencil would otherwise spread values
   // near 1e-300 over the whole domain and every step would work on all cells. The mass removed
   // is at most n * 1e-30 of the peak's, far below the rounding of the mass itself.
   double peak = 0.0;
-  for (int i = 0; i < n; ++i) peak = std::max(peak, m[i]);
+  if (scheme_ == FpkScheme::upwind)
+    for (int i = 0; i < n; ++i) peak = std::max(peak, m[i]);
+  else
+    for (const Line& l : lines_) peak = std::max(peak, l.peak);
   const double cut = kTailCut * peak;
-  for (int i = 0; i < n; ++i) m[i] = m[i] < cut ? 0.0 : m[i];
+  run_range(team, n, [&](int i0, int i1, int) {
+    for (int i = i0; i < i1; ++i) m[i] = m[i] < cut ? 0.0 : m[i];
+  });
   return sub;
 }
 

@@ -3,6 +3,7 @@
 #include <functional>
 
 #include "denormals.hpp"
+#include "mfswarm/core/clones.hpp"
 #include "mfswarm/mfg/transport.hpp"
 #include "mfswarm/mfg/workers.hpp"
 #include "reconstruct.hpp"
@@ -55,8 +56,9 @@ void HjbStepper::set_workers(Workers* w) {
 // convex Hamiltonian: Hc_G(p-, p+) = max(Hc(max(p-, pbar)), Hc(min(p+, pbar))). Since
 // Hc'(p) = -(A + v*(p)) = -b, it takes the backward difference p- where b < 0: psi at x looks
 // downstream, where a UAV at x is carried.
-void HjbStepper::line(const double* psi, const double* c, const double* M, const double* G,
-                      double A, int n, double h, double* acc, double* p, Line& s) const {
+MFSWARM_CLONES void HjbStepper::line(const double* psi, const double* c, const double* M,
+                                     const double* G, double A, int n, double h, double* acc,
+                                     double* p, Line& s) const {
   double* q = s.pad.data();
   for (int i = 0; i < n; ++i) q[i + 3] = psi[i];
   for (int g = 0; g < 3; ++g) {  // mirror ghosts: psi_x = 0 at the walls (reflection)
@@ -116,47 +118,78 @@ void HjbStepper::euler(const double* psi, const double* c, const double* M, cons
     for (int i = 0; i < n; ++i) out[i] = psi[i] + dt * acc_[i];
     return;
   }
-  // x: along every column, with the running cost; y: along every row. Columns are gathered
-  // kColumnBatch at a time, so that each row is read one cache line at a time; every column's
-  // arithmetic is the same as alone.
-  run_range(workers_, ny, [&](int j0, int j1, int t) {
-    Line& s = lines_[t];
-    for (int jb = j0; jb < j1; jb += kColumnBatch) {
-      const int w = std::min(kColumnBatch, j1 - jb);
-      for (int i = 0; i < nx; ++i) {
-        const size_t k = static_cast<size_t>(i) * ny + jb;
-        for (int q = 0; q < w; ++q) {
-          const size_t b = static_cast<size_t>(q) * nx + i;
-          s.psi[b] = psi[k + q];
-          s.c[b] = c[k + q];
-          s.M[b] = M[k + q];
-          s.G[b] = G[k + q];
-        }
-      }
+  // x: along every column, with the running cost; y: along every row.
+  run_range(workers_, ny,
+            [&](int j0, int j1, int t) { x_lines(psi, c, M, G, j0, j1, p, lines_[t]); });
+  run_range(workers_, nx,
+            [&](int i0, int i1, int t) { y_lines(psi, M, G, dt, i0, i1, out, p, lines_[t]); });
+}
+
+// Columns are gathered kColumnBatch at a time, so that each row is read one cache line at a time;
+// every column's arithmetic is the same as alone.
+MFSWARM_CLONES void HjbStepper::x_lines(const double* psi, const double* c, const double* M,
+                                        const double* G, int j0, int j1, double* p, Line& s) {
+  const int nx = nx_, ny = ny_;
+  for (int jb = j0; jb < j1; jb += kColumnBatch) {
+    const int w = std::min(kColumnBatch, j1 - jb);
+    for (int i = 0; i < nx; ++i) {
+      const size_t k = static_cast<size_t>(i) * ny + jb;
       for (int q = 0; q < w; ++q) {
-        const size_t o = static_cast<size_t>(q) * nx;
-        line(s.psi.data() + o, s.c.data() + o, s.M.data() + o, s.G.data() + o, wind_x_, nx, dx_,
-             s.acc.data() + o, p ? s.p.data() + o : nullptr, s);
-      }
-      for (int i = 0; i < nx; ++i) {
-        const size_t k = static_cast<size_t>(i) * ny + jb;
-        for (int q = 0; q < w; ++q) {
-          const size_t b = static_cast<size_t>(q) * nx + i;
-          acc_[k + q] = s.acc[b];
-          if (p) p[k + q] = s.p[b];
-        }
+        const size_t b = static_cast<size_t>(q) * nx + i;
+        s.psi[b] = psi[k + q];
+        s.c[b] = c[k + q];
+        s.M[b] = M[k + q];
+        s.G[b] = G[k + q];
       }
     }
-  });
-  run_range(workers_, nx, [&](int i0, int i1, int t) {
-    Line& s = lines_[t];
-    for (int i = i0; i < i1; ++i) {
-      const size_t o = static_cast<size_t>(i) * ny;
-      line(psi + o, nullptr, M + o, G + n + o, wind_y_, ny, dy_, s.acc.data(),
-           p ? p + n + o : nullptr, s);
-      for (int j = 0; j < ny; ++j) out[o + j] = psi[o + j] + dt * (acc_[o + j] + s.acc[j]);
+    for (int q = 0; q < w; ++q) {
+      const size_t o = static_cast<size_t>(q) * nx;
+      line(s.psi.data() + o, s.c.data() + o, s.M.data() + o, s.G.data() + o, wind_x_, nx, dx_,
+           s.acc.data() + o, p ? s.p.data() + o : nullptr, s);
     }
-  });
+    for (int i = 0; i < nx; ++i) {
+      const size_t k = static_cast<size_t>(i) * ny + jb;
+      for (int q = 0; q < w; ++q) {
+        const size_t b = static_cast<size_t>(q) * nx + i;
+        acc_[k + q] = s.acc[b];
+        if (p) p[k + q] = s.p[b];
+      }
+    }
+  }
+}
+
+MFSWARM_CLONES void HjbStepper::y_lines(const double* psi, const double* M, const double* G,
+                                        double dt, int i0, int i1, double* out, double* p,
+                                        Line& s) {
+  const int ny = ny_, n = nx_ * ny_;
+  for (int i = i0; i < i1; ++i) {
+    const size_t o = static_cast<size_t>(i) * ny;
+    line(psi + o, nullptr, M + o, G + n + o, wind_y_, ny, dy_, s.acc.data(),
+         p ? p + n + o : nullptr, s);
+    for (int j = 0; j < ny; ++j) out[o + j] = psi[o + j] + dt * (acc_[o + j] + s.acc[j]);
+  }
+}
+
+MFSWARM_CLONES void HjbStepper::drift_bounds(const double* psi, const HamiltonianLevel& late,
+                                             const HamiltonianLevel& early, int i0, int i1,
+                                             Line& s) const {
+  const int nx = nx_, ny = ny_, n = nx * ny;
+  double bx = 0.0, by = 0.0;
+  for (int i = i0; i < i1; ++i)
+    for (int j = 0; j < ny; ++j) {
+      const size_t k = static_cast<size_t>(i) * ny + j;
+      const double px = (psi[static_cast<size_t>(std::min(i + 1, nx - 1)) * ny + j] -
+                         psi[static_cast<size_t>(std::max(i - 1, 0)) * ny + j]) /
+                        (2.0 * dx_);
+      const double py =
+          (psi[k - j + std::min(j + 1, ny - 1)] - psi[k - j + std::max(j - 1, 0)]) / (2.0 * dy_);
+      for (const HamiltonianLevel* h : {&late, &early}) {
+        bx = std::max(bx, std::abs(wind_x_ + (h->G[k] - px) / h->M[k]));
+        by = std::max(by, std::abs(wind_y_ + (h->G[n + k] - py) / h->M[k]));
+      }
+    }
+  s.drift_x = bx;
+  s.drift_y = by;
 }
 
 void HjbStepper::gradient(const double* psi, const HamiltonianLevel& at, double* p) {
@@ -180,27 +213,9 @@ int HjbStepper::step(double* psi, const HamiltonianLevel& late, const Hamiltonia
     cfl = bmax * dt / dx_ + 2.0 * nu_ * dt / (dx_ * dx_);
   } else {
     // Row by row on the workers; each keeps its own maxima (a max is exact in any order).
-    auto rows = [&](int i0, int i1, int t) {
-      double bx = 0.0, by = 0.0;
-      for (int i = i0; i < i1; ++i)
-        for (int j = 0; j < ny; ++j) {
-          const size_t k = static_cast<size_t>(i) * ny + j;
-          const double px = (psi[static_cast<size_t>(std::min(i + 1, nx - 1)) * ny + j] -
-                             psi[static_cast<size_t>(std::max(i - 1, 0)) * ny + j]) /
-                            (2.0 * dx_);
-          const double py =
-              (psi[k - j + std::min(j + 1, ny - 1)] - psi[k - j + std::max(j - 1, 0)]) /
-              (2.0 * dy_);
-          for (const HamiltonianLevel* h : {&late, &early}) {
-            bx = std::max(bx, std::abs(wind_x_ + (h->G[k] - px) / h->M[k]));
-            by = std::max(by, std::abs(wind_y_ + (h->G[n + k] - py) / h->M[k]));
-          }
-        }
-      lines_[t].drift_x = bx;
-      lines_[t].drift_y = by;
-    };
     for (Line& l : lines_) l.drift_x = l.drift_y = 0.0;
-    run_range(workers_, nx, rows);
+    run_range(workers_, nx,
+              [&](int i0, int i1, int t) { drift_bounds(psi, late, early, i0, i1, lines_[t]); });
     double bx = 0.0, by = 0.0;
     for (const Line& l : lines_) {
       bx = std::max(bx, l.drift_x);
@@ -210,7 +225,7 @@ int HjbStepper::step(double* psi, const HamiltonianLevel& late, const Hamiltonia
   }
   const int sub = std::max(1, static_cast<int>(std::ceil(cfl / max_cfl)));
   const double h = dt / sub;
-  const int ng = dims_ * n;
+  Workers* team = cell_workers();  // the loops below write only their own cells
   // s = 0 at t + dt (late), s = 1 at t (early).
   // Coefficients at fraction s of the step; the levels themselves are used without a copy.
   struct Coeffs {
@@ -219,11 +234,15 @@ int HjbStepper::step(double* psi, const HamiltonianLevel& late, const Hamiltonia
   auto coeffs = [&](double s) -> Coeffs {
     if (s == 0.0) return {late.c, late.M, late.G};
     if (s == 1.0) return {early.c, early.M, early.G};
-    for (int i = 0; i < n; ++i) {
-      c_[i] = late.c[i] + s * (early.c[i] - late.c[i]);
-      M_[i] = late.M[i] + s * (early.M[i] - late.M[i]);
-    }
-    for (int i = 0; i < ng; ++i) G_[i] = late.G[i] + s * (early.G[i] - late.G[i]);
+    run_range(team, n, [&](int i0, int i1, int) {
+      for (int i = i0; i < i1; ++i) {
+        c_[i] = late.c[i] + s * (early.c[i] - late.c[i]);
+        M_[i] = late.M[i] + s * (early.M[i] - late.M[i]);
+      }
+      for (int d = 0; d < dims_; ++d)
+        for (int i = d * n + i0; i < d * n + i1; ++i)
+          G_[i] = late.G[i] + s * (early.G[i] - late.G[i]);
+    });
     return {c_.data(), M_.data(), G_.data()};
   };
   for (int q = 0; q < sub; ++q) {
@@ -239,10 +258,14 @@ int HjbStepper::step(double* psi, const HamiltonianLevel& late, const Hamiltonia
     euler(psi, k.c, k.M, k.G, h, u1_.data(), p);
     k = coeffs(s1);
     euler(u1_.data(), k.c, k.M, k.G, h, u2_.data(), nullptr);
-    for (int i = 0; i < n; ++i) u2_[i] = 0.75 * psi[i] + 0.25 * u2_[i];
+    run_range(team, n, [&](int i0, int i1, int) {
+      for (int i = i0; i < i1; ++i) u2_[i] = 0.75 * psi[i] + 0.25 * u2_[i];
+    });
     k = coeffs(0.5 * (s0 + s1));
     euler(u2_.data(), k.c, k.M, k.G, h, u3_.data(), nullptr);
-    for (int i = 0; i < n; ++i) psi[i] = psi[i] / 3.0 + 2.0 / 3.0 * u3_[i];
+    run_range(team, n, [&](int i0, int i1, int) {
+      for (int i = i0; i < i1; ++i) psi[i] = psi[i] / 3.0 + 2.0 / 3.0 * u3_[i];
+    });
   }
   return sub;
 }

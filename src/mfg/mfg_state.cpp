@@ -123,21 +123,22 @@ void MfgState::allocate_fields(int stride, bool single_v) {
   single = single_v;
   const size_t values = static_cast<size_t>(dims) * n * nt;
   if (single) {
-    reserve_huge(v32, values);
-    v32.assign(values, 0.0f);
+    assign_huge(v32, values, 0.0f, &workers);
     for (auto* f : {&vdrift, &vcoef, &vedit}) f->assign(static_cast<size_t>(dims) * n, 0.0);
   } else {
-    assign_huge(v, values, 0.0);
+    assign_huge(v, values, 0.0, &workers);
   }
   const int kept = checkpoint == 1 ? nt : (nt - 1) / checkpoint + 1;
-  assign_huge(m, static_cast<size_t>(n) * kept, 0.0);
+  assign_huge(m, static_cast<size_t>(n) * kept, 0.0, &workers);
   if (checkpoint > 1) assign_huge(block, static_cast<size_t>(n) * (checkpoint - 1), 0.0);
 }
 
 void MfgState::drift(int k, std::vector<double>& b) {
   const double* vk = v_read(k, vdrift);
-  for (int d = 0; d < dims; ++d)
-    for (int i = 0; i < n; ++i) b[d * n + i] = wind[d] + vk[d * n + i];
+  run_range(cell_team(), n, [&](int i0, int i1, int) {
+    for (int d = 0; d < dims; ++d)
+      for (int i = d * n + i0; i < d * n + i1; ++i) b[i] = wind[d] + vk[i];
+  });
 }
 
 template <class OnLevel>
@@ -171,11 +172,16 @@ void MfgState::sample_velocity(const PolicyTable& table, const Grid& g) {
 void MfgState::fpk_sweep(double& dm, double& nm) {
   t_fpk.begin();
   auto account = [&](const double* fresh, double* stored) {
-    for (int i = 0; i < n; ++i) {
-      dm += std::abs(fresh[i] - stored[i]);
-      nm += std::abs(fresh[i]);
-    }
-    std::copy(fresh, fresh + n, stored);
+    double sum[2] = {0.0, 0.0};
+    sums.run(cell_team(), n, sum, [&](size_t i0, size_t i1, double* part) {
+      for (size_t i = i0; i < i1; ++i) {
+        part[0] += std::abs(fresh[i] - stored[i]);
+        part[1] += std::abs(fresh[i]);
+        stored[i] = fresh[i];
+      }
+    });
+    dm += sum[0];
+    nm += sum[1];
   };
   loaded = -1;  // v has changed since any block was computed
   account(m0.data(), m_at(0));
@@ -216,12 +222,21 @@ void MfgState::coefficients(int k, LevelSlot& sl) {
       }
       cv.forward(w);
       cv.inverse(kernel, C.data());
+      // The Hamiltonian's coefficients from S, phi and C, on the task that made them.
+      for (int i = 0; i < n; ++i) {
+        const double Si = S[i];
+        sl.c[i] = energy[i] + w_f * C[i] + gust * Si + (phi_kernel >= 0 ? w_c * phi[i] : 0.0);
+        sl.s2[i] = 2.0 * w_f * Si;
+        sl.M[i] = a[i] + sl.s2[i];
+      }
     } else {
       double* w = work[1].data();
       for (int d = 0; d < dims; ++d) {
+        double* q = sl.q2.data() + static_cast<size_t>(d) * n;
         for (int i = 0; i < n; ++i) w[i] = mk[i] * vk[d * n + i];
         cv.forward(w);
-        cv.inverse(kernel, sl.q2.data() + static_cast<size_t>(d) * n);
+        cv.inverse(kernel, q);
+        for (int i = 0; i < n; ++i) q[i] *= 2.0 * w_f;
       }
     }
   };
@@ -233,13 +248,6 @@ void MfgState::coefficients(int k, LevelSlot& sl) {
     task(0, *conv[0]);
     task(1, *conv[0]);
   }
-  for (int i = 0; i < n; ++i) {
-    const double Si = S[i];
-    sl.c[i] = energy[i] + w_f * C[i] + gust * Si + (phi_kernel >= 0 ? w_c * phi[i] : 0.0);
-    sl.s2[i] = 2.0 * w_f * Si;
-    sl.M[i] = a[i] + sl.s2[i];
-  }
-  for (int i = 0; i < dims * n; ++i) sl.q2[i] *= 2.0 * w_f;
   t_conv.end();
 }
 
@@ -268,8 +276,9 @@ void MfgState::control_level(int k, LevelSlot& sl, bool exact, double tol, int m
   t_control.end();
 }
 
-void MfgState::hjb_sweep(const std::function<void(int, LevelSlot&)>& on_level, bool exact,
+void MfgState::hjb_sweep(const std::function<void(int, LevelSlot&)>& on_level, int exact_every,
                          double tol, int max_it, ControlResult* worst) {
+  auto exact = [exact_every](int k) { return exact_every > 0 && k % exact_every == 0; };
   // The control of level k needs p_k, which the step from k to k - 1 yields as a by-product; so
   // level k's control runs one step later (level 0's after an explicit gradient()). In the exact
   // pass the CG overwrites q2 of level k + 1 only after the step that used it.
@@ -286,7 +295,7 @@ void MfgState::hjb_sweep(const std::function<void(int, LevelSlot&)>& on_level, b
       std::fill(cur.psi.begin(), cur.psi.end(), 0.0);  // psi(T) = 0
       if (nt == 1) {
         hjb.gradient(cur.psi.data(), early_h, cur.p.data());
-        control_level(0, cur, exact, tol, max_it, worst);
+        control_level(0, cur, exact(0), tol, max_it, worst);
         on_level(0, cur);
       }
       continue;
@@ -297,10 +306,10 @@ void MfgState::hjb_sweep(const std::function<void(int, LevelSlot&)>& on_level, b
     hjb.step(cur.psi.data(), late_h, early_h, dt, late.p.data());
     if (k == 0) hjb.gradient(cur.psi.data(), early_h, cur.p.data());
     t_hjb.end();
-    control_level(k + 1, late, exact, tol, max_it, worst);
+    control_level(k + 1, late, exact(k + 1), tol, max_it, worst);
     on_level(k + 1, late);
     if (k == 0) {
-      control_level(0, cur, exact, tol, max_it, worst);
+      control_level(0, cur, exact(0), tol, max_it, worst);
       on_level(0, cur);
     }
   }

@@ -62,6 +62,9 @@ struct MfgState {
   int loaded = -1;            // the block in `block`, -1 none
 
   Workers workers;
+  BlockSums sums;  // the per-level sums over cells (residuals), the same bits for any thread count
+  // The team for loops over cells: in the plane; on the line they run inline (too few cells).
+  Workers* cell_team() { return dims == 2 ? &workers : nullptr; }
   std::vector<std::unique_ptr<FftConvolution>> conv;  // one per thread
   std::vector<std::unique_ptr<ControlSolver>> control;
   int kernel = 0, phi_kernel = -1;  // FFT kernel ids: 1/K, and phi for `collision`
@@ -136,10 +139,11 @@ struct MfgState {
   void fpk_sweep(double& dm, double& nm);
   // Backward HJB sweep with the Hamiltonian of (m, v). For every level k (from nt - 1 to 0) the
   // slot of level k holds its coefficients, psi, p and the Jacobi image g = F(v)_k; then
-  // on_level(k, slot) runs. With exact = true the image is the deflated-CG solution of the
-  // control equation from that warm start instead, q2 then its 2 w_f Q, and `worst` collects
-  // the CG results.
-  void hjb_sweep(const std::function<void(int, LevelSlot&)>& on_level, bool exact = false,
+  // on_level(k, slot) runs. On the levels k that are multiples of exact_every (none when 0) the
+  // image is the deflated-CG solution of the control equation from that warm start instead, q2
+  // then its 2 w_f Q, and `worst` collects the CG results: the final pass solves exactly only
+  // the levels its table keeps, since the others' images are not used.
+  void hjb_sweep(const std::function<void(int, LevelSlot&)>& on_level, int exact_every = 0,
                  double tol = 0.0, int max_it = 0, ControlResult* worst = nullptr);
 
  private:

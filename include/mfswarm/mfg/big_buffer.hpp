@@ -6,8 +6,11 @@
 #include <cstddef>
 #include <cstdint>
 #include <cstdlib>
+#include <cstring>
 #include <new>
 #include <vector>
+
+#include "mfswarm/core/thread_team.hpp"
 #if defined(__linux__)
 #include <sys/mman.h>
 #include <unistd.h>
@@ -74,9 +77,23 @@ void reserve_huge(std::vector<T>& v, std::size_t n) {
   advise_huge(v.data(), n * sizeof(T));
 }
 
-// v.assign(n, value) on huge pages (reserve_huge).
-inline void assign_huge(std::vector<double>& v, std::size_t n, double value) {
+// v.assign(n, value) on huge pages (reserve_huge). With a team of more than one thread the
+// first touch of the new pages, where the kernel zeroes each one (in a virtual machine about a
+// second per 2 GB, most of a fine plane's setup), is split over its members before the assign
+// runs over the resident pages; the reserved storage is plain memory of numbers, so writing
+// zeros there first changes nothing the assign does not overwrite.
+template <class T>
+void assign_huge(std::vector<T>& v, std::size_t n, T value, ThreadTeam* team = nullptr) {
   reserve_huge(v, n);
+  if (team && team->size() > 1 && n > 0) {
+    auto* bytes = reinterpret_cast<unsigned char*>(v.data());
+    const std::size_t total = n * sizeof(T), parts = static_cast<std::size_t>(team->size());
+    team->each([&](int t) {
+      const std::size_t lo = total * static_cast<std::size_t>(t) / parts;
+      const std::size_t hi = total * static_cast<std::size_t>(t + 1) / parts;
+      std::memset(bytes + lo, 0, hi - lo);
+    });
+  }
   v.assign(n, value);
 }
 

@@ -61,15 +61,26 @@ class FpkStepper {
     std::vector<double> m, b;    // density and drift of kColumnBatch columns, gathered (8 L)
     std::vector<double> pad;     // m with 3 mirrored ghosts per side (L + 6)
     std::vector<double> lo, hi;  // reconstructed values at a cell's left and right faces (L)
+    std::vector<double> f;       // face fluxes of kColumnBatch gathered columns (8 (L + 1))
+    double drift_x = 0.0, drift_y = 0.0;  // this thread's largest |b| per axis [m/s]
+    double peak = 0.0;                    // this thread's largest m [1/m^dims]
   };
+  // The team for loops over cells: in the plane; none on the line, whose few hundred cells would
+  // not repay a hand-over (run_range then runs inline).
+  Workers* cell_workers() const { return dims_ == 2 ? workers_ : nullptr; }
   // Face fluxes f (n + 1) of one contiguous line of n cells of width h, walls f_0 = f_n = 0.
   void line_fluxes(const double* m, const double* b, int n, double h, double* f, Line& s) const;
+  // The plane's stage in three passes over the grid (euler()): the x faces of columns [j0, j1);
+  // the y faces and the outflow scaling of rows [i0, i1); the update of rows [i0, i1).
+  void x_faces(const double* m, const double* b, int j0, int j1, Line& s);
+  void y_faces(const double* m, const double* b, double rx, double ry, int i0, int i1, Line& s);
+  void update(const double* m, double rx, double ry, int i0, int i1, double* out);
   FpkScheme scheme_;
   int nx_, ny_, dims_;
   double dx_, dy_, nu_;
   Workers* workers_ = nullptr;
   std::vector<Line> lines_;
-  std::vector<double> fx_;    // x-face fluxes, column j's faces at j (nx + 1) (ny (nx + 1)) [1/s]
+  std::vector<double> fx_;    // x-face fluxes, face k of column j at k ny + j ((nx + 1) ny) [1/s]
   std::vector<double> fy_;    // y-face fluxes, row i's faces at i (ny + 1) (plane only)
   std::vector<double> keep_;  // outflow scaling per cell (n) [-]
   std::vector<double> b_, u1_, u2_, u3_;  // drift at a stage time (dims n), stage states (n)
@@ -108,6 +119,8 @@ class HjbStepper {
     std::vector<double> pm, pp;                // one-sided derivatives p-, p+ (L + 1)
     double drift_x = 0.0, drift_y = 0.0;       // this thread's largest |b| per axis [m/s]
   };
+  // The team for loops over cells, as FpkStepper's.
+  Workers* cell_workers() const { return dims_ == 2 ? workers_ : nullptr; }
   // Along one contiguous line of n cells of width h with wind A: acc_i = nu psi'' - H_i, H_i the
   // axis' Godunov term (with -c when c != nullptr), and the selected gradient p (if wanted).
   void line(const double* psi, const double* c, const double* M, const double* G, double A, int n,
@@ -115,6 +128,15 @@ class HjbStepper {
   // out = psi + dt (nu Lap psi + H_Godunov); when p != nullptr also stores the selected gradient.
   void euler(const double* psi, const double* c, const double* M, const double* G, double dt,
              double* out, double* p);
+  // The plane's stage in two passes (euler()): acc_ (and p) along columns [j0, j1) with the
+  // running cost; then along rows [i0, i1), and out.
+  void x_lines(const double* psi, const double* c, const double* M, const double* G, int j0, int j1,
+               double* p, Line& s);
+  void y_lines(const double* psi, const double* M, const double* G, double dt, int i0, int i1,
+               double* out, double* p, Line& s);
+  // The largest |wind + v*| per axis over rows [i0, i1) of both levels, into s (step()'s CFL).
+  void drift_bounds(const double* psi, const HamiltonianLevel& late, const HamiltonianLevel& early,
+                    int i0, int i1, Line& s) const;
   FpkScheme scheme_;
   int nx_, ny_, dims_;
   double dx_, dy_, nu_, wind_x_, wind_y_;
