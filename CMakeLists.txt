@@ -31,6 +31,8 @@ pkg_check_modules(CCD QUIET IMPORTED_TARGET ccd)
 mfswarm_require(CCD_FOUND "libccd" libccd-dev)
 find_package(HDF5 QUIET COMPONENTS C HL)
 mfswarm_require(HDF5_FOUND "HDF5 (C API with the high-level library)" libhdf5-dev)
+find_package(ZLIB QUIET)  # HDF5's own deflate; the writer compresses chunks with it in parallel
+mfswarm_require(ZLIB_FOUND "zlib" zlib1g-dev)
 find_package(CLI11 CONFIG QUIET)
 mfswarm_require(CLI11_FOUND "CLI11" libcli11-dev)
 find_package(yaml-cpp QUIET)
@@ -138,7 +140,7 @@ set_source_files_properties(src/study/deviator_cost.cpp PROPERTIES COMPILE_OPTIO
 # positive, so nothing changes but the speed).
 set_source_files_properties(src/sim/cucker_smale.cpp PROPERTIES COMPILE_OPTIONS -fno-math-errno)
 mfswarm_layer(io DEPS mfswarm_core mfswarm_config mfswarm_policy mfswarm_sim ${HDF5_C_LIBRARIES}
-              ${HDF5_HL_LIBRARIES})
+              ${HDF5_HL_LIBRARIES} ZLIB::ZLIB)
 get_target_property(io_type mfswarm_io TYPE)
 if(io_type STREQUAL "INTERFACE_LIBRARY")
   set(io_scope INTERFACE)

@@ -6,7 +6,7 @@ set -euo pipefail
 
 packages=(
   build-essential cmake ninja-build pkg-config git
-  libeigen3-dev libfcl-dev libccd-dev libhdf5-dev hdf5-tools
+  libeigen3-dev libfcl-dev libccd-dev libhdf5-dev hdf5-tools zlib1g-dev
   libcli11-dev libyaml-cpp-dev libgtest-dev libgmock-dev libbenchmark-dev
   libfftw3-dev librandom123-dev libsleef-dev libopenmpi-dev openmpi-bin
   clang libclang-rt-14-dev

@@ -1,5 +1,6 @@
 // The HDF5 wrapper: attributes, datasets of 1 to 4 dimensions, strings, dimension scales,
-// compression, and errors that name the file and the object.
+// compression (HDF5's filters and the parallel chunk writer, byte for byte), and errors that name
+// the file and the object.
 #include <gtest/gtest.h>
 #include <hdf5_hl.h>
 
@@ -120,6 +121,69 @@ TEST(H5Wrapper, CompressionShrinksASmoothFieldAndChunksIt) {
   EXPECT_LT(packed * 10, plain);  // 300 repeated rows of 0..299 compress more than tenfold
   const h5::File f = h5::File::open_read((dir / "packed.h5").string());
   EXPECT_EQ(f.open_dataset("field").read_double(), smooth);
+}
+
+// The stored (filtered) bytes of every chunk of dataset `name`, in chunk order.
+std::vector<std::vector<unsigned char>> raw_chunks(const std::string& path, const char* name) {
+  const h5::File f = h5::File::open_read(path);
+  const h5::Dataset d = f.open_dataset(name);
+  const hid_t space = H5Dget_space(d.id());
+  hsize_t count = 0;
+  EXPECT_GE(H5Dget_num_chunks(d.id(), space, &count), 0);
+  std::vector<std::vector<unsigned char>> chunks;
+  for (hsize_t c = 0; c < count; ++c) {
+    hsize_t offset[4] = {0, 0, 0, 0};
+    unsigned mask = 0;
+    haddr_t addr = 0;
+    hsize_t size = 0;
+    EXPECT_GE(H5Dget_chunk_info(d.id(), space, c, offset, &mask, &addr, &size), 0);
+    EXPECT_EQ(mask, 0u);  // every filter applied
+    std::vector<unsigned char> bytes(size);
+    std::uint32_t read_mask = 0;
+    EXPECT_GE(H5Dread_chunk(d.id(), H5P_DEFAULT, offset, &read_mask, bytes.data()), 0);
+    chunks.push_back(std::move(bytes));
+  }
+  H5Sclose(space);
+  return chunks;
+}
+
+TEST(H5Wrapper, ChunksCompressedOnManyThreadsAreHdf5sOwnBytes) {
+  // Shapes with several chunks and edge chunks on every axis, in the three element types; written
+  // once through HDF5's filters (one thread) and once by the parallel chunk writer.
+  test::TempDir dir;
+  std::vector<double> d1(100003), d2(301 * 257), d4(7 * 61 * 59 * 2);
+  for (std::size_t i = 0; i < d1.size(); ++i) d1[i] = std::sin(1e-3 * static_cast<double>(i));
+  for (std::size_t i = 0; i < d2.size(); ++i) d2[i] = std::exp(-1e-4 * static_cast<double>(i));
+  for (std::size_t i = 0; i < d4.size(); ++i) d4[i] = static_cast<double>(i % 977) * 0.25;
+  std::vector<float> f3(5 * 123 * 77);
+  for (std::size_t i = 0; i < f3.size(); ++i) f3[i] = std::cos(0.01f * static_cast<float>(i));
+  std::vector<std::int64_t> i1(40000);
+  for (std::size_t i = 0; i < i1.size(); ++i) i1[i] = static_cast<std::int64_t>(i * i) - 7;
+  auto write = [&](const std::string& name, int threads) {
+    h5::set_compression_threads(threads);
+    const std::string path = (dir / name).string();
+    h5::File f = h5::File::create(path);
+    f.write("d1", {100003}, d1, {"1", "", 4});
+    f.write("d2", {301, 257}, d2, {"1", "", 4});
+    f.write("d4", {7, 61, 59, 2}, d4, {"1", "", 4});
+    f.write("f3", {5, 123, 77}, f3, {"1", "", 4});
+    f.write("i1", {40000}, i1, {"1", "", 9});
+    f.close();
+    h5::set_compression_threads(1);
+    return path;
+  };
+  const std::string serial = write("serial.h5", 1), parallel = write("parallel.h5", 3);
+  for (const char* name : {"d1", "d2", "d4", "f3", "i1"}) {
+    const auto a = raw_chunks(serial, name), b = raw_chunks(parallel, name);
+    EXPECT_GT(a.size(), 1u) << name;  // the parallel path ran
+    EXPECT_EQ(a, b) << name;
+  }
+  const h5::File f = h5::File::open_read(parallel);
+  EXPECT_EQ(f.open_dataset("d1").read_double(), d1);
+  EXPECT_EQ(f.open_dataset("d2").read_double(), d2);
+  EXPECT_EQ(f.open_dataset("d4").read_double(), d4);
+  EXPECT_EQ(f.open_dataset("f3").read_float(), f3);
+  EXPECT_EQ(f.open_dataset("i1").read_int(), i1);
 }
 
 TEST(H5Wrapper, DimensionScalesAreAttached) {

@@ -10,6 +10,7 @@
 #include "cli/ranks.hpp"
 #include "mfswarm/config/load.hpp"
 #include "mfswarm/core/error.hpp"
+#include "mfswarm/io/h5.hpp"
 
 namespace mfswarm::cli {
 
@@ -23,6 +24,8 @@ void add_common_options(CLI::App& cmd, CommonOptions& opts, const std::string& o
       ->check(CLI::Range(0, 1024));
   cmd.add_flag("--quiet,-q", opts.quiet, "No progress output");
   if (!output_help.empty()) cmd.add_option("-o,--output", opts.output, output_help)->required();
+  // The outputs' chunks are compressed on the command's threads.
+  cmd.parse_complete_callback([&opts] { h5::set_compression_threads(thread_count(opts)); });
 }
 
 std::vector<std::string> scenario_overrides(const CommonOptions& opts) {

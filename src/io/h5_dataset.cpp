@@ -1,8 +1,13 @@
 // Datasets and dimension scales of the HDF5 wrapper.
 #include <hdf5_hl.h>
+#include <zlib.h>
 
 #include <algorithm>
+#include <atomic>
+#include <cstring>
+#include <new>
 
+#include "mfswarm/core/thread_team.hpp"
 #include "mfswarm/io/h5.hpp"
 
 namespace mfswarm::h5 {
@@ -24,7 +29,121 @@ std::vector<hsize_t> chunk_shape(const std::vector<hsize_t>& shape) {
   return chunk;
 }
 
+std::atomic<int> compression_threads{1};
+
+// The chunks of a dataset written by H5Dwrite_chunk, compressed on `threads` threads: each chunk
+// is gathered from the row-major array (zeros beyond the dataset's extent, as HDF5 pads an edge
+// chunk), shuffled byte by byte and deflated exactly as HDF5's shuffle and deflate filters do,
+// in batches, and the batch is written in chunk order. The writer is here, not in HDF5, because
+// HDF5's filter pipeline runs on the calling thread only; at dx = 1 m the table's gzip was most
+// of the time a solve spends writing.
+class ChunkWriter {
+ public:
+  ChunkWriter(const std::vector<hsize_t>& shape, const std::vector<hsize_t>& chunk, size_t elem,
+              const void* data, int level)
+      : shape_(shape),
+        chunk_(chunk),
+        elem_(elem),
+        data_(static_cast<const unsigned char*>(data)),
+        level_(level) {
+    grid_.resize(shape.size());
+    for (size_t d = 0; d < shape.size(); ++d) {
+      grid_[d] = (shape[d] + chunk[d] - 1) / chunk[d];
+      chunks_ *= grid_[d];
+      values_ *= chunk[d];
+    }
+  }
+  size_t chunks() const { return chunks_; }
+
+  // Writes every chunk to dataset d; false when HDF5 refuses one.
+  bool write(hid_t d, int threads) {
+    const size_t batch = static_cast<size_t>(threads) * 8;
+    std::vector<Slot> slots(std::min(batch, chunks_));
+    ThreadTeam team(threads);
+    for (size_t first = 0; first < chunks_; first += batch) {
+      const size_t count = std::min(batch, chunks_ - first);
+      team.each([&](int t) {
+        for (size_t c = t; c < count; c += static_cast<size_t>(threads)) {
+          try {  // nothing may leave a team's member: a failed chunk fails the write
+            compress(first + c, slots[c]);
+          } catch (const std::bad_alloc&) {
+            slots[c].no_memory = true;
+          }
+        }
+      });
+      for (size_t c = 0; c < count; ++c) {
+        if (slots[c].no_memory) throw std::bad_alloc();  // the command's memory message
+        if (!slots[c].ok) return false;
+        const std::vector<hsize_t> offset = origin(first + c);
+        if (H5Dwrite_chunk(d, H5P_DEFAULT, 0, offset.data(), slots[c].size,
+                           slots[c].packed.data()) < 0)
+          return false;
+      }
+    }
+    return true;
+  }
+
+ private:
+  struct Slot {
+    std::vector<unsigned char> raw, shuffled, packed;
+    size_t size = 0;
+    bool ok = false, no_memory = false;
+  };
+
+  std::vector<hsize_t> origin(size_t c) const {  // the chunk's first index on every axis
+    std::vector<hsize_t> o(shape_.size());
+    for (size_t d = shape_.size(); d-- > 0;) {
+      o[d] = (c % grid_[d]) * chunk_[d];
+      c /= grid_[d];
+    }
+    return o;
+  }
+
+  void compress(size_t c, Slot& s) const {
+    s.ok = s.no_memory = false;
+    const size_t bytes = values_ * elem_, rank = shape_.size();
+    s.raw.assign(bytes, 0);
+    const std::vector<hsize_t> o = origin(c);
+    // Runs along the last axis, for every index of the leading axes inside the chunk.
+    std::vector<hsize_t> at(rank, 0);  // index within the chunk
+    const hsize_t run = std::min(chunk_[rank - 1], shape_[rank - 1] - o[rank - 1]);
+    for (;;) {
+      bool inside = true;
+      size_t src = 0, dst = 0;
+      for (size_t d = 0; d < rank; ++d) {
+        inside = inside && o[d] + at[d] < shape_[d];
+        src = src * shape_[d] + o[d] + at[d];
+        dst = dst * chunk_[d] + at[d];
+      }
+      if (inside) std::memcpy(s.raw.data() + dst * elem_, data_ + src * elem_, run * elem_);
+      size_t d = rank - 1;  // the next run: advance the leading axes like an odometer
+      while (d-- > 0) {
+        if (++at[d] < chunk_[d]) break;
+        at[d] = 0;
+      }
+      if (d == static_cast<size_t>(-1)) break;
+    }
+    // HDF5's shuffle: byte j of every element, then byte j + 1.
+    s.shuffled.resize(bytes);
+    for (size_t j = 0; j < elem_; ++j)
+      for (size_t i = 0; i < values_; ++i) s.shuffled[j * values_ + i] = s.raw[i * elem_ + j];
+    uLongf packed = compressBound(static_cast<uLong>(bytes));
+    s.packed.resize(packed);
+    s.ok = ::compress2(s.packed.data(), &packed, s.shuffled.data(), static_cast<uLong>(bytes),
+                       level_) == Z_OK;
+    s.size = packed;
+  }
+
+  std::vector<hsize_t> shape_, chunk_, grid_;
+  size_t elem_;
+  const unsigned char* data_;
+  int level_;
+  size_t chunks_ = 1, values_ = 1;
+};
+
 }  // namespace
+
+void set_compression_threads(int threads) { compression_threads.store(std::max(1, threads)); }
 
 Dataset Group::write_typed(const std::string& name, const std::vector<hsize_t>& shape,
                            hid_t file_type, const void* data, const DatasetOptions& options,
@@ -47,6 +166,17 @@ Dataset Group::write_typed(const std::string& name, const std::vector<hsize_t>& 
   Id d(H5Dcreate2(id(), name.c_str(), file_type, space.get(), lcpl.get(), dcpl.get(), H5P_DEFAULT),
        H5Dclose);
   if (!d.valid()) fail(where, "cannot create the dataset");
+  // Chunks compressed in parallel where the memory's bytes are the file's (the types are equal
+  // on little-endian machines) and there is more than one chunk.
+  const int threads = compression_threads.load();
+  if (options.compression > 0 && size > 0 && threads > 1 && H5Tequal(file_type, mem_type) > 0) {
+    ChunkWriter w(shape, chunk_shape(shape), H5Tget_size(file_type), data,
+                  std::min(options.compression, 9));
+    if (w.chunks() > 1) {
+      if (!w.write(d.get(), threads)) fail(where, "cannot write the dataset");
+      size = 0;  // written
+    }
+  }
   if (size > 0 && H5Dwrite(d.get(), mem_type, H5S_ALL, H5S_ALL, H5P_DEFAULT, data) < 0)
     fail(where, "cannot write the dataset");
   Dataset out(std::move(d), file_, where, reading_);

@@ -107,6 +107,11 @@ class Node {
 };
 
 // Shape, type and storage of a new dataset.
+// Threads that compress the chunks of a dataset while it is written (default 1; the commands set
+// their --threads). The file's bytes do not depend on it: every chunk is shuffled and deflated as
+// HDF5's own filters do, and the chunks are written in their order.
+void set_compression_threads(int threads);
+
 struct DatasetOptions {
   std::string units;        // `units` attribute, written on every dataset ("1": dimensionless)
   std::string description;  // `description` attribute; skipped when empty
