@@ -38,7 +38,7 @@ sweep:
   values: [10]
   variants:
     # In the order they run: the cheap and the telling first (the literal model converges in
-    # about 7 iterations, `gust` in 20-30 and `collision` in 40-110 at this horizon).
+    # about 7 iterations, `gust` in 50-170 and `collision` in 40-110 at this horizon).
     # Calm: no mean wind.
     - name: literal
       set: {wind.mean_x: 0}
@@ -54,18 +54,27 @@ sweep:
       set: {wind.mean_x: 0, time.horizon: 200}
     - name: gust_t200
       set: {wind.mean_x: 0, costs.congestion: gust, wind.model: ou, wind.theta: 10, wind.sigma_u: 1, time.horizon: 200}
+    # `collision` at w_c = 1 with its baseline and its T = 200 s twin, then w_c = 3 with its baseline.
+    - name: collision
+      set: {wind.mean_x: 0, costs.congestion: collision}
+      key: costs.w_c
+      values: [1]
+    - name: collision_baseline
+      set: {wind.mean_x: 0, costs.congestion: collision, costs.w_e: 0}
+      key: costs.w_c
+      values: [1]
+    - name: collision_t200
+      set: {wind.mean_x: 0, costs.congestion: collision, costs.w_c: 1, time.horizon: 200}
+    - name: collision_strong
+      set: {wind.mean_x: 0, costs.congestion: collision}
+      key: costs.w_c
+      values: [3]
+    - name: collision_strong_baseline
+      set: {wind.mean_x: 0, costs.congestion: collision, costs.w_e: 0}
+      key: costs.w_c
+      values: [3]
     - name: gust_baseline
       set: {wind.mean_x: 0, costs.congestion: gust, wind.model: ou, wind.theta: 10, wind.sigma_u: 1, costs.w_e: 0}
       values: [10, 1]
     - name: wind_gust
       set: {costs.congestion: gust, wind.model: ou, wind.theta: 10, wind.sigma_u: 1}
-    - name: collision
-      set: {wind.mean_x: 0, costs.congestion: collision}
-      key: costs.w_c
-      values: [1, 3]
-    - name: collision_baseline
-      set: {wind.mean_x: 0, costs.congestion: collision, costs.w_e: 0}
-      key: costs.w_c
-      values: [1, 3]
-    - name: collision_t200
-      set: {wind.mean_x: 0, costs.congestion: collision, costs.w_c: 1, time.horizon: 200}
