@@ -13,3 +13,6 @@ mfg:
                           #     "Plane solver")
   table_every: 4          # [steps] the table keeps every 4th level (0.2 s): the whole table at
                           #         1 m would be 5.2 GB; the solve stays within 4 GB
+  coarse_grids: 1         # start from the solve on cells twice as large (to 1e-4): at 1 m 3
+                          #     iterations instead of 6, 74 s instead of 96 s; the same solution
+                          #     (v within 1.2e-10 m/s; docs/performance.md, "Plane solver")
