@@ -66,6 +66,30 @@ TEST(MfgPlaneConvolution, FftMatchesDirectSum) {
   }
 }
 
+TEST(MfgPlaneConvolution, InputsWithZeroRowsMatchTheDirectSum) {
+  // forward() transforms only the rows that hold data, rounded to 8 rows: data at the first and
+  // the last rows, in a band in the middle, in one row, in none, and in every row; sizes whose
+  // padded rows keep or change FFTW's alignment (ly = 60 and 49, the fallback to all rows).
+  for (const auto& [nx, ny] : {std::pair{30, 30}, std::pair{21, 25}}) {
+    FftConvolution conv(nx, ny);
+    const auto wk = interaction_weights(nx, ny, 0.5, 0.7, 10.0, 0.5);
+    const int k = conv.add_kernel(wk);
+    const int n = nx * ny;
+    for (const auto& [lo, hi] : {std::pair{0, 3}, std::pair{nx - 2, nx}, std::pair{9, 19},
+                                 std::pair{13, 14}, std::pair{5, 5}, std::pair{0, nx}}) {
+      std::vector<double> in(n, 0.0), a(n), b(n);
+      for (int i = lo; i < hi; ++i)
+        for (int j = 0; j < ny; ++j) in[i * ny + j] = 1.0 + std::sin(0.3 * (i * ny + j));
+      conv.apply(k, in.data(), a.data());
+      direct_convolution(wk, in.data(), b.data(), nx, ny);
+      double scale = 1e-300;
+      for (double x : b) scale = std::max(scale, std::abs(x));
+      for (int i = 0; i < n; ++i)
+        ASSERT_NEAR(a[i], b[i], 1e-13 * scale) << nx << " rows " << lo << "-" << hi << " " << i;
+    }
+  }
+}
+
 TEST(MfgPlaneConvolution, CellIntegralsMatchClosedForms) {
   // The tensor quadrature of the plane against the Gaussian's closed form (a product of erfs).
   const int nx = 9, ny = 6;

@@ -16,6 +16,9 @@ std::mutex& planner_mutex() {
   return m;
 }
 
+// The rows forward() transforms are a multiple of this, so that few plans are made [-].
+constexpr int kRowQuantum = 8;
+
 // Smallest L >= n whose prime factors are 2, 3, 5, 7 (FFTW is fastest on these).
 int good_fft_size(int n) {
   for (int l = std::max(n, 2);; ++l) {
@@ -78,6 +81,7 @@ FftConvolution::FftConvolution(int nx, int ny)
     plan_inverse_ = fftw_plan_many_dft_c2r(1, &ly, nx_, rows_c, nullptr, 1, ncy_, out_, nullptr, 1,
                                            ly_, FFTW_ESTIMATE);
     std::fill(real_, real_ + static_cast<size_t>(nx_) * ly_, 0.0);
+    row_plans_.assign(static_cast<size_t>(nx_ / kRowQuantum + 1), nullptr);
   } else {
     plan_forward_ = fftw_plan_dft_r2c_1d(lx_, real_, spec, FFTW_ESTIMATE);
     plan_inverse_ = fftw_plan_dft_c2r_1d(lx_, work, out_, FFTW_ESTIMATE);
@@ -97,6 +101,8 @@ double FftConvolution::bytes(int nx, int ny, int kernels) {
 FftConvolution::~FftConvolution() {
   const std::lock_guard<std::mutex> lock(planner_mutex());
   for (void* p : {plan_forward_, plan_inverse_, plan_cols_forward_, plan_cols_inverse_})
+    if (p) fftw_destroy_plan(static_cast<fftw_plan>(p));
+  for (void* p : row_plans_)
     if (p) fftw_destroy_plan(static_cast<fftw_plan>(p));
   fftw_free(real_);
   fftw_free(out_);
@@ -134,6 +140,19 @@ int FftConvolution::add_kernel(const std::vector<double>& w) {
   return static_cast<int>(kernels_.size()) - 1;
 }
 
+void* FftConvolution::row_plan(int rows) {
+  if (rows == nx_) return plan_forward_;
+  void*& p = row_plans_[static_cast<size_t>(rows / kRowQuantum)];
+  if (!p) {
+    const std::lock_guard<std::mutex> lock(planner_mutex());
+    const int ly = ly_;
+    p = fftw_plan_many_dft_r2c(1, &ly, rows, real_, nullptr, 1, ly_,
+                               reinterpret_cast<fftw_complex*>(rows_), nullptr, 1, ncy_,
+                               FFTW_ESTIMATE);
+  }
+  return p;
+}
+
 void FftConvolution::forward(const double* in) {
   // The padding of real_ stays zero: the out-of-place r2c transform preserves its input.
   if (ny_ == 1) {
@@ -141,16 +160,39 @@ void FftConvolution::forward(const double* in) {
     fftw_execute(static_cast<fftw_plan>(plan_forward_));
     return;
   }
-  for (int i = 0; i < nx_; ++i)
+  // Only the rows [r0, r0 + rows) that hold data are transformed along y (the solver's density
+  // fills part of the domain, and a zero row's spectrum is zero), rounded up to kRowQuantum rows.
+  auto zero_row = [&](int i) {
+    const double* r = in + static_cast<size_t>(i) * ny_;
+    return std::all_of(r, r + ny_, [](double v) { return v == 0.0; });
+  };
+  int r0 = 0, r1 = nx_;
+  while (r0 < r1 && zero_row(r0)) ++r0;
+  while (r1 > r0 && zero_row(r1 - 1)) --r1;
+  int rows = std::min(nx_, (r1 - r0 + kRowQuantum - 1) / kRowQuantum * kRowQuantum);
+  r0 = std::min(r0, nx_ - rows);
+  // A plan applies to arrays of its own alignment (FFTW's new-array execute); else all rows.
+  if (fftw_alignment_of(real_ + static_cast<size_t>(r0) * ly_) != fftw_alignment_of(real_) ||
+      fftw_alignment_of(reinterpret_cast<double*>(rows_ + static_cast<size_t>(r0) * ncy_)) !=
+          fftw_alignment_of(reinterpret_cast<double*>(rows_))) {
+    r0 = 0;
+    rows = nx_;
+  }
+  for (int i = r0; i < r0 + rows; ++i)
     std::memcpy(real_ + static_cast<size_t>(i) * ly_, in + static_cast<size_t>(i) * ny_,
                 sizeof(double) * ny_);
-  fftw_execute(static_cast<fftw_plan>(plan_forward_));
-  // In place along x (FFTW's out-of-place plan here measured slower): the transpose fills the
-  // first nx entries of each row of spec_, the padding is zeroed again.
-  transpose(rows_, nx_, ncy_, ncy_, spec_, lx_);
-  for (int q = 0; q < ncy_; ++q)
-    std::fill(spec_ + static_cast<size_t>(q) * lx_ + nx_, spec_ + static_cast<size_t>(q + 1) * lx_,
-              std::complex<double>(0.0));
+  if (rows > 0)
+    fftw_execute_dft_r2c(static_cast<fftw_plan>(row_plan(rows)),
+                         real_ + static_cast<size_t>(r0) * ly_,
+                         reinterpret_cast<fftw_complex*>(rows_ + static_cast<size_t>(r0) * ncy_));
+  // In place along x (FFTW's out-of-place plan here measured slower): the transpose fills
+  // entries r0 .. r0 + rows of each row of spec_, the rest is zeroed again.
+  transpose(rows_ + static_cast<size_t>(r0) * ncy_, rows, ncy_, ncy_, spec_ + r0, lx_);
+  for (int q = 0; q < ncy_; ++q) {
+    std::complex<double>* row = spec_ + static_cast<size_t>(q) * lx_;
+    std::fill(row, row + r0, std::complex<double>(0.0));
+    std::fill(row + r0 + rows, row + lx_, std::complex<double>(0.0));
+  }
   fftw_execute(static_cast<fftw_plan>(plan_cols_forward_));
 }
 

@@ -54,6 +54,10 @@ class FftConvolution {
   void* plan_cols_forward_ = nullptr;     // plane: c2c along x, spec_ in place
   void* plan_cols_inverse_ = nullptr;     // plane: c2c along x, work_ in place
   std::vector<std::vector<std::complex<double>>> kernels_;  // spectra / (lx ly), spec_'s layout
+  // Plane: r2c plans over k kRowQuantum rows (slot k), made when first needed: forward()
+  // transforms only the rows that hold data, whose spectra are the only ones not zero.
+  std::vector<void*> row_plans_;
+  void* row_plan(int rows);  // the plan over `rows` rows (a multiple of kRowQuantum, or nx)
 };
 
 }  // namespace mfswarm
