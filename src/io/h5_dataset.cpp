@@ -155,11 +155,13 @@ Dataset Group::write_typed(const std::string& name, const std::vector<hsize_t>& 
   Id space(H5Screate_simple(static_cast<int>(shape.size()), shape.data(), nullptr), H5Sclose);
   if (!space.valid()) fail(where, "cannot make the dataspace");
   Id dcpl(H5Pcreate(H5P_DATASET_CREATE), H5Pclose);
-  if (options.compression > 0 && size > 0) {
-    const std::vector<hsize_t> chunk = chunk_shape(shape);
+  const bool compressed = options.compression > 0 && size > 0;
+  const std::vector<hsize_t> chunk = compressed ? chunk_shape(shape) : std::vector<hsize_t>{};
+  const int level = std::min(options.compression, 9);
+  if (compressed) {
     H5Pset_chunk(dcpl.get(), static_cast<int>(chunk.size()), chunk.data());
     H5Pset_shuffle(dcpl.get());
-    H5Pset_deflate(dcpl.get(), static_cast<unsigned>(std::min(options.compression, 9)));
+    H5Pset_deflate(dcpl.get(), static_cast<unsigned>(level));
   }
   Id lcpl(H5Pcreate(H5P_LINK_CREATE), H5Pclose);
   H5Pset_create_intermediate_group(lcpl.get(), 1);
@@ -169,15 +171,15 @@ Dataset Group::write_typed(const std::string& name, const std::vector<hsize_t>& 
   // Chunks compressed in parallel where the memory's bytes are the file's (the types are equal
   // on little-endian machines) and there is more than one chunk.
   const int threads = compression_threads.load();
-  if (options.compression > 0 && size > 0 && threads > 1 && H5Tequal(file_type, mem_type) > 0) {
-    ChunkWriter w(shape, chunk_shape(shape), H5Tget_size(file_type), data,
-                  std::min(options.compression, 9));
+  bool written = false;
+  if (compressed && threads > 1 && H5Tequal(file_type, mem_type) > 0) {
+    ChunkWriter w(shape, chunk, H5Tget_size(file_type), data, level);
     if (w.chunks() > 1) {
       if (!w.write(d.get(), threads)) fail(where, "cannot write the dataset");
-      size = 0;  // written
+      written = true;
     }
   }
-  if (size > 0 && H5Dwrite(d.get(), mem_type, H5S_ALL, H5S_ALL, H5P_DEFAULT, data) < 0)
+  if (!written && size > 0 && H5Dwrite(d.get(), mem_type, H5S_ALL, H5S_ALL, H5P_DEFAULT, data) < 0)
     fail(where, "cannot write the dataset");
   Dataset out(std::move(d), file_, where, reading_);
   out.set_string("units", options.units);

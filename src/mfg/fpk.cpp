@@ -205,7 +205,7 @@ int FpkStepper::step(double* m, const double* b0, const double* b1, double dt) {
   const int n = nx_ * ny_;
   // Every loop below writes only its own cells (the maxima are exact in any order), so the
   // plane's run on the team gives the same bits for any thread count.
-  Workers* team = cell_workers();
+  Workers* team = cell_team(workers_, dims_);
   for (Line& l : lines_) l.drift_x = l.drift_y = l.peak = 0.0;
   run_range(team, n, [&](int i0, int i1, int t) {
     double bx = 0.0, by = 0.0;
@@ -225,6 +225,17 @@ int FpkStepper::step(double* m, const double* b0, const double* b1, double dt) {
                                       2.0 * nu_ * dt * (1.0 / (dx_ * dx_) + 1.0 / (dy_ * dy_));
   const int sub = std::max(1, static_cast<int>(std::ceil(cfl / max_cfl)));
   const double h = dt / sub;
+  // m from a stage's result, recording each thread's peak for the tail cut below.
+  auto finish = [&](auto&& value) {
+    run_range(team, n, [&](int i0, int i1, int t) {
+      double peak = 0.0;
+      for (int i = i0; i < i1; ++i) {
+        m[i] = value(i);
+        peak = std::max(peak, m[i]);
+      }
+      lines_[t].peak = peak;
+    });
+  };
   auto drift_at = [&](double s) {  // s in [0, 1] over the whole step
     run_range(team, n, [&](int i0, int i1, int) {
       for (int d = 0; d < dims_; ++d)
@@ -236,7 +247,7 @@ int FpkStepper::step(double* m, const double* b0, const double* b1, double dt) {
     const double s0 = static_cast<double>(q) / sub, s1 = static_cast<double>(q + 1) / sub;
     if (scheme_ == FpkScheme::upwind) {
       euler(m, drift_at(s0), h, u1_.data());
-      std::copy(u1_.begin(), u1_.end(), m);
+      finish([&](int i) { return u1_[i]; });
       continue;
     }
     // SSP-RK3 (Shu & Osher): convex combinations of forward-Euler stages.
@@ -246,23 +257,13 @@ int FpkStepper::step(double* m, const double* b0, const double* b1, double dt) {
       for (int i = i0; i < i1; ++i) u2_[i] = 0.75 * m[i] + 0.25 * u2_[i];
     });
     euler(u2_.data(), drift_at(0.5 * (s0 + s1)), h, u3_.data());
-    run_range(team, n, [&](int i0, int i1, int t) {
-      double peak = 0.0;
-      for (int i = i0; i < i1; ++i) {
-        m[i] = m[i] / 3.0 + 2.0 / 3.0 * u3_[i];
-        peak = std::max(peak, m[i]);
-      }
-      lines_[t].peak = peak;
-    });
+    finish([&](int i) { return m[i] / 3.0 + 2.0 / 3.0 * u3_[i]; });
   }
   // Tails below 1e-30 of the peak are set to zero: WENO's stencil would otherwise spread values
   // near 1e-300 over the whole domain and every step would work on all cells. The mass removed
   // is at most n * 1e-30 of the peak's, far below the rounding of the mass itself.
   double peak = 0.0;
-  if (scheme_ == FpkScheme::upwind)
-    for (int i = 0; i < n; ++i) peak = std::max(peak, m[i]);
-  else
-    for (const Line& l : lines_) peak = std::max(peak, l.peak);
+  for (const Line& l : lines_) peak = std::max(peak, l.peak);
   const double cut = kTailCut * peak;
   run_range(team, n, [&](int i0, int i1, int) {
     for (int i = i0; i < i1; ++i) m[i] = m[i] < cut ? 0.0 : m[i];

@@ -225,7 +225,7 @@ int HjbStepper::step(double* psi, const HamiltonianLevel& late, const Hamiltonia
   }
   const int sub = std::max(1, static_cast<int>(std::ceil(cfl / max_cfl)));
   const double h = dt / sub;
-  Workers* team = cell_workers();  // the loops below write only their own cells
+  Workers* team = cell_team(workers_, dims_);  // the loops below write only their own cells
   // s = 0 at t + dt (late), s = 1 at t (early).
   // Coefficients at fraction s of the step; the levels themselves are used without a copy.
   struct Coeffs {

@@ -63,8 +63,7 @@ struct MfgState {
 
   Workers workers;
   BlockSums sums;  // the per-level sums over cells (residuals), the same bits for any thread count
-  // The team for loops over cells: in the plane; on the line they run inline (too few cells).
-  Workers* cell_team() { return dims == 2 ? &workers : nullptr; }
+  Workers* cell_team() { return mfswarm::cell_team(&workers, dims); }
   std::vector<std::unique_ptr<FftConvolution>> conv;  // one per thread
   std::vector<std::unique_ptr<ControlSolver>> control;
   int kernel = 0, phi_kernel = -1;  // FFT kernel ids: 1/K, and phi for `collision`

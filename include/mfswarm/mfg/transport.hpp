@@ -65,9 +65,6 @@ class FpkStepper {
     double drift_x = 0.0, drift_y = 0.0;  // this thread's largest |b| per axis [m/s]
     double peak = 0.0;                    // this thread's largest m [1/m^dims]
   };
-  // The team for loops over cells: in the plane; none on the line, whose few hundred cells would
-  // not repay a hand-over (run_range then runs inline).
-  Workers* cell_workers() const { return dims_ == 2 ? workers_ : nullptr; }
   // Face fluxes f (n + 1) of one contiguous line of n cells of width h, walls f_0 = f_n = 0.
   void line_fluxes(const double* m, const double* b, int n, double h, double* f, Line& s) const;
   // The plane's stage in three passes over the grid (euler()): the x faces of columns [j0, j1);
@@ -119,8 +116,6 @@ class HjbStepper {
     std::vector<double> pm, pp;                // one-sided derivatives p-, p+ (L + 1)
     double drift_x = 0.0, drift_y = 0.0;       // this thread's largest |b| per axis [m/s]
   };
-  // The team for loops over cells, as FpkStepper's.
-  Workers* cell_workers() const { return dims_ == 2 ? workers_ : nullptr; }
   // Along one contiguous line of n cells of width h with wind A: acc_i = nu psi'' - H_i, H_i the
   // axis' Godunov term (with -c when c != nullptr), and the selected gradient p (if wanted).
   void line(const double* psi, const double* c, const double* M, const double* G, double A, int n,

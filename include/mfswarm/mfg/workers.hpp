@@ -1,8 +1,8 @@
 #pragma once
 // The solver's team of threads for its loops over lines and over independent tasks. Every chunk
 // of work writes only its own outputs, so results are bit-identical for any thread count and
-// whichever member runs a chunk. Sums over chunks are left to the
-// caller, in a fixed order. With one thread everything runs inline on the caller.
+// whichever member runs a chunk; sums run over fixed blocks (BlockSums). With one thread
+// everything runs inline on the caller.
 #include <algorithm>
 #include <atomic>
 #include <cstddef>
@@ -38,6 +38,10 @@ void run_range(Workers* w, int count, F&& f) {
   else
     f(0, count, 0);
 }
+
+// The team for elementwise loops over the grid's cells: w in the plane; none on the line, whose
+// few hundred cells would not repay a hand-over (run_range then runs inline).
+inline Workers* cell_team(Workers* w, int dims) { return dims == 2 ? w : nullptr; }
 
 // w->pieces(count, piece, f) when there is a team, else f(0, count, 0) inline; as run_range.
 template <class F>
