@@ -1,9 +1,10 @@
 // ThreadTeam: every member runs every job once, hand-overs survive sleeping members, and a job
-// runs in the caller's floating-point mode on every member.
+// runs in the caller's floating-point mode on every member; parallel_all_of reads every part.
 #include <gtest/gtest.h>
 
 #include <atomic>
 #include <chrono>
+#include <cmath>
 #include <thread>
 #include <vector>
 
@@ -60,6 +61,20 @@ TEST(ThreadTeam, MembersRunInTheCallersFloatingPointMode) {
   EXPECT_GT(seen[1], 0.0);
 }
 #endif
+
+TEST(ParallelAllOf, FindsTheOneFailingValueWhereverItIsForAnyThreadCount) {
+  // Above the serial cut (2^20 values) the scan is split; each thread's part must be read whole.
+  const std::size_t n = (std::size_t{1} << 20) + 7;
+  std::vector<double> f(n, 1.0);
+  auto finite = [](double x) { return std::isfinite(x); };
+  for (int threads : {1, 2, 3}) EXPECT_TRUE(parallel_all_of(f.data(), n, threads, finite));
+  for (std::size_t at : {std::size_t{0}, n / 2 - 1, n / 2, n - 1}) {
+    f[at] = std::nan("");
+    for (int threads : {1, 2, 3})
+      EXPECT_FALSE(parallel_all_of(f.data(), n, threads, finite)) << at << " " << threads;
+    f[at] = 1.0;
+  }
+}
 
 }  // namespace
 }  // namespace mfswarm

@@ -29,7 +29,7 @@ std::vector<hsize_t> chunk_shape(const std::vector<hsize_t>& shape) {
   return chunk;
 }
 
-std::atomic<int> compression_threads{1};
+std::atomic<int> writer_threads{1};
 
 // The chunks of a dataset written by H5Dwrite_chunk, compressed on `threads` threads: each chunk
 // is gathered from the row-major array (zeros beyond the dataset's extent, as HDF5 pads an edge
@@ -143,7 +143,8 @@ class ChunkWriter {
 
 }  // namespace
 
-void set_compression_threads(int threads) { compression_threads.store(std::max(1, threads)); }
+void set_compression_threads(int threads) { writer_threads.store(std::max(1, threads)); }
+int compression_threads() { return writer_threads.load(); }
 
 Dataset Group::write_typed(const std::string& name, const std::vector<hsize_t>& shape,
                            hid_t file_type, const void* data, const DatasetOptions& options,
@@ -170,7 +171,7 @@ Dataset Group::write_typed(const std::string& name, const std::vector<hsize_t>& 
   if (!d.valid()) fail(where, "cannot create the dataset");
   // Chunks compressed in parallel where the memory's bytes are the file's (the types are equal
   // on little-endian machines) and there is more than one chunk.
-  const int threads = compression_threads.load();
+  const int threads = writer_threads.load();
   bool written = false;
   if (compressed && threads > 1 && H5Tequal(file_type, mem_type) > 0) {
     ChunkWriter w(shape, chunk, H5Tget_size(file_type), data, level);

@@ -2,8 +2,10 @@
 #include "mfswarm/io/policy_file.hpp"
 
 #include <algorithm>
+#include <memory>
 
 #include "mfswarm/core/error.hpp"
+#include "mfswarm/core/thread_team.hpp"
 #include "mfswarm/io/atomic.hpp"
 #include "mfswarm/io/floor_attributes.hpp"
 #include "mfswarm/io/layout.hpp"
@@ -34,16 +36,22 @@ SolveStatus parse_status(const h5::Group& g, const std::string& text) {
                    SourceLocation{g.file(), 0, 0});
 }
 
-// The levels 0, k, 2k, ... of a per-level field (`level` values each), converted to T.
+// The levels 0, k, 2k, ... of a per-level field (`level` values each), converted to T, split
+// over the writer's threads by level. The buffer is left unzeroed so that its pages are first
+// touched in parallel: a serial zero fill was a tenth of a second per field at dx = 2 m.
 template <class T>
-std::vector<T> every_kth_level(const std::vector<double>& v, int k, std::size_t level,
-                               std::size_t kept_levels) {
-  std::vector<T> out(kept_levels * level);
-  for (std::size_t j = 0; j < kept_levels; ++j) {
-    const double* src = v.data() + j * static_cast<std::size_t>(k) * level;
-    std::transform(src, src + level, out.begin() + static_cast<std::ptrdiff_t>(j * level),
-                   [](double x) { return static_cast<T>(x); });
-  }
+std::unique_ptr<T[]> every_kth_level(const std::vector<double>& v, int k, std::size_t level,
+                                     std::size_t kept_levels) {
+  std::unique_ptr<T[]> out(new T[kept_levels * level]);
+  ThreadTeam team(h5::compression_threads());
+  team.each([&](int t) {
+    const std::size_t threads = static_cast<std::size_t>(team.size());
+    for (std::size_t j = kept_levels * t / threads; j < kept_levels * (t + 1) / threads; ++j) {
+      const double* src = v.data() + j * static_cast<std::size_t>(k) * level;
+      std::transform(src, src + level, out.get() + j * level,
+                     [](double x) { return static_cast<T>(x); });
+    }
+  });
   return out;
 }
 
@@ -146,15 +154,16 @@ void write_policy(const h5::Group& g, const PolicyTable& t, int compression,
     if (v.size() != static_cast<std::size_t>(t.time.size) * level)
       g.fail(name, "holds " + std::to_string(v.size()) + " values, the table's axes need " +
                        std::to_string(static_cast<std::size_t>(t.time.size) * level));
-    const bool single = storage.single_precision && fits_float(v);
+    const bool single = storage.single_precision && fits_float(v, h5::compression_threads());
     const h5::DatasetOptions options{units, description, compression};
     const std::size_t kept_levels = static_cast<std::size_t>(kept.size);
     const h5::Dataset d =
-        single
-            ? g.write(name, shape, every_kth_level<float>(v, stride, level, kept_levels), options)
+        single ? g.write(name, shape, every_kth_level<float>(v, stride, level, kept_levels).get(),
+                         options)
         : stride == 1
             ? g.write(name, shape, v, options)
-            : g.write(name, shape, every_kth_level<double>(v, stride, level, kept_levels), options);
+            : g.write(name, shape, every_kth_level<double>(v, stride, level, kept_levels).get(),
+                      options);
     unsigned dim = 0;
     d.attach_scale(time, dim++);
     for (const h5::Dataset& s : space_scales) d.attach_scale(s, dim++);

@@ -7,6 +7,7 @@
 #include <memory>
 
 #include "mfg_state.hpp"
+#include "mfswarm/core/thread_team.hpp"
 #include "mfswarm/mfg/anderson.hpp"
 #include "mfswarm/mfg/big_buffer.hpp"
 #include "mfswarm/mfg/collision.hpp"
@@ -25,10 +26,8 @@ constexpr int kGrowAfter = 3;
 // Memory the reduced Anderson history may take in the plane [bytes] (see anderson_stride()).
 constexpr double kAndersonBudget = 1024.0 * 1024.0 * 1024.0;
 
-bool all_finite(const std::vector<double>& f) {
-  for (double x : f)
-    if (!std::isfinite(x)) return false;
-  return true;
+bool all_finite(const std::vector<double>& f, int threads = 1) {
+  return parallel_all_of(f.data(), f.size(), threads, [](double x) { return std::isfinite(x); });
 }
 
 // Cell averages of N(mu, sd^2) on one axis: (Phi(hi) - Phi(lo)) / step.
@@ -295,18 +294,20 @@ PolicyTable solve_mfg_on_grid(const Scenario& s, const Grid& g, const std::vecto
             st.t_table.begin();
             const size_t kt = static_cast<size_t>(lv / every);
             const double* mk = st.m_at(lv);
-            for (int i = 0; i < n; ++i) {
-              const size_t c = kt * n + i;
-              t.density[c] = mk[i];
-              t.value[c] = sl.psi[i];
-              t.flock_s[c] = sl.s2[i];
-              for (int d = 0; d < dims; ++d) {
-                const size_t src = static_cast<size_t>(d) * n + i, dst = c * dims + d;
-                t.velocity[dst] = sl.g[src];
-                t.grad_psi[dst] = sl.p[src];
-                t.flock_q[dst] = sl.q2[src];
+            run_range(st.cell_team(), n, [&](int i0, int i1, int) {
+              for (int i = i0; i < i1; ++i) {
+                const size_t c = kt * n + i;
+                t.density[c] = mk[i];
+                t.value[c] = sl.psi[i];
+                t.flock_s[c] = sl.s2[i];
+                for (int d = 0; d < dims; ++d) {
+                  const size_t src = static_cast<size_t>(d) * n + i, dst = c * dims + d;
+                  t.velocity[dst] = sl.g[src];
+                  t.grad_psi[dst] = sl.p[src];
+                  t.flock_q[dst] = sl.q2[src];
+                }
               }
-            }
+            });
             t.collision_fraction[kt] =
                 dims == 1 ? collision_fraction(mk, n, g.dx(), ds)
                           : collision_fraction(mk, st.nx, st.ny, g.dx(), g.space[1].step, ds);
@@ -319,7 +320,8 @@ PolicyTable solve_mfg_on_grid(const Scenario& s, const Grid& g, const std::vecto
         every, s.mfg.control_tolerance, s.mfg.control_max_iterations, &worst);
     rep.control_residual = worst.residual;
     rep.control_iterations = worst.iterations;
-    if (!all_finite(t.velocity) || !all_finite(t.density)) {
+    const int threads = std::max(1, options.threads);
+    if (!all_finite(t.velocity, threads) || !all_finite(t.density, threads)) {
       rep.status = SolveStatus::diverged;
       rep.failure = "the final control solve gave a non-finite velocity or density";
     }

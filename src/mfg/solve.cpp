@@ -35,9 +35,9 @@ Scenario coarser_grid(const Scenario& s) {
   return c;
 }
 
-void mark_non_finite_diverged(PolicyTable& t) {
+void mark_non_finite_diverged(PolicyTable& t, int threads) {
   if (t.report.status == SolveStatus::diverged) return;
-  for (const std::string& problem : check(t)) {
+  for (const std::string& problem : check(t, threads)) {
     if (problem.find("non-finite") == std::string::npos) continue;
     t.report.status = SolveStatus::diverged;
     t.report.failure += (t.report.failure.empty() ? "" : "; ") + problem;
@@ -131,7 +131,7 @@ PolicyTable solve_mfg(const Scenario& s, const SolveOptions& options) {
     t.report.profile.add("coarse grids", c.seconds, c.iterations);
     t.report.seconds += c.seconds;
   }
-  mark_non_finite_diverged(t);
+  mark_non_finite_diverged(t, std::max(1, options.threads));
   return t;
 }
 

@@ -2,6 +2,8 @@
 
 #include <cmath>
 
+#include "mfswarm/core/thread_team.hpp"
+
 namespace mfswarm {
 
 const char* to_string(SolveStatus s) {
@@ -32,7 +34,7 @@ double resident_bytes(const PolicyTable& t) {
   return values * sizeof(double);
 }
 
-std::vector<std::string> check(const PolicyTable& t) {
+std::vector<std::string> check(const PolicyTable& t, int threads) {
   std::vector<std::string> bad;
   if (t.dims != 1 && t.dims != 2) {
     bad.push_back("dims must be 1 or 2, got " + std::to_string(t.dims));
@@ -55,11 +57,8 @@ std::vector<std::string> check(const PolicyTable& t) {
                     std::to_string(n));
       return;
     }
-    for (double x : f)
-      if (!std::isfinite(x)) {
-        bad.push_back(std::string(name) + " holds a non-finite value");
-        return;
-      }
+    if (!parallel_all_of(f.data(), f.size(), threads, [](double x) { return std::isfinite(x); }))
+      bad.push_back(std::string(name) + " holds a non-finite value");
   };
   const size_t d = static_cast<size_t>(t.dims);
   field(t.velocity, nt * nc * d, "velocity");

@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <limits>
 
+#include "mfswarm/core/thread_team.hpp"
+
 namespace mfswarm {
 namespace {
 
@@ -17,11 +19,10 @@ std::size_t levels_kept(const PolicyTable& t, int stride) {
 
 }  // namespace
 
-bool fits_float(const std::vector<double>& field) {
+bool fits_float(const std::vector<double>& field, int threads) {
   constexpr double kMax = std::numeric_limits<float>::max();
-  for (double v : field)
-    if (!(v >= -kMax && v <= kMax)) return false;
-  return true;
+  return parallel_all_of(field.data(), field.size(), threads,
+                         [](double v) { return v >= -kMax && v <= kMax; });
 }
 
 std::size_t stored_field_bytes(const PolicyTable& t, const PolicyStorage& s) {

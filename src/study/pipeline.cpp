@@ -30,8 +30,7 @@ PolicyTable solve_with_options(const Scenario& s, const SolveOptions& given,
                                const std::function<void(const std::string&)>& warn, int threads) {
   SolveOptions options = given;
   options.threads = std::max(options.threads, threads);
-  PolicyTable table = solve_mfg(s, options);
-  mark_non_finite_diverged(table);  // whatever solver path ran, no non-finite table goes on
+  PolicyTable table = solve_mfg(s, options);  // marks a non-finite table diverged
   table.config_yaml = dump_yaml(s);
   switch (table.report.status) {
     case SolveStatus::converged:

@@ -9,6 +9,7 @@
 #include <atomic>
 #include <chrono>
 #include <condition_variable>
+#include <cstddef>
 #include <cstdint>
 #include <functional>
 #include <mutex>
@@ -48,5 +49,27 @@ class ThreadTeam {
   std::mutex mutex_;
   std::condition_variable wake_, done_;
 };
+
+// True when pred(x) holds for every x of [p, p + n): the scan of a large field split over a
+// team of `threads` (the caller included), serial below a million values.
+template <class T, class Pred>
+bool parallel_all_of(const T* p, std::size_t n, int threads, Pred pred) {
+  auto all = [&](std::size_t i0, std::size_t i1) {
+    for (std::size_t i = i0; i < i1; ++i)
+      if (!pred(p[i])) return false;
+    return true;
+  };
+  if (threads <= 1 || n < (std::size_t{1} << 20)) return all(0, n);
+  ThreadTeam team(threads);
+  std::vector<char> ok(static_cast<std::size_t>(threads));
+  const std::size_t k = static_cast<std::size_t>(threads);
+  team.each([&](int t) {
+    const std::size_t u = static_cast<std::size_t>(t);
+    ok[u] = all(n * u / k, n * (u + 1) / k);
+  });
+  for (char c : ok)
+    if (!c) return false;
+  return true;
+}
 
 }  // namespace mfswarm

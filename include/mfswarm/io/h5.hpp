@@ -106,12 +106,14 @@ class Node {
   bool reading_ = false;
 };
 
-// Shape, type and storage of a new dataset.
-// Threads that compress the chunks of a dataset while it is written (default 1; the commands set
-// their --threads). The file's bytes do not depend on it: every chunk is shuffled and deflated as
-// HDF5's own filters do, and the chunks are written in their order.
+// Threads that compress the chunks of a dataset while it is written, and that convert the fields
+// of a table before (default 1; the commands set their --threads). The file's bytes do not depend
+// on it: every chunk is shuffled and deflated as HDF5's own filters do, and the chunks are
+// written in their order.
 void set_compression_threads(int threads);
+int compression_threads();  // the threads set above
 
+// Shape, type and storage of a new dataset.
 struct DatasetOptions {
   std::string units;        // `units` attribute, written on every dataset ("1": dimensionless)
   std::string description;  // `description` attribute; skipped when empty

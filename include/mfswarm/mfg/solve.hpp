@@ -41,6 +41,7 @@ Scenario coarser_grid(const Scenario& s);
 // A NaN or inf in any field of the table (velocity, grad_psi, flock terms, density, value, rate,
 // collision fraction) makes the solve `diverged`, with the fields named in report.failure, so that
 // no such table is ever written. solve_mfg calls it; a caller of another solver path should too.
-void mark_non_finite_diverged(PolicyTable& table);
+// The scans are split over `threads` threads.
+void mark_non_finite_diverged(PolicyTable& table, int threads = 1);
 
 }  // namespace mfswarm

@@ -72,6 +72,7 @@ PolicyTable velocity_only(PolicyTable table);
 double resident_bytes(const PolicyTable& table);
 
 // Shape and finiteness checks; returns a list of what is wrong (empty when the table is valid).
-std::vector<std::string> check(const PolicyTable& table);
+// The finiteness scans are split over `threads` threads.
+std::vector<std::string> check(const PolicyTable& table, int threads = 1);
 
 }  // namespace mfswarm

@@ -35,7 +35,8 @@ PolicyTable subsample_time(const PolicyTable& table, int stride);
 
 // True when every value of `field` is finite and within float's range, so that single precision
 // can store it; a field that does not is stored in double (the file says which, per dataset).
-bool fits_float(const std::vector<double>& field);
+// The scan is split over `threads` threads.
+bool fits_float(const std::vector<double>& field, int threads = 1);
 
 // The table exactly as a file written with `storage` reads back: subsampled, and each stored
 // per-level value rounded to the nearest float where single_precision is set.
