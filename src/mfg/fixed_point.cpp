@@ -243,17 +243,17 @@ PolicyTable solve_mfg_on_grid(const Scenario& s, const Grid& g, const std::vecto
       mixer->update(xr, gr);
       const double* x0 = mixer->last_x();
       const double* f0 = mixer->last_f();
-      for (size_t i = 0; i < reduced; ++i) gr[i] = x0[i] + plain * f0[i] - xr[i];
+      for (size_t c = 0; c < coarse.size(); ++c)
+        run_range(st.cell_team(), static_cast<int>(level), [&](int i0, int i1, int) {
+          for (size_t i = c * level + i0; i < c * level + i1; ++i)
+            gr[i] = x0[i] + plain * f0[i] - xr[i];
+        });
       for (size_t c = 0; c + 1 < coarse.size(); ++c) {
         const int k0 = coarse[c], k1 = coarse[c + 1];
         const double* a = gr.data() + c * level;
         const double* b = a + level;
-        for (int lv = k0; lv < k1 || (lv == k1 && c + 2 == coarse.size()); ++lv) {
-          const double w = static_cast<double>(lv - k0) / (k1 - k0);
-          double* vk = st.v_edit(lv);
-          for (size_t i = 0; i < level; ++i) vk[i] -= (1.0 - w) * a[i] + w * b[i];
-          st.v_commit(lv);
-        }
+        for (int lv = k0; lv < k1 || (lv == k1 && c + 2 == coarse.size()); ++lv)
+          st.v_subtract_blend(lv, a, b, static_cast<double>(lv - k0) / (k1 - k0));
       }
     }
     st.t_mix.end();

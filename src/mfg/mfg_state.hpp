@@ -102,6 +102,20 @@ struct MfgState {
     std::copy(src, src + static_cast<size_t>(dims) * n, scratch.begin());
     return scratch.data();
   }
+  // v_k -= (1 - w) a + w b (dims n values each), on the cell team, in v's own precision: the
+  // coarse Anderson correction interpolated to level k.
+  void v_subtract_blend(int k, const double* a, const double* b, double w) {
+    const size_t o = static_cast<size_t>(k) * dims * n;
+    run_range(cell_team(), dims * n, [&](int i0, int i1, int) {
+      for (int i = i0; i < i1; ++i) {
+        const double d = (1.0 - w) * a[i] + w * b[i];
+        if (single)
+          v32[o + i] = static_cast<float>(static_cast<double>(v32[o + i]) - d);
+        else
+          v[o + i] -= d;
+      }
+    });
+  }
   // Level k of v to change in place; v_commit(k) stores the change (one level at a time).
   double* v_edit(int k) {
     if (!single) return v_at(k);
