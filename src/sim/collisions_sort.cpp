@@ -18,6 +18,9 @@ namespace {
 
 // Buckets up to this size are insertion-sorted [-].
 constexpr int kSmallBucket = 24;
+// Candidates the pair count tests at once for each UAV, and the +inf values after the sorted
+// positions that let it read them past the end [-].
+constexpr int kLook = 4;
 
 struct Key {
   double x;  // position [m]
@@ -30,7 +33,7 @@ class SortCounter final : public CollisionCounter {
       : ds2_(d.safety_distance * d.safety_distance),
         n_(n),
         keys_(static_cast<std::size_t>(n)),
-        xs_(static_cast<std::size_t>(n) + 1),
+        xs_(static_cast<std::size_t>(n) + kLook),
         bucket_(static_cast<std::size_t>(n)),
         sorter_(n, n),
         range_(static_cast<std::size_t>(slab_count(n))),
@@ -102,7 +105,7 @@ class SortCounter final : public CollisionCounter {
       for (int k = k0; k < k1; ++k) xs_[k] = keys_[k].x;
     });
     const int m = sorter_.placed();
-    xs_[m] = std::numeric_limits<double>::infinity();
+    std::fill(xs_.begin() + m, xs_.begin() + m + kLook, std::numeric_limits<double>::infinity());
     return m;
   }
 
@@ -144,8 +147,10 @@ class SortCounter final : public CollisionCounter {
     r.min_pair2 = r.min_gap2 = std::numeric_limits<double>::infinity();
     // Pairs: the two pointers as kChains independent chains over consecutive parts of the slab,
     // interleaved, so that the load-compare-advance latency of one chain overlaps the others'.
-    // end(a) - end(a - 1) is ~1 in a dense flock: three steps without a branch (xs_[m] = +inf
-    // stops them), then a loop for the rest.
+    // end(a) - end(a - 1) is ~1 in a dense flock. near(a, b) is monotone in b (true up to end(a),
+    // then false), so the count of trues among the next kLook candidates, tested independently
+    // of each other, is how far end advances; a loop takes the rare longer advance (the kLook
+    // values of +inf after xs_[m - 1] stop both).
     constexpr int kChains = 4;
     const int per = (a1 - a0 + kChains - 1) / kChains;
     int start[kChains], stop[kChains], end[kChains];
@@ -159,10 +164,11 @@ class SortCounter final : public CollisionCounter {
         const int a = start[c] + t;
         if (a >= stop[c]) continue;
         int e = std::max(end[c], a + 1);
-        e += near(a, e) ? 1 : 0;
-        e += near(a, e) ? 1 : 0;
-        e += near(a, e) ? 1 : 0;
-        while (near(a, e)) ++e;
+        int ahead = 0;
+        for (int j = 0; j < kLook; ++j) ahead += near(a, e + j) ? 1 : 0;
+        e += ahead;
+        if (ahead == kLook)
+          while (near(a, e)) ++e;
         end[c] = e;
         r.pairs += e - a - 1;
       }
@@ -188,7 +194,7 @@ class SortCounter final : public CollisionCounter {
   double ds2_;
   int n_;
   std::vector<Key> keys_;                     // finite positions in increasing x (N)
-  std::vector<double> xs_;                    // keys_[k].x, then +inf at k = m (N + 1)
+  std::vector<double> xs_;                    // keys_[k].x, then +inf at k = m .. m + kLook - 1
   std::vector<int> bucket_;                   // bucket of each UAV, -1 when not finite (N)
   SlabBucketSort sorter_;                     // the counting sort by bucket
   std::vector<std::array<double, 2>> range_;  // per slab: min, max of finite x
