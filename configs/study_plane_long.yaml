@@ -38,7 +38,7 @@ sweep:
   values: [10]
   variants:
     # In the order they run: the cheap and the telling first (the literal model converges in
-    # about 7 iterations, `gust` in 50-170 and `collision` in 40-110 at this horizon).
+    # about 7 iterations and `gust` in 50-170 at this horizon).
     # Calm: no mean wind.
     - name: literal
       set: {wind.mean_x: 0}
@@ -55,22 +55,26 @@ sweep:
     - name: gust_t200
       set: {wind.mean_x: 0, costs.congestion: gust, wind.model: ou, wind.theta: 10, wind.sigma_u: 1, time.horizon: 200}
     # `collision` at w_c = 1 with its baseline and its T = 200 s twin, then w_c = 3 with its baseline.
+    # From Anderson's default start (mixing 1.0, v = 0) both w_c = 1 points stopped at 300
+    # iterations unconverged (velocity residuals 9e-3 and 0.15); at 6 m cells mixing 0.2 took 95
+    # iterations against the default's 152. So this family starts Anderson at 0.2 and from the
+    # solution on 4 m cells (mfg.coarse_grids: 1).
     - name: collision
-      set: {wind.mean_x: 0, costs.congestion: collision}
+      set: {wind.mean_x: 0, costs.congestion: collision, mfg.anderson_mixing: 0.2, mfg.coarse_grids: 1}
       key: costs.w_c
       values: [1]
     - name: collision_baseline
-      set: {wind.mean_x: 0, costs.congestion: collision, costs.w_e: 0}
+      set: {wind.mean_x: 0, costs.congestion: collision, costs.w_e: 0, mfg.anderson_mixing: 0.2, mfg.coarse_grids: 1}
       key: costs.w_c
       values: [1]
     - name: collision_t200
-      set: {wind.mean_x: 0, costs.congestion: collision, costs.w_c: 1, time.horizon: 200}
+      set: {wind.mean_x: 0, costs.congestion: collision, costs.w_c: 1, time.horizon: 200, mfg.anderson_mixing: 0.2, mfg.coarse_grids: 1}
     - name: collision_strong
-      set: {wind.mean_x: 0, costs.congestion: collision}
+      set: {wind.mean_x: 0, costs.congestion: collision, mfg.anderson_mixing: 0.2, mfg.coarse_grids: 1}
       key: costs.w_c
       values: [3]
     - name: collision_strong_baseline
-      set: {wind.mean_x: 0, costs.congestion: collision, costs.w_e: 0}
+      set: {wind.mean_x: 0, costs.congestion: collision, costs.w_e: 0, mfg.anderson_mixing: 0.2, mfg.coarse_grids: 1}
       key: costs.w_c
       values: [3]
     - name: gust_baseline

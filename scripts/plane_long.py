@@ -24,7 +24,10 @@ Reads only the HDF5 files and writes into OUTDIR:
   fig_long_std.{png,pdf}          the per-axis std of the swarm over time: the MF density's, and
                                   the agents' (x at every step, x and y at every snapshot);
   fig_long_horizon.{png,pdf}      the same model solved to T = 200 s and to T = 400 s over their
-                                  common first 200 s.
+                                  common first 200 s;
+and in plane_long.md the equal-reliability comparison: each coupled point against its w_e = 0
+baseline over the window where both stay below the threshold. A point whose solve did not
+converge is listed, marked, and left out of the comparisons and figures.
 Exit 1 when the file holds no point of the study.
 """
 import os
@@ -42,7 +45,7 @@ import subprocess  # noqa: E402
 import matplotlib.pyplot as plt  # noqa: E402
 import numpy as np  # noqa: E402
 
-from sweep_points import load, same_config_except  # noqa: E402
+from sweep_points import load, same_but_energy_weight, same_config_except  # noqa: E402
 
 FAMILIES = [("literal", "literal model"), ("gust", "`gust` coupling"), ("collision", "`collision` coupling")]
 
@@ -89,6 +92,14 @@ def first_below(t, c, threshold):
         return float("nan"), False
     k = int(np.argmax(below))
     return float(t[k]), bool(below[k:].all())
+
+
+def below_from(t, c, threshold):
+    """The first time from which c stays below threshold to the end (nan if it ends above)."""
+    above = np.flatnonzero(np.asarray(c) >= threshold)
+    if not len(above):
+        return float(t[0])
+    return float(t[above[-1] + 1]) if above[-1] + 1 < len(t) else float("nan")
 
 
 def at(t, c, time):
@@ -141,13 +152,37 @@ def compare(short, long_):
             "ci_sim": float(np.max(np.hypot(cs, cl[:n])))}
 
 
+def reliability_pairs(points):
+    """(coupled, baseline) pairs: the same point flown with its energy weight and with w_e = 0."""
+    return [(p, b) for p in points if not p.baseline for b in points
+            if b.baseline and p.horizon == b.horizon and same_but_energy_weight(p.config, b.config)]
+
+
+def equal_reliability(p, b, threshold):
+    """Over [t0, T], t0 the later of the times from which each stays below the threshold (the
+    simulated mean's CI upper end): the mean swarm energy per bit of each [J/bit] with the mean of
+    its per-time 95% CI (an upper bound on the window mean's CI, since the std of a sum is at most
+    the sum of the stds), and the mean collision fractions. None unless both end below."""
+    t0 = max(below_from(q.t, sum(q.series["collision_fraction"]), threshold) for q in (p, b))
+    if not np.isfinite(t0):
+        return None
+    w = p.t >= t0
+    (ep, cp), (eb, cb) = p.series["energy_per_bit_swarm"], b.series["energy_per_bit_swarm"]
+    return {"variant": p.variant, "key": p.key, "value": p.value, "from_s": t0,
+            "epb": float(ep[w].mean()), "epb_ci": float(cp[w].mean()),
+            "epb_baseline": float(eb[w].mean()), "epb_baseline_ci": float(cb[w].mean()),
+            "saving": float(1.0 - ep[w].mean() / eb[w].mean()),
+            "c": float(p.series["collision_fraction"][0][w].mean()),
+            "c_baseline": float(b.series["collision_fraction"][0][w].mean())}
+
+
 def fmt(v, spec=".4f"):
     if isinstance(v, float) and not np.isfinite(v):
         return "never"
     return format(v, spec)
 
 
-def write_tables(rows, pairs, outdir, threshold):
+def write_tables(rows, pairs, outdir, threshold, matched=()):
     with open(os.path.join(outdir, "plane_long.csv"), "w", newline="") as f:
         w = csv.DictWriter(f, fieldnames=list(rows[0].keys()))
         w.writeheader()
@@ -172,6 +207,22 @@ def write_tables(rows, pairs, outdir, threshold):
                     f"{fmt(r['below_sim_s'], '.1f')}{'+' if r['stays_below_sim'] else ''} | "
                     f"{1e9 * r['energy_per_bit_J']:.3f} ± {1e9 * r['energy_per_bit_ci95_J']:.3f} | "
                     f"{r['std_x_T_mf_m']:.2f}, {r['std_y_T_mf_m']:.2f} |\n")
+        if matched:
+            f.write(f"\n## Equal reliability: energy per bit once both stay below {threshold:g}\n\n")
+            f.write("Each coupled point against its w_e = 0 baseline, over the window from the "
+                    "later of the times from which each stays below the threshold (the simulated "
+                    "CI's upper end) to T, where both hold it: the mean swarm energy per bit, ± the mean "
+                    "of its per-time 95% CI (an upper bound on the window mean's), the saving of "
+                    "energy-aware control, and the mean collision fractions. A pair of which one "
+                    "ends above the threshold is not listed.\n\n")
+            f.write("| variant | setting | window [s] | energy per bit [nJ/bit] | baseline [nJ/bit] "
+                    "| saving | c | c, baseline |\n"
+                    "| --- | --- | --- | --- | --- | --- | --- | --- |\n")
+            for m in matched:
+                f.write(f"| {m['variant']} | {F.short(m['key'])} = {m['value']:g} | from {m['from_s']:.1f} | "
+                        f"{1e9 * m['epb']:.3f} ± {1e9 * m['epb_ci']:.3f} | "
+                        f"{1e9 * m['epb_baseline']:.3f} ± {1e9 * m['epb_baseline_ci']:.3f} | "
+                        f"{100 * m['saving']:.1f}% | {m['c']:.4f} | {m['c_baseline']:.4f} |\n")
         if pairs:
             f.write("\n## The shorter horizon against the longer over the shorter one\n\n")
             f.write("The same point solved and flown to both horizons; the gaps are over the "
@@ -293,10 +344,13 @@ def main():
     if not points:
         sys.exit(f"plane_long.py: {a.sweep} holds no point of the long-horizon plane study")
     os.makedirs(a.outdir, exist_ok=True)
-    pairs = horizon_pairs(points)
-    write_tables(rows_of(points, a.threshold), pairs, a.outdir, a.threshold)
-    fig_collisions(points, a.outdir, a.threshold)
-    fig_std(points, a.outdir)
+    # The table lists every point, marking the unconverged; only equilibria are compared and drawn.
+    solved = [p for p in points if p.converged]
+    pairs = horizon_pairs(solved)
+    matched = [m for p, b in reliability_pairs(solved) if (m := equal_reliability(p, b, a.threshold))]
+    write_tables(rows_of(points, a.threshold), pairs, a.outdir, a.threshold, matched)
+    fig_collisions(solved, a.outdir, a.threshold)
+    fig_std(solved, a.outdir)
     fig_horizon(pairs, a.outdir)
     print(f"plane_long.py: {len(points)} points -> {a.outdir}/plane_long.md")
 
