@@ -167,13 +167,13 @@ def equal_reliability(p, b, threshold):
     if not np.isfinite(t0):
         return None
     w = p.t >= t0
-    (ep, cp), (eb, cb) = p.series["energy_per_bit_swarm"], b.series["energy_per_bit_swarm"]
+    # per point: mean energy per bit, mean of its CI, mean collision fraction, over the window
+    (e, e_ci, c), (eb, eb_ci, cb) = [
+        [float(a[w].mean()) for a in (*q.series["energy_per_bit_swarm"], q.series["collision_fraction"][0])]
+        for q in (p, b)]
     return {"variant": p.variant, "key": p.key, "value": p.value, "from_s": t0,
-            "epb": float(ep[w].mean()), "epb_ci": float(cp[w].mean()),
-            "epb_baseline": float(eb[w].mean()), "epb_baseline_ci": float(cb[w].mean()),
-            "saving": float(1.0 - ep[w].mean() / eb[w].mean()),
-            "c": float(p.series["collision_fraction"][0][w].mean()),
-            "c_baseline": float(b.series["collision_fraction"][0][w].mean())}
+            "epb": e, "epb_ci": e_ci, "epb_baseline": eb, "epb_baseline_ci": eb_ci,
+            "saving": 1.0 - e / eb, "c": c, "c_baseline": cb}
 
 
 def fmt(v, spec=".4f"):
