@@ -199,6 +199,29 @@ TEST_F(PolicyFile, PolicyEmbeddedInARunFileLoads) {
   EXPECT_NE(load_error(path).find("without a policy"), std::string::npos);
 }
 
+TEST_F(PolicyFile, FlightFieldsReadOnlyWhatAFlightFlies) {
+  const PolicyTable t = test::make_policy(2, 4, 6, 5);
+  const std::string path = (dir_ / "p.h5").string();
+  io::save_policy_file(path, t, {"", "mfswarm solve"}, 4);
+  const PolicyTable whole = io::load_policy_file(path);  // as stored (single precision here)
+  const PolicyTable f = io::load_policy_file(path, PolicyFields::flight);
+  EXPECT_EQ(f.fields, PolicyFields::flight);
+  EXPECT_EQ(f.velocity, whole.velocity);
+  EXPECT_EQ(f.expected_rate, whole.expected_rate);
+  EXPECT_EQ(f.collision_fraction, whole.collision_fraction);
+  for (const auto* field : {&f.grad_psi, &f.flock_q, &f.flock_s, &f.density, &f.value})
+    EXPECT_TRUE(field->empty());
+  EXPECT_TRUE(check(f).empty());
+  EXPECT_LT(resident_bytes(f), 0.5 * resident_bytes(whole));
+  PolicyTable partial = f;  // a whole table with those fields empty is invalid
+  partial.fields = PolicyFields::all;
+  EXPECT_FALSE(check(partial).empty());
+  // A file without grad_psi still flies; the whole load names the dataset.
+  const std::string damaged_path = damaged([](const h5::File& g) { g.remove("grad_psi"); });
+  EXPECT_NO_THROW(io::load_policy_file(damaged_path, PolicyFields::flight));
+  EXPECT_NE(load_error(damaged_path).find("grad_psi"), std::string::npos);
+}
+
 TEST_F(PolicyFile, RandomBytesAreNotAnHdf5File) {
   const std::string path = (dir_ / "noise.h5").string();
   std::mt19937 gen(5);

@@ -52,6 +52,20 @@ TEST(SimRun, BitIdenticalForAnyThreadCountAndSeedMatters) {
   }
 }
 
+TEST(SimRun, FlightFieldsFlyTheWholeTablesRunAndLocalControlRefusesThem) {
+  const Scenario s = busy_scenario();
+  const PolicyTable whole = pulling_table();
+  PolicyTable flight = whole;  // what load_policy_file(path, PolicyFields::flight) leaves
+  flight.fields = PolicyFields::flight;
+  for (auto* f :
+       {&flight.grad_psi, &flight.flock_q, &flight.flock_s, &flight.density, &flight.value})
+    *f = std::vector<double>{};
+  EXPECT_EQ(test::hash_run(simulate(s, &flight)), test::hash_run(simulate(s, &whole)));
+  Scenario local = s;
+  local.sim.control = ControlMode::local;
+  EXPECT_THROW(simulate(local, &flight), std::invalid_argument);
+}
+
 TEST(SimRun, EnginesAgreeBitForBit) {
   Scenario s = busy_scenario();
   s.initial.std = 3.0;  // crowded: many pairs

@@ -40,7 +40,10 @@ int run_simulate(const SimulateOptions& o) {
                              "is required unless sim.control = none or cucker_smale; write one "
                              "with `mfswarm solve`, or add --set sim.control=none");
         } else {
-          policy = io::load_policy_file(o.policy);
+          // Only `local` control reads more of the table than v*, R-bar and the MF prediction.
+          policy = io::load_policy_file(o.policy, s.sim.control == ControlMode::local
+                                                      ? PolicyFields::all
+                                                      : PolicyFields::flight);
           warning = check_policy_fits(*policy, s, o.policy, o.common.config);
         }
         check_memory(s,

@@ -229,13 +229,14 @@ void write_policy_overview(const h5::Group& g, const PolicyTable& t, int compres
   write_solver(g, t, compression);
 }
 
-PolicyTable read_policy(const h5::Group& g) {
+PolicyTable read_policy(const h5::Group& g, PolicyFields fields) {
   if (g.has_attribute("overview"))
     throw InputError(g.path(),
                      "holds only the density overview of a sweep point's policy, not the table; "
                      "run the sweep with --keep-policies to keep the full tables",
                      SourceLocation{g.file(), 0, 0});
   PolicyTable t;
+  t.fields = fields;
   t.dims = static_cast<int>(g.get_int("dims"));
   if (t.dims != 1 && t.dims != 2)
     throw InputError(g.path() + " attribute 'dims'",
@@ -254,11 +255,13 @@ PolicyTable read_policy(const h5::Group& g) {
   if (t.dims == 2) t.space[1] = read_axis(g, "y");
   const Shapes sh = shapes_of(t.dims, t.time, t.space[0], t.space[1]);
   t.velocity = read_doubles(g, "velocity", sh.vector_field);
-  t.grad_psi = read_doubles(g, "grad_psi", sh.vector_field);
-  t.flock_q = read_doubles(g, "flock_q", sh.vector_field);
-  t.flock_s = read_doubles(g, "flock_s", sh.scalar_field);
-  t.density = read_doubles(g, "density", sh.scalar_field);
-  t.value = read_doubles(g, "value", sh.scalar_field);
+  if (fields == PolicyFields::all) {
+    t.grad_psi = read_doubles(g, "grad_psi", sh.vector_field);
+    t.flock_q = read_doubles(g, "flock_q", sh.vector_field);
+    t.flock_s = read_doubles(g, "flock_s", sh.scalar_field);
+    t.density = read_doubles(g, "density", sh.scalar_field);
+    t.value = read_doubles(g, "value", sh.scalar_field);
+  }
   t.expected_rate = read_doubles(g, "expected_rate", sh.space);
   t.collision_fraction = read_doubles(g, "collision_fraction", sh.time);
 
@@ -298,11 +301,11 @@ void save_policy_file(const std::string& path, const PolicyTable& table,
   });
 }
 
-PolicyTable load_policy_file(const std::string& path) {
+PolicyTable load_policy_file(const std::string& path, PolicyFields fields) {
   const h5::File f = h5::File::open_read(path);
   const std::string kind = read_kind(f);
-  if (f.has_dataset("velocity")) return read_policy(f);
-  if (f.has_group("policy")) return read_policy(f.open_group("policy"));
+  if (f.has_dataset("velocity")) return read_policy(f, fields);
+  if (f.has_group("policy")) return read_policy(f.open_group("policy"), fields);
   throw InputError("/",
                    "is an mfswarm " + kind +
                        " file without a policy; give a file written by `mfswarm solve` "

@@ -62,11 +62,13 @@ std::vector<std::string> check(const PolicyTable& t, int threads) {
   };
   const size_t d = static_cast<size_t>(t.dims);
   field(t.velocity, nt * nc * d, "velocity");
-  field(t.grad_psi, nt * nc * d, "grad_psi");
-  field(t.flock_q, nt * nc * d, "flock_q");
-  field(t.flock_s, nt * nc, "flock_s");
-  field(t.density, nt * nc, "density");
-  field(t.value, nt * nc, "value");
+  if (t.fields == PolicyFields::all) {
+    field(t.grad_psi, nt * nc * d, "grad_psi");
+    field(t.flock_q, nt * nc * d, "flock_q");
+    field(t.flock_s, nt * nc, "flock_s");
+    field(t.density, nt * nc, "density");
+    field(t.value, nt * nc, "value");
+  }
   field(t.expected_rate, nc, "expected_rate");
   field(t.collision_fraction, nt, "collision_fraction");
   for (double r : t.expected_rate)

@@ -9,6 +9,7 @@
 #include <limits>
 #include <memory>
 #include <mutex>
+#include <stdexcept>
 #include <thread>
 
 #include "mfswarm/sim/statistics.hpp"
@@ -140,6 +141,9 @@ std::vector<double> mf_collision_prediction(const PolicyTable* t, const UniformA
 
 RunResult simulate(const Scenario& s, const PolicyTable* policy, const SimOptions& options) {
   const auto wall0 = std::chrono::steady_clock::now();
+  if (policy && s.sim.control == ControlMode::local && policy->fields != PolicyFields::all)
+    throw std::invalid_argument(
+        "simulate: `local` control needs the whole table (PolicyFields::all)");
   const ChannelParams channel = ChannelParams::from(s);  // the scenario was validated on input
   const StepParams p = StepParams::make(s, policy, channel);
   const int reps = std::max(0, s.sim.replications);

@@ -18,9 +18,9 @@ void write_policy(const h5::Group& g, const PolicyTable& table, int compression 
 void write_policy(const h5::Group& g, const PolicyTable& table, int compression,
                   const PolicyStorage& storage);
 
-// Reads a policy from group `g` and validates shapes, axes and finiteness (check()). Throws
-// InputError naming the file, the dataset and what to do.
-PolicyTable read_policy(const h5::Group& g);
+// Reads a policy from group `g` (only the fields `fields` names) and validates shapes, axes and
+// finiteness (check()). Throws InputError naming the file, the dataset and what to do.
+PolicyTable read_policy(const h5::Group& g, PolicyFields fields = PolicyFields::all);
 
 // What a sweep point keeps of its policy by default: the attributes and solver group of
 // write_policy, `x` (and `y`), `expected_rate`, and `density` (single precision) and
@@ -39,6 +39,6 @@ void save_policy_file(const std::string& path, const PolicyTable& table,
 
 // Reads the policy of a policy file, or of a run file that embeds one in group `policy`.
 // Throws InputError for a missing, non-HDF5, truncated, corrupt or incomplete file.
-PolicyTable load_policy_file(const std::string& path);
+PolicyTable load_policy_file(const std::string& path, PolicyFields fields = PolicyFields::all);
 
 }  // namespace mfswarm::io

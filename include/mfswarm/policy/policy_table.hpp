@@ -32,8 +32,15 @@ struct SolveReport {
   std::string failure;            // when diverged: what was not finite, for the user's message
 };
 
+// The fields a table holds: all of them, or what a flight needs unless it uses `local` control
+// (Proposition 1 with the UAV's own rate, which also needs grad_psi, flock_q and flock_s): the
+// velocity, expected_rate and collision_fraction, the others left empty. A simulation under
+// `table` control reads a sixth of the file's fields so.
+enum class PolicyFields { all, flight };
+
 struct PolicyTable {
-  int dims = 1;                      // 1 (line) or 2 (plane)
+  int dims = 1;  // 1 (line) or 2 (plane)
+  PolicyFields fields = PolicyFields::all;
   UniformAxis time;                  // time levels 0 .. T [s] (nt)
   std::array<UniformAxis, 2> space;  // cell centres [m]: x (nx), y (ny, plane only)
 
@@ -71,8 +78,9 @@ PolicyTable velocity_only(PolicyTable table);
 // The bytes its fields hold in memory (what a simulation flying it keeps resident).
 double resident_bytes(const PolicyTable& table);
 
-// Shape and finiteness checks; returns a list of what is wrong (empty when the table is valid).
-// The finiteness scans are split over `threads` threads.
+// Shape and finiteness checks of the fields the table holds (table.fields); returns a list of
+// what is wrong (empty when the table is valid). The finiteness scans are split over `threads`
+// threads.
 std::vector<std::string> check(const PolicyTable& table, int threads = 1);
 
 }  // namespace mfswarm
