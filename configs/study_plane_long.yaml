@@ -73,12 +73,13 @@ sweep:
       set: {wind.mean_x: 0, costs.congestion: collision, mfg.anderson_mixing: 0.2, mfg.coarse_grids: 1}
       key: costs.w_c
       values: [3]
-    - name: collision_strong_baseline
-      set: {wind.mean_x: 0, costs.congestion: collision, costs.w_e: 0, mfg.anderson_mixing: 0.2, mfg.coarse_grids: 1}
-      key: costs.w_c
-      values: [3]
     - name: gust_baseline
       set: {wind.mean_x: 0, costs.congestion: gust, wind.model: ou, wind.theta: 10, wind.sigma_u: 1, costs.w_e: 0}
       values: [10, 1]
     - name: wind_gust
       set: {costs.congestion: gust, wind.model: ou, wind.theta: 10, wind.sigma_u: 1}
+    # Last: collision_baseline at w_c = 1 did not converge in 300 iterations (docs/plane_long.md).
+    - name: collision_strong_baseline
+      set: {wind.mean_x: 0, costs.congestion: collision, costs.w_e: 0, mfg.anderson_mixing: 0.2, mfg.coarse_grids: 1}
+      key: costs.w_c
+      values: [3]
