@@ -7,6 +7,7 @@
 #include <cmath>
 #include <string>
 
+#include "../src/sim/sim_internal.hpp"
 #include "mfswarm/core/units.hpp"
 #include "mfswarm/sim/step.hpp"
 #include "sim_fixtures.hpp"
@@ -149,6 +150,55 @@ TEST(SimChannel, TabulatedBudgetMatchesTheChannelLayer) {
 // The mean of the simulator's drawn rates (tabulated budget, Philox draws) over n = 40000 links at
 // one distance against the channel layer's E[R] by quadrature, within 5 standard errors: UMa-AV
 // at h = 50 m, 1.5 km (P_LOS = 0.67) and RMa-AV at 25 m, 3 km (P_LOS = 0.59), 3GPP shadowing.
+// The channel phase's LOS states and rates, bit for bit, against the same draws put through
+// tabulated_budget, draw_los and draw_loss_db one UAV at a time: on the plane, with UAVs spread
+// over the whole link table (beyond its end too) and a user each.
+TEST(SimChannel, PhaseEqualsTheBudgetAndLossFunctionsBitForBit) {
+  const int n = 3000;
+  Scenario s = base(n);
+  s.geometry.dims = 2;
+  s.geometry.y_max = 2000.0;
+  s.channel.fading = FadingModel::rayleigh;
+  const StepParams p = StepParams::make(s, nullptr, ChannelParams::from(s));
+  SwarmState st;
+  st.resize(n, 2);
+  UserLinks users;
+  users.x.assign(n, 0.0);
+  users.y.assign(n, 0.0);
+  for (int i = 0; i < n; ++i) {
+    st.x[i] = 2000.0 * ((i * 0.6180339887) - std::floor(i * 0.6180339887));
+    st.y[i] = 2000.0 * ((i * 0.7548776662) - std::floor(i * 0.7548776662));
+  }
+  const Rng rng(11, 2);
+  st.step = 5;
+  channel_phase(p, rng, users, st);
+  const detail::ChannelBlockConstants c = detail::channel_block_constants(p);
+  detail::PhiloxBlock los = detail::philox_block_of(rng, 5, Purpose::los);
+  SwarmState want = st;
+  for (int b0 = 0; b0 < n; b0 += detail::kChannelBlock) {
+    const int len = std::min(n, b0 + detail::kChannelBlock) - b0;
+    std::vector<double> u_los(len), u_fade(len), z(len + 1), arg(len);
+    detail::draw_link_uniforms(los, b0, len, u_los.data(), u_fade.data());
+    detail::draw_normals(rng, 5, Purpose::shadowing, static_cast<std::uint32_t>(b0 >> 1),
+                         (len + 1) / 2, z.data());
+    for (int j = 0; j < len; ++j) {
+      const int i = b0 + j;
+      const LinkBudget lb = tabulated_budget(p, std::sqrt(st.x[i] * st.x[i] + st.y[i] * st.y[i]));
+      want.los[i] = draw_los(lb, u_los[j]) ? 1 : 0;
+      arg[j] = c.log_snr0 - detail::kLn10Over10 * draw_loss_db(lb, u_los[j], z[j]);
+    }
+    detail::block_rates(c, want, b0, len, u_fade.data(), arg.data());
+  }
+  int in_los = 0;
+  for (int i = 0; i < n; ++i) {
+    ASSERT_EQ(st.los[i], want.los[i]) << i;
+    ASSERT_EQ(st.rate[i], want.rate[i]) << i;
+    in_los += st.los[i];
+  }
+  EXPECT_GT(in_los, 0);  // both branches taken
+  EXPECT_LT(in_los, n);
+}
+
 TEST(SimChannel, MeanDrawnRateMatchesTheExpectedRate) {
   struct Case {
     ChannelScenario model;
