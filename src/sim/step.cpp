@@ -295,21 +295,98 @@ StepSample stats_phase(const StepParams& p, const SwarmState& st, StepScratch& s
   return s;
 }
 
+namespace {
+
+// The constants of one wind step, passed by value: a kernel's stores to the state cannot alias
+// its own copy, so they stay in registers (read through a lambda's references, they were
+// reloaded after every store).
+struct WindConstants {
+  double ax, ay;            // mean wind A [m/s]
+  double cx, cy, cx2, cy2;  // common normals times sqrt(rho) [-]
+  double dt, q, own, b, r;  // step [s], noise scale, sqrt(1 - rho), OU noise and position gains
+  double gust_gain, decay;  // OU: the gust's weight in the position, its decay over a step
+  double x_min, x_max, y_min, y_max;  // the reflecting edges [m]
+  bool cucker_smale;                  // the velocity is state: an edge turns it
+};
+
+// UAVs [b0, b1) of one block: z (and, OU, z2) hold their own normals. The arithmetic is the
+// paper's SDE, or the exact joint transition of (u, z) under OU, as documented in step.hpp.
+template <bool kPlane, bool kOu>
+void wind_kernel(const WindConstants c, const double* z, const double* z2, SwarmState& st, int b0,
+                 int b1, std::int64_t& reflections, std::int64_t& nonfinite) {
+  double* xs = st.x.data();
+  double* ys = st.y.data();
+  double* vx = st.vx.data();
+  double* vy = st.vy.data();
+  double* ux = st.ux.data();
+  double* uy = st.uy.data();
+  std::int64_t refl = 0, bad = 0;
+  for (int i = b0; i < b1; ++i) {
+    const int j = i - b0;
+    const double nx = c.cx + c.own * (kPlane ? z[2 * j] : z[j]);
+    const double ny = c.cy + c.own * (kPlane ? z[2 * j + 1] : 0.0);
+    double x = xs[i], y = ys[i];
+    if constexpr (kOu) {
+      const double mx = c.cx2 + c.own * (kPlane ? z2[2 * j] : z2[j]);
+      x += (vx[i] + c.ax) * c.dt + c.gust_gain * (ux[i] - c.ax) + c.b * c.q * nx + c.r * mx;
+      ux[i] = c.ax + (ux[i] - c.ax) * c.decay + c.q * nx;
+      if constexpr (kPlane) {
+        const double my = c.cy2 + c.own * z2[2 * j + 1];
+        y += (vy[i] + c.ay) * c.dt + c.gust_gain * (uy[i] - c.ay) + c.b * c.q * ny + c.r * my;
+        uy[i] = c.ay + (uy[i] - c.ay) * c.decay + c.q * ny;
+      }
+    } else {  // dz = (v + A) dt + eta dW
+      x += (vx[i] + c.ax) * c.dt + c.q * nx;
+      if constexpr (kPlane) y += (vy[i] + c.ay) * c.dt + c.q * ny;
+    }
+    bad += std::isfinite(x) && std::isfinite(y) ? 0 : 1;
+    if (reflect(x, c.x_min, c.x_max)) {
+      ++refl;
+      if (c.cucker_smale) vx[i] = -vx[i];
+    }
+    if (kPlane && reflect(y, c.y_min, c.y_max)) {
+      ++refl;
+      if (c.cucker_smale) vy[i] = -vy[i];
+    }
+    xs[i] = x;
+    ys[i] = y;
+  }
+  reflections += refl;
+  nonfinite += bad;
+}
+
+}  // namespace
+
 void wind_sde_phase(const StepParams& p, const Rng& rng, SwarmState& st, SlabPool* pool) {
   const Scenario& s = *p.scenario;
   const Geometry& g = s.geometry;
-  const double ax = s.wind.mean_x, ay = s.wind.mean_y;
   const auto k = static_cast<std::uint32_t>(st.step);
   // The gust common to all UAVs (zero weight when rho = 0).
-  const auto c = rng.normal2(0, k, Purpose::common_wind);
-  const double cx = p.share_common * c[0], cy = p.share_common * c[1];
+  const auto cn = rng.normal2(0, k, Purpose::common_wind);
   // OU only: the common part of the positions' own noise xi2 (sub-stream 2 of the common gust;
   // sub-stream 1 at step 0 is the initial gust).
-  const auto c2 = p.ou ? rng.normal2(0, k, Purpose::common_wind, 2) : std::array<double, 2>{};
-  const double cx2 = p.share_common * c2[0], cy2 = p.share_common * c2[1];
-  const double dt = p.dt, q = p.noise, own = p.share_own;
-  const double b = p.ou_noise_gain, r = p.ou_position_noise;
+  const auto cn2 = p.ou ? rng.normal2(0, k, Purpose::common_wind, 2) : std::array<double, 2>{};
+  const WindConstants c{.ax = s.wind.mean_x,
+                        .ay = s.wind.mean_y,
+                        .cx = p.share_common * cn[0],
+                        .cy = p.share_common * cn[1],
+                        .cx2 = p.share_common * cn2[0],
+                        .cy2 = p.share_common * cn2[1],
+                        .dt = p.dt,
+                        .q = p.noise,
+                        .own = p.share_own,
+                        .b = p.ou_noise_gain,
+                        .r = p.ou_position_noise,
+                        .gust_gain = p.ou_gust_gain,
+                        .decay = p.ou_decay,
+                        .x_min = g.x_min,
+                        .x_max = g.x_max,
+                        .y_min = g.y_min,
+                        .y_max = g.y_max,
+                        .cucker_smale = p.cucker_smale};
   const bool plane = p.dims == 2;
+  const auto kernel = plane ? (p.ou ? wind_kernel<true, true> : wind_kernel<true, false>)
+                            : (p.ou ? wind_kernel<false, true> : wind_kernel<false, false>);
   std::atomic<std::int64_t> reflected{0}, nonfinite{0};
   // One Box–Muller pair per UAV in the plane (x and y); on the line one pair serves the UAVs
   // 2m and 2m + 1 (counter m), so no normal is wasted (slabs and blocks start at even UAVs). The
@@ -325,37 +402,7 @@ void wind_sde_phase(const StepParams& p, const Rng& rng, SwarmState& st, SlabPoo
       const int pairs = plane ? b1 - b0 : (b1 - b0 + 1) / 2;
       detail::draw_normals(rng, k, Purpose::wind, m0, pairs, z);
       if (p.ou) detail::draw_normals(rng, k, Purpose::wind_position, m0, pairs, z2);
-      for (int i = b0; i < b1; ++i) {
-        const int j = i - b0;
-        const double nx = cx + own * (plane ? z[2 * j] : z[j]);
-        const double ny = cy + own * (plane ? z[2 * j + 1] : 0.0);
-        double x = st.x[i], y = st.y[i];
-        if (p.ou) {  // the exact joint transition of (u, z)
-          const double mx = cx2 + own * (plane ? z2[2 * j] : z2[j]);
-          x += (st.vx[i] + ax) * dt + p.ou_gust_gain * (st.ux[i] - ax) + b * q * nx + r * mx;
-          st.ux[i] = ax + (st.ux[i] - ax) * p.ou_decay + q * nx;
-          if (plane) {
-            const double my = cy2 + own * z2[2 * j + 1];
-            y += (st.vy[i] + ay) * dt + p.ou_gust_gain * (st.uy[i] - ay) + b * q * ny + r * my;
-            st.uy[i] = ay + (st.uy[i] - ay) * p.ou_decay + q * ny;
-          }
-        } else {  // the paper's SDE: dz = (v + A) dt + eta dW
-          x += (st.vx[i] + ax) * dt + q * nx;
-          if (plane) y += (st.vy[i] + ay) * dt + q * ny;
-        }
-        bad += std::isfinite(x) && std::isfinite(y) ? 0 : 1;
-        // Under `cucker_smale` the velocity is state, and an edge turns it with the position.
-        if (reflect(x, g.x_min, g.x_max)) {
-          ++refl;
-          if (p.cucker_smale) st.vx[i] = -st.vx[i];
-        }
-        if (plane && reflect(y, g.y_min, g.y_max)) {
-          ++refl;
-          if (p.cucker_smale) st.vy[i] = -st.vy[i];
-        }
-        st.x[i] = x;
-        st.y[i] = y;
-      }
+      kernel(c, z, z2, st, b0, b1, refl, bad);
     }
     reflected += refl;
     nonfinite += bad;
