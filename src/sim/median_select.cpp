@@ -89,11 +89,23 @@ double median(const double* v, int n, SlabPool* pool, MedianScratch& m) {
   }
   const std::uint64_t k_lo = static_cast<std::uint64_t>(bin_lo),
                       k_hi = static_cast<std::uint64_t>(bin_hi);
+  // Branch-free: every key is staged and the cursor advances only for the picked ones (which
+  // bins hold the middle ranks changes with the data, so a branch on it is mispredicted often).
   for_slabs(pool, n, [&](int s, int i0, int i1) {
     std::uint64_t* out = m.pick.data() + m.span[s][0];
-    for (int i = i0; i < i1; ++i) {
-      const std::uint64_t b = (m.keys[i] - lo) >> shift;
-      if (b >= k_lo && b <= k_hi) *out++ = m.keys[i];
+    const std::uint64_t* keys = m.keys.data();
+    constexpr int kStage = 256;
+    std::uint64_t stage[kStage + 1];
+    for (int c0 = i0; c0 < i1; c0 += kStage) {
+      const int c1 = std::min(i1, c0 + kStage);
+      int picked = 0;
+      for (int i = c0; i < c1; ++i) {
+        const std::uint64_t k = keys[i];
+        stage[picked] = k;
+        picked += ((k - lo) >> shift) - k_lo <= k_hi - k_lo ? 1 : 0;
+      }
+      std::memcpy(out, stage, sizeof(std::uint64_t) * static_cast<std::size_t>(picked));
+      out += picked;
     }
   });
   std::uint64_t* p = m.pick.data();
