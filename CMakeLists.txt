@@ -257,6 +257,11 @@ add_test(NAME PlaneLong.Quick
                         '${plane_long_quick}' --quick \
                         && test -s '${plane_long_quick}/plane_long.md' && test -s '${plane_long_quick}/fig_long_horizon.png'")
 set_tests_properties(PlaneLong.Quick PROPERTIES LABELS cli)
+# Its comparisons (equal reliability, which baselines) on synthetic points. Label cli: no C++ to
+# sanitize.
+add_test(NAME PlaneLong.Comparisons
+         COMMAND /usr/bin/python3 ${PROJECT_SOURCE_DIR}/tests/plane_long_test.py)
+set_tests_properties(PlaneLong.Comparisons PROPERTIES LABELS cli)
 
 # The ε-Nash study's pipeline end to end (scripts/nash.py --quick, docs/nash.md): mfswarm nash for
 # both couplings on configs/quick.yaml's line, the table and the figure.

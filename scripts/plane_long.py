@@ -26,7 +26,8 @@ Reads only the HDF5 files and writes into OUTDIR:
   fig_long_horizon.{png,pdf}      the same model solved to T = 200 s and to T = 400 s over their
                                   common first 200 s;
 and in plane_long.md the equal-reliability comparison: each coupled point against its w_e = 0
-baseline over the window where both stay below the threshold. A point whose solve did not
+baseline (or, when that did not converge, the w_e = 0 points of the other models at its horizon
+and wind) over the window where both stay below the threshold. A point whose solve did not
 converge is listed, marked, and left out of the comparisons and figures.
 Exit 1 when the file holds no point of the study.
 """
@@ -158,20 +159,31 @@ def reliability_pairs(points):
             if b.baseline and p.horizon == b.horizon and same_but_energy_weight(p.config, b.config)]
 
 
+def cross_pairs(points, own):
+    """(coupled, baseline) pairs for a coupled point without a baseline of its own among `points`
+    (its w_e = 0 solve did not converge): every w_e = 0 point of another model at the same horizon
+    and mean wind, the energy-unaware swarms that may meet the same target."""
+    paired = {id(p) for p, _ in own}
+    return [(p, b) for p in points if not p.baseline and id(p) not in paired for b in points
+            if b.baseline and b.family != p.family and b.horizon == p.horizon and b.wind == p.wind]
+
+
 def equal_reliability(p, b, threshold):
     """Over [t0, T], t0 the later of the times from which each stays below the threshold (the
     simulated mean's CI upper end): the mean swarm energy per bit of each [J/bit] with the mean of
     its per-time 95% CI (an upper bound on the window mean's CI, since the std of a sum is at most
     the sum of the stds), and the mean collision fractions. None unless both end below."""
-    t0 = max(below_from(q.t, sum(q.series["collision_fraction"]), threshold) for q in (p, b))
-    if not np.isfinite(t0):
+    starts = [below_from(q.t, sum(q.series["collision_fraction"]), threshold) for q in (p, b)]
+    if not all(np.isfinite(starts)):  # (max() of a nan depends on the order)
         return None
+    t0 = max(starts)
     w = p.t >= t0
     # per point: mean energy per bit, mean of its CI, mean collision fraction, over the window
     (e, e_ci, c), (eb, eb_ci, cb) = [
         [float(a[w].mean()) for a in (*q.series["energy_per_bit_swarm"], q.series["collision_fraction"][0])]
         for q in (p, b)]
     return {"variant": p.variant, "key": p.key, "value": p.value, "from_s": t0,
+            "against": b.variant, "against_key": b.key, "against_value": b.value,
             "epb": e, "epb_ci": e_ci, "epb_baseline": eb, "epb_baseline_ci": eb_ci,
             "saving": 1.0 - e / eb, "c": c, "c_baseline": cb}
 
@@ -209,17 +221,19 @@ def write_tables(rows, pairs, outdir, threshold, matched=()):
                     f"{r['std_x_T_mf_m']:.2f}, {r['std_y_T_mf_m']:.2f} |\n")
         if matched:
             f.write(f"\n## Equal reliability: energy per bit once both stay below {threshold:g}\n\n")
-            f.write("Each coupled point against its w_e = 0 baseline, over the window from the "
+            f.write("Each coupled point against its w_e = 0 baseline (or, when that did not "
+                    "converge, against the w_e = 0 points of the other models), over the window from the "
                     "later of the times from which each stays below the threshold (the simulated "
                     "CI's upper end) to T, where both hold it: the mean swarm energy per bit, ± the mean "
                     "of its per-time 95% CI (an upper bound on the window mean's), the saving of "
                     "energy-aware control, and the mean collision fractions. A pair of which one "
                     "ends above the threshold is not listed.\n\n")
-            f.write("| variant | setting | window [s] | energy per bit [nJ/bit] | baseline [nJ/bit] "
+            f.write("| variant | setting | against | window [s] | energy per bit [nJ/bit] | baseline [nJ/bit] "
                     "| saving | c | c, baseline |\n"
-                    "| --- | --- | --- | --- | --- | --- | --- | --- |\n")
+                    "| --- | --- | --- | --- | --- | --- | --- | --- | --- |\n")
             for m in matched:
-                f.write(f"| {m['variant']} | {F.short(m['key'])} = {m['value']:g} | from {m['from_s']:.1f} | "
+                f.write(f"| {m['variant']} | {F.short(m['key'])} = {m['value']:g} | "
+                        f"{m['against']} ({F.short(m['against_key'])} = {m['against_value']:g}) | from {m['from_s']:.1f} | "
                         f"{1e9 * m['epb']:.3f} ± {1e9 * m['epb_ci']:.3f} | "
                         f"{1e9 * m['epb_baseline']:.3f} ± {1e9 * m['epb_baseline_ci']:.3f} | "
                         f"{100 * m['saving']:.1f}% | {m['c']:.4f} | {m['c_baseline']:.4f} |\n")
@@ -347,7 +361,9 @@ def main():
     # The table lists every point, marking the unconverged; only equilibria are compared and drawn.
     solved = [p for p in points if p.converged]
     pairs = horizon_pairs(solved)
-    matched = [m for p, b in reliability_pairs(solved) if (m := equal_reliability(p, b, a.threshold))]
+    own = reliability_pairs(solved)
+    matched = [m for p, b in own + cross_pairs(solved, own)
+               if (m := equal_reliability(p, b, a.threshold))]
     write_tables(rows_of(points, a.threshold), pairs, a.outdir, a.threshold, matched)
     fig_collisions(solved, a.outdir, a.threshold)
     fig_std(solved, a.outdir)
