@@ -1,7 +1,8 @@
 # The long-horizon plane study behind `scripts/reproduce-paper --plane-long` (docs/plane_long.md):
 # does the collision fraction fall below 0.005 when the horizon grows to 400 s, and at what
 # energy per bit? configs/paper_plane.yaml's scenario at dx = 2 m, T = 400 s, for the literal
-# model, `gust` (gamma varied) and `collision` (w_c varied), each with its w_e = 0 baseline.
+# model, `gust` (gamma varied) and `collision` (w_c varied), with their w_e = 0 baselines where
+# these converge.
 #
 # Two winds. Under the paper's mean wind (-3, 0) m/s the swarm starting at x = 210 m reaches the
 # domain's wall at x = 0 after about 70 s and piles up against it (variants `wind_*`); that is
@@ -54,7 +55,7 @@ sweep:
       set: {wind.mean_x: 0, time.horizon: 200}
     - name: gust_t200
       set: {wind.mean_x: 0, costs.congestion: gust, wind.model: ou, wind.theta: 10, wind.sigma_u: 1, time.horizon: 200}
-    # `collision` at w_c = 1 with its baseline and its T = 200 s twin, then w_c = 3 with its baseline.
+    # `collision` at w_c = 1 with its baseline and its T = 200 s twin, then w_c = 3.
     # From Anderson's default start (mixing 1.0, v = 0) both w_c = 1 points stopped at 300
     # iterations unconverged (velocity residuals 9e-3 and 0.15); at 6 m cells mixing 0.2 took 95
     # iterations against the default's 152. So this family starts Anderson at 0.2 and from the
@@ -73,13 +74,15 @@ sweep:
       set: {wind.mean_x: 0, costs.congestion: collision, mfg.anderson_mixing: 0.2, mfg.coarse_grids: 1}
       key: costs.w_c
       values: [3]
+    # w_c = 0.3, since w_c = 3 stalled at a velocity residual of 0.4 for 300 iterations. w_c = 3
+    # has no baseline here: at w_c = 1 the baseline did not converge on 2 m or 6 m cells, and at
+    # w_c = 3 the coupled point itself did not (docs/plane_long.md).
+    - name: collision_weak
+      set: {wind.mean_x: 0, costs.congestion: collision, mfg.anderson_mixing: 0.2, mfg.coarse_grids: 1}
+      key: costs.w_c
+      values: [0.3]
     - name: gust_baseline
       set: {wind.mean_x: 0, costs.congestion: gust, wind.model: ou, wind.theta: 10, wind.sigma_u: 1, costs.w_e: 0}
       values: [10, 1]
     - name: wind_gust
       set: {costs.congestion: gust, wind.model: ou, wind.theta: 10, wind.sigma_u: 1}
-    # Last: collision_baseline at w_c = 1 did not converge in 300 iterations (docs/plane_long.md).
-    - name: collision_strong_baseline
-      set: {wind.mean_x: 0, costs.congestion: collision, costs.w_e: 0, mfg.anderson_mixing: 0.2, mfg.coarse_grids: 1}
-      key: costs.w_c
-      values: [3]
