@@ -147,9 +147,6 @@ TEST(SimChannel, TabulatedBudgetMatchesTheChannelLayer) {
   }
 }
 
-// The mean of the simulator's drawn rates (tabulated budget, Philox draws) over n = 40000 links at
-// one distance against the channel layer's E[R] by quadrature, within 5 standard errors: UMa-AV
-// at h = 50 m, 1.5 km (P_LOS = 0.67) and RMa-AV at 25 m, 3 km (P_LOS = 0.59), 3GPP shadowing.
 // The channel phase's LOS states and rates, bit for bit, against the same draws put through
 // tabulated_budget, draw_los and draw_loss_db one UAV at a time: on the plane, with UAVs spread
 // over the whole link table (beyond its end too) and a user each.
@@ -199,6 +196,9 @@ TEST(SimChannel, PhaseEqualsTheBudgetAndLossFunctionsBitForBit) {
   EXPECT_LT(in_los, n);
 }
 
+// The mean of the simulator's drawn rates (tabulated budget, Philox draws) over n = 40000 links at
+// one distance against the channel layer's E[R] by quadrature, within 5 standard errors: UMa-AV
+// at h = 50 m, 1.5 km (P_LOS = 0.67) and RMa-AV at 25 m, 3 km (P_LOS = 0.59), 3GPP shadowing.
 TEST(SimChannel, MeanDrawnRateMatchesTheExpectedRate) {
   struct Case {
     ChannelScenario model;

@@ -52,13 +52,6 @@ double expected_rate(const ChannelParams& c, double d2d) {
   return expected_rate(c, link_budget(c, d2d));
 }
 
-bool draw_los(const LinkBudget& b, double u_los) { return u_los < b.p_los; }
-
-double draw_loss_db(const LinkBudget& b, double u_los, double z_shadow) {
-  return draw_los(b, u_los) ? b.pl_los_db + b.sigma_los_db * z_shadow
-                            : b.pl_nlos_db + b.sigma_nlos_db * z_shadow;
-}
-
 // -ln u ~ Exp(1) for u ~ U(0, 1].
 double fading_gain(const ChannelParams& c, double u_fade) {
   return c.fading == FadingModel::rayleigh ? -std::log(u_fade) : 1.0;

@@ -85,7 +85,6 @@ std::int64_t draw_channel(const StepParams& p, const Rng& rng, const UserLinks& 
   alignas(64) double u_los[kBlock], u_fade[kBlock], z[kBlock], arg[kBlock];
   PhiloxBlock los = philox_block_of(rng, k, Purpose::los);
   const int last = link_table_last(p);
-  const double* table = p.link_table.data();
   std::int64_t bad = 0;
   for (int b0 = i0; b0 < i1; b0 += kBlock) {
     const int len = std::min(i1, b0 + kBlock) - b0;
@@ -93,24 +92,17 @@ std::int64_t draw_channel(const StepParams& p, const Rng& rng, const UserLinks& 
     //    Box–Muller pair).
     draw_link_uniforms(los, b0, len, u_los, u_fade);
     draw_normals(rng, k, Purpose::shadowing, static_cast<std::uint32_t>(b0 >> 1), (len + 1) / 2, z);
-    // 2. The link budget on d2d, the LOS state and the loss PL + S [dB] (scalar: table look-ups).
-    //    tabulated_budget, draw_los and draw_loss_db written out with their operations in their
-    //    order, so the bits are theirs (sim_channel_test.cpp), without three calls per UAV.
+    // 2. The link budget on d2d, the LOS state and the loss PL + S [dB] (scalar: table look-ups,
+    //    all three functions inline).
     for (int j = 0; j < len; ++j) {
       const int i = b0 + j;
       const double dx = st.x[i] - users.x[i];
       const double d2d = plane
                              ? std::sqrt(dx * dx + (st.y[i] - users.y[i]) * (st.y[i] - users.y[i]))
                              : std::abs(dx);
-      int node = 0;
-      double w = 0.0;
-      link_node(d2d, p.link_step, last, node, w);
-      const double* a = table + 3 * node;
-      const bool in_los = u_los[j] < a[2] + w * (a[5] - a[2]);
-      const double loss = in_los ? (a[0] + w * (a[3] - a[0])) + p.sigma_los_db * z[j]
-                                 : (a[1] + w * (a[4] - a[1])) + p.sigma_nlos_db * z[j];
-      st.los[i] = in_los ? 1 : 0;
-      arg[j] = c.log_snr0 - kLn10Over10 * loss;
+      const LinkBudget lb = tabulated_budget(p, last, d2d);
+      st.los[i] = draw_los(lb, u_los[j]) ? 1 : 0;
+      arg[j] = c.log_snr0 - kLn10Over10 * draw_loss_db(lb, u_los[j], z[j]);
     }
     // 3. The rates.
     bad += block_rates(c, st, b0, len, u_fade, arg);

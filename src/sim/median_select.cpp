@@ -95,7 +95,7 @@ double median(const double* v, int n, SlabPool* pool, MedianScratch& m) {
     std::uint64_t* out = m.pick.data() + m.span[s][0];
     const std::uint64_t* keys = m.keys.data();
     constexpr int kStage = 256;
-    std::uint64_t stage[kStage + 1];
+    std::uint64_t stage[kStage];
     for (int c0 = i0; c0 < i1; c0 += kStage) {
       const int c1 = std::min(i1, c0 + kStage);
       int picked = 0;

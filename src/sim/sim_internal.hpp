@@ -32,6 +32,21 @@ inline void link_node(double d2d, double link_step, int last, int& k, double& w)
   k = k < 0 ? 0 : (k > last ? last : k);
   w = std::min(s - k, 1.0);
 }
+// tabulated_budget(p, d2d) with last = link_table_last(p) given, inline for the channel loop.
+inline LinkBudget tabulated_budget(const StepParams& p, int last, double d2d) {
+  int k = 0;
+  double w = 0.0;
+  link_node(d2d, p.link_step, last, k, w);
+  const double* a = p.link_table.data() + 3 * k;
+  LinkBudget b;
+  b.d2d = d2d;
+  b.pl_los_db = a[0] + w * (a[3] - a[0]);
+  b.pl_nlos_db = a[1] + w * (a[4] - a[1]);
+  b.p_los = a[2] + w * (a[5] - a[2]);
+  b.sigma_los_db = p.sigma_los_db;
+  b.sigma_nlos_db = p.sigma_nlos_db;
+  return b;
+}
 
 // Phi^-1(p) for p in [0, 1], clamped to [-kLatentBound, kLatentBound] (channel_spatial.cpp).
 constexpr double kLatentBound = 10.0;  // P(|g| > 10) = 1.5e-23 for g ~ N(0, 1) [-]

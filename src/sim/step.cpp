@@ -156,18 +156,7 @@ StepParams StepParams::make(const Scenario& s, const PolicyTable* policy, const 
 }
 
 LinkBudget tabulated_budget(const StepParams& p, double d2d) {
-  int k = 0;
-  double w = 0.0;
-  detail::link_node(d2d, p.link_step, detail::link_table_last(p), k, w);
-  const double* a = p.link_table.data() + 3 * k;
-  LinkBudget b;
-  b.d2d = d2d;
-  b.pl_los_db = a[0] + w * (a[3] - a[0]);
-  b.pl_nlos_db = a[1] + w * (a[4] - a[1]);
-  b.p_los = a[2] + w * (a[5] - a[2]);
-  b.sigma_los_db = p.sigma_los_db;
-  b.sigma_nlos_db = p.sigma_nlos_db;
-  return b;
+  return detail::tabulated_budget(p, detail::link_table_last(p), d2d);
 }
 
 void StepScratch::allocate(const StepParams& p) {

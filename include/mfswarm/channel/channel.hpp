@@ -69,10 +69,14 @@ double expected_rate(const ChannelParams& c, const LinkBudget& b);
 
 // Per-step draws of one link, for the simulator. u_los ~ U(0,1): LOS when u_los < p_los.
 // z_shadow ~ N(0,1): shadowing S = sigma z_shadow dB of the drawn state. u_fade ~ U(0,1]:
-// fading gain g = -ln u_fade ~ Exp(1) under Rayleigh, g = 1 without fading.
-bool draw_los(const LinkBudget& b, double u_los);
-double draw_loss_db(const LinkBudget& b, double u_los, double z_shadow);  // PL + S [dB]
-double fading_gain(const ChannelParams& c, double u_fade);                // g [-]
+// fading gain g = -ln u_fade ~ Exp(1) under Rayleigh, g = 1 without fading. The first two are
+// inline: the simulator's channel loop calls them once per UAV-step.
+inline bool draw_los(const LinkBudget& b, double u_los) { return u_los < b.p_los; }
+inline double draw_loss_db(const LinkBudget& b, double u_los, double z_shadow) {  // PL + S [dB]
+  return draw_los(b, u_los) ? b.pl_los_db + b.sigma_los_db * z_shadow
+                            : b.pl_nlos_db + b.sigma_nlos_db * z_shadow;
+}
+double fading_gain(const ChannelParams& c, double u_fade);  // g [-]
 // The instantaneous rate link_rate(c, draw_loss_db(b, u_los, z_shadow), fading_gain(c, u_fade))
 // [bit/s].
 double draw_rate(const ChannelParams& c, const LinkBudget& b, double u_los, double z_shadow,
