@@ -95,7 +95,7 @@ endif()
 # The layers that parse untrusted input carry libFuzzer's coverage instrumentation; the numerical
 # layers (channel, mfg, sim) do not, so that the unit tests of this build (scripts/test.sh) run
 # at sanitizer speed rather than slowed by a callback on every comparison.
-set(MFSWARM_FUZZ_COVERED core config policy io study cli)
+set(MFSWARM_FUZZ_COVERED core config policy io study cli)  # airframe: numerical, not covered
 # --- the library, one static library per layer (ARCHITECTURE.md) ---------------------------
 # A layer links only the layers below it, so an include that runs back up fails to link.
 function(mfswarm_layer name)
@@ -120,7 +120,10 @@ configure_file(include/mfswarm/core/version.hpp.in include/mfswarm/core/version.
 
 mfswarm_layer(core DEPS Eigen3::Eigen Threads::Threads PkgConfig::FFTW3)
 target_include_directories(mfswarm_core SYSTEM PUBLIC ${RANDOM123_INCLUDE_DIR})
-mfswarm_layer(config DEPS mfswarm_core yaml-cpp)
+# The airframes' physics and the Hamiltonian seam (plain data in, no Scenario): below config,
+# whose validation checks what an airframe can fly.
+mfswarm_layer(airframe DEPS mfswarm_core)
+mfswarm_layer(config DEPS mfswarm_core mfswarm_airframe yaml-cpp)
 mfswarm_layer(channel DEPS mfswarm_core mfswarm_config)
 mfswarm_layer(policy DEPS mfswarm_core)
 mfswarm_layer(mfg DEPS mfswarm_core mfswarm_config mfswarm_channel mfswarm_policy PkgConfig::FFTW3)
@@ -190,7 +193,7 @@ add_library(mfswarm_test_support STATIC tests/support/test_support.cpp)
 target_include_directories(mfswarm_test_support PUBLIC ${PROJECT_SOURCE_DIR}/tests)
 target_link_libraries(mfswarm_test_support PRIVATE mfswarm_flags)
 target_compile_definitions(mfswarm_test_support PRIVATE ${mfswarm_test_paths})
-foreach(layer core config channel policy mfg sim io study cli)
+foreach(layer core airframe config channel policy mfg sim io study cli)
   file(GLOB layer_tests CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/tests/${layer}_*.cpp)
   if(layer_tests)
     add_executable(test_${layer} ${layer_tests})

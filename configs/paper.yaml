@@ -71,6 +71,23 @@ costs:
   baseline: min_norm      # the baseline is "a flocking algorithm with w_e = 0"; w_e = 0 has a
                           # continuum of equilibria: the least-norm one (pure wind drift)
 
+airframe:
+  model: kinetic          # "e_m = 1/2 a_m v^2": hovering costs nothing (rotary_wing: a multirotor's
+                          # propulsion power, configs/paper_rotary.yaml, docs/airframes.md)
+  # rotary_wing only, Zeng, Xu and Zhang 2019, Table I:
+  blade_power: 79.86      # [W] P0, blade profile power in hover
+  induced_power: 88.63    # [W] P_i, induced power in hover
+  tip_speed: 120.0        # [m/s] U_tip, rotor blade tip speed
+  induced_velocity: 4.03  # [m/s] v0, mean rotor induced velocity in hover
+  drag_ratio: 0.6         # [-] d0, fuselage drag ratio
+  air_density: 1.225      # [kg/m^3] rho
+  rotor_solidity: 0.05    # [-] s
+  rotor_area: 0.503       # [m^2] A, rotor disc area
+  max_airspeed: 30.0      # [m/s] not in Zeng et al.: a small multirotor's top speed
+  loiter_radius: 30.0     # [m] not in Zeng et al.: a UAV holds its place by circling, the swarm in
+                          #     one phase; 0 hovers (a relaxed control, docs/airframes.md)
+  max_acceleration: 5.0   # [m/s^2] not in Zeng et al.: about 27 degrees of tilt
+
 time:
   horizon: 40.0           # [s] not in the paper's text: the figures' time axes reach about 40 s
 

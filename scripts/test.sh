@@ -19,7 +19,7 @@ ctest --test-dir build/ci --output-on-failure -j "$jobs" --timeout 600
 # Steps 3 and 4 share one clang build (build/fuzz): every layer compiled with ASan, UBSan and
 # libFuzzer's coverage instrumentation, so the library is compiled once for both.
 echo "== build (clang, AddressSanitizer + UndefinedBehaviorSanitizer): unit tests and fuzz targets"
-bash scripts/fuzz.sh --build-only test_core test_config test_channel test_policy test_mfg test_sim test_io test_study
+bash scripts/fuzz.sh --build-only test_core test_airframe test_config test_channel test_policy test_mfg test_sim test_io test_study
 echo "== ctest: unit tests under the sanitizers (the CLI and Integration suites ran above)"
 ASAN_OPTIONS=detect_leaks=1:abort_on_error=1 UBSAN_OPTIONS=print_stacktrace=1 \
   ctest --test-dir build/fuzz --output-on-failure -j "$jobs" --timeout 900 -LE cli -E 'Slow|Integration|NOT_BUILT'

@@ -39,6 +39,8 @@ Scenario every_field_changed() {
                ChannelConsistency::spatial};
   s.costs = {
       0.75, 2.5, 0.125, 1.7, 1e3, Congestion::collision, 3.25, 0.8, BaselineSelection::flock};
+  s.airframe = {AirframeModel::rotary_wing, 80.5, 90.25, 125.0, 4.5, 0.55, 1.2, 0.06, 0.5, 28.5,
+                45.0, 6.5};
   s.horizon = 12.5;
   s.mfg = {0.1,
            0.25,

@@ -41,11 +41,12 @@ TEST(ConfigFields, EveryMemberHasExactlyOneRow) {
   EXPECT_EQ(rows_of("wind"), member_count<Wind>());
   EXPECT_EQ(rows_of("channel"), member_count<Channel>());
   EXPECT_EQ(rows_of("costs"), member_count<Costs>());
+  EXPECT_EQ(rows_of("airframe"), member_count<AirframeSpec>());
   EXPECT_EQ(rows_of("time"), 1u);  // Scenario::horizon
   EXPECT_EQ(rows_of("mfg"), member_count<Mfg>());
   EXPECT_EQ(rows_of("sim"), member_count<Sim>());
   EXPECT_EQ(rows_of("output"), member_count<Output>());
-  EXPECT_EQ(scenario_fields().size(), 79u);
+  EXPECT_EQ(scenario_fields().size(), 91u);
 }
 
 TEST(ConfigFields, KeysAreUniqueAndSectionsComeInCanonicalOrder) {
@@ -57,7 +58,8 @@ TEST(ConfigFields, KeysAreUniqueAndSectionsComeInCanonicalOrder) {
     EXPECT_FALSE(f.description.empty()) << f.key;
   }
   const std::vector<std::string_view> expected{"geometry", "users", "initial", "wind", "channel",
-                                               "costs",    "time",  "mfg",     "sim",  "output"};
+                                               "costs",    "airframe", "time", "mfg",  "sim",
+                                               "output"};
   EXPECT_EQ(scenario_sections(), expected);  // each section once: its rows are contiguous
   EXPECT_EQ(find_field("mfg.gama"), nullptr);
 }

@@ -110,7 +110,7 @@ TEST(ConfigLoad, WrongTypes) {
             "t.yaml:1:6: mfg: expected a map of keys under section mfg, got '3'");
   EXPECT_EQ(only(problems_of("- 1\n- 2\n")),
             "t.yaml:1:1: the top level must be a map of sections (geometry, users, initial, wind, "
-            "channel, costs, time, mfg, sim, output)");
+            "channel, costs, airframe, time, mfg, sim, output)");
 }
 
 TEST(ConfigLoad, NonFiniteAndOutOfRange) {

@@ -6,6 +6,7 @@
 #include <random>
 
 #include "mfswarm/policy/sampler.hpp"
+#include "mfswarm/sim/local_control.hpp"
 #include "mfswarm/sim/step.hpp"
 #include "sim_fixtures.hpp"
 
@@ -135,7 +136,8 @@ TEST(SimControl, LocalWithExpectedRateUsesTheOwnLinksMeanRate) {
   for (int i = 0; i < 40; ++i) {
     const double z[2] = {st.x[i], 0.0};
     double v[2];
-    local_control(t, sampler.sample(0.0, z), expected_rate(c, std::abs(st.x[i] - 150.0)), v);
+    local_control(*p.hamiltonian, t, sampler.sample(0.0, z),
+                  expected_rate(c, std::abs(st.x[i] - 150.0)), v);
     EXPECT_NEAR(st.vx[i], v[0], 1e-6 * std::abs(v[0])) << i;
   }
 }

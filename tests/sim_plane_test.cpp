@@ -12,6 +12,7 @@
 #include "mfswarm/policy/sampler.hpp"
 #include "mfswarm/policy/storage.hpp"
 #include "mfswarm/sim/simulate.hpp"
+#include "mfswarm/sim/local_control.hpp"
 #include "mfswarm/sim/step.hpp"
 #include "sim_fixtures.hpp"
 #include "sim_stored.hpp"
@@ -124,13 +125,15 @@ TEST(SimPlane, LocalControlWithTheMeanRateEqualsTheTable) {
                        {v, g, q, [&](double, double, double) { return s_const; },
                         [&](double, double) { return rbar; }});
   const PolicySampler sampler(t);
+  const FlightModel flight(AirframeSpec{}, proto.a_m);  // kinetic
+  const auto kinetic = make_hamiltonian(flight);
   std::mt19937_64 gen(9);
   std::uniform_real_distribution<double> ut(0, 2), uz(10, 290);
   for (int k = 0; k < 500; ++k) {
     const double time = ut(gen), z[2] = {uz(gen), uz(gen)};
     const PolicySample s = sampler.sample(time, z);
     double w[2];
-    local_control(t, s, rbar, w);
+    local_control(*kinetic, t, s, rbar, w);
     EXPECT_NEAR(w[0], v(0, time, z[0], z[1]), 1e-12);
     EXPECT_NEAR(w[1], v(1, time, z[0], z[1]), 1e-12);
   }

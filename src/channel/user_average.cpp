@@ -18,6 +18,7 @@
 #include <string>
 
 #include "mfswarm/channel/channel.hpp"
+#include "mfswarm/channel/orbit_rate.hpp"
 #include "mfswarm/channel/special.hpp"
 #include "mfswarm/core/error.hpp"
 #include "mfswarm/core/units.hpp"
@@ -123,12 +124,22 @@ UserAveragedRate::UserAveragedRate(const Scenario& s)
       }
     tabulate = tabulate || dims_ == 2;
   }
-  if (!tabulate) return;
+  if (s.airframe.model == AirframeModel::rotary_wing && s.airframe.loiter_radius > 0.0)
+    orbit_ = std::make_unique<OrbitRate>(params_, s.airframe.loiter_radius, max_d2d(s));
+  if (!tabulate || orbit_) return;
   // Linear interpolation errs by <= step^2 / 8 max|E[R]''|, and E[R] varies on the scale of dh:
   // about (step / dh)^2 / 8 relative, 1e-8 for a 2 km line at 30 m.
   table_step_ = std::max(max_d2d(s), 1.0) / kTableIntervals;
   table_.resize(kTableIntervals + 2);
   for (int k = 0; k < kTableIntervals + 2; ++k) table_[k] = expected_rate(params_, k * table_step_);
+}
+
+UserAveragedRate::~UserAveragedRate() = default;
+UserAveragedRate::UserAveragedRate(UserAveragedRate&&) noexcept = default;
+
+double UserAveragedRate::link(double d2d, bool tabulated) const {
+  if (orbit_) return orbit_->at(d2d);
+  return tabulated ? tabulated_rate(d2d) : expected_rate(params_, d2d);
 }
 
 double UserAveragedRate::tabulated_rate(double d2d) const {
@@ -144,7 +155,7 @@ double UserAveragedRate::hotspot_at_distance(int k, double q) const {
   for (int i = part.begin; i < part.end; ++i) {
     const double r = pos_[i];
     const double d = std::sqrt(std::max(q * q + r * r - 2.0 * q * r * cos_[i], 0.0));
-    sum += w_[i] * (part.tabulated ? tabulated_rate(d) : expected_rate(params_, d));
+    sum += w_[i] * link(d, part.tabulated);
   }
   return sum;
 }
@@ -153,7 +164,7 @@ double UserAveragedRate::map_at(double x, double y) const {
   double sum = 0.0;
   const int n = static_cast<int>(map_w_.size());
   for (int c = 0; c < n; ++c)
-    sum += map_w_[c] * tabulated_rate(std::hypot(x - map_x_[c], y - map_y_[c]));
+    sum += map_w_[c] * link(std::hypot(x - map_x_[c], y - map_y_[c]), true);
   return sum;
 }
 
@@ -163,11 +174,11 @@ double UserAveragedRate::at(double x, double y) const {
     for (const Part& part : parts_)
       for (int i = part.begin; i < part.end; ++i) {
         const double d = std::abs(x - pos_[i]);
-        sum += w_[i] * (part.tabulated ? tabulated_rate(d) : expected_rate(params_, d));
+        sum += w_[i] * link(d, part.tabulated);
       }
     const int cells = static_cast<int>(map_w_.size());
     for (int c = 0; c < cells; ++c)
-      sum += map_w_[c] * expected_rate(params_, std::abs(x - map_x_[c]));
+      sum += map_w_[c] * link(std::abs(x - map_x_[c]), false);
     return sum;
   }
   for (int k = 0; k < hotspots(); ++k) {

@@ -9,6 +9,7 @@
 
 #include "cli/common.hpp"
 #include "cli/memory_check.hpp"
+#include "mfswarm/airframe/flight_model.hpp"
 #include "mfswarm/config/load.hpp"
 #include "mfswarm/core/error.hpp"
 #include "mfswarm/study/sweep_spec.hpp"
@@ -54,6 +55,15 @@ void print_memory(const Scenario& s, const CommonOptions& o, const std::string& 
   }
 }
 
+// The airframe's figures (hover power, best endurance and range, the loiter) as YAML comments, so
+// that the output still loads back.
+std::string airframe_comments(const Scenario& s) {
+  std::istringstream lines(FlightModel(s.airframe, s.costs.a_m).describe());
+  std::string out;
+  for (std::string line; std::getline(lines, line);) out += "# " + line + "\n";
+  return out;
+}
+
 }  // namespace
 
 void register_config(CLI::App& app, int& exit_code) {
@@ -86,7 +96,7 @@ void register_config(CLI::App& app, int& exit_code) {
       split_sweep_block(read_config_text(opts->config), scenario_yaml, block);
     if (block.empty()) {
       const Scenario s = load_scenario(*opts);  // throws InputError with every problem
-      std::cout << dump_yaml(s) << std::flush;
+      std::cout << dump_yaml(s) << airframe_comments(s) << std::flush;
       if (!opts->quiet) print_memory(s, *opts, "");
     } else {
       const Scenario base =

@@ -10,6 +10,8 @@
 #include <memory>
 
 #include "cli/common.hpp"
+#include "mfswarm/airframe/flight_model.hpp"
+#include "mfswarm/config/load.hpp"
 #include "mfswarm/core/error.hpp"
 #include "mfswarm/io/h5.hpp"
 #include "mfswarm/io/provenance.hpp"
@@ -81,6 +83,17 @@ std::string users_line(const YAML::Node& c) {
          where(u);
 }
 
+// The airframe of a file's config (flight_model.hpp: hover power, best endurance and range, the
+// loiter); nothing when the config no longer loads.
+std::string airframe_lines(const std::string& yaml) {
+  try {
+    const Scenario s = load_scenario_string(yaml, "(config attribute)");
+    return FlightModel(s.airframe, s.costs.a_m).describe();
+  } catch (const InputError&) {
+    return "";
+  }
+}
+
 // "N = 100, gamma = 10 1/m^2, ...", "umi_av at h = 300.0 m, shadowing paper, ..." and the user
 // layout from the effective config text, on three lines (scenario, channel, users).
 std::string scenario_lines(const std::string& yaml) {
@@ -96,7 +109,7 @@ std::string scenario_lines(const std::string& yaml) {
            get("channel", "bandwidth_mode") +
            // files from before channel.consistency drew every step afresh
            ", consistency " + config_scalar(c, "channel", "consistency", "independent") +
-           "\nusers:     " + users_line(c) + '\n';
+           "\nusers:     " + users_line(c) + '\n' + airframe_lines(yaml);
   } catch (const YAML::Exception& e) {
     return std::string("scenario:  (config attribute is not readable YAML: ") + e.what() + ")\n";
   }
@@ -138,9 +151,18 @@ void print_policy(const h5::Group& g, std::ostream& out) {
 // The energy-per-bit floor, and the saving ceiling of a baseline (io/floor_attributes.hpp).
 void print_floor(const h5::Node& g, std::ostream& out) {
   if (!g.has_attribute("energy_floor")) return;
+  const bool rotary = g.has_attribute("hover_floor");
   out << "floor:     energy per bit >= " << fmt("%.5g", g.get_double("energy_floor"))
-      << " J/bit for any policy (P_u + a_e over R_best = " << fmt("%.5g", g.get_double("rate_best"))
-      << " bit/s)\n";
+      << " J/bit for any policy ("
+      << (rotary ? "P_u + a_e + the least flight power" : "P_u + a_e") << " over R_best = "
+      << fmt("%.5g", g.get_double("rate_best")) << " bit/s)\n";
+  if (rotary)
+    out << "           hovering above its user: " << fmt("%.5g", g.get_double("hover_floor"))
+        << " J/bit\n";
+  if (g.has_attribute("loiter_floor"))
+    out << "           loitering over the best centre: " << fmt("%.5g", g.get_double("loiter_floor"))
+        << " J/bit (orbit-averaged R_best " << fmt("%.5g", g.get_double("loiter_rate_best"))
+        << " bit/s)\n";
   if (g.has_attribute("saving_ceiling"))
     out << "ceiling:   no policy saves more than "
         << fmt("%.3g", 100.0 * g.get_double("saving_ceiling")) << "% +- "

@@ -68,6 +68,23 @@ Scenario paper_defaults() {
   k.collision_width = 1.25;                  // `collision` coupling only: d_s / 2
   k.baseline = BaselineSelection::min_norm;  // w_e = 0: the least-norm equilibrium (wind drift)
 
+  // The paper's airframe; the rotary-wing values are Zeng, Xu and Zhang's (IEEE Trans. Wireless
+  // Commun. 18(4), 2019, Table I) unless said otherwise.
+  AirframeSpec& a = s.airframe;
+  a.model = AirframeModel::kinetic;  // "e_m = 1/2 a_m v^2"
+  a.blade_power = 79.86;             // P0 = delta / 8 rho s A Omega^3 R^3
+  a.induced_power = 88.63;           // P_i = (1 + k) W^(3/2) / sqrt(2 rho A), W = 20 N
+  a.tip_speed = 120.0;               // U_tip = Omega R
+  a.induced_velocity = 4.03;         // v0 = sqrt(W / (2 rho A))
+  a.drag_ratio = 0.6;                // d0
+  a.air_density = 1.225;             // rho
+  a.rotor_solidity = 0.05;           // s
+  a.rotor_area = 0.503;              // A
+  a.max_airspeed = 30.0;       // not in Zeng et al.: a small multirotor's top speed
+  a.loiter_radius = 30.0;      // not in Zeng et al.: the smallest round radius whose loiter
+                               // keeps the game's power curve convex (25 m is; docs/airframes.md)
+  a.max_acceleration = 5.0;    // not in Zeng et al.: about 27 degrees of tilt
+
   s.horizon = 40.0;  // not in the paper: the figures' time axes reach about 40 s
 
   Mfg& f = s.mfg;

@@ -81,6 +81,7 @@ constexpr std::array<std::string_view, 2> kBandwidth{"shared", "per_uav"};
 constexpr std::array<std::string_view, 2> kConsistency{"independent", "spatial"};
 constexpr std::array<std::string_view, 3> kCongestion{"none", "gust", "collision"};
 constexpr std::array<std::string_view, 2> kBaseline{"min_norm", "flock"};
+constexpr std::array<std::string_view, 2> kAirframe{"kinetic", "rotary_wing"};
 constexpr std::array<std::string_view, 3> kScheme{"upwind", "muscl", "weno5"};
 constexpr std::array<std::string_view, 2> kIteration{"picard", "anderson"};
 constexpr std::array<std::string_view, 3> kVelocityStorage{"auto", "double", "single"};
@@ -100,6 +101,7 @@ using K = Costs;
 using M = Mfg;
 using X = Sim;
 using O = Output;
+using F = AirframeSpec;
 constexpr double kIntMax = std::numeric_limits<int>::max();
 constexpr double kU32Max = std::numeric_limits<std::uint32_t>::max();
 constexpr int kMaxNodes = 64;  // the channel layer's quadrature tables hold 1..64 nodes
@@ -150,12 +152,25 @@ const std::array kFields{
   num<&S::costs, &K::w_e>("costs.w_e", "-", at_least(0), "energy weight w_e"),
   num<&S::costs, &K::w_f>("costs.w_f", "-", at_least(0), "flocking weight w_f"),
   num<&S::costs, &K::a_e>("costs.a_e", "W", at_least(0), "fixed power besides transmission a_e"),
-  num<&S::costs, &K::a_m>("costs.a_m", "kg", above(0), "UAV mass a_m in the kinetic term a_m v^2 / 2"),
+  num<&S::costs, &K::a_m>("costs.a_m", "kg", above(0), "UAV mass a_m in the kinetic term a_m v^2 / 2 of airframe.model kinetic; unused under rotary_wing, whose power curve replaces a_m v^2 / 2 (its mass is in airframe.induced_power)"),
   num<&S::costs, &K::rate_unit>("costs.rate_unit", "bit/s", above(0), "rate unit inside the cost; 1e6: rates in Mbit/s"),
   choice<&S::costs, &K::congestion>("costs.congestion", kCongestion, "collision-aware coupling of the HJB"),
   num<&S::costs, &K::w_c>("costs.w_c", "-", at_least(0), "collision coupling weight (Lagrange multiplier)"),
   num<&S::costs, &K::collision_width>("costs.collision_width", "m", above(0), "std of the Gaussian smoothed collision indicator"),
   choice<&S::costs, &K::baseline>("costs.baseline", kBaseline, "equilibrium picked when w_e = 0"),
+
+  choice<&S::airframe, &F::model>("airframe.model", kAirframe, "kinetic: the paper's 1/2 a_m v^2, hovering free; rotary_wing: a multirotor's propulsion power (Zeng, Xu, Zhang 2019); the keys below are rotary_wing's"),
+  num<&S::airframe, &F::blade_power>("airframe.blade_power", "W", at_least(0), "P0, blade profile power in hover"),
+  num<&S::airframe, &F::induced_power>("airframe.induced_power", "W", at_least(0), "P_i, induced power in hover"),
+  num<&S::airframe, &F::tip_speed>("airframe.tip_speed", "m/s", above(0), "U_tip, rotor blade tip speed"),
+  num<&S::airframe, &F::induced_velocity>("airframe.induced_velocity", "m/s", above(0), "v0, mean rotor induced velocity in hover"),
+  num<&S::airframe, &F::drag_ratio>("airframe.drag_ratio", "-", at_least(0), "d0, fuselage drag ratio"),
+  num<&S::airframe, &F::air_density>("airframe.air_density", "kg/m^3", at_least(0), "rho, air density"),
+  num<&S::airframe, &F::rotor_solidity>("airframe.rotor_solidity", "-", at_least(0), "s, rotor solidity"),
+  num<&S::airframe, &F::rotor_area>("airframe.rotor_area", "m^2", at_least(0), "A, rotor disc area"),
+  num<&S::airframe, &F::max_airspeed>("airframe.max_airspeed", "m/s", above(0), "the largest airspeed"),
+  num<&S::airframe, &F::loiter_radius>("airframe.loiter_radius", "m", at_least(0), "a UAV holds its place by circling at this radius (the swarm in one phase); 0 = by hovering, a relaxed control"),
+  num<&S::airframe, &F::max_acceleration>("airframe.max_acceleration", "m/s^2", above(0), "the largest change of a UAV's control velocity per second; the agents obey it"),
 
   num<&S::horizon>("time.horizon", "s", above(0), "simulated time T"),
 

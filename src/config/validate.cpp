@@ -4,6 +4,7 @@
 #include <sstream>
 
 #include "internal.hpp"
+#include "mfswarm/airframe/flight_model.hpp"
 #include "mfswarm/config/load.hpp"
 
 namespace mfswarm {
@@ -58,6 +59,13 @@ class Checker {
       if (at.file.empty() && where_) at = where_(std::string(k));
     }
     out.push_back({std::string(*keys.begin()), message, at});
+  }
+
+  // Whether a key of this section failed its range.
+  bool section_bad(std::string_view section) const {
+    for (const std::string& k : bad_)
+      if (k.compare(0, section.size() + 1, std::string(section) + ".") == 0) return true;
+    return false;
   }
 
   // Leaves these keys out of the later combination checks (e.g. an empty domain).
@@ -270,6 +278,14 @@ void check_cucker_smale(const Scenario& s, Checker& c) {
                "step); on the line set sim.cs_method: mesh or auto");
 }
 
+// A rotary airframe's physics (flight_model.hpp): a loiter it can fly, a power curve the game's
+// minimisation can take. Skipped when one of its keys failed its range.
+void check_airframe(const Scenario& s, Checker& c) {
+  if (s.airframe.model == AirframeModel::kinetic || c.section_bad("airframe")) return;
+  const FlightModel f(s.airframe, s.costs.a_m);
+  for (const AirframeProblem& p : f.problems()) c.fail({p.key}, p.message);
+}
+
 }  // namespace
 
 std::vector<Problem> validate(const Scenario& s, const KeyLocator& where) {
@@ -298,6 +314,7 @@ std::vector<Problem> validate(const Scenario& s, const KeyLocator& where) {
            "value sort counts pairs on the line only (geometry.dims = 1); in the plane use grid, "
            "auto, fcl or brute");
   check_cucker_smale(s, c);
+  check_airframe(s, c);
   return std::move(c.out);
 }
 

@@ -5,11 +5,18 @@
 
 namespace mfswarm::io {
 
-void write_energy_floor(const h5::Node& n, double rate_best, double energy_floor) {
-  n.set_double("rate_best", rate_best);
-  n.set_string("rate_best_units", "bit/s");
-  n.set_double("energy_floor", energy_floor);
-  n.set_string("energy_floor_units", "J/bit");
+void write_energy_floor(const h5::Node& n, const EnergyFloor& f) {
+  auto put = [&](const char* name, double v, const char* units) {
+    n.set_double(name, v);
+    n.set_string(std::string(name) + "_units", units);
+  };
+  put("rate_best", f.rate_best, "bit/s");
+  put("energy_floor", f.energy_floor, "J/bit");
+  if (f.hover_floor != f.energy_floor) put("hover_floor", f.hover_floor, "J/bit");
+  if (f.loiter_rate_best > 0.0) {
+    put("loiter_rate_best", f.loiter_rate_best, "bit/s");
+    put("loiter_floor", f.loiter_floor, "J/bit");
+  }
 }
 
 void write_saving_ceiling(const h5::Node& n, const SavingCeiling& c) {
@@ -28,14 +35,22 @@ SavingCeiling run_saving_ceiling(const RunResult& run) {
 
 void write_run_floor(const h5::Node& n, const RunResult& run) {
   if (!(run.floor.rate_best > 0.0)) return;
-  write_energy_floor(n, run.floor.rate_best, run.floor.energy_floor);
+  write_energy_floor(n, run.floor);
   const SavingCeiling c = run_saving_ceiling(run);
   if (std::isfinite(c.value)) write_saving_ceiling(n, c);
 }
 
-void read_energy_floor(const h5::Node& n, double& rate_best, double& energy_floor) {
-  rate_best = n.has_attribute("rate_best") ? n.get_double("rate_best") : 0.0;
-  energy_floor = n.has_attribute("energy_floor") ? n.get_double("energy_floor") : 0.0;
+EnergyFloor read_energy_floor(const h5::Node& n) {
+  auto get = [&](const char* name, double absent) {
+    return n.has_attribute(name) ? n.get_double(name) : absent;
+  };
+  EnergyFloor f;
+  f.rate_best = get("rate_best", 0.0);
+  f.energy_floor = get("energy_floor", 0.0);
+  f.hover_floor = get("hover_floor", f.energy_floor);
+  f.loiter_rate_best = get("loiter_rate_best", 0.0);
+  f.loiter_floor = get("loiter_floor", 0.0);
+  return f;
 }
 
 }  // namespace mfswarm::io

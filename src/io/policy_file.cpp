@@ -69,7 +69,15 @@ void write_policy_attributes(const h5::Group& g, const PolicyTable& t, const std
   g.set_double("w_e", t.w_e);
   g.set_double("rate_unit", t.rate_unit);
   g.set_double("solver_time_step", t.time.step);
-  if (t.rate_best > 0.0) write_energy_floor(g, t.rate_best, t.energy_floor);
+  if (t.rate_best > 0.0) {
+    EnergyFloor f;
+    f.rate_best = t.rate_best;
+    f.energy_floor = t.energy_floor;
+    f.hover_floor = t.hover_floor > 0.0 ? t.hover_floor : t.energy_floor;
+    f.loiter_rate_best = t.loiter_rate_best;
+    f.loiter_floor = t.loiter_floor;
+    write_energy_floor(g, f);
+  }
   g.set_string("description",
                "mean-field policy table; Proposition 1 with a UAV's own rate R [bit/s]: "
                "v = (flock_q - grad_psi) / (a_m * w_e * rate_unit / R + flock_s); "
@@ -248,7 +256,14 @@ PolicyTable read_policy(const h5::Group& g, PolicyFields fields) {
   t.a_m = g.get_double("a_m");
   t.w_e = g.get_double("w_e");
   t.rate_unit = g.get_double("rate_unit");
-  read_energy_floor(g, t.rate_best, t.energy_floor);
+  {
+    const EnergyFloor f = read_energy_floor(g);
+    t.rate_best = f.rate_best;
+    t.energy_floor = f.energy_floor;
+    t.hover_floor = f.hover_floor;
+    t.loiter_rate_best = f.loiter_rate_best;
+    t.loiter_floor = f.loiter_floor;
+  }
 
   t.time = read_axis(g, "time");
   t.space[0] = read_axis(g, "x");

@@ -49,7 +49,7 @@ bool affects_policy(const std::string& key) {
   if (starts_with(key, "channel.bandwidth")) return false;
   if (key == "channel.consistency") return false;  // the simulator's draws only: same R-bar
   for (const char* section :
-       {"geometry.", "users.", "initial.", "wind.", "channel.", "costs.", "mfg."})
+       {"geometry.", "users.", "initial.", "wind.", "channel.", "costs.", "airframe.", "mfg."})
     if (starts_with(key, section)) return true;
   return key == "time.horizon";
 }
@@ -68,10 +68,28 @@ void check_policy_dims(int policy_dims, int scenario_dims, const std::string& po
                    SourceLocation{config, 0, 0});
 }
 
+// Under the kinetic airframe the rotary-wing keys do not enter the policy: dropped from both texts
+// when both are kinetic (a text without airframe.model is one from before airframes: kinetic).
+void drop_unused_airframe_keys(Flat& a, Flat& b) {
+  auto model = [](const Flat& f) {
+    for (const auto& kv : f)
+      if (kv.first == "airframe.model") return kv.second;
+    return std::string("kinetic");
+  };
+  if (model(a) != "kinetic" || model(b) != "kinetic") return;
+  for (Flat* f : {&a, &b})
+    f->erase(std::remove_if(f->begin(), f->end(),
+                            [](const auto& kv) {
+                              return starts_with(kv.first, "airframe.") && kv.first != "airframe.model";
+                            }),
+             f->end());
+}
+
 std::vector<KeyDifference> policy_key_differences(const std::string& policy_yaml,
                                                   const std::string& current_yaml) {
-  const Flat a = parse(policy_yaml, "policy's");
-  const Flat b = parse(current_yaml, "current");
+  Flat a = parse(policy_yaml, "policy's");
+  Flat b = parse(current_yaml, "current");
+  drop_unused_airframe_keys(a, b);
   auto find = [](const Flat& f, const std::string& key) -> const std::string* {
     for (const auto& kv : f)
       if (kv.first == key) return &kv.second;

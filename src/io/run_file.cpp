@@ -112,7 +112,7 @@ RunResult read_run(const h5::Group& g) {
   if (g.has_attribute("collision_engine")) r.collision_engine = g.get_string("collision_engine");
   if (g.has_attribute("messages_per_uav_step"))  // absent from files before it was stored
     r.messages_per_uav_step = g.get_double("messages_per_uav_step");
-  read_energy_floor(g, r.floor.rate_best, r.floor.energy_floor);
+  r.floor = read_energy_floor(g);
   r.baseline = g.has_attribute("saving_ceiling");
   if (r.replications < 1 || r.num_uavs < 1 || (r.dims != 1 && r.dims != 2))
     throw bad(g,

@@ -1,6 +1,7 @@
 #include "mfswarm/mfg/best_response.hpp"
 
 #include <algorithm>
+#include <cmath>
 #include <stdexcept>
 #include <utility>
 
@@ -71,12 +72,17 @@ struct Deviator {
       const double* mk = mu.data() + static_cast<size_t>(k) * n;
       const double* ak = alpha.data() + static_cast<size_t>(k) * dims * n;
       double level = 0.0;
+      const bool closed = st.ham->closed_form();
       for (int i = 0; i < n; ++i) {
-        double l = sl.c[i];
+        double l = sl.c[i], a2 = 0.0;
         for (int d = 0; d < dims; ++d) {
           const double a = ak[static_cast<size_t>(d) * n + i];
-          l += 0.5 * sl.M[i] * a * a - sl.q2[static_cast<size_t>(d) * n + i] * a;
+          if (closed)
+            l += 0.5 * sl.M[i] * a * a - sl.q2[static_cast<size_t>(d) * n + i] * a;
+          else
+            l -= sl.q2[static_cast<size_t>(d) * n + i] * a, a2 += a * a;
         }
+        if (!closed) l += st.ham->running(st.kw[i], sl.M[i], std::sqrt(a2));  // k dPi + M a^2 / 2
         level += mk[i] * l;
       }
       total += (k == 0 || k == st.nt - 1 ? 0.5 : 1.0) * level;
@@ -111,11 +117,12 @@ BestResponse best_response(const Scenario& s, const PolicyTable& others, double 
   std::vector<double> best(static_cast<size_t>(nt) * level);
   st.hjb_sweep([&](int k, LevelSlot& sl) {
     double* vk = best.data() + static_cast<size_t>(k) * level;
-    for (int d = 0; d < dims; ++d)
-      for (int i = 0; i < n; ++i) {
-        const size_t c = static_cast<size_t>(d) * n + i;
-        vk[c] = (sl.q2[c] - sl.p[c]) / sl.M[i];
-      }
+    for (int i = 0; i < n; ++i) {  // the seam's minimiser against the others' G
+      double uy = 0.0;
+      st.ham->velocity(st.kw[i], sl.M[i], sl.q2[i] - sl.p[i],
+                       dims == 2 ? sl.q2[n + i] - sl.p[n + i] : 0.0, vk[i], uy);
+      if (dims == 2) vk[n + i] = uy;
+    }
     if (k % every == 0) {
       const size_t kt = static_cast<size_t>(k / every);
       const double* mk = st.m_at(k);

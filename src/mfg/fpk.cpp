@@ -46,8 +46,13 @@ void FpkStepper::set_workers(Workers* w) {
   }
 }
 
+void FpkStepper::set_rusanov(double alpha_x, double alpha_y) {
+  rusanov_[0] = alpha_x;
+  rusanov_[1] = alpha_y;
+}
+
 MFSWARM_CLONES void FpkStepper::line_fluxes(const double* m, const double* b, int n, double h,
-                                            double* f, Line& s) const {
+                                            double alpha, double* f, Line& s) const {
   const double dnu = nu_ / h;
   // Only faces near the occupied cells carry flux: face k sees cells k-3 .. k+2, so with
   // m = 0 outside [first, last] every other face flux is exactly zero (walls included).
@@ -57,6 +62,14 @@ MFSWARM_CLONES void FpkStepper::line_fluxes(const double* m, const double* b, in
   std::fill(f, f + n + 1, 0.0);
   if (first > last) return;  // an empty line
   const int k0 = std::max(1, first - 2), k1 = std::min(n - 1, last + 3);
+  if (scheme_ == FpkScheme::upwind && alpha > 0.0) {
+    // Rusanov with cell-centre drift and a constant speed alpha >= |b|: the transpose of the
+    // HJB's global Lax–Friedrichs flux (transport.hpp).
+    for (int k = k0; k <= k1; ++k)
+      f[k] = 0.5 * (b[k - 1] + alpha) * m[k - 1] + 0.5 * (b[k] - alpha) * m[k] -
+             dnu * (m[k] - m[k - 1]);
+    return;
+  }
   if (scheme_ == FpkScheme::upwind) {
     // Donor cell with cell-centre drift: F = b_(f-1)^+ m_(f-1) + b_f^- m_f, the transpose of the
     // upwind HJB operator.
@@ -104,7 +117,7 @@ void FpkStepper::euler(const double* m, const double* b, double dt, double* out)
   const double rx = dt / dx_;
   if (dims_ == 1) {
     double* f = fx;
-    line_fluxes(m, b, n, dx_, f, lines_[0]);
+    line_fluxes(m, b, n, dx_, rusanov_[0], f, lines_[0]);
     for (int i = 0; i < n; ++i) {
       const double out_flow = rx * (std::max(f[i + 1], 0.0) + std::max(-f[i], 0.0));
       keep_[i] = out_flow > m[i] ? (1.0 - 1e-12) * std::max(m[i], 0.0) / out_flow : 1.0;
@@ -145,7 +158,7 @@ MFSWARM_CLONES void FpkStepper::x_faces(const double* m, const double* b, int j0
       double* f = s.f.data() + static_cast<size_t>(q) * (nx + 1);
       const size_t o = static_cast<size_t>(q) * nx;
       if (any[q])
-        line_fluxes(s.m.data() + o, s.b.data() + o, nx, dx_, f, s);
+        line_fluxes(s.m.data() + o, s.b.data() + o, nx, dx_, rusanov_[0], f, s);
       else
         std::fill(f, f + nx + 1, 0.0);
     }
@@ -162,8 +175,8 @@ MFSWARM_CLONES void FpkStepper::y_faces(const double* m, const double* b, double
   const double* fx = fx_.data();
   for (int i = i0; i < i1; ++i) {
     double* fyi = fy_.data() + static_cast<size_t>(i) * (ny + 1);
-    line_fluxes(m + static_cast<size_t>(i) * ny, b + n + static_cast<size_t>(i) * ny, ny, dy_, fyi,
-                s);
+    line_fluxes(m + static_cast<size_t>(i) * ny, b + n + static_cast<size_t>(i) * ny, ny, dy_,
+                rusanov_[1], fyi, s);
     const double* left = fx + static_cast<size_t>(i) * ny;  // face i of every column
     const double* right = left + ny;                        // face i + 1
     for (int j = 0; j < ny; ++j) {
@@ -215,7 +228,7 @@ int FpkStepper::step(double* m, const double* b0, const double* b1, double dt) {
     lines_[t].drift_x = bx;
     lines_[t].drift_y = by;
   });
-  double bx = 0.0, by = 0.0;
+  double bx = rusanov_[0], by = rusanov_[1];  // a Rusanov flux moves at its own speed
   for (const Line& l : lines_) {
     bx = std::max(bx, l.drift_x);
     by = std::max(by, l.drift_y);

@@ -36,6 +36,8 @@ MfgState::MfgState(const Scenario& s, const Grid& g, const std::vector<double>& 
       dims(g.dims),
       nx(g.space[0].size),
       ny(g.dims == 2 ? g.space[1].size : 1),
+      flight(s.airframe, s.costs.a_m),
+      ham(make_hamiltonian(flight)),
       workers(threads),
       fpk(s.mfg.scheme, nx, ny, g.dx(), g.dims == 2 ? g.space[1].step : g.dx(),
           position_diffusion(s)),
@@ -51,12 +53,16 @@ MfgState::MfgState(const Scenario& s, const Grid& g, const std::vector<double>& 
   w_c = k.congestion == Congestion::collision ? k.w_c : 0.0;
   gust = gust_coupling(s);
   const double power = dbm_to_watt(s.channel.tx_power_dbm) + k.a_e;  // [W]
+  const double hold = ham->hold_power();                              // Pi(0) [W]
   energy.resize(n);
   a.resize(n);
+  kw.resize(n);
   for (int i = 0; i < n; ++i) {
     const double r = rate[i] / k.rate_unit;  // Rbar in rate units
-    energy[i] = w_e * power / r;
-    a[i] = k.a_m * w_e / r;
+    const EnergyWeights e = ham->solver_weights(w_e, r);
+    energy[i] = w_e * (power + hold) / r;
+    a[i] = e.a;
+    kw[i] = e.k;
   }
   const std::vector<double> wk = kernel_weights(s, g);
   std::vector<double> wphi;
@@ -67,10 +73,19 @@ MfgState::MfgState(const Scenario& s, const Grid& g, const std::vector<double>& 
     conv.push_back(std::make_unique<FftConvolution>(nx, ny));
     kernel = conv.back()->add_kernel(wk);
     if (w_c != 0.0) phi_kernel = conv.back()->add_kernel(wphi);
-    control.push_back(std::make_unique<ControlSolver>(*conv.back(), kernel, k.w_f));
+    if (ham->closed_form())
+      control.push_back(std::make_unique<ControlSolver>(*conv.back(), kernel, k.w_f));
+    else
+      curve_control.push_back(
+          std::make_unique<CurveControl>(*conv.back(), kernel, k.w_f, *ham, dims));
   }
   fpk.set_workers(&workers);
   hjb.set_workers(&workers);
+  hjb.set_hamiltonian(ham.get());
+  // The plane's airframe flux under `upwind` is global Lax–Friedrichs: the FPK takes its
+  // transpose, the Rusanov flux with the same speeds (transport.hpp).
+  if (!ham->closed_form() && dims == 2 && s.mfg.scheme == FpkScheme::upwind)
+    fpk.set_rusanov(std::abs(wind[0]) + ham->speed_cap(), std::abs(wind[1]) + ham->speed_cap());
   for (LevelSlot& sl : slot) {
     for (auto* f : {&sl.c, &sl.M, &sl.s2, &sl.psi}) f->assign(n, 0.0);
     for (auto* f : {&sl.q2, &sl.p, &sl.g}) f->assign(static_cast<size_t>(dims) * n, 0.0);
@@ -80,7 +95,7 @@ MfgState::MfgState(const Scenario& s, const Grid& g, const std::vector<double>& 
   for (auto* f : {&mnew, &work[0], &work[1], &out[0], &out[1], &S, &C, &phi}) f->assign(n, 0.0);
 }
 
-double MfgState::work_bytes(int nx, int ny, int dims, int threads, bool collision) {
+double MfgState::work_bytes(int nx, int ny, int dims, int threads, bool collision, bool curve) {
   const double n = static_cast<double>(nx) * ny, line = std::max(nx, ny);
   // energy, a, m0; two slots of 4 scalar and 3 vector fields; b0, b1; mnew, work, out, S, C, phi.
   const double state = (3.0 + 2.0 * (4.0 + 3.0 * dims) + 2.0 * dims + 8.0) * n;
@@ -88,7 +103,8 @@ double MfgState::work_bytes(int nx, int ny, int dims, int threads, bool collisio
   // the steppers' gathered lines (2 + 6 batches of kColumnBatch lines).
   const double steppers =
       (2.0 + 1.0 + dims + 3.0 + 3.0 + dims + 3.0) * n + threads * 8.0 * kColumnBatch * line;
-  const double control = 5.0 * n;  // the CG vectors of each thread's ControlSolver
+  // The CG vectors of each thread's ControlSolver, or a CurveControl's vectors and blocks.
+  const double control = curve ? (8.0 * dims + 4.0) * n : 5.0 * n;
   return 8.0 * (state + steppers + threads * control) +
          threads * FftConvolution::bytes(nx, ny, collision ? 2 : 1);
 }
@@ -255,18 +271,26 @@ void MfgState::control_level(int k, LevelSlot& sl, bool exact, double tol, int m
                              ControlResult* worst) {
   t_control.begin();
   ControlResult r[2];
-  auto component = [&](int d, ControlSolver& cs) {
-    const size_t o = static_cast<size_t>(d) * n;
-    const ControlLevel lev{m_at(k), a.data(), sl.s2.data(), sl.p.data() + o};
-    cs.jacobi(lev, sl.q2.data() + o, sl.g.data() + o);
-    if (exact) r[d] = cs.solve(lev, sl.g.data() + o, sl.q2.data() + o, tol, max_it);
-  };
-  if (dims == 2 && workers.size() >= 2)
-    workers.each([&](int t) {
-      if (t < 2) component(t, *control[t]);
-    });
-  else
-    for (int d = 0; d < dims; ++d) component(d, *control[0]);
+  if (!curve_control.empty()) {
+    // An airframe couples the components (u* points along G - p): one solve for both.
+    const CurveLevel lev{m_at(k), kw.data(), sl.M.data(), sl.p.data()};
+    CurveControl& cc = *curve_control[0];
+    cc.jacobi(lev, sl.q2.data(), sl.g.data());
+    if (exact) r[0] = r[1] = cc.solve(lev, sl.g.data(), sl.q2.data(), tol, max_it);
+  } else {
+    auto component = [&](int d, ControlSolver& cs) {
+      const size_t o = static_cast<size_t>(d) * n;
+      const ControlLevel lev{m_at(k), a.data(), sl.s2.data(), sl.p.data() + o};
+      cs.jacobi(lev, sl.q2.data() + o, sl.g.data() + o);
+      if (exact) r[d] = cs.solve(lev, sl.g.data() + o, sl.q2.data() + o, tol, max_it);
+    };
+    if (dims == 2 && workers.size() >= 2)
+      workers.each([&](int t) {
+        if (t < 2) component(t, *control[t]);
+      });
+    else
+      for (int d = 0; d < dims; ++d) component(d, *control[0]);
+  }
   if (exact && worst)
     for (int d = 0; d < dims; ++d) {
       worst->iterations = std::max(worst->iterations, r[d].iterations);
@@ -290,7 +314,7 @@ void MfgState::hjb_sweep(const std::function<void(int, LevelSlot&)>& on_level, i
     LevelSlot& cur = slot[k % 2];
     LevelSlot& late = slot[(k + 1) % 2];
     coefficients(k, cur);
-    const HamiltonianLevel early_h{cur.c.data(), cur.M.data(), cur.q2.data()};
+    const HamiltonianLevel early_h{cur.c.data(), cur.M.data(), cur.q2.data(), kw.data()};
     if (k == nt - 1) {
       std::fill(cur.psi.begin(), cur.psi.end(), 0.0);  // psi(T) = 0
       if (nt == 1) {
@@ -301,7 +325,7 @@ void MfgState::hjb_sweep(const std::function<void(int, LevelSlot&)>& on_level, i
       continue;
     }
     t_hjb.begin();
-    const HamiltonianLevel late_h{late.c.data(), late.M.data(), late.q2.data()};
+    const HamiltonianLevel late_h{late.c.data(), late.M.data(), late.q2.data(), kw.data()};
     std::copy(late.psi.begin(), late.psi.end(), cur.psi.begin());
     hjb.step(cur.psi.data(), late_h, early_h, dt, late.p.data());
     if (k == 0) hjb.gradient(cur.psi.data(), early_h, cur.p.data());

@@ -12,8 +12,10 @@
 #include <memory>
 #include <vector>
 
+#include "mfswarm/airframe/hamiltonian.hpp"
 #include "mfswarm/config/scenario.hpp"
 #include "mfswarm/mfg/control.hpp"
+#include "mfswarm/mfg/control_curve.hpp"
 #include "mfswarm/mfg/convolution.hpp"
 #include "mfswarm/mfg/grid.hpp"
 #include "mfswarm/mfg/transport.hpp"
@@ -45,8 +47,13 @@ struct MfgState {
   int n = 0, nt = 0, dims = 1, nx = 0, ny = 1;
   double dt = 0.0, w_f = 0.0, w_c = 0.0, gust = 0.0, w_e = 0.0;
   double wind[2] = {0.0, 0.0};
-  std::vector<double> energy;  // w_e (P_u + a_e) / Rbar' [cost] (n)
-  std::vector<double> a;       // a_m w_e / Rbar' [cost*s^2/m^2] (n)
+  // The running cost's control part (airframe/hamiltonian.hpp): Proposition 1's closed form
+  // for kinetic, the power curve's minimisation for rotary_wing.
+  FlightModel flight;
+  std::unique_ptr<Hamiltonian> ham;
+  std::vector<double> energy;  // w_e (P_u + a_e + Pi(0)) / Rbar' [cost] (n)
+  std::vector<double> a;       // closed form: a_m w_e / Rbar' [cost*s^2/m^2]; else 0 (n)
+  std::vector<double> kw;      // an airframe's energy weight w_e / Rbar' [cost/W]; else 0 (n)
   std::vector<double> m0;      // initial cell averages [1/m^dims] (n)
   // Space-time fields. The control iterate [m/s] (nt dims n) in v, or in single precision in v32
   // (velocity_storage; docs/model.md section 10, "Long horizons"); read and write it by level.
@@ -65,7 +72,8 @@ struct MfgState {
   BlockSums sums;  // the per-level sums over cells (residuals), the same bits for any thread count
   Workers* cell_team() { return mfswarm::cell_team(&workers, dims); }
   std::vector<std::unique_ptr<FftConvolution>> conv;  // one per thread
-  std::vector<std::unique_ptr<ControlSolver>> control;
+  std::vector<std::unique_ptr<ControlSolver>> control;     // the closed form's
+  std::vector<std::unique_ptr<CurveControl>> curve_control;  // an airframe's
   int kernel = 0, phi_kernel = -1;  // FFT kernel ids: 1/K, and phi for `collision`
   FpkStepper fpk;
   HjbStepper hjb;
@@ -78,7 +86,9 @@ struct MfgState {
   // Resident size of everything but the space-time fields v and m for n cells (nx x ny) and
   // `threads` threads [bytes]: the model on the grid, the slots, the work arrays, the FPK and HJB
   // steppers, and per thread a convolution (1 or 2 kernels) and a control solver.
-  static double work_bytes(int nx, int ny, int dims, int threads, bool collision);
+  // An airframe's control solver (`curve`) keeps 8 vector and 4 scalar fields more per thread.
+  static double work_bytes(int nx, int ny, int dims, int threads, bool collision,
+                           bool curve = false);
 
   // Levels between density checkpoints for nt levels and mfg.checkpoint_every = `requested`:
   // `requested` when > 0; automatic: 1 up to kPlainLevels levels, else ceil(sqrt(nt)).

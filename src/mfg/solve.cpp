@@ -116,6 +116,9 @@ PolicyTable solve_mfg(const Scenario& s, const SolveOptions& options) {
   const EnergyFloor floor = energy_floor(s);  // stored beside R-bar (docs/model.md section 13)
   t.rate_best = floor.rate_best;
   t.energy_floor = floor.energy_floor;
+  t.hover_floor = floor.hover_floor;
+  t.loiter_rate_best = floor.loiter_rate_best;
+  t.loiter_floor = floor.loiter_floor;
   t.report.profile.add("rate", rate_seconds);
   t.report.seconds += rate_seconds;
   if (continued) {

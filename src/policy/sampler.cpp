@@ -153,9 +153,4 @@ void PolicySampler::velocities(double t, const double* x, const double* y, int n
   }
 }
 
-void local_control(const PolicyTable& table, const PolicySample& s, double own_rate, double* v) {
-  const double m = table.a_m * table.w_e * table.rate_unit / own_rate + s.flock_s;
-  for (int d = 0; d < table.dims; ++d) v[d] = (s.flock_q[d] - s.grad_psi[d]) / m;
-}
-
 }  // namespace mfswarm

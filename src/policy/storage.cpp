@@ -53,6 +53,11 @@ PolicyTable subsample_time(const PolicyTable& t, int stride) {
   out.a_m = t.a_m;
   out.w_e = t.w_e;
   out.rate_unit = t.rate_unit;
+  out.rate_best = t.rate_best;
+  out.energy_floor = t.energy_floor;
+  out.hover_floor = t.hover_floor;
+  out.loiter_rate_best = t.loiter_rate_best;
+  out.loiter_floor = t.loiter_floor;
   out.report = t.report;
   out.config_yaml = t.config_yaml;
   const std::size_t nc = static_cast<std::size_t>(t.cells());

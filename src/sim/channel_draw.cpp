@@ -85,6 +85,7 @@ std::int64_t draw_channel(const StepParams& p, const Rng& rng, const UserLinks& 
   alignas(64) double u_los[kBlock], u_fade[kBlock], z[kBlock], arg[kBlock];
   PhiloxBlock los = philox_block_of(rng, k, Purpose::los);
   const int last = link_table_last(p);
+  const LoiterState lo = loiter_at(p, st.step);
   std::int64_t bad = 0;
   for (int b0 = i0; b0 < i1; b0 += kBlock) {
     const int len = std::min(i1, b0 + kBlock) - b0;
@@ -93,16 +94,28 @@ std::int64_t draw_channel(const StepParams& p, const Rng& rng, const UserLinks& 
     draw_link_uniforms(los, b0, len, u_los, u_fade);
     draw_normals(rng, k, Purpose::shadowing, static_cast<std::uint32_t>(b0 >> 1), (len + 1) / 2, z);
     // 2. The link budget on d2d, the LOS state and the loss PL + S [dB] (scalar: table look-ups,
-    //    all three functions inline).
-    for (int j = 0; j < len; ++j) {
-      const int i = b0 + j;
-      const double dx = st.x[i] - users.x[i];
-      const double d2d = plane
-                             ? std::sqrt(dx * dx + (st.y[i] - users.y[i]) * (st.y[i] - users.y[i]))
-                             : std::abs(dx);
-      const LinkBudget lb = tabulated_budget(p, last, d2d);
-      st.los[i] = draw_los(lb, u_los[j]) ? 1 : 0;
-      arg[j] = c.log_snr0 - kLn10Over10 * draw_loss_db(lb, u_los[j], z[j]);
+    //    all three functions inline). A loiter moves every UAV by the common offset (ox, oy) from
+    //    its centre, on the line off it by oy.
+    if (p.loiter.active()) {
+      for (int j = 0; j < len; ++j) {
+        const int i = b0 + j;
+        const double dx = st.x[i] + lo.ox - users.x[i];
+        const double dy = (plane ? st.y[i] : 0.0) + lo.oy - users.y[i];
+        const LinkBudget lb = tabulated_budget(p, last, std::sqrt(dx * dx + dy * dy));
+        st.los[i] = draw_los(lb, u_los[j]) ? 1 : 0;
+        arg[j] = c.log_snr0 - kLn10Over10 * draw_loss_db(lb, u_los[j], z[j]);
+      }
+    } else {
+      for (int j = 0; j < len; ++j) {
+        const int i = b0 + j;
+        const double dx = st.x[i] - users.x[i];
+        const double d2d =
+            plane ? std::sqrt(dx * dx + (st.y[i] - users.y[i]) * (st.y[i] - users.y[i]))
+                  : std::abs(dx);
+        const LinkBudget lb = tabulated_budget(p, last, d2d);
+        st.los[i] = draw_los(lb, u_los[j]) ? 1 : 0;
+        arg[j] = c.log_snr0 - kLn10Over10 * draw_loss_db(lb, u_los[j], z[j]);
+      }
     }
     // 3. The rates.
     bad += block_rates(c, st, b0, len, u_fade, arg);

@@ -101,6 +101,8 @@ std::int64_t draw_channel_spatial(const StepParams& p, const Rng& rng, const Use
   const int last = link_table_last(p);
   const double inf = std::numeric_limits<double>::infinity();
   PhiloxBlock los = philox_block_of(rng, k, Purpose::los);
+  const LoiterState lo = loiter_at(p, st.step);
+  const bool lo_on = p.loiter.active();
   std::int64_t bad = 0;
   for (int b0 = i0; b0 < i1; b0 += kBlock) {
     const int len = std::min(i1, b0 + kBlock) - b0;
@@ -109,8 +111,20 @@ std::int64_t draw_channel_spatial(const StepParams& p, const Rng& rng, const Use
     draw_link_uniforms(los, b0, len, nullptr, u_fade);
     draw_normals32(rng, k, Purpose::channel_latent, static_cast<std::uint32_t>(b0 >> 1),
                    (len + 1) / 2, xi);
-    // 2. d2D and the distance moved since the last draw [m] (infinite at step 0).
-    if (plane) {
+    // 2. d2D and the distance moved since the last draw [m] (infinite at step 0); under a loiter
+    //    from the actual position, the centre plus the common offset (on the line off it in y).
+    if (lo_on) {
+      for (int j = 0; j < len; ++j) {
+        const int i = b0 + j;
+        const double ax = x[i] + lo.ox, ay = (plane ? y[i] : 0.0) + lo.oy;
+        const double dx = ax - ux[i], dy = ay - uy[i];
+        const double mx = ax - at_x[i], my = ay - at_y[i];
+        d2d[j] = std::sqrt(dx * dx + dy * dy);
+        delta[j] = std::sqrt(mx * mx + my * my);
+        at_x[i] = ax;
+        at_y[i] = ay;
+      }
+    } else if (plane) {
       for (int j = 0; j < len; ++j) {
         const int i = b0 + j;
         const double dx = x[i] - ux[i], dy = y[i] - uy[i];

@@ -51,7 +51,7 @@ constexpr SeriesInfo kSeries[kNumSeries] = {
     {"energy_per_bit_swarm", "J/bit", "swarm energy per bit sum_i e_i / sum_i R_i"},
     {"energy_per_bit_median", "J/bit", "median over UAVs of e_i / R_i"},
     {"mean_rate", "bit/s", "mean drawn rate R_i over UAVs"},
-    {"mean_speed", "m/s", "mean control speed |v_i| over UAVs"},
+    {"mean_speed", "m/s", "mean control speed |v_i| over UAVs (the airspeed, with a loiter's part)"},
     {"mean_x", "m", "swarm centre, x"},
     {"var_x", "m^2", "variance of x over UAVs"},
 };
@@ -64,13 +64,15 @@ int series_count() { return kNumSeries; }
 
 namespace {
 
-// kCsUnresolved only under `cucker_smale` (the last counter).
+// The first four counters of every run; kCsUnresolved only under `cucker_smale`, kAccelLimited
+// only under an acceleration limit (rotary_wing), in this order after them.
 enum CounterId {
   kOutOfTable,
   kReflections,
   kNonfinite,
   kCompletedSteps,
   kCsUnresolved,
+  kAccelLimited,
   kNumCounters
 };
 constexpr SeriesInfo kCounters[kNumCounters] = {
@@ -81,6 +83,8 @@ constexpr SeriesInfo kCounters[kNumCounters] = {
     {"cs_unresolved", "",
      "cucker_smale: UAV-steps whose closest partner's repulsion sim.dt does not resolve, "
      "dt^2 (2 theta - 1) K_r r^-2theta > 1"},
+    {"acceleration_limited", "",
+     "rotary_wing: UAV-steps whose velocity change airframe.max_acceleration held back"},
 };
 
 // One replication's summaries from its rows (nt samples each).
@@ -169,11 +173,15 @@ RunResult simulate(const Scenario& s, const PolicyTable* policy, const SimOption
     sr.description = kSeries[j].description;
     sr.per_replication.assign(static_cast<std::size_t>(reps) * nt, kNaN);
   }
-  const int counters = s.sim.control == ControlMode::cucker_smale ? kNumCounters : kCsUnresolved;
-  res.counters.resize(counters);
-  for (int j = 0; j < counters; ++j) {
-    res.counters[j].name = kCounters[j].name;
-    res.counters[j].description = kCounters[j].description;
+  std::vector<int> counter_ids = {kOutOfTable, kReflections, kNonfinite, kCompletedSteps};
+  if (s.sim.control == ControlMode::cucker_smale) counter_ids.push_back(kCsUnresolved);
+  if (p.accel_budget > 0.0) counter_ids.push_back(kAccelLimited);
+  int slot_of[kNumCounters];
+  res.counters.resize(counter_ids.size());
+  for (std::size_t j = 0; j < counter_ids.size(); ++j) {
+    slot_of[counter_ids[j]] = static_cast<int>(j);
+    res.counters[j].name = kCounters[counter_ids[j]].name;
+    res.counters[j].description = kCounters[counter_ids[j]].description;
     res.counters[j].per_replication.assign(static_cast<std::size_t>(reps), 0);
   }
   const int every = s.sim.snapshot_every;
@@ -233,7 +241,7 @@ RunResult simulate(const Scenario& s, const PolicyTable* policy, const SimOption
       StepScratch sc;  // a fresh collision engine per replication: its tree is built on t_0
       sc.pool = pool.get();
       sc.allocate(p);
-      st.resize(n, p.dims, p.consistency, p.cucker_smale);
+      st.resize(n, p.dims, p.consistency, p.cucker_smale, p.accel_budget > 0.0);
       init_swarm(s, rng, st);
       init_users(s, rng, st, users);
       {
@@ -280,7 +288,9 @@ RunResult simulate(const Scenario& s, const PolicyTable* policy, const SimOption
       res.counters[kReflections].per_replication[r] = st.reflections;
       res.counters[kNonfinite].per_replication[r] = st.nonfinite;
       res.counters[kCompletedSteps].per_replication[r] = k;
-      if (p.cucker_smale) res.counters[kCsUnresolved].per_replication[r] = st.cs_unresolved;
+      if (p.cucker_smale) res.counters[slot_of[kCsUnresolved]].per_replication[r] = st.cs_unresolved;
+      if (p.accel_budget > 0.0)
+        res.counters[slot_of[kAccelLimited]].per_replication[r] = st.accel_limited;
       profile.merge(sc.profile);
       std::lock_guard<std::mutex> lock(mutex);
       ++done;

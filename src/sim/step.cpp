@@ -6,8 +6,10 @@
 #include <cmath>
 #include <stdexcept>
 
+#include "mfswarm/channel/orbit_rate.hpp"
 #include "mfswarm/core/units.hpp"
 #include "mfswarm/policy/sampler.hpp"
+#include "mfswarm/sim/local_control.hpp"
 #include "sim_internal.hpp"
 
 namespace mfswarm {
@@ -92,6 +94,19 @@ StepParams StepParams::make(const Scenario& s, const PolicyTable* policy, const 
 
   p.a_m = s.costs.a_m;
   p.power_w = c.tx_power_w + s.costs.a_e;
+  {
+    auto flight = std::make_shared<FlightModel>(s.airframe, s.costs.a_m);
+    p.hamiltonian = make_hamiltonian(*flight);
+    p.rotary = !flight->kinetic();
+    if (p.rotary) {
+      p.loiter = flight->loiter();
+      p.rotor_power = flight->rotor().at_load(p.loiter.load);
+      const double turn = p.loiter.active() ? 2.0 * p.loiter.speed * std::sin(0.5 * p.loiter.rate * p.dt)
+                                            : 0.0;
+      p.accel_budget = std::max(0.0, s.airframe.max_acceleration * p.dt - turn);
+    }
+    p.flight = std::move(flight);
+  }
   if (p.cucker_smale) {
     p.cs_inv_gamma = 1.0 / s.mfg.gamma;
     p.cs_beta = s.mfg.beta;
@@ -150,9 +165,23 @@ StepParams StepParams::make(const Scenario& s, const PolicyTable* policy, const 
     const double top = std::max(max_d2d(s), 1.0) * 1.01;
     p.d2d_step = top / kIntervals;
     p.own_expected_rate.resize(kIntervals + 1);
-    for (int k = 0; k <= kIntervals; ++k) p.own_expected_rate[k] = expected_rate(c, k * p.d2d_step);
+    if (p.loiter.active()) {
+      const OrbitRate orbit(c, p.loiter.radius, top);
+      for (int k = 0; k <= kIntervals; ++k) p.own_expected_rate[k] = orbit.at(k * p.d2d_step);
+    } else {
+      for (int k = 0; k <= kIntervals; ++k) p.own_expected_rate[k] = expected_rate(c, k * p.d2d_step);
+    }
   }
   return p;
+}
+
+LoiterState loiter_at(const StepParams& p, int k) {
+  LoiterState l;
+  if (!p.loiter.active()) return l;
+  const double t = k * p.dt;
+  p.loiter.offset(t, l.ox, l.oy);
+  p.loiter.velocity(t, l.lx, l.ly);
+  return l;
 }
 
 LinkBudget tabulated_budget(const StepParams& p, double d2d) {
@@ -196,7 +225,7 @@ std::int64_t control_slab(const StepParams& p, const UserLinks& users, SwarmStat
                        : sim.local_rate == LocalRate::large_scale
                            ? st.rate_ls[i]
                            : own_expected(p, d2d_of(st, users, i, plane));
-      local_control(table, smp, r, v);
+      local_control(*p.hamiltonian, table, smp, r, v);
       st.vx[i] = v[0];
       st.vy[i] = plane ? v[1] : 0.0;
     }
@@ -209,7 +238,11 @@ std::int64_t control_slab(const StepParams& p, const UserLinks& users, SwarmStat
 
 }  // namespace
 
-void control_phase(const StepParams& p, const UserLinks& users, SwarmState& st, SlabPool* pool) {
+namespace {
+
+// The velocities of the step, before the acceleration limit.
+void control_velocities(const StepParams& p, const UserLinks& users, SwarmState& st,
+                        SlabPool* pool) {
   const int n = st.n;
   if (p.cucker_smale) {  // the drawn velocity at t_0, then one step of the velocity ODE per step
     if (st.step > 0) detail::cucker_smale_update(p, st, pool);
@@ -225,6 +258,39 @@ void control_phase(const StepParams& p, const UserLinks& users, SwarmState& st, 
   std::atomic<std::int64_t> outside{0};
   for_slabs(pool, n, [&](int, int i0, int i1) { outside += control_slab(p, users, st, i0, i1); });
   st.out_of_table += outside;
+}
+
+// Each centre velocity moves by at most p.accel_budget from the last step's: the whole control
+// velocity, the loiter's part included, by at most max_acceleration dt (step.hpp).
+void limit_acceleration(const StepParams& p, SwarmState& st, SlabPool* pool) {
+  const double b = p.accel_budget;
+  std::atomic<std::int64_t> limited{0};
+  for_slabs(pool, st.n, [&](int, int i0, int i1) {
+    std::int64_t held = 0;
+    for (int i = i0; i < i1; ++i) {
+      const double dx = st.vx[i] - st.prev_vx[i], dy = st.vy[i] - st.prev_vy[i];
+      const double d = std::sqrt(dx * dx + dy * dy);
+      if (d <= b) continue;
+      const double f = b / d;
+      st.vx[i] = st.prev_vx[i] + f * dx;
+      st.vy[i] = st.prev_vy[i] + f * dy;
+      ++held;
+    }
+    limited += held;
+  });
+  st.accel_limited += limited;
+}
+
+}  // namespace
+
+void control_phase(const StepParams& p, const UserLinks& users, SwarmState& st, SlabPool* pool) {
+  const bool limit = p.accel_budget > 0.0 && st.step > 0;
+  if (limit) {
+    std::copy(st.vx.begin(), st.vx.end(), st.prev_vx.begin());
+    std::copy(st.vy.begin(), st.vy.end(), st.prev_vy.begin());
+  }
+  control_velocities(p, users, st, pool);
+  if (limit) limit_acceleration(p, st, pool);
 }
 
 CollisionCount collision_phase(const StepParams& p, SwarmState& st, StepScratch& sc) {
@@ -248,19 +314,36 @@ StepSample stats_phase(const StepParams& p, const SwarmState& st, StepScratch& s
                          ? c.min_distance
                          : closest_pair_distance(p.dims, n, st.x.data(), st.y.data(), sc.order);
   }
-  // Energy e_i = 1/2 a_m |v_i|^2 + P_u + a_e [W]; per bit e_i / R_i [J/bit]. Sums per slab, added
-  // in slab order (the same for any thread count).
+  // Energy e_i = 1/2 a_m |v_i|^2 + P_u + a_e [W] (kinetic) or P(|v_i + l|, n) + P_u + a_e with the
+  // loiter's circling velocity l (rotary_wing); per bit e_i / R_i [J/bit]. Sums per slab, added
+  // in slab order (the same for any thread count). The speed is the airspeed |v_i + l|.
+  const LoiterState lo = loiter_at(p, st.step);
   for_slabs(sc.pool, n, [&](int k, int i0, int i1) {
     double sum_e = 0.0, sum_r = 0.0, sum_epb = 0.0, sum_speed = 0.0, sum_x = 0.0;
-    for (int i = i0; i < i1; ++i) {
-      const double v2 = st.vx[i] * st.vx[i] + st.vy[i] * st.vy[i];
-      const double e = 0.5 * p.a_m * v2 + p.power_w;
-      sc.epb[i] = e / st.rate[i];
-      sum_e += e;
-      sum_r += st.rate[i];
-      sum_epb += sc.epb[i];
-      sum_speed += std::sqrt(v2);
-      sum_x += st.x[i];
+    if (p.rotary) {
+      const RotorPowerAt power = p.rotor_power;
+      for (int i = i0; i < i1; ++i) {
+        const double ax = st.vx[i] + lo.lx, ay = st.vy[i] + lo.ly;
+        const double speed = std::sqrt(ax * ax + ay * ay);
+        const double e = power(speed) + p.power_w;
+        sc.epb[i] = e / st.rate[i];
+        sum_e += e;
+        sum_r += st.rate[i];
+        sum_epb += sc.epb[i];
+        sum_speed += speed;
+        sum_x += st.x[i];
+      }
+    } else {
+      for (int i = i0; i < i1; ++i) {
+        const double v2 = st.vx[i] * st.vx[i] + st.vy[i] * st.vy[i];
+        const double e = 0.5 * p.a_m * v2 + p.power_w;
+        sc.epb[i] = e / st.rate[i];
+        sum_e += e;
+        sum_r += st.rate[i];
+        sum_epb += sc.epb[i];
+        sum_speed += std::sqrt(v2);
+        sum_x += st.x[i];
+      }
     }
     sc.sums[k] = {sum_e, sum_r, sum_epb, sum_speed, sum_x};
   });

@@ -15,7 +15,8 @@ constexpr int kMaxRedraws = 64;
 
 }  // namespace
 
-void SwarmState::resize(int n_uavs, int d, ChannelConsistency consistency, bool cucker_smale) {
+void SwarmState::resize(int n_uavs, int d, ChannelConsistency consistency, bool cucker_smale,
+                        bool accel_limit) {
   n = n_uavs;
   dims = d;
   step = 0;
@@ -24,8 +25,9 @@ void SwarmState::resize(int n_uavs, int d, ChannelConsistency consistency, bool 
   const std::size_t spatial = consistency == ChannelConsistency::spatial ? sz : 0;
   for (auto* v : {&los_latent, &shadow_latent, &at_x, &at_y}) v->assign(spatial, 0.0);
   for (auto* v : {&cs_vx, &cs_vy}) v->assign(cucker_smale ? sz : 0, 0.0);
+  for (auto* v : {&prev_vx, &prev_vy}) v->assign(accel_limit ? sz : 0, 0.0);
   los.assign(sz, 0);
-  out_of_table = reflections = nonfinite = cs_unresolved = 0;
+  out_of_table = reflections = nonfinite = cs_unresolved = accel_limited = 0;
 }
 
 void init_swarm(const Scenario& s, const Rng& rng, SwarmState& st) {

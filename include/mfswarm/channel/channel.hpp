@@ -4,6 +4,7 @@
 // Units: distances [m], losses [dB], powers [W], bandwidth [Hz], rates [bit/s].
 // Nothing here allocates after the first call (the quadrature tables are built once), and nothing
 // but ChannelParams::from throws.
+#include <memory>
 #include <vector>
 
 #include "mfswarm/config/scenario.hpp"
@@ -82,15 +83,20 @@ double fading_gain(const ChannelParams& c, double u_fade);  // g [-]
 double draw_rate(const ChannelParams& c, const LinkBudget& b, double u_los, double z_shadow,
                  double u_fade);
 
+class OrbitRate;
+
 // The expected rate averaged over the user layout (Scenario::users): the share-weighted sum over
 // the hotspots of each one's average, plus one term per cell of a user map. A uniform segment or
 // disc and a truncated Gaussian are integrated by Gauss–Legendre quadrature with `user_nodes` per
 // axis, on panels no wider than the UAV's height above the users (docs/model.md section 4). Build
 // once; evaluating is cheap enough for every MFG grid node. Throws InputError as
-// ChannelParams::from does.
+// ChannelParams::from does. A loitering airframe (airframe.loiter_radius > 0 under rotary_wing)
+// takes each link's rate averaged over its orbit about the position (orbit_rate.hpp).
 class UserAveragedRate {
  public:
   explicit UserAveragedRate(const Scenario& s);
+  ~UserAveragedRate();
+  UserAveragedRate(UserAveragedRate&&) noexcept;
   // R-bar at UAV position z (z has s.geometry.dims components) [bit/s].
   double operator()(const double* z) const;
   // The same at (x, y); y is ignored on the line [bit/s].
@@ -116,6 +122,8 @@ class UserAveragedRate {
   };
   // The expected rate at d2d from table_ (linear in d2d) [bit/s].
   double tabulated_rate(double d2d) const;
+  // A link's rate at d2d: the orbit average under a loiter, else from the table or exact [bit/s].
+  double link(double d2d, bool tabulated) const;
 
   ChannelParams params_;
   int dims_ = 1;
@@ -130,6 +138,7 @@ class UserAveragedRate {
   // E[R] on d2d = k * table_step_, for the plane map and for hotspots split into panels.
   std::vector<double> table_;  // [bit/s]
   double table_step_ = 0.0;    // [m]
+  std::unique_ptr<OrbitRate> orbit_;  // a loiter's orbit-averaged rate, else null
 };
 
 }  // namespace mfswarm

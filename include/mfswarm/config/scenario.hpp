@@ -9,6 +9,8 @@
 #include <string>
 #include <vector>
 
+#include "mfswarm/airframe/spec.hpp"
+
 namespace mfswarm {
 
 struct Scenario;
@@ -121,7 +123,7 @@ struct Costs {
   double w_e{};              // energy weight [-]
   double w_f{};              // flocking weight [-]
   double a_e{};              // fixed power besides transmission [W]
-  double a_m{};              // UAV mass in the kinetic term 1/2 a_m v^2 [kg]
+  double a_m{};              // UAV mass in the kinetic term 1/2 a_m v^2 [kg] (airframe kinetic)
   double rate_unit{};        // rate unit inside the cost [bit/s]; 1e6: rates in Mbit/s
   Congestion congestion{};   // collision-aware coupling (docs/model.md section 7)
   double w_c{};              // `collision` coupling weight (Lagrange multiplier) [-]
@@ -201,6 +203,7 @@ struct Scenario {
   Wind wind;
   Channel channel;
   Costs costs;
+  AirframeSpec airframe;  // YAML `airframe.*` (airframe/spec.hpp)
   double horizon{};  // YAML `time.horizon`: simulated time T [s]
   Mfg mfg;
   Sim sim;

@@ -16,8 +16,9 @@ struct KeyDifference {
 };
 
 // True for the keys the policy table depends on: geometry (except num_uavs), users, initial,
-// wind, channel (except the bandwidth keys), costs, mfg and time.horizon. sim.* and output.* may
-// differ between solving and simulating.
+// wind, channel (except the bandwidth keys), costs, airframe, mfg and time.horizon. sim.* and
+// output.* may differ between solving and simulating. A policy solved for one airframe is refused
+// under another; under kinetic (both) the rotary-wing keys are not compared.
 bool affects_policy(const std::string& key);
 
 // A policy table of `policy_dims` dimensions for a scenario of `scenario_dims`: throws InputError

@@ -61,9 +61,14 @@ struct PolicyTable {
   double rate_unit = 1e6;  // [bit/s]
 
   // The scenario's best expected rate of one link and energy-per-bit floor (docs/model.md
-  // section 13); 0 when unknown (a file from before they were stored).
+  // section 13); 0 when unknown (a file from before they were stored). A rotary airframe's hover
+  // floor and, under a loiter, its best orbit-averaged rate and floor (channel/energy_floor.hpp;
+  // hover_floor = energy_floor and the loiter's 0 otherwise).
   double rate_best = 0.0;     // [bit/s]
   double energy_floor = 0.0;  // [J/bit]
+  double hover_floor = 0.0;   // [J/bit]
+  double loiter_rate_best = 0.0;  // [bit/s]
+  double loiter_floor = 0.0;      // [J/bit]
 
   SolveReport report;
   std::string config_yaml;  // effective config that produced the table (provenance)

@@ -37,9 +37,4 @@ class PolicySampler {
   const PolicyTable& table_;
 };
 
-// Proposition 1 with the UAV's own rate R [bit/s], from the stored mean-field terms:
-// v = (2 w_f Q - grad psi) / (a_m w_e rate_unit / R + 2 w_f S), per component.
-// With R = R-bar(z) this equals the table's v*(t, z) to interpolation accuracy.
-void local_control(const PolicyTable& table, const PolicySample& s, double own_rate, double* v);
-
 }  // namespace mfswarm

@@ -15,6 +15,7 @@
 #include <memory>
 #include <vector>
 
+#include "mfswarm/airframe/hamiltonian.hpp"
 #include "mfswarm/channel/channel.hpp"
 #include "mfswarm/config/scenario.hpp"
 #include "mfswarm/core/profile.hpp"
@@ -49,8 +50,21 @@ struct StepParams {
   double share_common = 0.0;       // sqrt(rho) [-]
   double share_own = 1.0;          // sqrt(1 - rho) [-]
 
-  // Energy: e_i = 1/2 a_m |v_i|^2 + P_u + a_e [W], energy per bit e_i / R_i [J/bit].
+  // Energy: e_i = 1/2 a_m |v_i|^2 + P_u + a_e [W] (kinetic) or P(|v_i|, n) + P_u + a_e
+  // (rotary_wing, v_i the whole airspeed vector with the loiter's part), per bit e_i / R_i [J/bit].
   double a_m = 0.0, power_w = 0.0;  // [kg], P_u + a_e [W]
+  // The airframe (airframe/flight_model.hpp): the seam for `local` control; for rotary_wing its
+  // power at the loiter's load factor, the loiter (every UAV's common offset from its position
+  // r e(theta(t)) and circling velocity; positions in the state are the circles' centres) and
+  // the acceleration limit: each step the centre's velocity changes by at most accel_budget,
+  // max_acceleration dt less the loiter's own turn 2 V_l sin(omega dt / 2), so that the whole
+  // control velocity changes by at most max_acceleration dt.
+  std::shared_ptr<const FlightModel> flight;
+  std::shared_ptr<const Hamiltonian> hamiltonian;
+  bool rotary = false;
+  RotorPowerAt rotor_power;  // [W]
+  Loiter loiter;             // inactive without a loiter
+  double accel_budget = 0.0;  // [m/s]; 0 = no limit (kinetic)
 
   // Policy table extent: cell centres +- half a cell, and its last time [m], [s].
   double table_lo[2] = {0, 0}, table_hi[2] = {0, 0}, table_t_end = 0.0;
@@ -93,7 +107,8 @@ struct StepParams {
   bool cs_mesh = false;
   double cs_mesh_step = 0.0;  // [m]
 
-  // `local` control with local_rate = expected: the UAV's own-link E[R] tabulated on d2d.
+  // `local` control with local_rate = expected: the UAV's own-link E[R] tabulated on d2d (under a
+  // loiter the orbit average at the centre's d2d, as the game has it).
   std::vector<double> own_expected_rate;  // [bit/s] (nodes), at d2d = k * d2d_step
   double d2d_step = 0.0;                  // [m]
 
@@ -152,6 +167,12 @@ struct StepScratch {
 
   void allocate(const StepParams& p);
 };
+
+// The common loiter offset and circling velocity at step k (zero without a loiter) [m], [m/s].
+struct LoiterState {
+  double ox = 0.0, oy = 0.0, lx = 0.0, ly = 0.0;
+};
+LoiterState loiter_at(const StepParams& p, int k);
 
 // The phases (also used one by one by the benchmarks and tests).
 void control_phase(const StepParams& p, const UserLinks& users, SwarmState& st,

@@ -26,7 +26,10 @@ struct SwarmState {
 
   std::vector<double> x, y;    // positions [m] (N); y stays 0 on the line
   std::vector<double> ux, uy;  // OU gust state u_i [m/s] (N); unused by `brownian`
-  std::vector<double> vx, vy;  // control velocity v_i of the current step [m/s] (N)
+  std::vector<double> vx, vy;  // control velocity v_i of the current step [m/s] (N); under a
+                               // loiter the velocity of the circle's centre
+  // An acceleration limit only (rotary_wing; empty otherwise): the previous step's velocities.
+  std::vector<double> prev_vx, prev_vy;
   // `cucker_smale` only (empty otherwise): the next velocities, written while the step's pair
   // sums still read vx, vy, then swapped in [m/s] (N each).
   std::vector<double> cs_vx, cs_vy;
@@ -46,11 +49,13 @@ struct SwarmState {
   std::int64_t nonfinite = 0;     // UAV-steps with a non-finite position, velocity or rate
   // `cucker_smale`: UAV-steps whose closest partner's repulsion sim.dt does not resolve.
   std::int64_t cs_unresolved = 0;
+  // An acceleration limit: UAV-steps whose velocity change it held back.
+  std::int64_t accel_limited = 0;
 
   // Allocates every array (zeroed); the spatial channel's only under `spatial`, the next
   // velocities only for `cucker_smale` control.
   void resize(int n, int dims, ChannelConsistency consistency = ChannelConsistency::independent,
-              bool cucker_smale = false);
+              bool cucker_smale = false, bool accel_limit = false);
 };
 
 // Initial positions from s.initial (an isotropic Gaussian restricted to the domain: a draw outside
