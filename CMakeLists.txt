@@ -224,6 +224,13 @@ add_test(NAME Docs.CliReferenceIsCurrent
                  $<TARGET_FILE:mfswarm> --check ${PROJECT_SOURCE_DIR}/docs/cli.md)
 set_tests_properties(Docs.Links Docs.Examples Docs.CliReferenceIsCurrent PROPERTIES LABELS cli)
 
+# The kinetic airframe is the code before airframes, bit for bit: every dataset of a quick run
+# and a small plane solve against stored hashes (tests/kinetic_bitwise_test.py).
+add_test(NAME Airframe.KineticIsBitForBit
+         COMMAND /usr/bin/python3 ${PROJECT_SOURCE_DIR}/tests/kinetic_bitwise_test.py
+                 $<TARGET_FILE:mfswarm>)
+set_tests_properties(Airframe.KineticIsBitForBit PROPERTIES LABELS cli)
+
 # The regime study's quick version end to end (scripts/regimes.py --quick, docs/regimes.md): the
 # ceiling map, one studied cell, the tables and figures; it fails when a saving exceeds its
 # ceiling.

@@ -117,12 +117,7 @@ class Curve final : public Hamiltonian {
   double convex_start(double k, double q) const {
     const double vc = c_.concave_end();
     if (vc == 0.0 || k * c_.curvature_at_rest() + q >= 0.0) return 0.0;
-    double a = 0.0, b = vc;
-    while (b - a > 1e-13 * vc) {
-      const double m = 0.5 * (a + b);
-      (k * c_.delta(m).d2 + q < 0.0 ? a : b) = m;
-    }
-    return b;
+    return c_.curvature_inverse(-q / k);
   }
 
   // The minimiser of phi on [a, V_cap], where phi is convex: Newton on phi' = k dPi' + q V - omega,

@@ -57,12 +57,33 @@ PowerCurve::PowerCurve(const std::function<PowerValue(double)>& exact, double ca
     }
     concave_ = b;
   }
+  for (int j = 0; j * h_ <= concave_ + h_ && j <= intervals; ++j) d2_.push_back(delta(j * h_).d2);
   int best = 0;
   for (int j = 1; j <= intervals; ++j)
     if (node[j].p < node[best].p) best = j;
   least_v_ = minimise_scan([&](double v) { return exact(v).p; },
                            std::max(0.0, (best - 1) * h_), std::min(cap_, (best + 1) * h_), 65);
   least_ = exact(least_v_).p;
+}
+
+double PowerCurve::curvature_inverse(double target) const {
+  if (d2_.size() < 2) return 0.0;
+  // The last node whose curvature is still below the target.
+  const auto it = std::lower_bound(d2_.begin(), d2_.end(), target);
+  const int j = std::clamp(static_cast<int>(it - d2_.begin()) - 1, 0, static_cast<int>(d2_.size()) - 2);
+  const double* c = c_.data() + static_cast<size_t>(j) * 6;
+  double lo = 0.0, hi = 1.0, t = 0.5;  // in the interval's own t
+  for (int k = 0; k < 60; ++k) {
+    const double f = (2.0 * c[2] + t * (6.0 * c[3] + t * (12.0 * c[4] + t * 20.0 * c[5]))) / (h_ * h_) - target;
+    const double fp = (6.0 * c[3] + t * (24.0 * c[4] + t * 60.0 * c[5])) / (h_ * h_);
+    (f < 0.0 ? lo : hi) = t;
+    double next = fp > 0.0 ? t - f / fp : 0.5 * (lo + hi);
+    if (!(next > lo && next < hi)) next = 0.5 * (lo + hi);
+    const bool done = std::abs(next - t) <= 1e-15 || hi - lo <= 1e-15;
+    t = next;
+    if (done) break;
+  }
+  return std::min((j + t) * h_, concave_);
 }
 
 PowerValue PowerCurve::delta(double v) const {

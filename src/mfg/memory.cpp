@@ -72,8 +72,9 @@ MemoryEstimate estimate_solve_memory(const Scenario& s, int threads) {
     e.add("table", table_beyond);
   const bool collision = s.costs.congestion == Congestion::collision && s.costs.w_c != 0.0;
   e.add("levels", detail::MfgState::work_bytes(g.space[0].size, g.dims == 2 ? g.space[1].size : 1,
-                                               g.dims, std::max(1, threads), collision) +
-                      kDouble * n);  // and the rate on the grid
+                                               g.dims, std::max(1, threads), collision,
+                                               s.airframe.model != AirframeModel::kinetic) +
+                      2.0 * kDouble * n);  // and the rate and energy weight on the grid
   if (s.mfg.coarse_grids > 0) e.add("coarse", estimate_table_bytes(coarser_grid(s), true));
   // What the process holds beyond the counted arrays at the peak (freed transients the allocator
   // keeps, partial pages, library buffers): 1-4% in the measurements of docs/robustness.md.

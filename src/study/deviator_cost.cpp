@@ -13,6 +13,10 @@ DeviatorCost::DeviatorCost(const Scenario& s, const PolicyTable& table, int n) {
   const double power = dbm_to_watt(s.channel.tx_power_dbm) + k.a_e;  // [W]
   energy_ = table.w_e * power * k.rate_unit;
   kinetic_ = table.w_e * k.a_m * k.rate_unit;
+  if (s.airframe.model != AirframeModel::kinetic) {
+    flight_ = std::make_shared<FlightModel>(s.airframe, k.a_m);
+    move_ = table.w_e * k.rate_unit;
+  }
   w_f_ = k.w_f;
   plane_ = s.geometry.dims == 2;
   gust_ = gust_coupling(s);  // as the solver prices it
@@ -29,6 +33,10 @@ double DeviatorCost::inverse_kernel(double r2) const {
 }
 
 double DeviatorCost::own(const DeviatorPoint& p) const {
+  if (flight_) {
+    const PowerCurve& c = flight_->curve();
+    return (energy_ + move_ * (c.at_rest() + c.delta(std::hypot(p.ax, p.ay)).p)) / p.rate;
+  }
   return (energy_ + 0.5 * kinetic_ * (p.ax * p.ax + p.ay * p.ay)) / p.rate;
 }
 

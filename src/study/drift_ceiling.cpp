@@ -6,7 +6,9 @@
 #include <memory>
 #include <vector>
 
+#include "mfswarm/airframe/flight_model.hpp"
 #include "mfswarm/channel/channel.hpp"
+#include "mfswarm/core/units.hpp"
 #include "mfswarm/channel/special.hpp"
 
 namespace mfswarm::study {
@@ -110,6 +112,10 @@ DriftCeiling drift_ceiling(const Scenario& s, int nodes, int time_nodes) {
     d.mass_outside = std::max(d.mass_outside, out);
   }
   // The samples' average of <R-bar>_t and of P / <R-bar>_t, <R-bar> linear between the nodes.
+  // P is what a UAV flying no control pays: P_u + a_e, and a rotary airframe's holding power
+  // (hovering, or its loiter; the loiter's rate is then the orbit average, in R-bar).
+  const double power = dbm_to_watt(s.channel.tx_power_dbm) + s.costs.a_e +
+                       FlightModel(s.airframe, s.costs.a_m).hold_power();
   double rate = 0.0, energy = 0.0;
   for (int k = 0; k <= samples; ++k) {
     const double u = static_cast<double>(k) * m / std::max(samples, 1);
@@ -118,7 +124,7 @@ DriftCeiling drift_ceiling(const Scenario& s, int nodes, int time_nodes) {
     const double r =
         (1.0 - f) * g[static_cast<std::size_t>(j)] + f * g[static_cast<std::size_t>(j) + 1];
     rate += r;
-    energy += d.floor.power_w / r;
+    energy += power / r;
   }
   d.rate_start = g.front();
   d.rate_drift = rate / (samples + 1);

@@ -29,6 +29,9 @@ class PowerCurve {
   double curvature_at_rest() const { return d2_0_; }  // P''(0) [W s^2/m^2]
   double least_power() const { return least_; }   // min over [0, cap] of P [W]
   double least_speed() const { return least_v_; } // its argmin [m/s]
+  // The speed in [0, V_c] where the curvature P'' rises through `target` (in [P''(0), 0]): a
+  // binary search of the nodes, then Newton on the interpolant in the interval found [m/s].
+  double curvature_inverse(double target) const;
   // Empty when the shape is as the header says; else what is wrong, for a message.
   const std::string& shape_problem() const { return problem_; }
 
@@ -36,6 +39,7 @@ class PowerCurve {
   double cap_ = 0.0, h_ = 1.0, rest_ = 0.0, concave_ = 0.0, d2_0_ = 0.0;
   double least_ = 0.0, least_v_ = 0.0;
   std::vector<double> c_;  // per interval the six coefficients of P - P(0) in t = (v - v_j) / h
+  std::vector<double> d2_;  // P'' at the nodes of [0, V_c] (rising) [W s^2/m^2]
   std::string problem_;
 };
 

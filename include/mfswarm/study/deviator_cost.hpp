@@ -2,10 +2,14 @@
 // The running cost of one UAV against the others of a simulated swarm (`mfswarm nash`,
 // study/nash.hpp): the mean field's c + M |alpha|^2 / 2 - G . alpha (mfg/best_response.hpp) with
 // the others' empirical measure (1/N) sum_{j != i} in place of int m:
-//   (w_e (P_u + a_e) + w_e a_m |alpha|^2 / 2) / (R-bar(z) / rate_unit)
+//   (w_e (P_u + a_e) + w_e Pi(|alpha|)) / (R-bar(z) / rate_unit), Pi = a_m |alpha|^2 / 2 (kinetic)
+//   or the airframe's curve of the position's speed (rotary_wing, airframe/flight_model.hpp)
 //   + (1/N) sum_{j != i} [ (w_f |v_j - alpha|^2 + gust) / K(z_j - z) + w_c phi(z_j - z) ],
 // K = (1/gamma + r^2)^beta, phi = exp(-r^2 / (2 width^2)), gust = dims w_f sigma_u^2 / theta
 // (the `gust` coupling, as the solver has it), w_c only under `collision`.
+#include <memory>
+
+#include "mfswarm/airframe/flight_model.hpp"
 #include "mfswarm/config/scenario.hpp"
 #include "mfswarm/policy/policy_table.hpp"
 #include "mfswarm/sim/swarm_state.hpp"
@@ -37,6 +41,8 @@ class DeviatorCost {
 
   double energy_ = 0.0;   // w_e (P_u + a_e) rate_unit [cost*bit/s]
   double kinetic_ = 0.0;  // w_e a_m rate_unit [cost*bit*s^2/m^2]
+  double move_ = 0.0;     // rotary_wing: w_e rate_unit [cost*bit/(W s)]
+  std::shared_ptr<const FlightModel> flight_;  // rotary_wing only
   double w_f_ = 0.0, gust_ = 0.0, w_c_ = 0.0;
   double inv_gamma_ = 0.0, beta_ = 0.0, inv_two_width2_ = 0.0;
   double inv_n_ = 0.0;

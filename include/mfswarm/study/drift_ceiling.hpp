@@ -3,7 +3,8 @@
 // on any saving against the paper's w_e = 0 baseline of the literal model, whose least-norm
 // equilibrium flies no control (costs.baseline: min_norm, v = 0), so its swarm drifts with the
 // wind. In the mean-field limit its density stays the Gaussian of `initial` carried by the mean
-// wind and spread by the wind's noise, every UAV spends P = P_u + a_e, and its energy per bit at
+// wind and spread by the wind's noise, every UAV spends P = P_u + a_e (and a rotary airframe's
+// power of holding its place, hovering or loitering), and its energy per bit at
 // sample t is P / <R-bar>_t, the user-averaged expected rate averaged over that density. No
 // solve and no simulation: quadrature only, milliseconds on the line.
 #include <string>
