@@ -64,17 +64,11 @@ TEST(SimAirframe, AgentsNeverExceedTheAccelerationLimit) {
   }
 }
 
-// N UAVs holding still within 1 mm of x = 150 m above users all at x = 150 m, no wind, no noise.
+// test::hovering's swarm under a rotary airframe.
 Scenario holding(double loiter_radius) {
-  Scenario s = rotary_line(400, 20.0, loiter_radius);
-  s.users.center_x = 150.0;
-  s.users.extent = 0.0;
-  s.initial.mean_x = 150.0;
-  s.initial.std = 1e-3;
-  s.wind.mean_x = 0.0;
-  s.wind.eta = 0.0;
-  s.sim.replications = 4;
-  s.sim.collision_every = 100000;
+  Scenario s = test::hovering(400, 20.0, 4);
+  s.airframe.model = AirframeModel::rotary_wing;
+  s.airframe.loiter_radius = loiter_radius;
   return s;
 }
 

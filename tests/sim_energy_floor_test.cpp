@@ -12,19 +12,6 @@
 namespace mfswarm {
 namespace {
 
-// N UAVs hovering within 1 mm of x = 150 m above users all at x = 150 m.
-Scenario hovering(int n, double horizon, int replications) {
-  Scenario s = test::small_line(n, horizon, replications);
-  s.users.center_x = 150.0;
-  s.users.extent = 0.0;
-  s.initial.mean_x = 150.0;
-  s.initial.std = 1e-3;
-  s.wind.mean_x = 0.0;
-  s.wind.eta = 0.0;
-  s.costs.a_e = 0.05;              // the floor's constant power term counts too
-  s.sim.collision_every = 100000;  // every pair collides; counting them is not the point
-  return s;
-}
 
 double time_avg_epb(const RunResult& r, double& ci95) {
   const Summary* e = r.find_summary("time_avg_energy_per_bit");
@@ -37,7 +24,7 @@ double time_avg_epb(const RunResult& r, double& ci95) {
 // Rayleigh fading and 8 dB shadowing: E[sum e / sum R] = E_floor (1 + O(CV^2 / N)), a bias of
 // about 1e-4 relative at N = 400, a fifth of the CI.
 TEST(EnergyFloorAttained, HoveringAboveAPointHotspot) {
-  const Scenario s = hovering(400, 10.0, 4);
+  const Scenario s = test::hovering(400, 10.0, 4);
   const RunResult r = simulate(s, nullptr, {});
   const EnergyFloor f = energy_floor(s);
   EXPECT_EQ(r.floor.energy_floor, f.energy_floor);
@@ -53,7 +40,7 @@ TEST(EnergyFloorAttained, HoveringAboveAPointHotspot) {
 // Without fading or shadowing every link's rate is its expected rate, so every step's swarm
 // energy per bit is the floor itself.
 TEST(EnergyFloorAttained, ExactlyWithoutFadingOrShadowing) {
-  Scenario s = hovering(50, 2.0, 2);
+  Scenario s = test::hovering(50, 2.0, 2);
   s.channel.fading = FadingModel::none;
   s.channel.shadow_sigma_db = 0.0;
   const RunResult r = simulate(s, nullptr, {});
@@ -64,7 +51,7 @@ TEST(EnergyFloorAttained, ExactlyWithoutFadingOrShadowing) {
 
 // A w_e = 0 run is a baseline: its file will state the saving ceiling.
 TEST(EnergyFloorAttained, BaselineFlag) {
-  Scenario s = hovering(10, 0.5, 2);
+  Scenario s = test::hovering(10, 0.5, 2);
   s.costs.w_e = 0.0;
   EXPECT_TRUE(simulate(s, nullptr, {}).baseline);
 }

@@ -21,6 +21,21 @@ inline Scenario small_line(int n, double horizon, int replications) {
   return s;
 }
 
+// N UAVs hovering within 1 mm of x = 150 m above users all at x = 150 m: no wind, no noise, no
+// control, a_e = 0.05 W (the floor's constant power term counts too).
+inline Scenario hovering(int n, double horizon, int replications) {
+  Scenario s = small_line(n, horizon, replications);
+  s.users.center_x = 150.0;
+  s.users.extent = 0.0;
+  s.initial.mean_x = 150.0;
+  s.initial.std = 1e-3;
+  s.wind.mean_x = 0.0;
+  s.wind.eta = 0.0;
+  s.costs.a_e = 0.05;
+  s.sim.collision_every = 100000;  // every pair collides; counting them is not the point
+  return s;
+}
+
 // A table on nodes of (t, x[, y]) whose every field is f(field, component, t, x, y); velocity
 // from `vel`, the mean-field terms from `q`, `g`, `s`, `rbar` (all bilinear or constant in tests).
 struct TableFields {
