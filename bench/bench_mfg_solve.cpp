@@ -67,6 +67,16 @@ void BM_Collision(benchmark::State& state) {
 }
 BENCHMARK(BM_Collision)->Arg(10)->Arg(100)->Unit(benchmark::kMillisecond)->Iterations(1);
 
+// The paper's case under an airframe. Argument: 0 kinetic (the paper's), 1 rotary_wing with its
+// default 30 m loiter, 2 rotary_wing hovering (the relaxed control).
+void BM_PaperAirframe(benchmark::State& state) {
+  Scenario s = paper_defaults();
+  if (state.range(0) > 0) s.airframe.model = AirframeModel::rotary_wing;
+  if (state.range(0) == 2) s.airframe.loiter_radius = 0.0;
+  run(state, s);
+}
+BENCHMARK(BM_PaperAirframe)->Arg(0)->Arg(1)->Arg(2)->Unit(benchmark::kMillisecond)->Iterations(1);
+
 }  // namespace
 }  // namespace mfswarm
 

@@ -145,6 +145,19 @@ TEST(MfgAirframe, RotarySolveKeepsMassAndPositivityInThePlane) {
          "time.horizon=4", "mfg.coarse_grids=0", "mfg.max_iterations=30"}));
 }
 
+TEST(MfgAirframe, RotaryPlaneSolveIsBitIdenticalOnOneAndTwoThreads) {
+  const Scenario s = load_scenario_file(
+      (test::source_dir() / "configs" / "paper_plane.yaml").string(),
+      {"airframe.model=rotary_wing", "mfg.dx=10", "time.horizon=4", "mfg.coarse_grids=0"});
+  SolveOptions one, two;
+  two.threads = 2;
+  const PolicyTable a = solve_mfg(s, one), b = solve_mfg(s, two);
+  ASSERT_EQ(a.report.iterations, b.report.iterations);
+  EXPECT_EQ(a.velocity, b.velocity);
+  EXPECT_EQ(a.density, b.density);
+  EXPECT_EQ(a.value, b.value);
+}
+
 // One UAV, no flocking (q = 0, G = 0), no noise, a flat running cost c0 + k dPi(|u|) and the
 // terminal cost qT (x - x0)^2 / 2 with wind A. Pontryagin: the costate is constant, so the
 // optimal control is a constant u, and from (t, x) with tau = T - t

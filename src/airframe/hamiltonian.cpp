@@ -8,8 +8,15 @@ namespace mfswarm {
 
 double Hamiltonian::minimise(double k, double q, double wx, double wy, double& ux,
                              double& uy) const {
+  double guess = -1.0;
+  return minimise(k, q, wx, wy, ux, uy, guess);
+}
+
+double Hamiltonian::minimise(double k, double q, double wx, double wy, double& ux, double& uy,
+                             double& guess) const {
   const double omega = std::hypot(wx, wy);
-  const SpeedMin s = speed(k, q, omega);
+  const SpeedMin s = speed(k, q, omega, guess);
+  guess = s.speed;
   const double f = omega > 0.0 ? s.speed / omega : 0.0;
   ux = f * wx;
   uy = f * wy;
@@ -29,10 +36,12 @@ class ClosedForm final : public Hamiltonian {
   EnergyWeights local_weights(double w_e, double rate_unit, double rate) const override {
     return {0.0, a_m_ * w_e * rate_unit / rate};
   }
-  SpeedMin speed(double, double q, double omega) const override {
+  SpeedMin speed(double, double q, double omega, double) const override {
     return {omega / q, -0.5 * omega * omega / q};
   }
   HoldPoint hold(double, double q, double v) const override { return {true, q * v, -0.5 * q * v * v}; }
+  HoldSpeed hold_speed(double v) const override { return {v, 0.0, 0.0, true, true}; }
+  double speed_bound(double, double q, double omega) const override { return omega / q; }
   Curvature curvature(double, double q, double) const override { return {q, q}; }
   double running(double, double q, double v) const override { return 0.5 * q * v * v; }
   void velocity(double, double q, double wx, double wy, double& ux, double& uy) const override {
@@ -54,7 +63,7 @@ class ClosedForm final : public Hamiltonian {
 // V_m > 0, and is continuous beyond: the only jump of u* is its reversal through w = 0.
 class Curve final : public Hamiltonian {
  public:
-  explicit Curve(const PowerCurve& c) : c_(c) {}
+  explicit Curve(const PowerCurve& c) : c_(c), min_curvature_(c_.min_curvature()) {}
   bool closed_form() const override { return false; }
   double speed_cap() const override { return c_.cap(); }
   double hold_power() const override { return c_.at_rest(); }
@@ -63,7 +72,7 @@ class Curve final : public Hamiltonian {
     return {w_e * rate_unit / rate, 0.0};
   }
 
-  SpeedMin speed(double k, double q, double omega) const override {
+  SpeedMin speed(double k, double q, double omega, double guess) const override {
     const double cap = c_.cap();
     if (!(k > 0.0)) {  // no energy term
       if (q > 0.0) {
@@ -73,10 +82,20 @@ class Curve final : public Hamiltonian {
       return omega > 0.0 ? SpeedMin{cap, -omega * cap} : SpeedMin{};
     }
     const double vq = convex_start(k, q);
-    const double vb = convex_min(k, q, omega, vq);
-    const double fb = phi(k, q, omega, vb);
-    if (vq > 0.0 && !(fb < 0.0)) return {};  // the concave start: V = 0, h = 0
-    return {vb, fb};
+    const SpeedMin b = convex_min(k, q, omega, vq, guess);
+    if (vq > 0.0 && !(b.value < 0.0)) return {};  // the concave start: V = 0, h = 0
+    return b;
+  }
+
+  HoldSpeed hold_speed(double v) const override {
+    if (v > c_.cap() * (1.0 + 1e-12)) return {v, 0.0, 0.0, true, false};
+    const PowerValue d = c_.delta(v);
+    return {v, d.p, d.d1, c_.concave_end() == 0.0, true};
+  }
+
+  double speed_bound(double k, double q, double omega) const override {
+    const double curv = k * min_curvature_ + q;
+    return c_.concave_end() == 0.0 && curv > 0.0 ? std::min(omega / curv, c_.cap()) : c_.cap();
   }
 
   HoldPoint hold(double k, double q, double v) const override {
@@ -87,8 +106,8 @@ class Curve final : public Hamiltonian {
     // (the relaxed control dithers at +-V_m there).
     const double vq = convex_start(k, q);
     if (vq > 0.0) {
-      const double vm = convex_min(k, q, 0.0, vq);
-      if (v <= vm) return {true, 0.0, phi(k, q, 0.0, vm)};
+      const SpeedMin m = convex_min(k, q, 0.0, vq, -1.0);
+      if (v <= m.speed) return {true, 0.0, m.value};
     }
     const PowerValue d = c_.delta(v);
     const double slope = k * d.d1 + q * v;
@@ -120,31 +139,46 @@ class Curve final : public Hamiltonian {
     return c_.curvature_inverse(-q / k);
   }
 
-  // The minimiser of phi on [a, V_cap], where phi is convex: Newton on phi' = k dPi' + q V - omega,
-  // safeguarded by its bracket, to 1e-14 relative.
-  double convex_min(double k, double q, double omega, double a) const {
+  // The minimiser of phi on [a, V_cap], where phi is convex, and phi there: Newton on
+  // phi' = k dPi' + q V - omega, safeguarded by its bracket, from the guess (or the quadratic one,
+  // omega over the curvature at rest). Its convergence is quadratic, so once a step is below 1e-6
+  // of the speed the next error is about 1e-12 of it: the loop stops there without a confirming
+  // evaluation, and phi at the new speed comes from the last evaluation's Taylor series (its
+  // third-order term is below 1e-18 relative). phi'(0) = -omega <= 0 needs no evaluation
+  // (Pi'(0) = 0 for both curves).
+  SpeedMin convex_min(double k, double q, double omega, double a, double guess) const {
     const double cap = c_.cap();
     auto slope = [&](double v) { return k * c_.delta(v).d1 + q * v - omega; };
-    if (slope(a) >= 0.0) return a;
-    if (slope(cap) <= 0.0) return cap;
+    if (a > 0.0 && slope(a) >= 0.0) return {a, phi(k, q, omega, a)};
     double lo = a, hi = cap;
+    bool cap_checked = false;
     const double curv0 = k * std::max(c_.curvature_at_rest(), 0.0) + q;
-    double x = curv0 > 0.0 ? std::clamp(omega / curv0, lo, hi) : 0.5 * (lo + hi);
+    double x = guess >= 0.0 ? std::clamp(guess, lo, hi)
+               : curv0 > 0.0 ? std::clamp(omega / curv0, lo, hi)
+                             : 0.5 * (lo + hi);
     for (int it = 0; it < 200; ++it) {
       const PowerValue d = c_.delta(x);
       const double f = k * d.d1 + q * x - omega, fp = k * d.d2 + q;
-      if (f == 0.0) return x;
+      const double value = k * d.p + 0.5 * q * x * x - omega * x;
+      if (f == 0.0) return {x, value};
       (f < 0.0 ? lo : hi) = x;
       double next = fp > 0.0 ? x - f / fp : 0.5 * (lo + hi);
-      if (!(next > lo && next < hi)) next = 0.5 * (lo + hi);
-      const bool done = std::abs(next - x) <= 1e-14 * next || hi - lo <= 1e-15 * hi;
+      if (next >= cap && f < 0.0 && !cap_checked) {  // the minimum may lie at the bound
+        cap_checked = true;
+        if (slope(cap) <= 0.0) return {cap, phi(k, q, omega, cap)};
+      }
+      const bool newton = next > lo && next < hi;
+      if (!newton) next = 0.5 * (lo + hi);
+      const double step = next - x;
+      if (newton && std::abs(step) <= 1e-6 * next) return {next, value + step * (f + 0.5 * fp * step)};
       x = next;
-      if (done) break;
+      if (hi - lo <= 1e-15 * hi) break;
     }
-    return x;
+    return {x, phi(k, q, omega, x)};
   }
 
   PowerCurve c_;
+  double min_curvature_ = 0.0;  // min over [0, V_cap] of Pi'' [W s^2/m^2]
 };
 
 }  // namespace

@@ -13,11 +13,13 @@ namespace mfswarm {
 //   c4 = -15 (f1 - f0) + 8 d0 + 7 d1 + 1.5 s0 - s1,
 //   c5 = 6 (f1 - f0) - 3 d0 - 3 d1 - 0.5 s0 + 0.5 s1.
 PowerCurve::PowerCurve(const std::function<PowerValue(double)>& exact, double cap, int intervals)
-    : cap_(cap), h_(cap / intervals) {
+    : cap_(cap), h_(cap / intervals), inv_h_(1.0 / h_), inv_h2_(1.0 / (h_ * h_)) {
   std::vector<PowerValue> node(static_cast<size_t>(intervals) + 1);
   for (int j = 0; j <= intervals; ++j) node[j] = exact(j * h_);
   rest_ = node[0].p;
   d2_0_ = node[0].d2;
+  d2_min_ = node[0].d2;
+  for (const PowerValue& v : node) d2_min_ = std::min(d2_min_, v.d2);
   c_.resize(static_cast<size_t>(intervals) * 6);
   for (int j = 0; j < intervals; ++j) {
     const double f0 = node[j].p - rest_, f1 = node[j + 1].p - rest_;
@@ -88,14 +90,14 @@ double PowerCurve::curvature_inverse(double target) const {
 
 PowerValue PowerCurve::delta(double v) const {
   const int n = static_cast<int>(c_.size() / 6);
-  const double s = std::clamp(v, 0.0, cap_) / h_;
+  const double s = std::clamp(v, 0.0, cap_) * inv_h_;
   const int j = std::min(static_cast<int>(s), n - 1);
   const double t = s - j;
   const double* c = c_.data() + static_cast<size_t>(j) * 6;
   PowerValue out;
   out.p = c[0] + t * (c[1] + t * (c[2] + t * (c[3] + t * (c[4] + t * c[5]))));
-  out.d1 = (c[1] + t * (2.0 * c[2] + t * (3.0 * c[3] + t * (4.0 * c[4] + t * 5.0 * c[5])))) / h_;
-  out.d2 = (2.0 * c[2] + t * (6.0 * c[3] + t * (12.0 * c[4] + t * 20.0 * c[5]))) / (h_ * h_);
+  out.d1 = (c[1] + t * (2.0 * c[2] + t * (3.0 * c[3] + t * (4.0 * c[4] + t * 5.0 * c[5])))) * inv_h_;
+  out.d2 = (2.0 * c[2] + t * (6.0 * c[3] + t * (12.0 * c[4] + t * 20.0 * c[5]))) * inv_h2_;
   return out;
 }
 

@@ -59,7 +59,8 @@ void CurveControl::linearise(const CurveLevel& L, const double* v, const double*
     const double wx = q2[i] - L.p[i];
     const double wy = dims_ == 2 ? q2[n + i] - L.p[n + i] : 0.0;
     double ux, uy;
-    ham_.minimise(L.k[i], L.q[i], wx, wy, ux, uy);
+    double guess = std::hypot(v[i], dims_ == 2 ? v[n + i] : 0.0);
+    ham_.minimise(L.k[i], L.q[i], wx, wy, ux, uy, guess);
     const double speed = std::hypot(ux, uy);
     const Curvature c = ham_.curvature(L.k[i], L.q[i], speed);
     double* h = h_.data() + 3 * static_cast<size_t>(i);
@@ -93,13 +94,14 @@ double CurveControl::residual(const CurveLevel& L, const double* v, double* q2) 
   return num == 0.0 ? 0.0 : std::sqrt(num / (den > 0.0 ? den : 1.0));
 }
 
-void CurveControl::jacobi(const CurveLevel& L, const double* q2, double* v) {
+void CurveControl::jacobi(const CurveLevel& L, const double* q2, double* v, const double* warm) {
   const int n = n_;
   double sm = 0.0, sk = 0.0, sp[2] = {0.0, 0.0}, smv[2] = {0.0, 0.0};
   for (int i = 0; i < n; ++i) {
     double ux, uy;
+    double guess = warm ? std::hypot(warm[i], dims_ == 2 ? warm[n + i] : 0.0) : -1.0;
     ham_.minimise(L.k[i], L.q[i], q2[i] - L.p[i], dims_ == 2 ? q2[n + i] - L.p[n + i] : 0.0, ux,
-                  uy);
+                  uy, guess);
     v[i] = ux;
     if (dims_ == 2) v[n + i] = uy;
     sm += L.m[i];
@@ -114,8 +116,9 @@ void CurveControl::jacobi(const CurveLevel& L, const double* q2, double* v) {
     for (int d = 0; d < dims_; ++d) c[d] = sm > 0.0 ? -smv[d] / sm : 0.0;
   } else {
     // Newton on c for F(c) = <k grad Pi(v + c)> + <p> = 0, with k grad Pi(u) = (H_t - q) u and its
-    // Jacobian <H - q>; a non-positive Jacobian (a relaxed control) keeps the last c.
-    for (int it = 0; it < 4; ++it) {
+    // Jacobian <H - q>; a non-positive Jacobian (a relaxed control) keeps c = 0. One step: the
+    // curve is close to quadratic over the small c a sweep needs, and the fixed point iterates.
+    for (int it = 0; it < 1; ++it) {
       double f[2] = {sp[0], sp[1]}, e[3] = {0.0, 0.0, 0.0};
       for (int i = 0; i < n; ++i) {
         const double ux = v[i] + c[0], uy = dims_ == 2 ? v[n + i] + c[1] : 0.0;

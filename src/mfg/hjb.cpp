@@ -55,7 +55,10 @@ void HjbStepper::set_workers(Workers* w) {
 void HjbStepper::set_hamiltonian(const Hamiltonian* h) {
   ham_ = h && !h->closed_form() ? h : nullptr;
   const size_t n = dims_ == 2 && ham_ ? static_cast<size_t>(nx_) * ny_ : 0;
-  for (auto* v : {&xm_, &xp_, &xl_}) v->assign(n, 0.0);
+  for (auto* v : {&xm_, &xp_, &xl_, &guess_hat_}) v->assign(n, 0.0);
+  guess_.assign(ham_ ? static_cast<size_t>(nx_) * ny_ : 0, -1.0);
+  std::fill(guess_hat_.begin(), guess_hat_.end(), -1.0);
+  if (ham_) hold_ = ham_->hold_speed(std::abs(wind_x_));
 }
 
 int HjbStepper::shift() const { return scheme_ == FpkScheme::weno5 ? 1 : 0; }
@@ -134,10 +137,15 @@ MFSWARM_CLONES void HjbStepper::line(const double* psi, const double* c, const d
     }
     return;
   }
+  double* guess = guess_.data();  // the line is the whole grid (dims 1)
   for (int i = 0; i < n; ++i) {
     const double ci = c ? c[i] : 0.0, q = M[i], kk = k[i], g = G[i];
-    auto hc = [&](double pv) { return -ci - A * pv - ham_->speed(kk, q, std::abs(g - pv)).value; };
-    const HoldPoint hold = ham_->hold(kk, q, std::abs(A));
+    auto hc = [&](double pv) {
+      const SpeedMin m = ham_->speed(kk, q, std::abs(g - pv), guess[i]);
+      guess[i] = m.speed;
+      return -ci - A * pv - m.value;
+    };
+    const HoldPoint hold = ham_->hold(hold_, kk, q);
     double hg, sel;
     if (!hold.exists) {  // the drift has the wind's sign whatever the gradient
       sel = A < 0.0 ? pm[i] : pp[i];
@@ -257,13 +265,14 @@ MFSWARM_CLONES void HjbStepper::lax_friedrichs_row(const HamiltonianLevel& at, c
     const double gx = at.G[c], gy = at.G[n + c], kk = at.k[c], q = at.M[c];
     const double ax = 0.5 * (mx + px), ay = 0.5 * (my + py);
     double ux, uy;
-    const double h = ham_->minimise(kk, q, gx - ax, gy - ay, ux, uy);
+    const double h = ham_->minimise(kk, q, gx - ax, gy - ay, ux, uy, guess_[c]);
     double vhat = ham_->speed_cap();
     if (!global) {
       double omega = 0.0;
       for (double bx : {mx, px})
         for (double by : {my, py}) omega = std::max(omega, std::hypot(gx - bx, gy - by));
-      vhat = ham_->speed(kk, q, omega).speed;
+      vhat = ham_->speed(kk, q, omega, guess_hat_[c]).speed;
+      guess_hat_[c] = vhat;
     }
     const double alpha_x = std::abs(wind_x_) + vhat, alpha_y = std::abs(wind_y_) + vhat;
     const double hlf = at.c[c] + wind_x_ * ax + wind_y_ * ay + h + 0.5 * alpha_x * (px - mx) +
@@ -308,7 +317,7 @@ MFSWARM_CLONES void HjbStepper::drift_bounds(const double* psi, const Hamiltonia
           double omega = 0.0;
           for (double ax : fx)
             for (double ay : fy) omega = std::max(omega, std::hypot(h->G[k] - ax, h->G[n + k] - ay));
-          vhat = std::max(vhat, ham_->speed(h->k[k], h->M[k], omega).speed);
+          vhat = std::max(vhat, ham_->speed_bound(h->k[k], h->M[k], omega));
         }
       }
       bx = std::max(bx, std::abs(wind_x_) + vhat);
@@ -334,9 +343,10 @@ int HjbStepper::step(double* psi, const HamiltonianLevel& late, const Hamiltonia
     for (int i = 0; i < n; ++i) {
       const double pc = (psi[std::min(i + 1, n - 1)] - psi[std::max(i - 1, 0)]) / (2.0 * dx_);
       for (const HamiltonianLevel* h : {&late, &early}) {
-        double v = (h->G[i] - pc) / h->M[i], vy = 0.0;
-        if (ham_) ham_->minimise(h->k[i], h->M[i], h->G[i] - pc, 0.0, v, vy);
-        bmax = std::max(bmax, std::abs(wind_x_ + v));
+        // An airframe's drift is bounded without a minimisation (speed_bound).
+        const double v = ham_ ? ham_->speed_bound(h->k[i], h->M[i], std::abs(h->G[i] - pc))
+                              : (h->G[i] - pc) / h->M[i];
+        bmax = std::max(bmax, ham_ ? std::abs(wind_x_) + v : std::abs(wind_x_ + v));
       }
     }
     cfl = bmax * dt / dx_ + 2.0 * nu_ * dt / (dx_ * dx_);

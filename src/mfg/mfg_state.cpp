@@ -275,7 +275,7 @@ void MfgState::control_level(int k, LevelSlot& sl, bool exact, double tol, int m
     // An airframe couples the components (u* points along G - p): one solve for both.
     const CurveLevel lev{m_at(k), kw.data(), sl.M.data(), sl.p.data()};
     CurveControl& cc = *curve_control[0];
-    cc.jacobi(lev, sl.q2.data(), sl.g.data());
+    cc.jacobi(lev, sl.q2.data(), sl.g.data(), v_read(k, vcoef));
     if (exact) r[0] = r[1] = cc.solve(lev, sl.g.data(), sl.q2.data(), tol, max_it);
   } else {
     auto component = [&](int d, ControlSolver& cs) {

@@ -35,6 +35,15 @@ struct HoldPoint {
   double value = 0.0;   // h(omega_A) [cost]
 };
 
+// What hold() needs of the curve at one hold speed v, computed once for a wind that does not
+// change (the HJB stepper's): dPi(v), dPi'(v), and whether the curve is convex (then hold() is a
+// formula in k and q; otherwise it takes the envelope's jump into account).
+struct HoldSpeed {
+  double v = 0.0, p = 0.0, d1 = 0.0;
+  bool convex = true;
+  bool within = true;  // v <= V_cap
+};
+
 // Curvature of L at a speed along the motion and across it: k dPi''(V) + q and
 // k dPi'(V) / V + q (the same at V = 0) [cost s^2/m^2].
 struct Curvature {
@@ -59,15 +68,32 @@ class Hamiltonian {
   virtual EnergyWeights solver_weights(double w_e, double r) const = 0;
   virtual EnergyWeights local_weights(double w_e, double rate_unit, double rate) const = 0;
 
-  virtual SpeedMin speed(double k, double q, double omega) const = 0;
+  SpeedMin speed(double k, double q, double omega) const { return speed(k, q, omega, -1.0); }
+  // The same from a starting guess of the speed (< 0: none), e.g. the cell's last V*: the result
+  // is the same minimiser to 1e-12 relative, reached in fewer steps.
+  virtual SpeedMin speed(double k, double q, double omega, double guess) const = 0;
   virtual HoldPoint hold(double k, double q, double v) const = 0;
+  virtual HoldSpeed hold_speed(double v) const = 0;
+  // hold(k, q, h.v) from the precomputed curve values.
+  HoldPoint hold(const HoldSpeed& h, double k, double q) const {
+    if (!h.within) return {};
+    if (!h.convex) return hold(k, q, h.v);
+    const double slope = k * h.d1 + q * h.v;
+    return {true, slope, k * h.p + 0.5 * q * h.v * h.v - slope * h.v};
+  }
   virtual Curvature curvature(double k, double q, double v) const = 0;
   // k dPi(v) + 1/2 q v^2 [cost].
   virtual double running(double k, double q, double v) const = 0;
+  // A bound on V*(omega) that costs no minimisation (for time steps): omega / (k Pi''_min + q)
+  // for a convex curve, V_cap otherwise [m/s].
+  virtual double speed_bound(double k, double q, double omega) const = 0;
 
   // u* = V*(|w|) w / |w| for w = (wx, wy) (wy = 0 on the line); returns h(|w|). At w = 0 the
   // minimiser may be any direction at a speed V* > 0 (a relaxed control); u* = 0 is returned.
   double minimise(double k, double q, double wx, double wy, double& ux, double& uy) const;
+  // The same from `guess` (the speed of an earlier call, < 0: none), which it then holds V*.
+  double minimise(double k, double q, double wx, double wy, double& ux, double& uy,
+                  double& guess) const;
   // u* alone: the closed form as w / q component by component (Proposition 1's own rounding),
   // an airframe by minimise().
   virtual void velocity(double k, double q, double wx, double wy, double& ux, double& uy) const = 0;

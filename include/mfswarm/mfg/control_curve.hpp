@@ -36,8 +36,9 @@ class CurveControl {
   CurveControl(FftConvolution& conv, int kernel, double w_f, const Hamiltonian& h, int dims);
 
   // One nonlinear Jacobi sweep v <- u*(q2 - p) from q2 = 2 w_f Q[v_old] (given, dims n), then the
-  // coarse correction: the constant c for which <k grad Pi(|v + c|)> = -<p> (Newton on c).
-  void jacobi(const CurveLevel& L, const double* q2, double* v);
+  // coarse correction: the constant c for which <k grad Pi(|v + c|)> = -<p> (Newton on c). `warm`
+  // (dims n, may be null) is v_old, whose speeds start the minimisations.
+  void jacobi(const CurveLevel& L, const double* q2, double* v, const double* warm = nullptr);
 
   // Damped Newton from the warm start v (dims n), each step by deflated block CG, to relative
   // residual `tol` or `max_iterations` CG iterations in all. On return q2 = 2 w_f Q[v].

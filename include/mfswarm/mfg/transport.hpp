@@ -37,11 +37,11 @@
 // max_cfl.
 #include <vector>
 
+#include "mfswarm/airframe/hamiltonian.hpp"
 #include "mfswarm/config/scenario.hpp"
 
 namespace mfswarm {
 
-class Hamiltonian;
 class Workers;
 
 // Plane: columns (x lines, stride ny in memory) are gathered this many at a time, a cache line of
@@ -166,6 +166,11 @@ class HjbStepper {
   Workers* workers_ = nullptr;
   std::vector<Line> lines_;
   const Hamiltonian* ham_ = nullptr;  // nullptr: the closed form
+  HoldSpeed hold_;                    // the curve at the hold speed |wind_x| (the line's Godunov)
+  // An airframe's last V* per cell, the next minimisation's starting guess (n; the plane also
+  // the Lax–Friedrichs speed's). Each cell is evaluated by one thread in a fixed order, so the
+  // guesses, and the results, do not depend on the thread count.
+  mutable std::vector<double> guess_, guess_hat_;
   std::vector<double> acc_;           // nu Lap psi - H (n)
   std::vector<double> xm_, xp_, xl_;  // plane, airframe: p_x-, p_x+, nu psi_xx per cell (n)
   std::vector<double> c_, M_, G_;     // coefficients at a stage time (n, n, dims n)
