@@ -290,6 +290,7 @@ if(MFSWARM_BENCHMARKS)
     string(REGEX REPLACE "^bench_([a-z]+)_.*$" "\\1" layer ${name})
     add_executable(${name} ${src})
     target_link_libraries(${name} PRIVATE mfswarm_${layer} benchmark::benchmark)
+    target_include_directories(${name} PRIVATE ${PROJECT_SOURCE_DIR}/tests)  # shared scenes
     target_compile_definitions(${name} PRIVATE MFSWARM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
   endforeach()
 endif()

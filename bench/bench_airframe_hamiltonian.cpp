@@ -5,27 +5,13 @@
 
 #include <vector>
 
+#include "airframe_fixtures.hpp"
 #include "mfswarm/airframe/hamiltonian.hpp"
 
 namespace mfswarm {
 namespace {
 
-AirframeSpec zeng(double loiter_radius) {
-  AirframeSpec a;
-  a.model = AirframeModel::rotary_wing;
-  a.blade_power = 79.86;
-  a.induced_power = 88.63;
-  a.tip_speed = 120.0;
-  a.induced_velocity = 4.03;
-  a.drag_ratio = 0.6;
-  a.air_density = 1.225;
-  a.rotor_solidity = 0.05;
-  a.rotor_area = 0.503;
-  a.max_airspeed = 30.0;
-  a.loiter_radius = loiter_radius;
-  a.max_acceleration = 5.0;
-  return a;
-}
+using test::zeng;
 
 // Argument: the loiter radius [m] (0 hovers).
 void BM_HamiltonianSpeed(benchmark::State& state) {
