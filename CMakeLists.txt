@@ -231,6 +231,18 @@ add_test(NAME Airframe.KineticIsBitForBit
                  $<TARGET_FILE:mfswarm>)
 set_tests_properties(Airframe.KineticIsBitForBit PROPERTIES LABELS cli)
 
+# The airframe study's pipeline end to end (configs/study_airframes.yaml at 20 UAVs over 4 s,
+# scripts/airframes.py): the sweep with its matched baselines, the table and the figure.
+set(airframes_quick ${PROJECT_BINARY_DIR}/airframes-quick)
+add_test(NAME Airframes.Quick
+         COMMAND sh -c "rm -rf '${airframes_quick}' && mkdir -p '${airframes_quick}' \
+                        && '$<TARGET_FILE:mfswarm>' sweep --config '${PROJECT_SOURCE_DIR}/configs/study_airframes.yaml' \
+                           --set time.horizon=4 --set geometry.num_uavs=20 --set sim.replications=4 \
+                           --set mfg.dx=1 -o '${airframes_quick}/study.h5' --threads 2 --quiet \
+                        && /usr/bin/python3 '${PROJECT_SOURCE_DIR}/scripts/airframes.py' '${airframes_quick}/study.h5' '${airframes_quick}' \
+                        && grep -q '| rotary | collision |' '${airframes_quick}/airframes.md' && test -s '${airframes_quick}/fig_airframes.png'")
+set_tests_properties(Airframes.Quick PROPERTIES LABELS cli)
+
 # The regime study's quick version end to end (scripts/regimes.py --quick, docs/regimes.md): the
 # ceiling map, one studied cell, the tables and figures; it fails when a saving exceeds its
 # ceiling.

@@ -160,6 +160,13 @@ double UserAveragedRate::hotspot_at_distance(int k, double q) const {
   return sum;
 }
 
+double UserAveragedRate::hotspot_on_line(int k, double x) const {
+  double sum = 0.0;
+  const Part& part = parts_[k];
+  for (int i = part.begin; i < part.end; ++i) sum += w_[i] * link(std::abs(x - pos_[i]), part.tabulated);
+  return sum / part.spot.share;  // the line's weights carry the share
+}
+
 double UserAveragedRate::map_at(double x, double y) const {
   double sum = 0.0;
   const int n = static_cast<int>(map_w_.size());

@@ -22,6 +22,8 @@ Scenario paper_defaults() {
   u.center_y = 150.0;
   u.extent = 60.0;              // "uniformly distributed on a line of which length is 60m"
   u.height = 0.0;               // users on the ground, "h = 0"
+  u.types = UserTypes::one;     // the paper's game: one population, R-bar over every user
+  u.type_count = 2;             // `bins` only: two halves of the user mass
   u.pairing = Pairing::random;  // not in the paper: random pairing, no UAV knows a better one
 
   InitialDensity& m0 = s.initial;

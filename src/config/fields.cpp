@@ -73,6 +73,7 @@ constexpr Field choice(std::string_view key, std::span<const std::string_view> n
 
 // YAML spelling of every enumerator, in declaration order (scenario.hpp).
 constexpr std::array<std::string_view, 2> kPairing{"random", "sorted"};
+constexpr std::array<std::string_view, 3> kUserTypes{"one", "hotspot", "bins"};
 constexpr std::array<std::string_view, 2> kWindModel{"brownian", "ou"};
 constexpr std::array<std::string_view, 3> kChannelScenario{"umi_av", "uma_av", "rma_av"};
 constexpr std::array<std::string_view, 2> kShadowing{"paper", "3gpp"};  // tgpp is "3gpp"
@@ -121,6 +122,8 @@ const std::array kFields{
   num<&S::users, &U::center_y>("users.center_y", "m", any(), "centre of the user area, y (plane only)"),
   num<&S::users, &U::extent>("users.extent", "m", at_least(0), "user segment length (line) or disc diameter (plane)"),
   num<&S::users, &U::height>("users.height", "m", at_least(0), "user height above ground"),
+  choice<&S::users, &U::types>("users.types", kUserTypes, "the game's UAV types by their users: one population (the paper's), one per hotspot of users.hotspots, or users.type_count bins of equal user mass along x"),
+  num<&S::users, &U::type_count>("users.type_count", "-", closed(1, 4096), "bins: the number of types K"),
   choice<&S::users, &U::pairing>("users.pairing", kPairing, "how UAV i is paired with user i"),
 
   num<&S::initial, &I::mean_x>("initial.mean_x", "m", any(), "mean of the initial Gaussian density, x"),

@@ -1,5 +1,6 @@
 // validate(): every field's range (from the field table), then the consistency of combinations.
 #include <cmath>
+#include <limits>
 #include <set>
 #include <sstream>
 
@@ -278,6 +279,47 @@ void check_cucker_smale(const Scenario& s, Checker& c) {
                "step); on the line set sim.cs_method: mesh or auto");
 }
 
+// User types (docs/model.md section 6, "Types"): hotspot types need hotspots, bins a layout with
+// spread along x and bins at least one solver cell wide; a sorted pairing would tie the types to
+// the UAVs' initial positions, which the game's initial densities (pi_k m_0) do not.
+void check_types(const Scenario& s, Checker& c) {
+  const Users& u = s.users;
+  if (u.types == UserTypes::one) return;
+  const char* name = u.types == UserTypes::hotspot ? "hotspot" : "bins";
+  if (u.pairing == Pairing::sorted)
+    c.fail({"users.pairing", "users.types"},
+           std::string("value sorted pairs UAVs and users by x-rank, which ties a UAV's type to its "
+                       "initial position; with users.types: ") +
+               name + " use random (each type then starts from pi_k times the initial density)");
+  if (u.types == UserTypes::hotspot && u.hotspots.empty()) {
+    c.fail({"users.types"},
+           "value hotspot makes a type of each entry of users.hotspots, and this layout lists none "
+           "(it is the shorthand users.center_x/extent or a users.map): list the hotspots, or use "
+           "users.types: bins");
+    return;
+  }
+  if (u.types != UserTypes::bins || c.section_bad("users")) return;
+  const TypePartition p = type_partition(s);
+  if (!(p.support_hi - p.support_lo > s.mfg.dx)) {
+    c.fail({"users.types"},
+           "value bins splits the users into users.type_count bins along x, and this layout has "
+           "no spread along x (every user at one point: users.extent = 0 or point-like hotspots); "
+           "give the users an extent, or use users.types: one");
+    return;
+  }
+  double narrowest = std::numeric_limits<double>::infinity();
+  for (int k = 0; k < p.count(); ++k) {
+    const double lo = k == 0 ? p.support_lo : p.edges[k];
+    const double hi = k + 1 == p.count() ? p.support_hi : p.edges[k + 1];
+    narrowest = std::min(narrowest, hi - lo);
+  }
+  if (narrowest < s.mfg.dx)
+    c.fail({"users.type_count", "mfg.dx"},
+           "value " + std::to_string(u.type_count) + " makes the narrowest bin of equal user mass " +
+               approx(narrowest) + " m wide, less than a solver cell (mfg.dx = " + num(s.mfg.dx) +
+               " m), so the grid cannot resolve the types; use fewer bins or a finer mfg.dx");
+}
+
 // A rotary airframe's physics (flight_model.hpp): a loiter it can fly, a power curve the game's
 // minimisation can take. Skipped when one of its keys failed its range.
 void check_airframe(const Scenario& s, Checker& c) {
@@ -315,6 +357,7 @@ std::vector<Problem> validate(const Scenario& s, const KeyLocator& where) {
            "auto, fcl or brute");
   check_cucker_smale(s, c);
   check_airframe(s, c);
+  check_types(s, c);
   return std::move(c.out);
 }
 

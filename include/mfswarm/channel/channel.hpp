@@ -108,6 +108,8 @@ class UserAveragedRate {
   int hotspots() const { return static_cast<int>(parts_.size()); }
   const Hotspot& hotspot(int k) const { return parts_[k].spot; }
   double hotspot_at_distance(int k, double q) const;
+  // The line's: hotspot k's own average at UAV x (its users alone, not weighted by its share).
+  double hotspot_on_line(int k, double x) const;
   bool has_map() const { return !map_w_.empty(); }
   double map_at(double x, double y) const;  // the map's share-weighted term [bit/s]
 

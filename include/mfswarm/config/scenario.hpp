@@ -29,6 +29,10 @@ struct Geometry {
 
 enum class Pairing { random, sorted };
 
+// User-aware types (docs/model.md section 6, "Types"): one population (the paper's game), a type
+// per hotspot of users.hotspots, or K bins of equal user mass along x.
+enum class UserTypes { one, hotspot, bins };
+
 enum class HotspotShape { uniform, gaussian };
 
 // One hotspot of users: a uniform segment (line) or disc (plane) of diameter `size`, or an
@@ -59,6 +63,8 @@ struct Users {
   double center_y{};              // plane only [m]
   double extent{};                // segment length (line) or disc diameter (plane) [m]
   double height{};                // user height above ground [m]
+  UserTypes types{};              // the game's populations: one, a type per hotspot, or bins
+  int type_count{};               // K for `bins` [-]
   Pairing pairing{};              // UAV i serves user i after a random or a sorted pairing
   std::vector<Hotspot> hotspots;  // YAML users.hotspots (a list)
   UserMap map;                    // YAML users.map (a CSV file name)
@@ -70,6 +76,20 @@ std::vector<Hotspot> user_hotspots(const Users& u);
 
 // Half the width of a hotspot's support: extent / 2, or kGaussianCut std [m].
 double hotspot_radius(const Hotspot& h);
+
+// How the users split into the game's types (users.types, user_types.cpp): K types with masses
+// pi_k summing to 1; under `bins` the K + 1 edges along x of equal user mass (the x-marginal's
+// quantiles k / K; the outer two are -inf and +inf), under `hotspot` no edges (a user's type is
+// its hotspot), under `one` one type of mass 1.
+struct TypePartition {
+  std::vector<double> edges;  // [m]
+  std::vector<double> mass;   // pi_k [-]
+  double support_lo = 0.0, support_hi = 0.0;  // bins: where the users are along x [m]
+  int count() const { return static_cast<int>(mass.size()); }
+  // The type of a user drawn from hotspot `hotspot` (its index, or -1 for a map cell) at x [m].
+  int type_of(int hotspot, double x) const;
+};
+TypePartition type_partition(const Scenario& s);
 
 // Initial UAV density: an isotropic Gaussian.
 struct InitialDensity {
