@@ -19,6 +19,8 @@ users:
   center_y: 150.0         # [m] not in the paper (plane only): centred in y
   extent: 60.0            # [m] "uniformly distributed on a line of which length is 60m"
   height: 0.0             # [m] "N ground users are concentrated at a disaster hotspot, i.e., h=0"
+  types: one              # the paper's game has one population: R-bar averages over every user
+  type_count: 2           # not used under types: one (bins: the number of types)
   pairing: random         # not in the paper: "each user is served by a single dedicated UAV";
                           # which one is not said, so pairs are drawn at random (sorted: option)
 

@@ -27,6 +27,8 @@ TEST(ConfigDefaults, EveryFieldHasThePapersValue) {
       {"users.center_y", 150},
       {"users.extent", 60},
       {"users.height", 0},
+      {"users.types", 0},
+      {"users.type_count", 2},
       {"users.pairing", 0},
       {"initial.mean_x", 210},
       {"initial.mean_y", 150},

@@ -16,12 +16,12 @@ namespace {
 
 using test::cat;
 
-// A valid scenario in which every field differs from the default, except channel.scenario (it
-// has a single enumerator so far). Values with long expansions (1/3, 0.1 + 0.2) test exactness.
+// A valid scenario in which every field differs from the default, except users.types (its other
+// values need a random pairing) and channel.scenario (it has a single enumerator so far). Values with long expansions (1/3, 0.1 + 0.2) test exactness.
 Scenario every_field_changed() {
   Scenario s = paper_defaults();
   s.geometry = {2, 120.5, -10.25, 89.75, 5.5, 55.5, 37, 1.75};
-  s.users = {40.125, 30.5, 12.5, 1.5, Pairing::sorted, {}, {}};
+  s.users = {40.125, 30.5, 12.5, 1.5, UserTypes::one, 3, Pairing::sorted, {}, {}};
   s.initial = {20.5, 40.25, 1.0 / 3.0};
   s.wind = {WindModel::ou, 1.25, -0.5, 0.2, 2.5, 0.35, 0.1 + 0.2};
   s.channel = {ChannelScenario::umi_av,
@@ -93,7 +93,7 @@ TEST(ConfigDump, DefaultsRoundTrip) {
 TEST(ConfigDump, EveryFieldChangedRoundTrips) {
   const Scenario s = every_field_changed();
   ASSERT_TRUE(validate(s).empty()) << validate(s).front().str();
-  EXPECT_EQ(differing_keys(s, paper_defaults()).size(), scenario_fields().size() - 1);
+  EXPECT_EQ(differing_keys(s, paper_defaults()).size(), scenario_fields().size() - 2);
   expect_same(load_scenario_string(dump_yaml(s), "dump"), s);
 }
 

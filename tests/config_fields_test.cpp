@@ -46,7 +46,7 @@ TEST(ConfigFields, EveryMemberHasExactlyOneRow) {
   EXPECT_EQ(rows_of("mfg"), member_count<Mfg>());
   EXPECT_EQ(rows_of("sim"), member_count<Sim>());
   EXPECT_EQ(rows_of("output"), member_count<Output>());
-  EXPECT_EQ(scenario_fields().size(), 91u);
+  EXPECT_EQ(scenario_fields().size(), 93u);
 }
 
 TEST(ConfigFields, KeysAreUniqueAndSectionsComeInCanonicalOrder) {

@@ -122,7 +122,7 @@ const std::array kFields{
   num<&S::users, &U::center_y>("users.center_y", "m", any(), "centre of the user area, y (plane only)"),
   num<&S::users, &U::extent>("users.extent", "m", at_least(0), "user segment length (line) or disc diameter (plane)"),
   num<&S::users, &U::height>("users.height", "m", at_least(0), "user height above ground"),
-  choice<&S::users, &U::types>("users.types", kUserTypes, "the game's UAV types by their users: one population (the paper's), one per hotspot of users.hotspots, or users.type_count bins of equal user mass along x"),
+  choice<&S::users, &U::types>("users.types", kUserTypes, "the game's UAV types by their users: one population (the paper's), one per hotspot of the layout, or users.type_count bins of equal user mass along x"),
   num<&S::users, &U::type_count>("users.type_count", "-", closed(1, 4096), "bins: the number of types K"),
   choice<&S::users, &U::pairing>("users.pairing", kPairing, "how UAV i is paired with user i"),
 
