@@ -13,28 +13,28 @@
 namespace mfswarm::h5 {
 namespace {
 
-// Chunks of at most this many values (256 KiB of doubles) when a dataset is compressed; the
-// leading (slowest) dimensions are halved first so that a chunk holds whole rows.
+// Chunks of at most this many values (256 KiB of doubles); the leading (slowest) dimensions are
+// halved first so that a chunk holds whole rows.
 constexpr hsize_t kChunkValues = 32768;
 
-std::vector<hsize_t> chunk_shape(const std::vector<hsize_t>& shape) {
-  std::vector<hsize_t> chunk = shape;
-  auto product = [&] {
-    hsize_t p = 1;
-    for (hsize_t c : chunk) p *= c;
-    return p;
-  };
-  for (std::size_t i = 0; i < chunk.size() && product() > kChunkValues; ++i)
-    while (chunk[i] > 1 && product() > kChunkValues) chunk[i] = (chunk[i] + 1) / 2;
-  return chunk;
+// The checksum of a string dataset's text: Fletcher-32 of every string's UTF-8 bytes, each
+// followed by a NUL (so that ["ab", ""] and ["a", "b"] differ).
+std::int64_t text_checksum(const std::vector<std::string>& values) {
+  std::string all;
+  for (const std::string& v : values) {
+    all += v;
+    all += '\0';
+  }
+  return fletcher32(all.data(), all.size());
 }
 
 std::atomic<int> writer_threads{1};
 
 // The chunks of a dataset written by H5Dwrite_chunk, compressed on `threads` threads: each chunk
 // is gathered from the row-major array (zeros beyond the dataset's extent, as HDF5 pads an edge
-// chunk), shuffled byte by byte and deflated exactly as HDF5's shuffle and deflate filters do,
-// in batches, and the batch is written in chunk order. The writer is here, not in HDF5, because
+// chunk), shuffled byte by byte, deflated and followed by its Fletcher-32 checksum exactly as
+// HDF5's shuffle, deflate and fletcher32 filters do (a raw chunk write bypasses the filters), in
+// batches, and the batch is written in chunk order. The writer is here, not in HDF5, because
 // HDF5's filter pipeline runs on the calling thread only; at dx = 1 m the table's gzip was most
 // of the time a solve spends writing.
 class ChunkWriter {
@@ -131,7 +131,11 @@ class ChunkWriter {
     s.packed.resize(packed);
     s.ok = ::compress2(s.packed.data(), &packed, s.shuffled.data(), static_cast<uLong>(bytes),
                        level_) == Z_OK;
-    s.size = packed;
+    // HDF5's fletcher32 filter: the checksum of the stored bytes, appended little-endian.
+    const std::uint32_t sum = fletcher32(s.packed.data(), packed);
+    s.packed.resize(packed + 4);
+    for (int b = 0; b < 4; ++b) s.packed[packed + b] = static_cast<unsigned char>(sum >> (8 * b));
+    s.size = packed + 4;
   }
 
   std::vector<hsize_t> shape_, chunk_, grid_;
@@ -142,6 +146,43 @@ class ChunkWriter {
 };
 
 }  // namespace
+
+std::vector<hsize_t> chunk_shape(const std::vector<hsize_t>& shape) {
+  std::vector<hsize_t> chunk = shape;
+  auto product = [&] {
+    hsize_t p = 1;
+    for (hsize_t c : chunk) p *= c;
+    return p;
+  };
+  for (std::size_t i = 0; i < chunk.size() && product() > kChunkValues; ++i)
+    while (chunk[i] > 1 && product() > kChunkValues) chunk[i] = (chunk[i] + 1) / 2;
+  return chunk;
+}
+
+std::uint32_t fletcher32(const void* data, std::size_t bytes) {
+  const auto* p = static_cast<const unsigned char*>(data);
+  std::uint32_t sum1 = 0, sum2 = 0;
+  // Big-endian 16-bit words, folded every 360 words (the most that cannot overflow).
+  for (std::size_t words = bytes / 2; words > 0;) {
+    const std::size_t run = std::min<std::size_t>(words, 360);
+    words -= run;
+    for (std::size_t i = 0; i < run; ++i, p += 2) {
+      sum1 += static_cast<std::uint32_t>(p[0]) << 8 | p[1];
+      sum2 += sum1;
+    }
+    sum1 = (sum1 & 0xffff) + (sum1 >> 16);
+    sum2 = (sum2 & 0xffff) + (sum2 >> 16);
+  }
+  if (bytes % 2 != 0) {  // an odd last byte is the high half of a word
+    sum1 += static_cast<std::uint32_t>(*p) << 8;
+    sum2 += sum1;
+    sum1 = (sum1 & 0xffff) + (sum1 >> 16);
+    sum2 = (sum2 & 0xffff) + (sum2 >> 16);
+  }
+  sum1 = (sum1 & 0xffff) + (sum1 >> 16);
+  sum2 = (sum2 & 0xffff) + (sum2 >> 16);
+  return sum2 << 16 | sum1;
+}
 
 void set_compression_threads(int threads) { writer_threads.store(std::max(1, threads)); }
 int compression_threads() { return writer_threads.load(); }
@@ -156,14 +197,19 @@ Dataset Group::write_typed(const std::string& name, const std::vector<hsize_t>& 
   Id space(H5Screate_simple(static_cast<int>(shape.size()), shape.data(), nullptr), H5Sclose);
   if (!space.valid()) fail(where, "cannot make the dataspace");
   Id dcpl(H5Pcreate(H5P_DATASET_CREATE), H5Pclose);
-  const bool compressed = options.compression > 0 && size > 0;
-  const std::vector<hsize_t> chunk = compressed ? chunk_shape(shape) : std::vector<hsize_t>{};
+  // Every dataset with data is chunked and carries HDF5's Fletcher-32 checksum per chunk, after
+  // shuffle and deflate when compressed; variable-length strings cannot be filtered (HDF5 refuses)
+  // and get a checksum attribute instead (write_strings). An empty dataset has no chunk.
+  const bool filtered = size > 0 && H5Tis_variable_str(file_type) <= 0;
+  const bool compressed = filtered && options.compression > 0;
+  const std::vector<hsize_t> chunk = filtered ? chunk_shape(shape) : std::vector<hsize_t>{};
   const int level = std::min(options.compression, 9);
+  if (filtered) H5Pset_chunk(dcpl.get(), static_cast<int>(chunk.size()), chunk.data());
   if (compressed) {
-    H5Pset_chunk(dcpl.get(), static_cast<int>(chunk.size()), chunk.data());
     H5Pset_shuffle(dcpl.get());
     H5Pset_deflate(dcpl.get(), static_cast<unsigned>(level));
   }
+  if (filtered) H5Pset_fletcher32(dcpl.get());
   Id lcpl(H5Pcreate(H5P_LINK_CREATE), H5Pclose);
   H5Pset_create_intermediate_group(lcpl.get(), 1);
   Id d(H5Dcreate2(id(), name.c_str(), file_type, space.get(), lcpl.get(), dcpl.get(), H5P_DEFAULT),
@@ -239,7 +285,9 @@ Dataset Group::write_strings(const std::string& name, const std::vector<std::str
   for (const std::string& v : values) text.push_back(v.c_str());
   DatasetOptions plain = options;
   plain.compression = 0;  // variable-length data live in the global heap; gzip would not help
-  return write_typed(name, {values.size()}, type.get(), text.data(), plain, type.get());
+  Dataset d = write_typed(name, {values.size()}, type.get(), text.data(), plain, type.get());
+  d.set_int("fletcher32", text_checksum(values));
+  return d;
 }
 
 // --- reading -----------------------------------------------------------------------------------
@@ -265,6 +313,13 @@ Kind Dataset::kind() const {
 }
 
 namespace {
+// Why a read of `what` ("data", "strings") failed: damage when a checksum says so (Node::fail
+// adds how), else a truncated or corrupt file.
+std::string cannot_read(const std::string& what) {
+  return checksum_failed() ? "cannot read the " + what
+                           : "cannot read the " + what + "; the file is truncated or corrupt";
+}
+
 template <class T>
 std::vector<T> read_numbers(const Dataset& d, hid_t mem_type, bool allow_float) {
   const Kind k = d.kind();
@@ -272,7 +327,7 @@ std::vector<T> read_numbers(const Dataset& d, hid_t mem_type, bool allow_float) 
     d.fail(allow_float ? "should hold numbers" : "should hold integers");
   std::vector<T> out(d.size());
   if (!out.empty() && H5Dread(d.id(), mem_type, H5S_ALL, H5S_ALL, H5P_DEFAULT, out.data()) < 0)
-    d.fail("cannot read the data; the file is truncated or corrupt");
+    d.fail(cannot_read("data"));
   return out;
 }
 }  // namespace
@@ -302,22 +357,36 @@ std::vector<std::string> Dataset::read_strings() const {
     H5Tset_cset(mem.get(), H5Tget_cset(type.get()));
     std::vector<char*> text(n, nullptr);
     if (H5Dread(id(), mem.get(), H5S_ALL, H5S_ALL, H5P_DEFAULT, text.data()) < 0)
-      fail("cannot read the strings; the file is truncated or corrupt");
+      fail(cannot_read("strings"));
     for (char* t : text) out.emplace_back(t == nullptr ? "" : t);
     Id space(H5Dget_space(id()), H5Sclose);
     H5Dvlen_reclaim(mem.get(), space.get(), H5P_DEFAULT, text.data());
+    if (has_attribute("fletcher32") && get_int("fletcher32") != text_checksum(out))
+      fail("cannot read the strings: " + damaged_note());
     return out;
   }
   const std::size_t width = H5Tget_size(type.get());
   std::vector<char> buffer(n * width);
   if (H5Dread(id(), type.get(), H5S_ALL, H5S_ALL, H5P_DEFAULT, buffer.data()) < 0)
-    fail("cannot read the strings; the file is truncated or corrupt");
+    fail(cannot_read("strings"));
   for (std::size_t i = 0; i < n; ++i) {
     std::string s(buffer.data() + i * width, width);
     while (!s.empty() && (s.back() == '\0' || s.back() == ' ')) s.pop_back();
     out.push_back(std::move(s));
   }
   return out;
+}
+
+Checksum Dataset::checksum() const {
+  Id dcpl(H5Dget_create_plist(id()), H5Pclose);
+  if (!dcpl.valid()) fail("cannot read the storage properties");
+  unsigned flags = 0;
+  std::size_t n = 0;
+  if (H5Pget_filter_by_id2(dcpl.get(), H5Z_FILTER_FLETCHER32, &flags, &n, nullptr, 0, nullptr,
+                           nullptr) >= 0)
+    return Checksum::chunks;
+  H5Eclear2(H5E_DEFAULT);
+  return has_attribute("fletcher32") ? Checksum::strings : Checksum::none;
 }
 
 // --- dimension scales --------------------------------------------------------------------------

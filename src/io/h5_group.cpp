@@ -15,9 +15,12 @@ herr_t collect_link(hid_t, const char* name, const H5L_info_t*, void* data) {
   return 0;
 }
 
-// The type of object at `name` below `loc` (H5I_GROUP, H5I_DATASET, ...), or H5I_BADID.
-H5I_type_t object_type(hid_t loc, const std::string& name) {
-  Id obj(H5Oopen(loc, name.c_str(), H5P_DEFAULT), H5Oclose);
+// The type of object at `name` below `g` (H5I_GROUP, H5I_DATASET, ...), or H5I_BADID. An object
+// of a file being read whose header fails its checksum is damage, not a missing object.
+H5I_type_t object_type(const Group& g, const std::string& name) {
+  Id obj(H5Oopen(g.id(), name.c_str(), H5P_DEFAULT), H5Oclose);
+  if (!obj.valid() && g.reading() && checksum_failed())
+    g.fail(g.path() == "/" ? "/" + name : g.path() + "/" + name, "cannot be opened");
   H5Eclear2(H5E_DEFAULT);
   return obj.valid() ? H5Iget_type(obj.get()) : H5I_BADID;
 }
@@ -54,6 +57,8 @@ bool Group::has(const std::string& name) const {
     if (!part.empty()) {
       prefix += (prefix.empty() ? "" : "/") + part;
       const htri_t exists = H5Lexists(id(), prefix.c_str(), H5P_DEFAULT);
+      if (exists < 0 && reading_ && checksum_failed())
+        fail(child_path(prefix), "cannot be looked up");
       H5Eclear2(H5E_DEFAULT);
       if (exists <= 0) return false;
     }
@@ -64,11 +69,11 @@ bool Group::has(const std::string& name) const {
 }
 
 bool Group::has_group(const std::string& name) const {
-  return has(name) && object_type(id(), name) == H5I_GROUP;
+  return has(name) && object_type(*this, name) == H5I_GROUP;
 }
 
 bool Group::has_dataset(const std::string& name) const {
-  return has(name) && object_type(id(), name) == H5I_DATASET;
+  return has(name) && object_type(*this, name) == H5I_DATASET;
 }
 
 std::vector<std::string> Group::children() const {
@@ -106,6 +111,13 @@ File File::create(const std::string& path) {
   // The POSIX driver, named: a failed write-back is then discarded through its descriptor.
   Id fapl(H5Pcreate(H5P_FILE_ACCESS), H5Pclose);
   H5Pset_fapl_sec2(fapl.get());
+  // The file format of HDF5 1.10 (readable by HDF5 1.10 and later, h5py 2.10 and later): its
+  // object headers, link and attribute storage and chunk indexes carry checksums of their own, so
+  // that damaged attributes and structure fail to read as damaged data do, and a dataset of one
+  // chunk needs no index (a sweep point is about half the size it has in HDF5's default, earliest
+  // format). Only the global heap, which holds variable-length strings, has no checksum in any
+  // version.
+  H5Pset_libver_bounds(fapl.get(), H5F_LIBVER_V110, H5F_LIBVER_V110);
   Id f(H5Fcreate(path.c_str(), H5F_ACC_TRUNC, H5P_DEFAULT, fapl.get()), H5Fclose);
   if (!f.valid())
     throw WriteError("cannot write '" + path + "': " + describe_write_failure("cannot create it"));

@@ -54,6 +54,26 @@ Kind kind_of(hid_t type) {
   }
 }
 
+namespace {
+herr_t find_checksum_entry(unsigned, const H5E_error2_t* entry, void* found) {
+  if (entry->desc != nullptr && std::strstr(entry->desc, "checksum") != nullptr)
+    *static_cast<bool*>(found) = true;
+  return 0;
+}
+}  // namespace
+
+bool checksum_failed() {
+  bool found = false;
+  H5Ewalk2(H5E_DEFAULT, H5E_WALK_DOWNWARD, find_checksum_entry, &found);
+  return found;
+}
+
+std::string damaged_note() {
+  return "the stored bytes do not match their checksum: the file was damaged after mfswarm wrote "
+         "it (on disk or in a copy); write it again (`mfswarm info --verify FILE` lists every "
+         "damaged dataset)";
+}
+
 std::string last_hdf5_message() {
   std::vector<std::string> entries;
   H5Ewalk2(H5E_DEFAULT, H5E_WALK_DOWNWARD, collect_entry, &entries);
@@ -175,8 +195,10 @@ void Node::fail(const std::string& object, const std::string& what) const {
   if (!reading_)
     throw WriteError("cannot write '" + file_ + "': " + object + ": " +
                      describe_write_failure(what));
+  // A checksum that does not match (HDF5's Fletcher-32 of a chunk, or of its metadata) is damage.
+  const std::string text = checksum_failed() ? what + ": " + damaged_note() : what;
   const std::string hdf5 = last_hdf5_message();
-  throw InputError(object, hdf5.empty() ? what : what + " (HDF5: " + hdf5 + ")",
+  throw InputError(object, hdf5.empty() ? text : text + " (HDF5: " + hdf5 + ")",
                    SourceLocation{file_, 0, 0});
 }
 
@@ -222,7 +244,10 @@ void Node::set_int(const std::string& name, std::int64_t value) const {
 
 // --- reading attributes ------------------------------------------------------------------------
 bool Node::has_attribute(const std::string& name) const {
-  return H5Aexists(id(), name.c_str()) > 0;
+  const htri_t exists = H5Aexists(id(), name.c_str());
+  if (exists < 0 && reading_) fail(path_ + " attribute '" + name + "'", "cannot be looked up");
+  H5Eclear2(H5E_DEFAULT);
+  return exists > 0;
 }
 
 std::vector<std::string> Node::attribute_names() const {

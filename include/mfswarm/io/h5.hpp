@@ -21,6 +21,13 @@ class WriteError : public std::runtime_error {
   using std::runtime_error::runtime_error;
 };
 
+// True when HDF5's error stack holds a checksum mismatch (a chunk's Fletcher-32, or the checksum
+// of an object header, heap or index); leaves the stack as it is.
+bool checksum_failed();
+// What a reader says of data that do not match their checksum (the file is damaged; write it
+// again; `mfswarm info --verify` lists every damaged dataset).
+std::string damaged_note();
+
 // HDF5's message for the failure that just happened (the error stack, outermost and innermost
 // entries), or "" when the stack is empty. Clears the stack.
 std::string last_hdf5_message();
@@ -113,11 +120,30 @@ class Node {
 void set_compression_threads(int threads);
 int compression_threads();  // the threads set above
 
-// Shape, type and storage of a new dataset.
+// HDF5's Fletcher-32 checksum of `bytes` bytes (H5checksum.c: big-endian 16-bit words, an odd
+// last byte as the high half of a word), as its fletcher32 filter computes it over a chunk's
+// stored bytes and appends little-endian.
+std::uint32_t fletcher32(const void* data, std::size_t bytes);
+
+// The chunk shape of a dataset of `shape`: at most 32 768 values, the leading (slowest)
+// dimensions halved first so that a chunk holds whole rows.
+std::vector<hsize_t> chunk_shape(const std::vector<hsize_t>& shape);
+
+// Shape, type and storage of a new dataset. Every numeric dataset with data is chunked (at most
+// 32 768 values a chunk) and each chunk carries HDF5's Fletcher-32 checksum, so that a read of
+// damaged bytes fails instead of returning them; a string dataset carries the checksum of its
+// text in the attribute `fletcher32` (HDF5 cannot filter variable-length data).
 struct DatasetOptions {
   std::string units;        // `units` attribute, written on every dataset ("1": dimensionless)
   std::string description;  // `description` attribute; skipped when empty
-  int compression = 0;      // gzip level 0..9 (0: contiguous storage, no filter)
+  int compression = 0;      // gzip level 0..9 (0: no shuffle or deflate, the checksum only)
+};
+
+// How a dataset's data are checked when read.
+enum class Checksum {
+  none,        // written without one (by mfswarm before checksums), or empty
+  chunks,      // HDF5's fletcher32 filter on every chunk
+  strings,     // the `fletcher32` attribute of a string dataset's text
 };
 
 class Dataset : public Node {
@@ -126,11 +152,13 @@ class Dataset : public Node {
   Kind kind() const;
   std::size_t size() const;  // product of the shape
 
-  // Whole-dataset reads, converting from any float (or integer) storage type.
+  // Whole-dataset reads, converting from any float (or integer) storage type. Data that do not
+  // match their checksum are an InputError that says the file is damaged.
   std::vector<double> read_double() const;
   std::vector<float> read_float() const;
   std::vector<std::int64_t> read_int() const;
   std::vector<std::string> read_strings() const;
+  Checksum checksum() const;
 
   // Dimension scales (H5DS): this dataset becomes a scale named `name`, or gets `scale` attached
   // to its dimension `dim`.
