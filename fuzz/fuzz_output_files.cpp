@@ -1,15 +1,17 @@
-// Fuzz target: mutated mfswarm HDF5 files given to `mfswarm simulate --policy FILE` and
-// `mfswarm info`, read by the policy reader and the run reader. A bad file must end in InputError,
+// Fuzz target: mutated mfswarm HDF5 files given to `mfswarm simulate --policy FILE`,
+// `mfswarm info` and `mfswarm info --verify`, read by the policy reader, the run reader and the
+// verifier. A bad file must end in InputError (the verifier: in a report of what is damaged),
 // never in another exception, a crash, a leak or an out-of-bounds read.
 //
 // The mutations are structural: the input picks one of four valid files (a line policy, a plane
 // policy, a run, a run with its policy; tests/io_fixtures.hpp) and a list of edits made through
 // the HDF5 API: delete a dataset, group or attribute, replace an attribute by one of another type
 // or value, replace a dataset by one of another rank, shape and type, or overwrite values with
-// NaN, inf, negative, huge or arbitrary numbers. Why not flip the file's bytes: Debian's HDF5
-// 1.10.8 itself loops or crashes on corrupt metadata (e.g. in its global heap, H5HG_read) before
-// mfswarm sees anything, which no check in mfswarm can prevent; the edits keep every file valid
-// HDF5, so what is tested is mfswarm's readers.
+// NaN, inf, negative, huge or arbitrary numbers; and flip bits inside the stored chunks of a
+// dataset, as a failing disk would, which the chunks' checksums must catch. Why not flip the
+// file's bytes anywhere: Debian's HDF5 1.10.8 itself loops or crashes on corrupt metadata (e.g. in
+// its global heap, H5HG_read) before mfswarm sees anything, which no check in mfswarm can prevent;
+// the other edits keep every file valid HDF5, so what is tested is mfswarm's readers.
 #include <hdf5.h>
 #include <unistd.h>
 
@@ -17,6 +19,7 @@
 #include <cstdint>
 #include <cstring>
 #include <filesystem>
+#include <fstream>
 #include <limits>
 #include <string>
 #include <vector>
@@ -25,6 +28,7 @@
 #include "mfswarm/core/error.hpp"
 #include "mfswarm/io/policy_file.hpp"
 #include "mfswarm/io/run_file.hpp"
+#include "mfswarm/io/verify.hpp"
 
 namespace {
 
@@ -132,10 +136,16 @@ hid_t make_space(Bytes& in, std::size_t& count) {
   return rank == 0 ? H5Screate(H5S_SCALAR) : H5Screate_simple(rank, dims, nullptr);
 }
 
-void edit(hid_t file, Bytes& in) {
+// A byte of the file to flip once it is closed: inside a chunk's stored bytes.
+struct Flip {
+  haddr_t at;
+  std::uint8_t mask;
+};
+
+void edit(hid_t file, Bytes& in, std::vector<Flip>& flips) {
   const std::vector<std::string> paths = object_paths(file);
   const std::string path = paths[in.u8() % paths.size()];
-  const std::uint8_t op = in.u8() % 5;
+  const std::uint8_t op = in.u8() % 6;
   const hid_t obj = H5Oopen(file, path.c_str(), H5P_DEFAULT);
   if (obj < 0) return;
   const H5I_type_t kind = H5Iget_type(obj);
@@ -166,6 +176,22 @@ void edit(hid_t file, Bytes& in) {
     return;
   }
   if (kind != H5I_DATASET) {
+    H5Oclose(obj);
+    return;
+  }
+  if (op == 5) {  // damage one of its chunks' stored bytes (after the file is closed)
+    const hid_t space = H5Dget_space(obj);
+    hsize_t chunks = 0, offset[8] = {}, size = 0;
+    unsigned mask = 0;
+    haddr_t addr = 0;
+    if (H5Dget_num_chunks(obj, space, &chunks) >= 0 && chunks > 0 &&
+        H5Dget_chunk_info(obj, space, in.u8() % chunks, offset, &mask, &addr, &size) >= 0 &&
+        size > 0) {
+      const hsize_t at = (static_cast<hsize_t>(in.u8()) << 8 | in.u8()) % size;
+      flips.push_back({addr + at, static_cast<std::uint8_t>(1u << (in.u8() % 8))});
+    }
+    H5Eclear2(H5E_DEFAULT);
+    H5Sclose(space);
     H5Oclose(obj);
     return;
   }
@@ -238,8 +264,20 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
                              std::filesystem::copy_options::overwrite_existing);
   const hid_t file = H5Fopen(path.c_str(), H5F_ACC_RDWR, H5P_DEFAULT);
   if (file < 0) return 0;
-  for (int k = 0; k < 8 && !in.empty(); ++k) edit(file, in);
+  std::vector<Flip> flips;
+  for (int k = 0; k < 8 && !in.empty(); ++k) edit(file, in, flips);
   H5Fclose(file);
+  if (!flips.empty()) {
+    std::fstream raw(path, std::ios::in | std::ios::out | std::ios::binary);
+    for (const Flip& f : flips) {
+      char byte = 0;
+      raw.seekg(static_cast<std::streamoff>(f.at));
+      raw.read(&byte, 1);
+      byte = static_cast<char>(byte ^ f.mask);
+      raw.seekp(static_cast<std::streamoff>(f.at));
+      raw.write(&byte, 1);
+    }
+  }
   try {
     const PolicyTable t = io::load_policy_file(path);
     (void)check(t);
@@ -247,6 +285,10 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   }
   try {
     (void)io::load_run_file(path);
+  } catch (const InputError&) {
+  }
+  try {
+    (void)io::verify_file(path);
   } catch (const InputError&) {
   }
   return 0;

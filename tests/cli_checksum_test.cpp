@@ -1,15 +1,19 @@
 // Data that was read is data that was written, end to end: a policy whose velocity was damaged on
 // disk is refused by `simulate` (exit 2, naming the file and the dataset, writing nothing) at
-// every compression level and writer; files written before checksums still fly as before.
+// every compression level and writer; `info --verify` finds damage in fields that no command
+// reads, in a file and in a sweep's point files; files written before checksums still fly as
+// before and are reported as unchecked.
 #include <gtest/gtest.h>
 #include <hdf5.h>
 
+#include <algorithm>
 #include <filesystem>
 #include <string>
 #include <vector>
 
 #include "damage.hpp"
 #include "mfswarm/io/h5.hpp"
+#include "mfswarm/io/sweep_store.hpp"
 #include "support/test_support.hpp"
 
 namespace mfswarm {
@@ -70,10 +74,49 @@ TEST(CliChecksum, ThePolicyInsideARunFileIsCheckedToo) {
   EXPECT_FALSE(fs::exists(out));
 }
 
+TEST(CliChecksum, VerifyFindsDamageInAFieldNoCommandReads) {
+  // A nash file's per-replication rows: `info` reads only the per-size columns, so it still
+  // prints the file; --verify reads everything and names the damaged dataset.
+  TempDir dir;
+  const std::string nash = (dir / "nash.h5").string();
+  ASSERT_EQ(run_mfswarm({"nash", "--config", quick(), "--sizes", "4,16", "--replications", "4",
+                         "--quiet", "-o", nash})
+                .exit_code,
+            0);
+  const auto whole = run_mfswarm({"info", "--verify", nash});
+  EXPECT_EQ(whole.exit_code, 0) << whole.err;
+  EXPECT_TRUE(contains(whole.out, "whole (every checksum matched)")) << whole.out;
+  ASSERT_TRUE(test::damage_dataset(nash, "rows"));
+  EXPECT_EQ(run_mfswarm({"info", nash}).exit_code, 0);  // nothing it reads is damaged
+  const auto r = run_mfswarm({"info", "--verify", nash});
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_TRUE(contains(r.out, "1 damaged")) << r.out;
+  EXPECT_TRUE(contains(r.err, cat({nash, ": /rows: damaged"}))) << r.err;
+  EXPECT_TRUE(contains(r.err, "do not match their checksum")) << r.err;
+}
+
+TEST(CliChecksum, VerifyOfASweepIndexReadsItsPointFiles) {
+  TempDir dir;
+  const std::string out = (dir / "s.h5").string();
+  ASSERT_EQ(run_mfswarm({"sweep", "--config", quick(), "--key", "mfg.gamma", "--values", "1,10",
+                         "--set", "sim.replications=3", "--quiet", "-o", out})
+                .exit_code,
+            0);
+  const auto whole = run_mfswarm({"info", "--verify", out});
+  EXPECT_EQ(whole.exit_code, 0) << whole.err;
+  EXPECT_EQ(std::count(whole.out.begin(), whole.out.end(), '\n'), 3) << whole.out;  // index + 2
+  const std::string point = io::point_path(out, "001_default_mfg.gamma=10");
+  ASSERT_TRUE(test::damage_dataset(point, "run/series/mean_speed/per_replication"));
+  const auto r = run_mfswarm({"info", "--verify", out});
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_TRUE(contains(r.err, cat({point, ": /run/series/mean_speed/per_replication: damaged"})))
+      << r.err;
+}
+
 TEST(CliChecksum, APolicyWrittenWithoutChecksumsFliesAsBefore) {
   // The storage of mfswarm before checksums (HDF5's defaults: the earliest file format,
   // contiguous, unfiltered), made by HDF5's h5repack from a current policy: it flies to the same
-  // run, bit for bit.
+  // run, bit for bit, and --verify says that it carries no checksums.
   TempDir dir;
   const std::string now = (dir / "now.h5").string(), old = (dir / "old.h5").string();
   ASSERT_EQ(run_mfswarm({"solve", "--config", quick(), "--quiet", "-o", now}).exit_code, 0);
@@ -87,6 +130,9 @@ TEST(CliChecksum, APolicyWrittenWithoutChecksumsFliesAsBefore) {
   for (const char* d : {"series/collision_fraction/per_replication", "series/mean_x/mean",
                         "series/energy_per_bit_swarm/mean", "collision_fraction_mf"})
     EXPECT_EQ(fa.open_dataset(d).read_double(), fb.open_dataset(d).read_double()) << d;
+  const auto v = run_mfswarm({"info", "--verify", old});
+  EXPECT_EQ(v.exit_code, 0) << v.err;
+  EXPECT_TRUE(contains(v.out, "carry no checksum")) << v.out;
 }
 
 }  // namespace

@@ -1,7 +1,8 @@
 // Checksums of everything mfswarm writes: every dataset chunked with HDF5's Fletcher-32 at every
 // compression level, the parallel chunk writer's checksum equal to HDF5's own filter's, damaged
 // bytes refused by the readers (an InputError naming the file and the dataset), string datasets
-// checked by their `fletcher32` attribute, and files without checksums still read.
+// checked by their `fletcher32` attribute, files without checksums still read, and the verifier
+// that reads every dataset and attribute of a file.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -16,10 +17,13 @@
 #include "mfswarm/core/error.hpp"
 #include "mfswarm/io/h5.hpp"
 #include "mfswarm/io/policy_file.hpp"
+#include "mfswarm/io/verify.hpp"
 #include "support/test_support.hpp"
 
 namespace mfswarm {
 namespace {
+
+using State = io::DatasetCheck::State;
 
 // The stored bytes of chunk `c` of `name` (H5Dread_chunk) and its filter mask.
 std::vector<unsigned char> raw_chunk(const std::string& path, const char* name, hsize_t c) {
@@ -242,6 +246,34 @@ TEST(Checksum, FilesWithoutChecksumsReadAsBefore) {
   EXPECT_EQ(a.density, b.density);
   EXPECT_EQ(a.value, b.value);
   EXPECT_EQ(a.expected_rate, b.expected_rate);
+  const io::FileCheck c = io::verify_file(old);
+  EXPECT_TRUE(c.whole());
+  EXPECT_EQ(c.count(State::whole), 0);  // nothing to check against
+  EXPECT_EQ(c.count(State::unchecked), static_cast<int>(c.datasets.size()));
+}
+
+TEST(Checksum, VerifyReadsEveryDatasetAndNamesTheDamagedOnes) {
+  test::TempDir dir;
+  const PolicyTable t = test::make_policy(2, 40, 60, 30);
+  const std::string path = (dir / "p.h5").string();
+  io::save_policy_file(path, t, {"geometry:\n  dims: 2\n", "test"}, 0);
+  const io::FileCheck whole = io::verify_file(path);
+  EXPECT_TRUE(whole.whole());
+  EXPECT_GE(whole.datasets.size(), 10u);
+  EXPECT_EQ(whole.count(State::unchecked), 0);
+  std::uint64_t bytes = 0;
+  for (const io::DatasetCheck& d : whole.datasets) bytes += d.bytes;
+  EXPECT_GT(bytes, 8u * t.velocity.size());  // the data were read, not only looked at
+  // Two fields damaged, the second in a later chunk: both are named, the rest are whole.
+  ASSERT_TRUE(test::damage_dataset(path, "value"));
+  ASSERT_TRUE(test::damage_dataset(path, "grad_psi", 2));
+  const io::FileCheck c = io::verify_file(path);
+  EXPECT_FALSE(c.whole());
+  std::vector<std::string> damaged;
+  for (const io::DatasetCheck& d : c.datasets)
+    if (d.state == State::damaged) damaged.push_back(d.path);
+  EXPECT_EQ(damaged, (std::vector<std::string>{"/grad_psi", "/value"}));
+  EXPECT_EQ(c.count(State::whole), static_cast<int>(c.datasets.size()) - 2);
 }
 
 }  // namespace

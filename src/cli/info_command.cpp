@@ -14,6 +14,7 @@
 #include "mfswarm/io/h5.hpp"
 #include "mfswarm/io/provenance.hpp"
 #include "mfswarm/io/sweep_store.hpp"
+#include "mfswarm/io/verify.hpp"
 
 namespace mfswarm::cli {
 namespace {
@@ -376,15 +377,85 @@ int run_info(const std::string& path) {
   return kOk;
 }
 
+// The point files of a sweep index's folder (none when `path` is not a readable index).
+std::vector<std::string> point_files(const std::string& path) {
+  std::vector<std::string> files;
+  try {
+    const h5::File f = h5::File::open_read(path);
+    if (io::read_kind(f) != "sweep" || !io::is_sweep_index(f)) return files;
+  } catch (const InputError&) {
+    return files;  // verify_file reported why
+  }
+  std::error_code ec;
+  for (const auto& e : std::filesystem::directory_iterator(io::points_folder(path), ec))
+    if (e.path().extension() == ".h5") files.push_back(e.path().string());
+  std::sort(files.begin(), files.end());
+  return files;
+}
+
+// One line per file: what was read and whether it is whole; every damaged dataset and object
+// becomes a problem (exit 2).
+void report(const io::FileCheck& c, std::vector<Problem>& problems, std::ostream& out) {
+  using State = io::DatasetCheck::State;
+  std::uint64_t bytes = 0;
+  for (const io::DatasetCheck& d : c.datasets) bytes += d.bytes;
+  const int n = static_cast<int>(c.datasets.size()), damaged = c.count(State::damaged);
+  const int unchecked = c.count(State::unchecked), checked = c.count(State::whole);
+  out << "verify:    " << c.file << ": " << n << " datasets, " << fmt("%.3g", 1e-6 * bytes)
+      << " MB read: ";
+  if (!c.whole())
+    out << damaged << " damaged" << (c.problems.empty() ? "" : ", and ")
+        << (c.problems.empty() ? "" : std::to_string(c.problems.size()) + " other objects")
+        << " (listed below)\n";
+  else if (unchecked == 0)
+    out << "whole (every checksum matched)\n";
+  else if (checked == 0)
+    out << "read, but the file carries no checksums (written by an mfswarm from before them): "
+           "damage cannot be told from data\n";
+  else
+    out << "no damage found; " << unchecked << " of them carry no checksum\n";
+  const SourceLocation where{c.file, 0, 0};
+  for (const io::DatasetCheck& d : c.datasets)
+    if (d.state == State::damaged) problems.push_back({d.path, "damaged: " + d.problem, where});
+  for (const std::string& p : c.problems) problems.push_back({"", "damaged: " + p, where});
+}
+
+// `info --verify`: the file, and a sweep index's point files; exit 0 when nothing is damaged.
+int run_verify(const std::string& path) {
+  std::vector<Problem> problems;
+  report(io::verify_file(path), problems, std::cout);
+  const std::vector<std::string> points = point_files(path);
+  for (const std::string& p : points) {
+    try {
+      report(io::verify_file(p), problems, std::cout);
+    } catch (const InputError& e) {  // a point that cannot be opened at all
+      for (const Problem& q : e.problems()) problems.push_back(q);
+    }
+  }
+  if (!problems.empty()) throw InputError(std::move(problems));
+  return kOk;
+}
+
 }  // namespace
 
 void register_info(CLI::App& app, int& exit_code) {
   auto path = std::make_shared<std::string>();
+  auto verify = std::make_shared<bool>(false);
   CLI::App* cmd = app.add_subcommand(
       "info", "Summarise an mfswarm output file (policy, run, sweep, tune, ceiling)");
   cmd->add_option("file", *path, "HDF5 file written by mfswarm")->required();
-  cmd->footer("Example:\n  mfswarm info run.h5");
-  cmd->callback([path, &exit_code] { exit_code = run_info(*path); });
+  cmd->add_flag("--verify", *verify,
+                "Read every dataset and attribute (and a sweep's point files) against their "
+                "checksums and say whether the file is whole; exit 2 naming each damaged dataset");
+  cmd->footer(
+      "Examples:\n"
+      "  mfswarm info run.h5\n"
+      "  mfswarm info --verify policy.h5\n"
+      "--verify reads every dataset chunk by chunk against its checksum (HDF5's Fletcher-32),\n"
+      "and every attribute; files written before checksums are read and said to carry none.\n"
+      "Exit codes: 0 nothing damaged, 2 damaged (each dataset named) or not an HDF5 file.");
+  cmd->callback(
+      [path, verify, &exit_code] { exit_code = *verify ? run_verify(*path) : run_info(*path); });
 }
 
 }  // namespace mfswarm::cli
