@@ -11,6 +11,7 @@
 #include <tuple>
 
 #include "cli/progress.hpp"
+#include "cli_interrupt.hpp"
 #include "io_fixtures.hpp"
 #include "mfswarm/io/policy_file.hpp"
 #include "mfswarm/io/run_file.hpp"
@@ -175,39 +176,8 @@ TEST(CliSimulate, LinePolicyForThePlaneAndTheReverseAreRefusedNamingTheKey) {
   EXPECT_EQ(std::distance(fs::directory_iterator(dir.path()), fs::directory_iterator()), 2);
 }
 
-// Runs mfswarm with `args`, sends SIGINT after `wait_ms`, and returns the exit status and the
-// seconds from SIGINT to the end (the process is killed after 20 s).
-struct Interrupted {
-  int status = 0;
-  double seconds = 0.0;
-};
-Interrupted interrupt_after(std::vector<std::string> args, int wait_ms) {
-  args.insert(args.begin(), test::mfswarm_binary());
-  const pid_t pid = fork();
-  if (pid == 0) {
-    std::vector<char*> argv;
-    for (std::string& a : args) argv.push_back(a.data());
-    argv.push_back(nullptr);
-    execv(argv[0], argv.data());
-    _exit(127);
-  }
-  std::this_thread::sleep_for(std::chrono::milliseconds(wait_ms));
-  kill(pid, SIGINT);
-  const auto t0 = std::chrono::steady_clock::now();
-  Interrupted r;
-  pid_t ended = 0;
-  for (int i = 0; i < 2000 && ended == 0; ++i) {
-    ended = waitpid(pid, &r.status, WNOHANG);
-    if (ended == 0) std::this_thread::sleep_for(std::chrono::milliseconds(10));
-  }
-  r.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-  if (ended == 0) {
-    kill(pid, SIGKILL);
-    waitpid(pid, &r.status, 0);
-    r.seconds = 1e9;
-  }
-  return r;
-}
+using test::interrupt_after;
+using test::Interrupted;
 
 // Ctrl-C during a long run: the run stops, exit code 130, and no file (or temporary) is left.
 TEST(IntegrationSimulate, InterruptStopsCleanlyAndWritesNothing) {

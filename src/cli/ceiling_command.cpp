@@ -96,6 +96,7 @@ int run_ceiling(const CeilingOptions& o) {
   study::SweepSpec spec;
   load_sweep(o.common, o.axes, base, spec, false);
   check_writable(o.common.output, "-o");
+  const io::OutputLock lock = lock_output(o.common.output, "-o", "mfswarm ceiling");
   const std::vector<study::CeilingCell> cells = study::ceiling_map(spec, base);
   io::write_ceiling_file(o.common.output, {dump_yaml(base), spec.yaml(), spec.sweep_key()},
                          {"", "mfswarm ceiling"}, table_of(spec, cells));

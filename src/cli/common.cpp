@@ -5,6 +5,7 @@
 #include <CLI/CLI.hpp>
 #include <algorithm>
 #include <filesystem>
+#include <iostream>
 #include <thread>
 
 #include "cli/ranks.hpp"
@@ -61,6 +62,14 @@ void check_writable(const std::string& path, const std::string& flag) {
     throw InputError(flag, "folder '" + dir.string() + "' is not writable; choose a writable path");
   if (fs::is_directory(path, ec))
     throw InputError(flag, "'" + path + "' is a folder; give a file name");
+}
+
+io::OutputLock lock_output(const std::string& path, const std::string& flag,
+                           const std::string& command) {
+  if (ranks::rank() != 0) return {};
+  io::OutputLock lock(path, flag, command);
+  if (!lock.warning().empty()) std::cerr << "warning: " << lock.warning() << '\n';
+  return lock;
 }
 
 }  // namespace mfswarm::cli

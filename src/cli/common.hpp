@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "mfswarm/config/scenario.hpp"
+#include "mfswarm/io/output_lock.hpp"
 
 // CLI11 is header-only and costs seconds per compile unit: only the files that build commands
 // include it.
@@ -53,6 +54,13 @@ bool show_progress(const CommonOptions& opts);
 
 // Fails with InputError before any computing when `path`'s folder is missing or not writable.
 void check_writable(const std::string& path, const std::string& flag);
+
+// Locks the output `path` for as long as the returned lock lives (io/output_lock.hpp): another
+// process writing it makes this an InputError on `flag` (exit 2) before any work. `command` (e.g.
+// "mfswarm sweep") is shown to a process that is refused. Under MPI rank 0 alone locks; the
+// others get a lock that holds nothing. A file system without locks gets a warning on stderr.
+io::OutputLock lock_output(const std::string& path, const std::string& flag,
+                           const std::string& command);
 
 // The subcommands; each lives in its own <name>_command.cpp and registers itself on `app`.
 // A subcommand's callback throws InputError for bad input; main() turns it into exit code 2.

@@ -176,6 +176,7 @@ int run_nash(const NashCliOptions& o) {
   std::vector<int> sizes;
   std::optional<PolicyTable> policy, deviation;
   std::string warning;
+  io::OutputLock lock;
   ranks::agree_on_setup(
       [&] {
         s = load_scenario(o.common);
@@ -186,6 +187,7 @@ int run_nash(const NashCliOptions& o) {
           throw InputError("--replications", "a CI needs at least 2 replications; got 1");
         check_scenario(s, o.common.config);
         check_writable(o.common.output, "-o");
+        lock = lock_output(o.common.output, "-o", "mfswarm nash");
         if (!o.policy.empty()) {
           policy = io::load_policy_file(o.policy);
           warning = check_policy_fits(*policy, s, o.policy, o.common.config);

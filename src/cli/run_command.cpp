@@ -28,11 +28,15 @@ struct RunOptions {
 
 int run_run(const RunOptions& o) {
   Scenario s;
+  io::OutputLock lock, policy_lock;
   ranks::agree_on_setup(
       [&] {
         s = load_scenario(o.common);
         check_writable(o.common.output, "-o");
         if (!o.keep_policy.empty()) check_writable(o.keep_policy, "--keep-policy");
+        lock = lock_output(o.common.output, "-o", "mfswarm run");
+        if (!o.keep_policy.empty())
+          policy_lock = lock_output(o.keep_policy, "--keep-policy", "mfswarm run");
         const int threads = thread_count(o.common);
         check_memory(s, {.simulate = true, .solve_threads = threads, .sim_threads = threads},
                      o.common.quiet || ranks::rank() != 0);

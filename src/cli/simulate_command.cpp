@@ -30,10 +30,12 @@ int run_simulate(const SimulateOptions& o) {
   Scenario s;
   std::optional<PolicyTable> policy;
   std::string warning;
+  io::OutputLock lock;
   ranks::agree_on_setup(
       [&] {
         s = load_scenario(o.common);
         check_writable(o.common.output, "-o");
+        lock = lock_output(o.common.output, "-o", "mfswarm simulate");
         if (o.policy.empty()) {
           if (s.sim.control != ControlMode::none && s.sim.control != ControlMode::cucker_smale)
             throw InputError("--policy",

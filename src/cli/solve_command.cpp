@@ -21,10 +21,12 @@ int run_solve(const CommonOptions& o) {
   // Every input is checked before any work (on every rank of an MPI job): the scenario, the
   // output path, then whether the solve fits in memory.
   Scenario s;
+  io::OutputLock lock;
   ranks::agree_on_setup(
       [&] {
         s = load_scenario(o);
         check_writable(o.output, "-o");
+        lock = lock_output(o.output, "-o", "mfswarm solve");
         check_memory(s, {.solve_threads = thread_count(o)}, o.quiet || ranks::rank() != 0);
       },
       describe_failure);

@@ -120,11 +120,13 @@ int run_sweep(const SweepOptions& o) {
   std::vector<std::string> complete;
   SweepFit fit;
   const std::string& out = o.common.output;
+  io::OutputLock lock;  // held until the index is final: a second sweep into `out` is refused
   ranks::agree_on_setup(
       [&] {
         load_sweep(o.common, o.axes, base, spec);
         points = expand(spec, base);
         check_writable(out, "-o");
+        lock = lock_output(out, "-o", "mfswarm sweep");
         id = {dump_yaml(base), spec.yaml(), spec.sweep_key()};
         grid = sweep_grid(spec, points);
         io::check_sweep_output(out, id, o.extend);
@@ -268,6 +270,7 @@ void register_sweep(CLI::App& app, int& exit_code) {
       "  mpirun -n 4 mfswarm sweep --config configs/study_paper.yaml -o out/paper/study.h5\n"
       "Each point is a file in <output without .h5>.points/, indexed by the output file.\n"
       "Re-running the same command resumes: complete points are kept. Ctrl-C stops cleanly.\n"
+      "While a sweep writes an output (it locks <output>.lock), another is refused: exit 2.\n"
       "After adding points or variants to a sweep, --extend keeps the points that did not change.\n"
       "A point whose estimated memory exceeds the limit is not run: it is listed at the end and\n"
       "in the index's not_run_memory (exit 2 only when no point fits).");

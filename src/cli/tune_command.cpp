@@ -77,11 +77,13 @@ int run_tune(const TuneOptions& o) {
   // Every input is checked before any work (on every rank of an MPI job, which agree on it).
   Scenario base;
   TuneRequest r;
+  io::OutputLock lock;
   ranks::agree_on_setup(
       [&] {
         base = load_scenario(o.common);
         r = parse_request(o);
         check_writable(o.common.output, "-o");
+        lock = lock_output(o.common.output, "-o", "mfswarm tune");
         check_tune_request(base, r);
         // The search solves on one thread and keeps every evaluation's velocity (cli/tune.hpp).
         check_memory(base,
