@@ -354,4 +354,30 @@ TEST(IntegrationMpi, NashOverTwoRanksEqualsOneProcess) {
     EXPECT_EQ(a.open_dataset(d).read_double(), b.open_dataset(d).read_double()) << d;
 }
 
+// Ctrl-C to mpirun during nash: every rank stops inside the large size, the ranks agree on the
+// sizes all of them finished, and rank 0 writes those, gathered, as one process computes them.
+TEST(IntegrationMpi, CtrlCDuringNashKeepsTheSizesEveryRankFinished) {
+  SKIP_WITHOUT_MPI();
+  TempDir dir;
+  const auto out = (dir / "cut.h5").string(), serial = (dir / "serial.h5").string();
+  const std::vector<std::string> args = {"nash", "--config", test::quick(), "--replications", "4",
+                                         "--threads", "1", "--quiet"};
+  std::vector<std::string> cut = args, two = args;
+  cut.insert(cut.end(), {"--sizes", "3,7,1000000", "-o", out});
+  two.insert(two.end(), {"--sizes", "3,7", "-o", serial});
+  const pid_t pid = start_mpirun(cut, (dir / "log").string());
+  std::this_thread::sleep_for(std::chrono::seconds(6));
+  kill(pid, SIGINT);
+  const int status = wait_for(pid, 30);
+  const std::string log = test::read_file(dir / "log");
+  ASSERT_NE(status, -1) << "mpirun did not end: " << log;
+  EXPECT_TRUE(test::contains(log, "nash: interrupted; the 2 of 3 sizes done")) << log;
+  ASSERT_EQ(run_mfswarm(two).exit_code, 0);
+  const h5::File a = h5::File::open_read(serial), b = h5::File::open_read(out);
+  EXPECT_EQ(b.get_int("complete"), 0);
+  EXPECT_EQ(b.open_dataset("size").read_int(), (std::vector<std::int64_t>{3, 7}));
+  for (const char* d : {"rows", "gain", "gain_ci95", "gap_mf"})
+    EXPECT_EQ(a.open_dataset(d).read_double(), b.open_dataset(d).read_double()) << d;
+}
+
 }  // namespace mfswarm

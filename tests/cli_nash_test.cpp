@@ -6,6 +6,7 @@
 #include <cmath>
 #include <filesystem>
 
+#include "cli_interrupt.hpp"
 #include "mfswarm/io/h5.hpp"
 #include "support/test_support.hpp"
 
@@ -116,6 +117,46 @@ TEST(CliNash, BadInputExitsTwoAndWritesNothing) {
     EXPECT_TRUE(test::contains(r.err, c.names)) << r.err;
     EXPECT_FALSE(std::filesystem::exists(out)) << c.names;
   }
+}
+
+TEST(CliNash, CtrlCStopsWithinSecondsAndKeepsTheSizesDone) {
+  // Sizes 4 and 16 take milliseconds; a replication of 10^6 UAVs takes tens of seconds, so the
+  // SIGINT after 4 s lands inside it. Nash stops within a step, writes the two sizes done with
+  // complete = 0, and exits 130; their numbers are those of an uninterrupted run of them (each
+  // size draws its own streams).
+  TempDir dir;
+  const std::string out = (dir / "nash.h5").string(), whole = (dir / "whole.h5").string();
+  const std::vector<std::string> common = {"nash", "--config", test::quick(), "--replications",
+                                           "2", "--threads", "1", "--quiet"};
+  std::vector<std::string> cut = common, two = common;
+  cut.insert(cut.end(), {"--sizes", "4,16,1000000", "-o", out});
+  two.insert(two.end(), {"--sizes", "4,16", "-o", whole});
+  const test::Interrupted r = test::interrupt_after(cut, 4000);
+  ASSERT_LT(r.seconds, 5.0) << "nash did not stop within 5 s of SIGINT";
+  ASSERT_TRUE(WIFEXITED(r.status)) << "ended by signal " << WTERMSIG(r.status);
+  EXPECT_EQ(WEXITSTATUS(r.status), 130);
+  ASSERT_TRUE(std::filesystem::exists(out));
+  EXPECT_FALSE(std::filesystem::exists(out + ".lock"));
+  ASSERT_EQ(run_mfswarm(two).exit_code, 0);
+  const h5::File f = h5::File::open_read(out), g = h5::File::open_read(whole);
+  EXPECT_EQ(f.open_dataset("size").read_int(), (std::vector<std::int64_t>{4, 16}));
+  EXPECT_EQ(f.get_int("complete"), 0);
+  EXPECT_EQ(f.get_string("sizes_requested"), "4,16,1000000");
+  EXPECT_EQ(g.get_int("complete"), 1);
+  for (const char* d : {"rows", "gap_mf", "gain", "cost_conform"})
+    EXPECT_EQ(f.open_dataset(d).read_double(), g.open_dataset(d).read_double()) << d;
+  // Any HDF5 client reads it.
+  const auto py = test::run_program(
+      "/usr/bin/python3",
+      {"-c", "import h5py, sys; f = h5py.File(sys.argv[1], 'r'); "
+             "assert list(f['size'][()]) == [4, 16], f['size'][()]; "
+             "assert f.attrs['complete'] == 0; print(f['gap_mf'][()])",
+       out});
+  EXPECT_EQ(py.exit_code, 0) << py.out << py.err;
+  const auto info = run_mfswarm({"info", out});
+  EXPECT_EQ(info.exit_code, 0) << info.err;
+  EXPECT_TRUE(test::contains(info.out, "interrupted: the sizes requested were 4,16,1000000"))
+      << info.out;
 }
 
 }  // namespace mfswarm

@@ -323,6 +323,8 @@ void print_nash(const h5::File& f, std::ostream& out) {
                             ci = f.open_dataset("gain_ci95").read_double();
   out << "nash:      " << n.size() << " sizes; the mean-field floor (N -> infinity) "
       << fmt("%.3g", f.get_double("gap_floor_mf")) << " cost*s\n";
+  if (f.has_attribute("complete") && f.get_int("complete") == 0)  // interrupted (Ctrl-C)
+    out << "  interrupted: the sizes requested were " << f.get_string("sizes_requested") << '\n';
   for (std::size_t i = 0; i < n.size(); ++i)
     out << "  N = " << n[i] << ": gap " << fmt("%.4g", gap[i]) << ", gain " << fmt("%.4g", gain[i])
         << " +- " << fmt("%.2g", ci[i]) << " cost*s\n";

@@ -217,7 +217,16 @@ int run_nash(const NashCliOptions& o) {
   if (!policy) {  // every rank solves (deterministic), as `run` does
     CommonOptions solve_options = o.common;
     solve_options.quiet = o.common.quiet || !root;
-    policy = solve_with_progress(s, solve_options);
+    bool stopped = false;
+    try {
+      policy = solve_with_progress(s, solve_options, &interrupt_flag());
+    } catch (const SolveInterrupted&) {
+      stopped = true;
+    }
+    if (ranks::max_over_ranks(stopped ? kInterrupted : kOk) != kOk) {
+      if (root) std::cerr << "nash: interrupted during the solve; nothing was written\n";
+      return kInterrupted;
+    }
     if (!solve_options.quiet) std::cout << "solve: " << study::describe_solve(*policy) << '\n';
   }
   study::NashOptions no;
@@ -238,9 +247,15 @@ int run_nash(const NashCliOptions& o) {
   study::NashResult result;
   const bool complete = study::nash_gap(s, *policy, no, result);
   progress.finish();
-  if (ranks::max_over_ranks(complete && !interrupt_flag().load() ? kOk : kInterrupted) != kOk) {
-    if (root) std::cerr << "nash: interrupted; nothing was written\n";
-    return kInterrupted;
+  const bool interrupted =
+      ranks::max_over_ranks(complete && !interrupt_flag().load() ? kOk : kInterrupted) != kOk;
+  if (interrupted) {  // keep the sizes that every rank finished
+    const int done = -ranks::max_over_ranks(-static_cast<int>(result.sizes.size()));
+    result.sizes.resize(static_cast<size_t>(done));
+    if (done == 0) {
+      if (root) std::cerr << "nash: interrupted before the first size was done; nothing was written\n";
+      return kInterrupted;
+    }
   }
   if (ranks::size() > 1) {
     for (study::NashSize& z : result.sizes) {
@@ -250,8 +265,15 @@ int run_nash(const NashCliOptions& o) {
     }
     if (root) study::nash_statistics(result);
   }
-  if (!root) return kOk;
-  io::save_nash_file(o.common.output, table_of(result), {dump_yaml(s), "mfswarm nash", warning});
+  if (!root) return interrupted ? kInterrupted : kOk;
+  io::NashTable table = table_of(result);
+  table.requested.assign(sizes.begin(), sizes.end());
+  io::save_nash_file(o.common.output, table, {dump_yaml(s), "mfswarm nash", warning});
+  if (interrupted) {
+    std::cerr << "nash: interrupted; the " << result.sizes.size() << " of " << sizes.size()
+              << " sizes done are in " << o.common.output << " (complete = 0)\n";
+    return kInterrupted;
+  }
   if (!o.common.quiet) print_summary(result, o.common.output);
   return kOk;
 }
@@ -290,7 +312,9 @@ void register_nash(CLI::App& app, int& exit_code) {
       "For each N: one UAV's best response over controls of its own (t, z) while the N - 1 others\n"
       "fly the table (one backward HJB sweep with the others' weight (N - 1)/N), its mean-field\n"
       "gap, and its Monte Carlo gain with common random numbers (docs/model.md section 9).\n"
-      "Needs sim.control: table and wind.common_share: 0. Ctrl-C stops without writing.");
+      "Needs sim.control: table and wind.common_share: 0. Ctrl-C stops within a step of the\n"
+      "running replications and writes the sizes done (the root attribute complete = 0), exit\n"
+      "130; during the solve it stops after the running iteration and writes nothing.");
   cmd->callback([opts, &exit_code] { exit_code = run_nash(*opts); });
 }
 

@@ -13,7 +13,8 @@
 namespace mfswarm::cli {
 using study::solve_with_options;
 
-PolicyTable solve_with_progress(const Scenario& s, const CommonOptions& o) {
+PolicyTable solve_with_progress(const Scenario& s, const CommonOptions& o,
+                                const std::atomic<bool>* stop) {
   Progress progress(show_progress(o), "solve");
   std::string warning;
   SolveOptions options;
@@ -29,6 +30,8 @@ PolicyTable solve_with_progress(const Scenario& s, const CommonOptions& o) {
     std::snprintf(buf, sizeof buf, "iteration %d  residual m %.2e  v %.2e  (tolerance %.1e)",
                   iteration, rm, rv, s.mfg.tolerance);
     progress.text(grid + buf);
+    // Called between iterations on the solving thread: the solver unwinds cleanly from here.
+    if (stop != nullptr && stop->load()) throw SolveInterrupted{};
   };
   PolicyTable table = solve_with_options(
       s, options, [&](const std::string& w) { warning = w; }, thread_count(o));

@@ -1,6 +1,7 @@
 #pragma once
 // The solve and simulate steps of `solve`, `simulate`, `run` and `tune` on a terminal: progress
 // lines, Ctrl-C and the ranks of an MPI job around the study pipeline (study/pipeline.hpp).
+#include <atomic>
 #include <string>
 
 #include "cli/common.hpp"
@@ -10,8 +11,13 @@
 
 namespace mfswarm::cli {
 
+// Thrown by solve_with_progress when `stop` is set: after the running fixed-point iteration.
+struct SolveInterrupted {};
+
 // solve_checked with a progress line on a terminal; the non-convergence warning goes to stderr.
-PolicyTable solve_with_progress(const Scenario& s, const CommonOptions& o);
+// With `stop`, a solve whose flag is set ends after its current iteration in SolveInterrupted.
+PolicyTable solve_with_progress(const Scenario& s, const CommonOptions& o,
+                                const std::atomic<bool>* stop = nullptr);
 
 // Flies the swarm with a progress bar on a terminal; Ctrl-C stops it early. Returns false when
 // interrupted on any rank (the result is then incomplete and must not be written). Under MPI the

@@ -14,6 +14,13 @@ void save_nash_file(const std::string& path, const NashTable& t, const Provenanc
   write_file_atomically(path, [&](h5::File& f) {
     write_provenance(f, "nash", prov);
     for (const auto& [name, value] : t.attributes) f.set_double(name, value);
+    std::string requested;
+    for (std::int64_t n : t.requested) {
+      if (!requested.empty()) requested += ',';
+      requested += std::to_string(n);
+    }
+    f.set_string("sizes_requested", requested);
+    f.set_int("complete", t.requested == t.sizes ? 1 : 0);
     const std::vector<hsize_t> shape{ns};
     const h5::Dataset size = f.write("size", shape, t.sizes, {"1", "swarm size N", 0});
     size.make_scale("size");

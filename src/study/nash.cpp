@@ -62,15 +62,17 @@ bool run_replications(int first, int last, int threads, const std::atomic<bool>*
 namespace {
 
 // One replication of size n: the swarm `sw` flies the table, the deviators `dev` (UAVs 0 .. D-1
-// of the same streams) fly the best response; writes the row's three means.
+// of the same streams) fly the best response; writes the row's three means. Returns at the next
+// step once `stop` is set (the row is then incomplete).
 void replication(const Scenario& sn, const StepParams& p, const StepParams& pd,
                  const DeviatorCost& cost, const PolicySampler& rate, const Rng& rng,
-                 SwarmState& sw, SwarmState& dev, double* row) {
+                 const std::atomic<bool>* stop, SwarmState& sw, SwarmState& dev, double* row) {
   const UserLinks none;  // `table` control reads no user
   init_swarm(sn, rng, sw);
   init_swarm(sn, rng, dev);  // the first dev.n of the same draws
   std::vector<double> conform(dev.n, 0.0), deviate(dev.n, 0.0);
   for (int k = 0; k < p.steps; ++k) {
+    if (stop != nullptr && stop->load(std::memory_order_relaxed)) return;
     control_phase(p, none, sw);
     control_phase(pd, none, dev);
     const double t = k * p.dt;
@@ -175,9 +177,16 @@ bool nash_gap(const Scenario& s, const PolicyTable& table, const NashOptions& o,
   const int threads = std::max(1, o.threads);
   const ChannelParams channel = ChannelParams::from(s);
   out = {};
-  out.gap_floor_mf = best_response(s, table, 1.0, threads).gap();
+  auto stopped = [&] { return o.stop != nullptr && o.stop->load(); };
   bool every_block = true;  // this process flies every replication
+  auto finish = [&](bool complete) {
+    if (every_block) nash_statistics(out);
+    out.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    return complete;
+  };
+  out.gap_floor_mf = best_response(s, table, 1.0, threads).gap();
   for (size_t zi = 0; zi < o.sizes.size(); ++zi) {
+    if (stopped()) return finish(false);
     const int n = o.sizes[zi];
     const int reps = nash_replications(s, o, n);
     int first = 0, count = reps;
@@ -195,6 +204,7 @@ bool nash_gap(const Scenario& s, const PolicyTable& table, const NashOptions& o,
     z.gap_mf = br.gap();
     z.value_best_mf = br.value_best;
     z.max_deviation = max_difference(br.table.velocity, table.velocity);
+    if (stopped()) return finish(false);
     z.gain_mf = o.deviation
                     ? z.cost_table_mf - deviator_cost(s, table, *o.deviation, z.share, threads)
                     : z.gap_mf;
@@ -220,18 +230,16 @@ bool nash_gap(const Scenario& s, const PolicyTable& table, const NashOptions& o,
           // Each size draws its own streams: replication r of size i is stream r + i 2^24.
           const Rng rng(s.sim.seed, static_cast<std::uint32_t>((zi << 24) + r));
           sw[w].step = dev[w].step = 0;
-          replication(sn, p, pd, cost, rate, rng, sw[w], dev[w], row);
+          replication(sn, p, pd, cost, rate, rng, o.stop, sw[w], dev[w], row);
         },
         z.rows,
         [&](int d) {
           if (o.progress) o.progress(static_cast<int>(zi), d, last - first);
         });
+    if (!complete) return finish(false);  // the size being flown is dropped
     out.sizes.push_back(std::move(z));
-    if (!complete) return false;
   }
-  if (every_block) nash_statistics(out);
-  out.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-  return true;
+  return finish(true);
 }
 
 }  // namespace mfswarm::study

@@ -25,9 +25,13 @@ struct NashTable {
   std::vector<double> rows;
   std::string rows_units, rows_description;
   std::vector<std::pair<std::string, double>> attributes;  // root attributes
+  // The sizes the command was asked for; `sizes` is a leading part of them when it was
+  // interrupted (root attributes `complete` = 0 and `sizes_requested`).
+  std::vector<std::int64_t> requested;
 };
 
-// Writes `t` atomically at `path`: provenance (kind "nash"), the root attributes, then the data.
+// Writes `t` atomically at `path`: provenance (kind "nash"), the root attributes (with `complete`,
+// 1 when every requested size is there, and `sizes_requested`, "10,100,1000"), then the data.
 void save_nash_file(const std::string& path, const NashTable& t, const Provenance& prov);
 
 }  // namespace mfswarm::io

@@ -32,7 +32,9 @@ struct NashOptions {
   // The deviators fly this table instead of each size's best response (same dims and axes): a
   // restricted deviation of the user's, or the table itself (a zero gain, bit for bit).
   const PolicyTable* deviation = nullptr;
-  const std::atomic<bool>* stop = nullptr;  // set to true: stop after the running replications
+  // Set to true: stop within a step of every running replication (or after the running best
+  // response); the size being flown is dropped, the sizes finished before are kept.
+  const std::atomic<bool>* stop = nullptr;
   // After each replication: the size's index, replications done and their total (this block).
   std::function<void(int size, int done, int total)> progress;
 };
@@ -99,7 +101,8 @@ int nash_replications(const Scenario& s, const NashOptions& o, int n);
 // Validates nothing (the CLI does): s is validated, sim.control = table, `table` solved for s.
 // Flies this block of each size's replications; statistics and fits only when the block is
 // every replication (else call nash_statistics once the rows are merged). Bit-identical for any
-// thread count. Returns false when stopped.
+// thread count. Returns false when stopped: `out` then holds the sizes finished before, in order,
+// with their statistics (a size's numbers do not depend on the sizes after it).
 bool nash_gap(const Scenario& s, const PolicyTable& table, const NashOptions& o, NashResult& out);
 
 // Estimates and fits from the rows of every size.
