@@ -111,7 +111,7 @@ File File::create(const std::string& path) {
   // The POSIX driver, named: a failed write-back is then discarded through its descriptor.
   Id fapl(H5Pcreate(H5P_FILE_ACCESS), H5Pclose);
   H5Pset_fapl_sec2(fapl.get());
-  // The file format of HDF5 1.10 (readable by HDF5 1.10 and later, h5py 2.10 and later): its
+  // The file format of HDF5 1.10 (readable by any client built on HDF5 1.10 or later): its
   // object headers, link and attribute storage and chunk indexes carry checksums of their own, so
   // that damaged attributes and structure fail to read as damaged data do, and a dataset of one
   // chunk needs no index (a sweep point is about half the size it has in HDF5's default, earliest
