@@ -75,10 +75,11 @@ herr_t collect_attribute(hid_t, const char* name, const H5A_info_t*, void* data)
   return 0;
 }
 
-// Every object path below the root ("/" first).
+// Every object path below the root ("/" first), in name order (the 1.10 format's native order
+// is the order of creation).
 std::vector<std::string> object_paths(hid_t file) {
   std::vector<std::string> paths{"/"};
-  H5Lvisit(file, H5_INDEX_NAME, H5_ITER_NATIVE, collect_link, &paths);
+  H5Lvisit(file, H5_INDEX_NAME, H5_ITER_INC, collect_link, &paths);
   return paths;
 }
 

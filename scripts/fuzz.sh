@@ -71,6 +71,9 @@ for k in 0 1 2 3; do printf "\\$(printf '%03o' "$k")" > "$seeds/files/plain$k"; 
 printf '\000\001\004\000\001\005' > "$seeds/files/nan"
 printf '\002\003\003\001\002\003\002' > "$seeds/files/reshape"
 printf '\003\002\002\000\000\001\003' > "$seeds/files/attribute"
+# Bits flipped inside a dataset's stored chunks (edit 5), of a line and of a plane policy.
+printf '\000\005\005\000\001\002\003' > "$seeds/files/chunk"
+printf '\001\011\005\001\002\003\004\002\013\005\000\007\001\005' > "$seeds/files/chunks"
 
 corpus_of() {
   case $1 in
