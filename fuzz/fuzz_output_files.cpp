@@ -10,8 +10,9 @@
 // NaN, inf, negative, huge or arbitrary numbers; and flip bits inside the stored chunks of a
 // dataset, as a failing disk would, which the chunks' checksums must catch. Why not flip the
 // file's bytes anywhere: Debian's HDF5 1.10.8 itself loops or crashes on corrupt metadata (e.g. in
-// its global heap, H5HG_read) before mfswarm sees anything, which no check in mfswarm can prevent;
-// the other edits keep every file valid HDF5, so what is tested is mfswarm's readers.
+// its global heap, H5HG_read) before mfswarm sees anything, and leaks a block when an object
+// header fails its checksum, which no check in mfswarm can prevent; the other edits keep every
+// file valid HDF5, so what is tested is mfswarm's readers.
 #include <hdf5.h>
 #include <unistd.h>
 
@@ -265,8 +266,11 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
                              std::filesystem::copy_options::overwrite_existing);
   const hid_t file = H5Fopen(path.c_str(), H5F_ACC_RDWR, H5P_DEFAULT);
   if (file < 0) return 0;
+  // A chunk flip ends the edits: a later edit could free the chunk's space and HDF5 reuse it for
+  // metadata, and a flip there is the damaged metadata that Debian's HDF5 1.10.8 mishandles (it
+  // leaks a block on a failed checksum; see the header).
   std::vector<Flip> flips;
-  for (int k = 0; k < 8 && !in.empty(); ++k) edit(file, in, flips);
+  for (int k = 0; k < 8 && !in.empty() && flips.empty(); ++k) edit(file, in, flips);
   H5Fclose(file);
   if (!flips.empty()) {
     std::fstream raw(path, std::ios::in | std::ios::out | std::ios::binary);

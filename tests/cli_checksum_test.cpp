@@ -7,6 +7,7 @@
 #include <hdf5.h>
 
 #include <algorithm>
+#include <cstring>
 #include <filesystem>
 #include <string>
 #include <vector>
@@ -58,6 +59,28 @@ TEST(CliChecksum, ADamagedVelocityIsRefusedAtEveryCompressionLevel) {
         EXPECT_FALSE(fs::exists(run)) << "a run was written from a damaged policy";
       }
     }
+}
+
+TEST(CliChecksum, ADamagedAttributeFailsItsMetadataChecksum) {
+  // The HDF5 1.10 format checksums the attribute storage: a bit flipped in the policy's root
+  // attribute a_m (the UAV's mass, which local control reads) is refused, not flown with. (Here
+  // and not in the I/O tests because HDF5 1.10.8 leaks 424 bytes on the way, which the I/O tests'
+  // sanitizer run would report: H5Aopen of an attribute whose storage fails its checksum.)
+  TempDir dir;
+  const std::string policy = (dir / "p.h5").string(), run = (dir / "run.h5").string();
+  ASSERT_EQ(run_mfswarm({"solve", "--config", quick(), "--quiet", "-o", policy}).exit_code, 0);
+  const double a_m = h5::File::open_read(policy).get_double("a_m");
+  std::string bytes(sizeof a_m, '\0');
+  std::memcpy(bytes.data(), &a_m, sizeof a_m);
+  ASSERT_TRUE(test::damage_attribute(policy, "a_m", bytes));
+  const auto r = run_mfswarm(fly_policy(policy, run));
+  EXPECT_EQ(r.exit_code, 2) << r.err;
+  EXPECT_TRUE(contains(r.err, cat({policy, ": / attribute"}))) << r.err;
+  EXPECT_TRUE(contains(r.err, "do not match their checksum")) << r.err;
+  EXPECT_FALSE(fs::exists(run));
+  const auto v = run_mfswarm({"info", "--verify", policy});
+  EXPECT_EQ(v.exit_code, 2);
+  EXPECT_TRUE(contains(v.err, "checksum")) << v.err;
 }
 
 TEST(CliChecksum, ThePolicyInsideARunFileIsCheckedToo) {

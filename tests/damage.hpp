@@ -55,6 +55,24 @@ inline bool damage_dataset(const std::string& path, const std::string& name, hsi
   return static_cast<bool>(file);
 }
 
+// Flips one bit of the value of attribute `name`, whose stored bytes are `value`: the first
+// occurrence of `value` within 128 bytes after the attribute's name (its message in an object
+// header or in the dense attribute storage). Returns false when the file does not hold it.
+inline bool damage_attribute(const std::string& path, const std::string& name,
+                             const std::string& value) {
+  std::fstream file(path, std::ios::in | std::ios::out | std::ios::binary);
+  const std::string all((std::istreambuf_iterator<char>(file)), std::istreambuf_iterator<char>());
+  const std::size_t at = all.find(name + '\0');
+  if (at == std::string::npos) return false;
+  const std::size_t v = all.substr(at, 128).find(value);
+  if (v == std::string::npos) return false;
+  file.clear();
+  file.seekp(static_cast<std::streamoff>(at + v));
+  const char byte = static_cast<char>(all[at + v] ^ 0x01);
+  file.write(&byte, 1);
+  return static_cast<bool>(file);
+}
+
 // Flips one bit of the first occurrence of `text` in the file (e.g. a string dataset's text in
 // the global heap). Returns false when the file does not hold it.
 inline bool damage_text(const std::string& path, const std::string& text) {

@@ -7,7 +7,6 @@
 
 #include <cmath>
 #include <cstdint>
-#include <cstring>
 #include <filesystem>
 #include <string>
 #include <vector>
@@ -185,30 +184,6 @@ TEST(Checksum, DamagedStringsAreRefusedByTheirChecksumAttribute) {
   } catch (const InputError& e) {
     EXPECT_EQ(e.problems()[0].key, "/names");
     EXPECT_TRUE(test::contains(e.what(), "do not match their checksum")) << e.what();
-  }
-}
-
-TEST(Checksum, DamagedAttributesFailTheirObjectHeaderChecksum) {
-  // The HDF5 1.10 format checksums object headers: a bit flipped in a root attribute's value is
-  // refused when the attribute is read, not returned as a wrong number.
-  test::TempDir dir;
-  const std::string path = (dir / "a.h5").string();
-  {
-    h5::File f = h5::File::create(path);
-    f.set_double("a_m", 1.2345678901234567);
-    f.close();
-  }
-  const double v = 1.2345678901234567;
-  std::string bytes(sizeof v, '\0');
-  std::memcpy(bytes.data(), &v, sizeof v);
-  ASSERT_TRUE(test::damage_text(path, bytes));
-  const h5::File f = h5::File::open_read(path);
-  try {
-    f.get_double("a_m");
-    FAIL() << "a damaged attribute was read";
-  } catch (const InputError& e) {
-    EXPECT_TRUE(test::contains(e.what(), "do not match their checksum")) << e.what();
-    EXPECT_TRUE(test::contains(e.what(), path)) << e.what();
   }
 }
 
