@@ -12,6 +12,7 @@
 #include <vector>
 
 #include "mfswarm/config/scenario.hpp"
+#include "mfswarm/mfg/collision.hpp"
 #include "mfswarm/mfg/convolution.hpp"
 #include "mfswarm/mfg/solve.hpp"
 #include "mfswarm/mfg/transport.hpp"
@@ -188,6 +189,26 @@ void BM_HjbLevel(benchmark::State& state) {
   state.counters["cells"] = static_cast<double>(p.m.size());
 }
 BENCHMARK(BM_HjbLevel)->ArgsProduct({{2000, 1000}, {1, 2}})->Unit(benchmark::kMicrosecond);
+
+void BM_CollisionFractionLevel(benchmark::State& state) {
+  // The MF collision fraction of one table level (serial): 0, the piecewise-constant density's
+  // tent weights as before the functional was sharpened; 1, collision_fraction (the sharpened
+  // cubic weights, their computation included).
+  PlaneLevel p(state.range(0) * 1e-3);
+  const double ds = 2.5;
+  const PlanePairWeights tent = collision_pair_weights(p.dx, p.dx, ds, PairSpline::tent);
+  double c = 0.0;
+  for (auto _ : state) {
+    c = state.range(1) == 0 ? pair_sum(p.m.data(), p.nx, p.ny, tent)
+                            : collision_fraction(p.m.data(), p.nx, p.ny, p.dx, p.dx, ds);
+    benchmark::DoNotOptimize(c);
+  }
+  state.counters["cells"] = static_cast<double>(p.m.size());
+  state.counters["c"] = c;
+}
+BENCHMARK(BM_CollisionFractionLevel)
+    ->ArgsProduct({{2000, 1000}, {0, 1}})
+    ->Unit(benchmark::kMillisecond);
 
 }  // namespace
 }  // namespace mfswarm

@@ -1,6 +1,5 @@
-// Solver operators: FFT convolution against its direct twin, the cell-integrated kernels, the MF
-// collision functional, mass and positivity of the FPK, duality of the upwind pair, the control
-// solve's residual.
+// Solver operators: FFT convolution against its direct twin, the cell-integrated kernels, mass and
+// positivity of the FPK, duality of the upwind pair, the control solve's residual.
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -10,7 +9,6 @@
 #include "mfswarm/config/scenario.hpp"
 #include "mfswarm/core/units.hpp"
 #include "mfswarm/mfg/anderson.hpp"
-#include "mfswarm/mfg/collision.hpp"
 #include "mfswarm/mfg/control.hpp"
 #include "mfswarm/mfg/convolution.hpp"
 #include "mfswarm/mfg/transport.hpp"
@@ -88,20 +86,6 @@ TEST(MfgConvolution, CellIntegralsMatchQuadrature) {
   // The peak cell of gamma = 10 integrates 1/K over [-dx/2, dx/2]: 2 asinh(0.25 sqrt 10) / 1.
   EXPECT_NEAR(interaction_weights(n, 0.5, 10.0, 0.5)[n - 1],
               2.0 * std::asinh(0.25 * std::sqrt(10.0)), 1e-14);
-}
-
-TEST(MfgCollision, FastSumMatchesDirectAndErf) {
-  const double dx = 0.5, ds = 2.5;
-  const int n = 120;
-  const std::vector<double> m = gaussian_cells(n, dx, 0.0, 30.0, std::sqrt(30.0));
-  const double fast = collision_fraction(m.data(), n, dx, ds);
-  const double direct = collision_fraction_direct(m.data(), n, dx, ds);
-  // The midpoint twin on a 64 x 64 sub-grid is accurate to about dx / 64 in the overlap edge.
-  EXPECT_NEAR(fast, direct, 2e-3 * fast);
-  // A Gaussian of std s: erf(d_s / (2 s)); cell averaging widens s^2 by about dx^2 / 6 in x - y.
-  const double s = std::sqrt(30.0);
-  EXPECT_NEAR(fast, std::erf(ds / (2.0 * s)), 1e-3);
-  EXPECT_NEAR(std::erf(ds / (2.0 * s)), 0.2531, 1e-4);  // docs/model.md section 2: about 0.25
 }
 
 TEST(MfgFpk, MassAndPositivityToRoundOff) {

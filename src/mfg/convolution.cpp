@@ -3,6 +3,7 @@
 #include <cmath>
 
 #include "mfswarm/core/units.hpp"
+#include "mfswarm/mfg/sharpen.hpp"
 
 namespace mfswarm {
 namespace {
@@ -117,6 +118,36 @@ std::vector<double> gaussian_weights(int nx, int ny, double dx, double dy, doubl
   for (size_t k = 0; k < gx.size(); ++k)
     for (size_t l = 0; l < gy.size(); ++l) w[k * gy.size() + l] = gx[k] * gy[l];
   return w;
+}
+
+namespace {
+
+// Node values from cell averages: the cell average and the cell integral are a box each, a
+// B-spline of order 2 per axis: W - (1/12) delta^2 W (mfg/sharpen.hpp).
+const Sharpening kNodeSharpening = bspline_sharpening(2, false);
+
+// The centred (2 kx + 1) x (2 ky + 1) stencil w cut to offsets |k| <= cx, |l| <= cy.
+std::vector<double> cut(const std::vector<double>& w, int kx, int ky, int cx, int cy) {
+  std::vector<double> out(static_cast<size_t>(2 * cx + 1) * (2 * cy + 1));
+  for (int k = -cx; k <= cx; ++k)
+    for (int l = -cy; l <= cy; ++l)
+      out[static_cast<size_t>(k + cx) * (2 * cy + 1) + (l + cy)] =
+          w[static_cast<size_t>(k + kx) * (2 * ky + 1) + (l + ky)];
+  return out;
+}
+
+}  // namespace
+
+std::vector<double> collision_kernel_weights(int n, double dx, double width) {
+  // Offsets to n (one beyond the grid's n - 1), so that the second difference at n - 1 is exact.
+  const std::vector<double> w = gaussian_weights(n + 1, dx, width);
+  return cut(sharpen_stencil(w, n, 0, kNodeSharpening), n + 1, 0, n - 1, 0);
+}
+
+std::vector<double> collision_kernel_weights(int nx, int ny, double dx, double dy, double width) {
+  const std::vector<double> w = gaussian_weights(nx + 1, ny + 1, dx, dy, width);
+  return cut(sharpen_stencil(w, nx, ny, kNodeSharpening, kNodeSharpening), nx + 1, ny + 1, nx - 1,
+             ny - 1);
 }
 
 void direct_convolution(const std::vector<double>& w, const double* in, double* out, int nx,

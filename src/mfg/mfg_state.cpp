@@ -61,8 +61,8 @@ MfgState::MfgState(const Scenario& s, const Grid& g, const std::vector<double>& 
   const std::vector<double> wk = kernel_weights(s, g);
   std::vector<double> wphi;
   if (w_c != 0.0)
-    wphi = dims == 1 ? gaussian_weights(nx, g.dx(), k.collision_width)
-                     : gaussian_weights(nx, ny, g.dx(), g.space[1].step, k.collision_width);
+    wphi = dims == 1 ? collision_kernel_weights(nx, g.dx(), k.collision_width)
+                     : collision_kernel_weights(nx, ny, g.dx(), g.space[1].step, k.collision_width);
   for (int t = 0; t < workers.size(); ++t) {
     conv.push_back(std::make_unique<FftConvolution>(nx, ny));
     kernel = conv.back()->add_kernel(wk);

@@ -24,6 +24,15 @@ std::vector<double> interaction_weights(int n, double dx, double gamma, double b
 // Cell integrals of the smoothed collision indicator phi(d) = exp(-d^2 / (2 width^2)) [-].
 std::vector<double> gaussian_weights(int n, double dx, double width);
 
+// The `collision` coupling's kernel: the cell integrals of phi above, one offset wider, sharpened
+// by W' = (I - delta_x^2 / 12)(I - delta_y^2 / 12) W (mfg/sharpen.hpp) and cut back to 2n - 1 per
+// axis, so that sum_j w_(i-j) m_j over cell averages m is int m(y) phi(z_i - y) dy at the cell
+// centre z_i to O(dx^4) (the cell integrals alone give the piecewise-constant density's value,
+// O(dx^2)). A few outer weights are small and negative; the kernel stays positive semidefinite
+// (docs/model.md section 10).
+std::vector<double> collision_kernel_weights(int n, double dx, double width);
+std::vector<double> collision_kernel_weights(int nx, int ny, double dx, double dy, double width);
+
 // Cell integrals of any even function f by quadrature (the reference for the closed forms).
 std::vector<double> quadrature_weights(int n, double dx, const std::function<double(double)>& f);
 
