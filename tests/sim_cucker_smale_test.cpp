@@ -1,8 +1,8 @@
 // `cucker_smale` control (docs/model.md section 9): without noise, wind or repulsion the velocity
 // spread decays as the theory says (two agents: the invariant u + K_a asinh(sqrt(gamma) r) and the
 // rate K_a psi(0); N agents: the Laplacian bound at the flock's diameter); with repulsion no pair
-// comes closer than the Cucker–Dong energy bound; edges turn the velocity; unresolved repulsion is
-// counted; 1 and 2 threads give the same bits.
+// comes closer than the Cucker–Dong energy bound; edges turn the velocity; 1 and 2 threads give the
+// same bits. The sub-stepped repulsion has its own tests (sim_cucker_smale_repulsion_test.cpp).
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -12,96 +12,14 @@
 #include "mfswarm/sim/simulate.hpp"
 #include "mfswarm/sim/step.hpp"
 #include "sim_fixtures.hpp"
+#include "sim_flock_fixtures.hpp"
 
 namespace mfswarm {
 namespace {
 
-// N UAVs on a line or plane so wide that no edge is reached, no noise, no wind.
-Scenario flock_scene(int n, int dims, double dt, double k_align, double k_repulse) {
-  Scenario s = test::small_line(n, 1.0, 1);
-  s.geometry.dims = dims;
-  s.geometry.x_min = s.geometry.y_min = -1e4;
-  s.geometry.x_max = s.geometry.y_max = 1e4;
-  s.users.center_x = s.users.center_y = 0.0;
-  s.initial.mean_x = s.initial.mean_y = 0.0;
-  s.wind.eta = 0.0;
-  s.wind.mean_x = s.wind.mean_y = 0.0;
-  s.sim.control = ControlMode::cucker_smale;
-  s.sim.dt = dt;
-  s.sim.cs_alignment = k_align;
-  s.sim.cs_repulsion = k_repulse;
-  return s;
-}
-
-// The phases a flock needs, driven by hand: control (the velocity step), then the noiseless move.
-struct Flock {
-  Scenario s;
-  StepParams p;
-  SwarmState st;
-  UserLinks users;
-  Rng rng{1, 0};
-  explicit Flock(const Scenario& sc) : s(sc), p(StepParams::make(s, nullptr, ChannelParams{})) {
-    st.resize(p.n, p.dims, ChannelConsistency::independent, true);
-    users.x.assign(p.n, 0.0);
-    users.y.assign(p.n, 0.0);
-  }
-  void step(SlabPool* pool = nullptr) {
-    control_phase(p, users, st, pool);
-    wind_sde_phase(p, rng, st, pool);
-  }
-  double distance(int i, int j) const { return std::hypot(st.x[i] - st.x[j], st.y[i] - st.y[j]); }
-  double diameter() const {
-    double d = 0.0;
-    for (int i = 0; i < st.n; ++i)
-      for (int j = i + 1; j < st.n; ++j) d = std::max(d, distance(i, j));
-    return d;
-  }
-  double min_distance() const {
-    double d = INFINITY;
-    for (int i = 0; i < st.n; ++i)
-      for (int j = i + 1; j < st.n; ++j) d = std::min(d, distance(i, j));
-    return d;
-  }
-  // Sum_i |v_i - mean v|^2 [m^2/s^2].
-  double spread() const {
-    double mx = 0.0, my = 0.0;
-    for (int i = 0; i < st.n; ++i) {
-      mx += st.vx[i] / st.n;
-      my += st.vy[i] / st.n;
-    }
-    double v = 0.0;
-    for (int i = 0; i < st.n; ++i)
-      v += (st.vx[i] - mx) * (st.vx[i] - mx) + (st.vy[i] - my) * (st.vy[i] - my);
-    return v;
-  }
-  // Cucker–Dong's energy: half the spread plus K_r r^(2 - 2 theta) / (2 (theta - 1)) per pair.
-  double energy() const {
-    const double th = s.sim.cs_repulsion_exponent;
-    double e = 0.5 * spread();
-    for (int i = 0; i < st.n; ++i)
-      for (int j = i + 1; j < st.n; ++j)
-        e += s.sim.cs_repulsion * std::pow(distance(i, j), 2.0 - 2.0 * th) / (2.0 * (th - 1.0));
-    return e;
-  }
-  // The distance below which a pair's potential alone would exceed the energy e.
-  double cucker_dong_bound(double e) const {
-    const double th = s.sim.cs_repulsion_exponent;
-    return std::pow(s.sim.cs_repulsion / (2.0 * (th - 1.0) * e), 1.0 / (2.0 * (th - 1.0)));
-  }
-};
-
-// Random positions (std `spread_m`) and velocities (std 1 m/s) per axis.
-void scatter_flock(Flock& f, double spread_m, std::uint64_t seed) {
-  std::mt19937_64 gen(seed);
-  std::normal_distribution<double> z(0.0, 1.0);
-  const bool plane = f.p.dims == 2;
-  for (int i = 0; i < f.st.n; ++i) {
-    f.st.x[i] = spread_m * z(gen);
-    f.st.y[i] = plane ? spread_m * z(gen) : 0.0;
-    f.st.vx[i] = z(gen);
-    f.st.vy[i] = plane ? z(gen) : 0.0;
-  }
-}
+using test::Flock;
+using test::flock_scene;
+using test::scatter_flock;
 
 TEST(SimCuckerSmale, TwoAgentsKeepTheirInvariantAndStopWhereTheoryPutsThem) {
   // Line, beta = 1/2, gamma = 1: with u = v_1 - v_2 and r = x_1 - x_2, u' = -K_a psi(r) r', so
@@ -221,26 +139,19 @@ TEST(SimCuckerSmale, NoPairComesCloserThanTheCuckerDongBound) {
   EXPECT_LT(free_closest, bound);  // 0.039 m
 }
 
-TEST(SimCuckerSmale, EdgesTurnTheVelocityAndUnresolvedRepulsionIsCounted) {
-  // A UAV 0.05 m from x_min flying at -1 m/s for 0.1 s ends 0.05 m inside, flying at +1 m/s.
-  Scenario s = flock_scene(2, 1, 0.1, 0.0, 0.0);
-  s.geometry.x_min = 0.0;
-  Flock edge(s);
-  edge.st.x = {0.05, 50.0};
-  edge.st.vx = {-1.0, 0.0};
-  edge.step();
-  EXPECT_NEAR(edge.st.x[0], 0.05, 1e-15);
-  EXPECT_EQ(edge.st.vx[0], 1.0);
-  EXPECT_EQ(edge.st.reflections, 1);
-
-  // theta = 3/2, K_r = 1, dt = 0.05: dt^2 (2 theta - 1) K_r r^-3 = 5 at 0.1 m (both UAVs, each
-  // velocity step), 5e-6 at 10 m.
-  for (const double gap : {0.1, 10.0}) {
-    Flock f(flock_scene(2, 1, 0.05, 0.0, 1.0));
-    f.st.x = {0.0, gap};
-    f.step();  // step 0 keeps the drawn velocities
-    f.step();
-    EXPECT_EQ(f.st.cs_unresolved, gap < 1.0 ? 2 : 0) << gap;
+TEST(SimCuckerSmale, EdgesTurnTheVelocity) {
+  // A UAV 0.05 m from x_min flying at -1 m/s for 0.1 s ends 0.05 m inside, flying at +1 m/s; with
+  // repulsion on (the flown displacement and the step's end velocity) as without.
+  for (const double k_r : {0.0, 1e-3}) {
+    Scenario s = flock_scene(2, 1, 0.1, 0.0, k_r);
+    s.geometry.x_min = 0.0;
+    Flock edge(s);
+    edge.st.x = {0.05, 50.0};
+    edge.st.vx = {-1.0, 0.0};
+    edge.step();
+    EXPECT_NEAR(edge.st.x[0], 0.05, 1e-15) << k_r;
+    EXPECT_EQ(edge.st.vx[0], 1.0) << k_r;
+    EXPECT_EQ(edge.st.reflections, 1) << k_r;
   }
 }
 
@@ -260,17 +171,23 @@ TEST(SimCuckerSmale, OneAndTwoThreadsGiveTheSameBits) {
   EXPECT_TRUE(std::equal(a.st.vy.begin(), a.st.vy.end(), b.st.vy.begin()));
   EXPECT_TRUE(std::equal(a.st.x.begin(), a.st.x.end(), b.st.x.begin()));
 
-  Scenario line = test::small_line(600, 1.0, 1);
+  // The paper's crowded line with repulsion (its close pairs fly in sub-steps) and noise.
+  Scenario line = test::small_line(300, 0.5, 1);
   line.sim.control = ControlMode::cucker_smale;
   line.sim.cs_repulsion = 1e-4;
+  line.sim.dt = 0.01;
   SimOptions o1, o2;
   o1.threads = 1;
   o2.threads = 2;
   const RunResult one = simulate(line, nullptr, o1);
   const RunResult two = simulate(line, nullptr, o2);
   EXPECT_EQ(test::hash_run(one), test::hash_run(two));
-  EXPECT_EQ(one.messages_per_uav_step, 599.0);
+  EXPECT_EQ(one.messages_per_uav_step, 299.0);
   EXPECT_GT(one.find_series("mean_speed")->mean[0], 0.0);
+  const Counter* substeps = nullptr;
+  for (const Counter& c : one.counters) substeps = c.name == "cs_substeps" ? &c : substeps;
+  ASSERT_NE(substeps, nullptr);
+  EXPECT_GT(substeps->per_replication[0], 100);
 }
 
 // The mesh (sim.cs_method = mesh) against the exact sums, one velocity step on the paper's crowded

@@ -91,7 +91,8 @@ void print_run_summary(const Scenario& s, const RunResult& run, const std::strin
                   static_cast<long long>(total));
     std::cout << buf
               << (c.name == "out_of_table"    ? "  (UAV-steps outside the policy table)"
-                  : c.name == "cs_unresolved" ? "  (repulsion not resolved: lower sim.dt)"
+                  : c.name == "cs_unresolved" ? "  (close pairs' repulsion not resolved)"
+                  : c.name == "cs_substeps"   ? "  (sub-steps of the close pairs' flow)"
                                               : "")
               << '\n';
   }

@@ -1,9 +1,10 @@
 // `cucker_smale` control: one explicit step of the full-information Cucker–Smale velocity ODE with
-// Cucker and Dong's singular repulsion (docs/model.md section 9), by exact sums over all pairs.
-// Each row i reads every partner j in index order through fixed blocks, so its result does not
-// depend on which thread ran it; nothing is allocated.
+// Cucker and Dong's singular repulsion (docs/model.md section 9), by exact sums over all pairs;
+// the repulsion leaves out the pairs closer than the near radius, which the close pairs' flow
+// flies in sub-steps (cucker_smale_near.cpp). Each row i reads
+// every partner j in index order through fixed blocks, so its result does not depend on which
+// thread ran it; nothing is allocated.
 #include <algorithm>
-#include <atomic>
 #include <cmath>
 #include <cstdint>
 
@@ -19,6 +20,7 @@ constexpr int kCsPartnerBlock = 256;  // partners j per block of the weight arra
 struct CsKernel {
   double c = 0.0;  // 1 / gamma [m^2]
   double beta = 0.0, theta = 0.0;
+  double near2 = 0.0;  // the near radius R^2 [m^2]
   bool beta_half = false, theta_three_halves = false, repulse = false;
   VecIsa isa = VecIsa::sse2;
 };
@@ -30,8 +32,8 @@ void cs_neg_pow(double* v, int m, double a, VecIsa isa) {
   vec_exp(v, v, m, isa);
 }
 
-// w[j] = (c + s[j])^-beta, and with repulsion f[j] = s[j]^-theta (0 where s = 0: a coincident
-// pair has no direction), for j < m.
+// w[j] = (c + s[j])^-beta, and with repulsion f[j] = s[j]^-theta from the near radius on, else 0
+// (a coincident pair, s = 0, has no direction anyway), for j < m.
 void cs_weights(const CsKernel& k, const double* s, int m, double* w, double* f) {
   if (k.beta_half) {
 #pragma omp simd
@@ -49,11 +51,13 @@ void cs_weights(const CsKernel& k, const double* s, int m, double* w, double* f)
     cs_neg_pow(f, m, k.theta, k.isa);
     for (int j = 0; j < m; ++j) f[j] = s[j] > 0.0 ? f[j] : 0.0;
   }
+#pragma omp simd
+  for (int j = 0; j < m; ++j) f[j] = s[j] < k.near2 ? 0.0 : f[j];
 }
 
-// The next velocities of rows [i0, i1); returns how many rows have an unresolved repulsion.
+// The next velocities of rows [i0, i1).
 template <bool kPlane>
-std::int64_t cs_rows(const StepParams& p, const CsKernel& k, SwarmState& st, int i0, int i1) {
+void cs_rows(const StepParams& p, const CsKernel& k, SwarmState& st, int i0, int i1) {
   const int n = st.n;
   const double* x = st.x.data();
   const double* y = st.y.data();
@@ -61,12 +65,10 @@ std::int64_t cs_rows(const StepParams& p, const CsKernel& k, SwarmState& st, int
   const double* vy = st.vy.data();
   alignas(64) double s[kCsPartnerBlock], dxs[kCsPartnerBlock], dys[kCsPartnerBlock];
   alignas(64) double w[kCsPartnerBlock], f[kCsPartnerBlock];
-  std::int64_t unresolved = 0;
   for (int i = i0; i < i1; ++i) {
     const double xi = x[i], yi = kPlane ? y[i] : 0.0;
     const double vxi = vx[i], vyi = kPlane ? vy[i] : 0.0;
     double ax = 0.0, ay = 0.0, rx = 0.0, ry = 0.0;  // alignment and repulsion sums
-    double f_max = 0.0;                             // the closest partner's r^-2theta
     for (int j0 = 0; j0 < n; j0 += kCsPartnerBlock) {
       const int m = std::min(kCsPartnerBlock, n - j0);
 #pragma omp simd
@@ -85,19 +87,16 @@ std::int64_t cs_rows(const StepParams& p, const CsKernel& k, SwarmState& st, int
         if constexpr (kPlane) ay += w[j] * (vy[j0 + j] - vyi);
       }
       if (k.repulse) {
-#pragma omp simd reduction(+ : rx, ry) reduction(max : f_max)
+#pragma omp simd reduction(+ : rx, ry)
         for (int j = 0; j < m; ++j) {
           rx -= f[j] * dxs[j];
           if constexpr (kPlane) ry -= f[j] * dys[j];
-          f_max = std::max(f_max, f[j]);
         }
       }
     }
-    unresolved += p.cs_stiffness * f_max > 1.0 ? 1 : 0;
     st.cs_vx[i] = vxi + p.cs_align_gain * ax + p.cs_repulse_gain * rx;
     st.cs_vy[i] = kPlane ? vyi + p.cs_align_gain * ay + p.cs_repulse_gain * ry : 0.0;
   }
-  return unresolved;
 }
 
 }  // namespace
@@ -110,6 +109,7 @@ void cucker_smale_update(const StepParams& p, SwarmState& st, SlabPool* pool) {
   k.beta_half = p.cs_beta == 0.5;
   k.theta_three_halves = p.cs_theta == 1.5;
   k.repulse = p.cs_repulse_gain > 0.0;
+  k.near2 = p.cs_near_radius * p.cs_near_radius;
   k.isa = best_vec_isa();
   const int n = st.n;
   if (p.cs_mesh) {  // the line without repulsion (validated): v_i + dt K_a / N A_i
@@ -120,12 +120,14 @@ void cucker_smale_update(const StepParams& p, SwarmState& st, SlabPool* pool) {
   }
   const int tasks = (n + kCuckerSmaleRows - 1) / kCuckerSmaleRows;
   const bool plane = p.dims == 2;
-  std::atomic<std::int64_t> unresolved{0};
   run_slabs(pool, tasks, [&](int t) {
     const int i0 = t * kCuckerSmaleRows, i1 = std::min(n, i0 + kCuckerSmaleRows);
-    unresolved += plane ? cs_rows<true>(p, k, st, i0, i1) : cs_rows<false>(p, k, st, i0, i1);
+    if (plane) {
+      cs_rows<true>(p, k, st, i0, i1);
+    } else {
+      cs_rows<false>(p, k, st, i0, i1);
+    }
   });
-  st.cs_unresolved += unresolved;
   st.vx.swap(st.cs_vx);
   st.vy.swap(st.cs_vy);
 }

@@ -103,6 +103,15 @@ void draw_normals32(const Rng& rng, std::uint32_t k, Purpose purpose, std::uint3
 inline constexpr int kCuckerSmaleRows = 128;  // [-]
 void cucker_smale_update(const StepParams& p, SwarmState& st, SlabPool* pool);
 
+// `cucker_smale` with repulsion: the step's flow of the close pairs, their repulsion and
+// alignment in sub-steps (cucker_smale_near.cpp). From z(t_k) in st.x, st.y and the velocities
+// after the kick in st.vx, st.vy (kicked: the velocities before it in st.cs_vx, st.cs_vy, whose
+// share of the kick for the flown pairs is taken back) it writes each UAV's displacement over the
+// step to st.cs_dx, st.cs_dy and its velocity at the step's end to st.cs_vx, st.cs_vy (a UAV
+// without close partners: v dt and v), and adds to st.cs_unresolved and st.cs_substeps. The
+// groups of close UAVs are flown in a fixed order, so the result does not depend on `pool`.
+void cucker_smale_near_flow(const StepParams& p, SwarmState& st, bool kicked, SlabPool* pool);
+
 // The alignment sums A_i = sum_j psi~(x_i, x_j) (v_j - v_i) of every UAV on the line, into out
 // (n), by the mesh of cucker_smale_mesh.cpp: cloud-in-cell deposit of 1 and v on cells of
 // p.cs_mesh_step, the kernel's point values convolved by FFT, interpolated back with the same

@@ -64,13 +64,14 @@ int series_count() { return kNumSeries; }
 
 namespace {
 
-// kCsUnresolved only under `cucker_smale` (the last counter).
+// kCsUnresolved only under `cucker_smale`, kCsSubsteps only with its repulsion (the last ones).
 enum CounterId {
   kOutOfTable,
   kReflections,
   kNonfinite,
   kCompletedSteps,
   kCsUnresolved,
+  kCsSubsteps,
   kNumCounters
 };
 constexpr SeriesInfo kCounters[kNumCounters] = {
@@ -79,8 +80,11 @@ constexpr SeriesInfo kCounters[kNumCounters] = {
     {"nonfinite", "", "UAV-steps with a non-finite position or rate"},
     {"completed_steps", "", "time samples computed (fewer than nt when interrupted)"},
     {"cs_unresolved", "",
-     "cucker_smale: UAV-steps whose closest partner's repulsion sim.dt does not resolve, "
-     "dt^2 (2 theta - 1) K_r r^-2theta > 1"},
+     "cucker_smale: UAV-steps whose close pairs' sub-stepped flow did not meet its bound (a "
+     "partner at distance 0, or a sub-step cap reached)"},
+    {"cs_substeps", "",
+     "cucker_smale with repulsion: sub-steps of the close pairs' flow, summed over the groups of "
+     "close UAVs"},
 };
 
 // One replication's summaries from its rows (nt samples each).
@@ -169,7 +173,9 @@ RunResult simulate(const Scenario& s, const PolicyTable* policy, const SimOption
     sr.description = kSeries[j].description;
     sr.per_replication.assign(static_cast<std::size_t>(reps) * nt, kNaN);
   }
-  const int counters = s.sim.control == ControlMode::cucker_smale ? kNumCounters : kCsUnresolved;
+  const int counters = s.sim.control != ControlMode::cucker_smale ? kCsUnresolved
+                       : s.sim.cs_repulsion > 0.0                 ? kNumCounters
+                                                                  : kCsSubsteps;
   res.counters.resize(counters);
   for (int j = 0; j < counters; ++j) {
     res.counters[j].name = kCounters[j].name;
@@ -281,6 +287,8 @@ RunResult simulate(const Scenario& s, const PolicyTable* policy, const SimOption
       res.counters[kNonfinite].per_replication[r] = st.nonfinite;
       res.counters[kCompletedSteps].per_replication[r] = k;
       if (p.cucker_smale) res.counters[kCsUnresolved].per_replication[r] = st.cs_unresolved;
+      if (p.cucker_smale && p.cs_repulsion > 0.0)
+        res.counters[kCsSubsteps].per_replication[r] = st.cs_substeps;
       profile.merge(sc.profile);
       std::lock_guard<std::mutex> lock(mutex);
       ++done;

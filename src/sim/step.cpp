@@ -98,7 +98,11 @@ StepParams StepParams::make(const Scenario& s, const PolicyTable* policy, const 
     p.cs_theta = s.sim.cs_repulsion_exponent;
     p.cs_align_gain = p.n > 0 ? p.dt * s.sim.cs_alignment / p.n : 0.0;
     p.cs_repulse_gain = p.dt * s.sim.cs_repulsion;
-    p.cs_stiffness = p.dt * p.dt * (2.0 * p.cs_theta - 1.0) * s.sim.cs_repulsion;
+    p.cs_repulsion = s.sim.cs_repulsion;
+    if (p.cs_repulsion > 0.0) {  // dt^2 2 (2 theta - 1) K_r r^-2theta = kCsFarStiffness^2
+      const double k = 2.0 * (2.0 * p.cs_theta - 1.0) * p.cs_repulsion * p.dt * p.dt;
+      p.cs_near_radius = std::pow(k / (kCsFarStiffness * kCsFarStiffness), 0.5 / p.cs_theta);
+    }
     p.cs_mesh = s.sim.cs_method == CsMethod::mesh ||
                 (s.sim.cs_method == CsMethod::automatic && p.n > kCuckerSmaleMaxUavs);
     p.cs_mesh_step = std::sqrt(2.0 * kCsMeshTolerance / (s.mfg.beta * s.mfg.gamma));
@@ -213,6 +217,8 @@ void control_phase(const StepParams& p, const UserLinks& users, SwarmState& st, 
   const int n = st.n;
   if (p.cucker_smale) {  // the drawn velocity at t_0, then one step of the velocity ODE per step
     if (st.step > 0) detail::cucker_smale_update(p, st, pool);
+    // With repulsion the close pairs fly the step in sub-steps, from t_0 on.
+    if (p.cs_repulsion > 0.0) detail::cucker_smale_near_flow(p, st, st.step > 0, pool);
     return;
   }
   if (!p.policy) {  // `none`: drift with the wind
@@ -300,13 +306,17 @@ struct WindConstants {
 
 // UAVs [b0, b1) of one block: z (and, OU, z2) hold their own normals. The arithmetic is the
 // paper's SDE, or the exact joint transition of (u, z) under OU, as documented in step.hpp.
-template <bool kPlane, bool kOu>
+// kFlown: the control's drift is st.cs_dx, st.cs_dy and an edge turns the step's end velocity
+// st.cs_vx, st.cs_vy (swapped in after the phase).
+template <bool kPlane, bool kOu, bool kFlown>
 void wind_kernel(const WindConstants c, const double* z, const double* z2, SwarmState& st, int b0,
                  int b1, std::int64_t& reflections, std::int64_t& nonfinite) {
   double* xs = st.x.data();
   double* ys = st.y.data();
-  double* vx = st.vx.data();
-  double* vy = st.vy.data();
+  double* vx = kFlown ? st.cs_vx.data() : st.vx.data();
+  double* vy = kFlown ? st.cs_vy.data() : st.vy.data();
+  const double* fx = kFlown ? st.cs_dx.data() : nullptr;
+  const double* fy = kFlown ? st.cs_dy.data() : nullptr;
   double* ux = st.ux.data();
   double* uy = st.uy.data();
   std::int64_t refl = 0, bad = 0;
@@ -315,18 +325,24 @@ void wind_kernel(const WindConstants c, const double* z, const double* z2, Swarm
     const double nx = c.cx + c.own * (kPlane ? z[2 * j] : z[j]);
     const double ny = c.cy + c.own * (kPlane ? z[2 * j + 1] : 0.0);
     double x = xs[i], y = ys[i];
+    if constexpr (kFlown) {  // the flown displacement, then the wind as below
+      x += fx[i];
+      if constexpr (kPlane) y += fy[i];
+    }
     if constexpr (kOu) {
       const double mx = c.cx2 + c.own * (kPlane ? z2[2 * j] : z2[j]);
-      x += (vx[i] + c.ax) * c.dt + c.gust_gain * (ux[i] - c.ax) + c.b * c.q * nx + c.r * mx;
+      x += (kFlown ? c.ax : vx[i] + c.ax) * c.dt + c.gust_gain * (ux[i] - c.ax) + c.b * c.q * nx +
+           c.r * mx;
       ux[i] = c.ax + (ux[i] - c.ax) * c.decay + c.q * nx;
       if constexpr (kPlane) {
         const double my = c.cy2 + c.own * z2[2 * j + 1];
-        y += (vy[i] + c.ay) * c.dt + c.gust_gain * (uy[i] - c.ay) + c.b * c.q * ny + c.r * my;
+        y += (kFlown ? c.ay : vy[i] + c.ay) * c.dt + c.gust_gain * (uy[i] - c.ay) +
+             c.b * c.q * ny + c.r * my;
         uy[i] = c.ay + (uy[i] - c.ay) * c.decay + c.q * ny;
       }
     } else {  // dz = (v + A) dt + eta dW
-      x += (vx[i] + c.ax) * c.dt + c.q * nx;
-      if constexpr (kPlane) y += (vy[i] + c.ay) * c.dt + c.q * ny;
+      x += (kFlown ? c.ax : vx[i] + c.ax) * c.dt + c.q * nx;
+      if constexpr (kPlane) y += (kFlown ? c.ay : vy[i] + c.ay) * c.dt + c.q * ny;
     }
     bad += std::isfinite(x) && std::isfinite(y) ? 0 : 1;
     if (reflect(x, c.x_min, c.x_max)) {
@@ -374,8 +390,12 @@ void wind_sde_phase(const StepParams& p, const Rng& rng, SwarmState& st, SlabPoo
                         .y_max = g.y_max,
                         .cucker_smale = p.cucker_smale};
   const bool plane = p.dims == 2;
-  const auto kernel = plane ? (p.ou ? wind_kernel<true, true> : wind_kernel<true, false>)
-                            : (p.ou ? wind_kernel<false, true> : wind_kernel<false, false>);
+  const bool flown = p.cucker_smale && p.cs_repulsion > 0.0;
+  const auto kernel =
+      flown ? (plane ? (p.ou ? wind_kernel<true, true, true> : wind_kernel<true, false, true>)
+                     : (p.ou ? wind_kernel<false, true, true> : wind_kernel<false, false, true>))
+            : (plane ? (p.ou ? wind_kernel<true, true, false> : wind_kernel<true, false, false>)
+                     : (p.ou ? wind_kernel<false, true, false> : wind_kernel<false, false, false>));
   std::atomic<std::int64_t> reflected{0}, nonfinite{0};
   // One Box–Muller pair per UAV in the plane (x and y); on the line one pair serves the UAVs
   // 2m and 2m + 1 (counter m), so no normal is wasted (slabs and blocks start at even UAVs). The
@@ -398,6 +418,10 @@ void wind_sde_phase(const StepParams& p, const Rng& rng, SwarmState& st, SlabPoo
   });
   st.reflections += reflected;
   st.nonfinite += nonfinite;
+  if (flown) {  // the velocity at the step's end becomes the next step's
+    st.vx.swap(st.cs_vx);
+    st.vy.swap(st.cs_vy);
+  }
   ++st.step;
 }
 

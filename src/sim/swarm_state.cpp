@@ -23,9 +23,9 @@ void SwarmState::resize(int n_uavs, int d, ChannelConsistency consistency, bool 
   for (auto* v : {&x, &y, &ux, &uy, &vx, &vy, &rate, &rate_ls}) v->assign(sz, 0.0);
   const std::size_t spatial = consistency == ChannelConsistency::spatial ? sz : 0;
   for (auto* v : {&los_latent, &shadow_latent, &at_x, &at_y}) v->assign(spatial, 0.0);
-  for (auto* v : {&cs_vx, &cs_vy}) v->assign(cucker_smale ? sz : 0, 0.0);
+  for (auto* v : {&cs_vx, &cs_vy, &cs_dx, &cs_dy}) v->assign(cucker_smale ? sz : 0, 0.0);
   los.assign(sz, 0);
-  out_of_table = reflections = nonfinite = cs_unresolved = 0;
+  out_of_table = reflections = nonfinite = cs_unresolved = cs_substeps = 0;
 }
 
 void init_swarm(const Scenario& s, const Rng& rng, SwarmState& st) {

@@ -78,16 +78,18 @@ struct StepParams {
 
   // `cucker_smale` control (docs/model.md section 9): v_i(t_k) = v_i(t_{k-1}) + dt [(K_a / N)
   // sum_j psi_ij (v_j - v_i) + K_r sum_{j != i} (z_i - z_j) / r_ij^(2 theta)] at the positions
-  // z(t_k), psi_ij = (1/gamma + r_ij^2)^-beta.
+  // z(t_k), psi_ij = (1/gamma + r_ij^2)^-beta. With repulsion the pairs that come within the
+  // near radius during the step are flown in sub-steps instead (cucker_smale_near.cpp).
   bool cucker_smale = false;
   double cs_inv_gamma = 0.0;     // 1 / mfg.gamma [m^2]
   double cs_beta = 0.0;          // mfg.beta [-]
   double cs_theta = 0.0;         // sim.cs_repulsion_exponent [-]
   double cs_align_gain = 0.0;    // dt K_a / N [m^(2 beta)]
   double cs_repulse_gain = 0.0;  // dt K_r [m^(2 theta)/s]; 0: no repulsion
-  // dt^2 (2 theta - 1) K_r [m^(2 theta)]: the repulsion of a pair at distance r is unresolved by
-  // the explicit step (dt omega > 1, omega^2 its radial stiffness) when this times r^-2theta > 1.
-  double cs_stiffness = 0.0;
+  double cs_repulsion = 0.0;     // K_r [m^(2 theta)/s^2]
+  // The near radius R [m]: a pair's radial stiffness omega^2 = 2 (2 theta - 1) K_r r^-2theta makes
+  // dt omega = kCsFarStiffness at R. The kick leaves out the repulsion of the pairs closer than R.
+  double cs_near_radius = 0.0;
   // sim.cs_method: the alignment on the mesh (cucker_smale_mesh.cpp), cells of cs_mesh_step so
   // that a pair's kernel errs by at most kCsMeshTolerance psi(0): step^2 beta gamma / 2 <= it.
   bool cs_mesh = false;
@@ -103,6 +105,8 @@ struct StepParams {
 
 // The mesh's bound on one pair's kernel error, relative to psi(0) = gamma^beta [-].
 inline constexpr double kCsMeshTolerance = 1e-4;
+// dt omega of a pair's repulsion at the near radius, omega^2 its radial stiffness [-].
+inline constexpr double kCsFarStiffness = 0.1;
 
 // Correlation distances of the spatially consistent channel [m]: shadowing in LOS and NLOS (3GPP
 // TR 38.901 Table 7.5-6 Part-1, SF) and the LOS/NLOS state (Table 7.6.3.1-2).
@@ -159,8 +163,10 @@ void control_phase(const StepParams& p, const UserLinks& users, SwarmState& st,
 CollisionCount collision_phase(const StepParams& p, SwarmState& st, StepScratch& scratch);
 StepSample stats_phase(const StepParams& p, const SwarmState& st, StepScratch& scratch,
                        bool counted);
+// t_k -> t_{k+1}; under `cucker_smale` with repulsion the control's drift is the displacement
+// the control phase flew (SwarmState::cs_dx), so control_phase comes first in every step.
 void wind_sde_phase(const StepParams& p, const Rng& rng, SwarmState& st,
-                    SlabPool* pool = nullptr);  // t_k -> t_{k+1}
+                    SlabPool* pool = nullptr);
 void channel_phase(const StepParams& p, const Rng& rng, const UserLinks& users, SwarmState& st,
                    SlabPool* pool = nullptr);
 

@@ -11,6 +11,7 @@
 namespace mfswarm {
 namespace detail {
 class CsMesh;  // the Cucker–Smale mesh's buffers (sim/cucker_smale_mesh.cpp)
+class CsNear;  // the close pairs' lists and sub-step state (sim/cucker_smale_near.cpp)
 }
 
 // Each UAV's ground user, fixed for the run: read every step, never written (N entries each).
@@ -30,9 +31,16 @@ struct SwarmState {
   // `cucker_smale` only (empty otherwise): the next velocities, written while the step's pair
   // sums still read vx, vy, then swapped in [m/s] (N each).
   std::vector<double> cs_vx, cs_vy;
+  // `cucker_smale` with repulsion only (allocated for every `cucker_smale` state, unused without
+  // repulsion): each UAV's displacement over the step by the close pairs' sub-stepped flow, which
+  // the wind phase adds in place of v dt [m] (N each); cs_vx, cs_vy then hold the velocity at the
+  // step's end, swapped in after the wind phase.
+  std::vector<double> cs_dx, cs_dy;
   // `cucker_smale` on the mesh only: its grid and FFT, made on the first step and grown with the
   // swarm's extent.
   std::shared_ptr<detail::CsMesh> cs_mesh;
+  // `cucker_smale` with repulsion only: the close pairs' buffers, made on the first step.
+  std::shared_ptr<detail::CsNear> cs_near;
   std::vector<double> rate;       // drawn instantaneous rate R_i at t_k [bit/s] (N)
   std::vector<double> rate_ls;    // large-scale rate (drawn LOS + shadowing, gain 1) [bit/s] (N)
   std::vector<std::uint8_t> los;  // drawn LOS state at t_k, 1 = LOS (N)
@@ -44,8 +52,14 @@ struct SwarmState {
   std::int64_t out_of_table = 0;  // UAV-steps outside the policy table's space or time range
   std::int64_t reflections = 0;   // reflections at the domain edges
   std::int64_t nonfinite = 0;     // UAV-steps with a non-finite position, velocity or rate
-  // `cucker_smale`: UAV-steps whose closest partner's repulsion sim.dt does not resolve.
+  // `cucker_smale` with repulsion: UAV-steps whose close pairs' flow did not meet its bound (a
+  // partner at distance 0, or the sub-step cap), and the sub-steps flown (summed over the
+  // groups of close UAVs, each flown with its own steps).
   std::int64_t cs_unresolved = 0;
+  std::int64_t cs_substeps = 0;
+  // `cucker_smale` with repulsion: the smallest separation of a close pair at the starts of the
+  // last step's sub-steps (infinite when no pair was close) [m].
+  double cs_closest = 0.0;
 
   // Allocates every array (zeroed); the spatial channel's only under `spatial`, the next
   // velocities only for `cucker_smale` control.
