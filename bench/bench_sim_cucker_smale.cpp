@@ -5,7 +5,9 @@
 // threads of the replication's SlabPool. Beside them the mesh at N = 10^4 and 10^5.
 #include <benchmark/benchmark.h>
 
+#include <algorithm>
 #include <memory>
+#include <vector>
 
 #include "mfswarm/sim/step.hpp"
 
@@ -47,7 +49,12 @@ void cs_step(benchmark::State& state, CsVariant v) {
   UserLinks users;
   std::unique_ptr<SlabPool> pool;
   if (threads > 1) pool = std::make_unique<SlabPool>(threads);
+  // Every iteration flies the same step from the drawn state (the kick would otherwise pile up on
+  // positions that never move): the velocities are put back, O(N) against the step's O(N^2).
+  const std::vector<double> vx0 = st.vx, vy0 = st.vy;
   for (auto _ : state) {
+    std::copy(vx0.begin(), vx0.end(), st.vx.begin());
+    std::copy(vy0.begin(), vy0.end(), st.vy.begin());
     control_phase(p, users, st, pool.get());
     benchmark::DoNotOptimize(st.vx.data());
   }
