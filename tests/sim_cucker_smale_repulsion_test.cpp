@@ -7,7 +7,6 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
-#include <array>
 #include <cmath>
 #include <vector>
 
@@ -100,9 +99,7 @@ TEST(SimCuckerSmaleRepulsion, HeadOnPairStopsAtTheAnalyticMinimum) {
       const double closest = fly_head_on(s, r0, w0, 200, &speed);  // 1 s: in and out again
       EXPECT_NEAR(closest / exact, 1.0, 5e-3) << "theta " << theta << ", K_a " << k_a;
       if (k_a == 0.0) {  // they part with the energy they met with, less the potential left at 1 s
-        Flock end(s);
         const double e0 = 0.25 * w0 * w0 + 1e-3 * std::pow(r0, 2.0 - 2.0 * theta) / (2.0 * theta - 2.0);
-        (void)end;
         EXPECT_NEAR(0.25 * speed * speed / e0, 1.0, 2e-3) << theta;
       }
     }
@@ -133,8 +130,6 @@ TEST(SimCuckerSmaleRepulsion, CrowdedFlockWithoutNoiseKeepsTheCuckerDongBound) {
     rise = std::max(rise, f.energy() / e0 - 1.0);
     ASSERT_EQ(line_order(f), order) << "step " << k;
   }
-  std::printf("crowded: E0 %.4f bound %.3e closest %.3e rise %.3e end %.3f substeps %lld\n", e0,
-              f.cucker_dong_bound(e0), closest, rise, f.energy() / e0, (long long)f.st.cs_substeps);
   EXPECT_LT(rise, 1e-3);
   EXPECT_GE(closest, f.cucker_dong_bound(e0 * (1.0 + 1e-3)));
   EXPECT_LT(f.energy(), 0.5 * e0);  // the alignment dissipates
@@ -180,7 +175,7 @@ TEST(SimCuckerSmaleRepulsion, NoiseKeepsSpeedsFiniteAndWithinTheEnergyItPutIn) {
   // crowded within about 1 m, K_a = 1, 10 s at sim.dt = 5 ms. The noise moves the UAVs, and a
   // pair it drives together gains the potential energy, which the repulsion turns into speed:
   // the noise's work W. The integrator adds none, so every speed from the mean stays below
-  // sqrt(2 (E_0 + W)); W itself has no bound (docs/model.md section 9, "Noise").
+  // sqrt(2 (E_0 + W)); W itself has no bound (docs/model.md, "Noise heats a repelling flock").
   for (const WindModel model : {WindModel::brownian, WindModel::ou}) {
     for (const double k_r : {1e-4, 1e-3}) {
       Scenario s = flock_scene(30, 1, 0.005, 1.0, k_r);
@@ -192,11 +187,10 @@ TEST(SimCuckerSmaleRepulsion, NoiseKeepsSpeedsFiniteAndWithinTheEnergyItPutIn) {
       scatter_flock(f, 1.0, 11);
       double work = 0.0;
       const double worst = fly_noisy(f, 2000, &work);
-      std::printf("noise %d K_r %g: E0 %.4f work %.4f end %.4f worst flow rise %.3e substeps %lld unresolved %lld\n",
-                  static_cast<int>(model), k_r, f.energy() - work, work, f.energy(), worst,
-                  (long long)f.st.cs_substeps, (long long)f.st.cs_unresolved);
-      EXPECT_LT(worst, 1e-2) << static_cast<int>(model) << " " << k_r;
+      // The alignment's loss outweighs the kick's and sub-steps' errors: measured, no step rose.
+      EXPECT_LT(worst, 1e-3) << static_cast<int>(model) << " " << k_r;
       EXPECT_GT(work, 0.0);
+      EXPECT_EQ(f.st.cs_unresolved, 0);
     }
   }
 }
@@ -303,8 +297,6 @@ TEST(SimCuckerSmaleRepulsion, FlightMatchesAFineFixedStepReference) {
     for (int i = 0; i < 6; ++i)
       worst = std::max(worst, std::hypot(f.st.x[i] - ref.z[4 * i], f.st.y[i] - ref.z[4 * i + 1]));
     error.push_back(worst);
-    std::printf("twin dt %g: position error %.3e m, closest %.3e, substeps %lld\n", dt, worst,
-                closest, (long long)f.st.cs_substeps);
     EXPECT_GT(f.st.cs_substeps, 30);
     EXPECT_LT(closest, 5e-3);
   }

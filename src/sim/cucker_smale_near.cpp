@@ -39,7 +39,7 @@ struct NearConstants {
   double dt = 0.0;     // [s]
   double k_r = 0.0;    // K_r [m^(2 theta)/s^2]
   double theta = 0.0;  // [-]
-  bool theta_three_halves = false;
+  bool theta_three_halves = false, theta_two = false;
   double k_a = 0.0;  // K_a / N [m^(2 beta)/s]
   double inv_gamma = 0.0, beta = 0.0;
   bool beta_half = false;
@@ -48,7 +48,8 @@ struct NearConstants {
 };
 
 inline double neg_pow_theta(const NearConstants& c, double s) {  // s^-theta, s > 0
-  return c.theta_three_halves ? 1.0 / (s * std::sqrt(s)) : std::pow(s, -c.theta);
+  if (c.theta_three_halves) return 1.0 / (s * std::sqrt(s));
+  return c.theta_two ? 1.0 / (s * s) : std::pow(s, -c.theta);
 }
 inline double kernel(const NearConstants& c, double s) {  // psi = (1/gamma + s)^-beta
   return c.beta_half ? 1.0 / std::sqrt(c.inv_gamma + s) : std::pow(c.inv_gamma + s, -c.beta);
@@ -418,6 +419,7 @@ void CsNear::flow(const StepParams& p, SwarmState& st, bool kicked, SlabPool* po
   c.k_r = p.cs_repulsion;
   c.theta = p.cs_theta;
   c.theta_three_halves = p.cs_theta == 1.5;
+  c.theta_two = p.cs_theta == 2.0;
   c.k_a = p.n > 0 ? p.cs_align_gain / p.dt : 0.0;
   c.inv_gamma = p.cs_inv_gamma;
   c.beta = p.cs_beta;
