@@ -11,12 +11,12 @@
 # - sim.dt = 0.005 s for every point: the explicit alignment step needs sim.dt K_a gamma^beta <= 1,
 #   so K_a = 60 needs sim.dt <= 0.0053 s (the solver keeps mfg.dt = 0.05 s; the table is
 #   interpolated in time). The table's own numbers move by less than their CIs against 0.05 s.
-# - No Cucker-Dong repulsion: with the paper's position noise (wind.eta = 0.1) it is ill-posed
-#   (docs/model.md section 9). Tried on this scenario at K_a = 1, sim.dt = 0.005 s, 20
-#   replications: K_r = 1e-6, 1e-5, 1e-4, 1e-3 give 13 032 to 40 201 unresolved UAV-steps, mean
-#   speeds peaking at 1.7e3 to 1.3e7 m/s and time-averaged energies per bit of 81 J/bit to
-#   6.6e8 J/bit (the table: 5.8e-8). Without the noise it would not be the paper's scenario.
-# One core runs the sweep in about 3 minutes.
+# - A third family adds Cucker-Dong repulsion (sim.cs_repulsion K_r = 1e-6 ... 1e-3, the default
+#   alignment K_a = 1 and initial spread): its close pairs fly in sub-steps (docs/model.md
+#   section 9, "Integrator"). The paper's position noise heats a repelling flock: its speeds
+#   and energy per bit grow as sim.dt falls, so these points hold for sim.dt = 0.005 s only
+#   (docs/cucker_smale.md, "The flock with repulsion").
+# One core runs the sweep in about 3 minutes of CPU (6.6 minutes of wall time on a shared machine).
 geometry:
   num_uavs: 100       # "one hundred UAVs"
 sim:
@@ -41,3 +41,7 @@ sweep:
       set: {sim.control: cucker_smale, sim.cs_velocity_std: 1}  # 0.5 m/s flock spreads only to
       key: sim.cs_alignment           # c = 0.139, above the collision coupling's table; this one
       values: [0.03, 0.1, 0.3, 1, 3, 60]  # spreads further and brackets it
+    - name: cucker_smale_repulsion    # the default flock (K_a = 1, N(0, 0.5^2) m/s) with
+      set: {sim.control: cucker_smale}  # Cucker-Dong repulsion K_r r^-2theta, theta = 3/2
+      key: sim.cs_repulsion
+      values: [1e-6, 1e-5, 1e-4, 1e-3]

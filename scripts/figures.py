@@ -215,6 +215,11 @@ def fig5_pareto(points, outdir):
         return
     fig, axes = plt.subplots(1, len(models), figsize=(4.8 * len(models), 4.0), squeeze=False)
     for ax, m in zip(axes[0], models):
+        energies = [p.summaries["time_avg_energy_per_bit"][0] for _, fam in pareto_families(points, m)
+                    for p in fam]
+        energies = [e for e in energies if np.isfinite(e) and e > 0]
+        if energies and max(energies) > 10 * min(energies):  # decades apart (a repelling flock)
+            ax.set_yscale("log")
         for label, fam in pareto_families(points, m):
             c = np.array([[p.summaries["time_avg_collision_fraction"][i] for i in (0, 1)] for p in fam])
             e = np.array([[p.summaries["time_avg_energy_per_bit"][i] for i in (0, 1)] for p in fam])
