@@ -64,14 +64,15 @@ int series_count() { return kNumSeries; }
 
 namespace {
 
-// The first four counters of every run; kCsUnresolved only under `cucker_smale`, kAccelLimited
-// only under an acceleration limit (rotary_wing), in this order after them.
+// The first four counters of every run; kCsUnresolved only under `cucker_smale`, kCsSubsteps only
+// with its repulsion, kAccelLimited only under an acceleration limit (rotary_wing), in this order.
 enum CounterId {
   kOutOfTable,
   kReflections,
   kNonfinite,
   kCompletedSteps,
   kCsUnresolved,
+  kCsSubsteps,
   kAccelLimited,
   kNumCounters
 };
@@ -81,8 +82,11 @@ constexpr SeriesInfo kCounters[kNumCounters] = {
     {"nonfinite", "", "UAV-steps with a non-finite position or rate"},
     {"completed_steps", "", "time samples computed (fewer than nt when interrupted)"},
     {"cs_unresolved", "",
-     "cucker_smale: UAV-steps whose closest partner's repulsion sim.dt does not resolve, "
-     "dt^2 (2 theta - 1) K_r r^-2theta > 1"},
+     "cucker_smale: UAV-steps whose close pairs' sub-stepped flow did not meet its bound (a "
+     "partner at distance 0, or a sub-step cap reached)"},
+    {"cs_substeps", "",
+     "cucker_smale with repulsion: sub-steps of the close pairs' flow, summed over the groups of "
+     "close UAVs"},
     {"acceleration_limited", "",
      "rotary_wing: UAV-steps whose velocity change airframe.max_acceleration held back"},
 };
@@ -174,7 +178,10 @@ RunResult simulate(const Scenario& s, const PolicyTable* policy, const SimOption
     sr.per_replication.assign(static_cast<std::size_t>(reps) * nt, kNaN);
   }
   std::vector<int> counter_ids = {kOutOfTable, kReflections, kNonfinite, kCompletedSteps};
-  if (s.sim.control == ControlMode::cucker_smale) counter_ids.push_back(kCsUnresolved);
+  if (s.sim.control == ControlMode::cucker_smale) {
+    counter_ids.push_back(kCsUnresolved);
+    if (s.sim.cs_repulsion > 0.0) counter_ids.push_back(kCsSubsteps);
+  }
   if (p.accel_budget > 0.0) counter_ids.push_back(kAccelLimited);
   int slot_of[kNumCounters];
   res.counters.resize(counter_ids.size());
@@ -289,6 +296,8 @@ RunResult simulate(const Scenario& s, const PolicyTable* policy, const SimOption
       res.counters[kNonfinite].per_replication[r] = st.nonfinite;
       res.counters[kCompletedSteps].per_replication[r] = k;
       if (p.cucker_smale) res.counters[slot_of[kCsUnresolved]].per_replication[r] = st.cs_unresolved;
+      if (p.cucker_smale && p.cs_repulsion > 0.0)
+        res.counters[slot_of[kCsSubsteps]].per_replication[r] = st.cs_substeps;
       if (p.accel_budget > 0.0)
         res.counters[slot_of[kAccelLimited]].per_replication[r] = st.accel_limited;
       profile.merge(sc.profile);
