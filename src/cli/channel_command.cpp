@@ -1,24 +1,18 @@
 // `mfswarm channel`: the channel model's figures for given UAV heights and horizontal distances.
 #include <CLI/CLI.hpp>
-#include <algorithm>
-#include <cmath>
 #include <cstdio>
-#include <iostream>
 #include <memory>
 #include <span>
-#include <sstream>
 #include <string>
 #include <string_view>
 #include <vector>
 
 #include "cli/common.hpp"
 #include "mfswarm/channel/channel.hpp"
-#include "mfswarm/config/fields.hpp"
-#include "mfswarm/core/error.hpp"
+#include "mfswarm/study/channel_table.hpp"
 #include "mfswarm/study/value_list.hpp"
 
 namespace mfswarm::cli {
-using study::expand_values;
 using study::parse_numbers;
 
 namespace {
@@ -31,24 +25,7 @@ struct ChannelOptions {
   bool csv = false;                          // --csv
 };
 
-std::string num(double v) {
-  std::ostringstream os;
-  os.precision(10);
-  os << v;
-  return os.str();
-}
-
-struct Row {
-  LinkBudget b;
-  double rate_los = 0, rate_nlos = 0, expected = 0;  // [bit/s]
-};
-
-struct Table {
-  ChannelScenario scenario{};
-  double height = 0;  // [m]
-  ChannelParams params;
-  std::vector<Row> rows;
-};
+using Table = study::ChannelTable;
 
 const char* shadowing_name(ShadowingModel m) {
   return m == ShadowingModel::tgpp ? "3gpp" : "paper";
@@ -57,35 +34,7 @@ const char* fading_name(FadingModel m) { return m == FadingModel::none ? "none" 
 
 const char* model_name(ChannelScenario m) { return channel_validity(m).name; }
 
-// The YAML names of the channel scenarios (the field table's), in ChannelScenario's order.
-std::span<const std::string_view> scenario_names() { return find_field("channel.scenario")->names; }
-
-// --scenario items: YAML names, comma separated, or `all`; empty: the config's scenario.
-std::vector<ChannelScenario> parse_scenarios(const std::vector<std::string>& items,
-                                             ChannelScenario config) {
-  if (items.empty()) return {config};
-  const auto names = scenario_names();
-  std::vector<ChannelScenario> out;
-  std::vector<Problem> problems;
-  for (const std::string& token : expand_values("--scenario", items)) {
-    if (token == "all") {
-      for (std::size_t i = 0; i < names.size(); ++i) out.push_back(static_cast<ChannelScenario>(i));
-      continue;
-    }
-    const auto it = std::find(names.begin(), names.end(), token);
-    if (it != names.end()) {
-      out.push_back(static_cast<ChannelScenario>(it - names.begin()));
-      continue;
-    }
-    std::string allowed;
-    for (std::string_view n : names) allowed += std::string(n) + ", ";
-    problems.push_back({"--scenario",
-                        "'" + token + "' is not a channel scenario; allowed: " + allowed + "all",
-                        {}});
-  }
-  if (!problems.empty()) throw InputError(std::move(problems));
-  return out;
-}
+std::span<const std::string_view> scenario_names() { return study::channel_scenario_names(); }
 
 void print_text(const Scenario& s, const std::vector<ChannelScenario>& models,
                 const std::vector<Table>& tables) {
@@ -107,10 +56,10 @@ void print_text(const Scenario& s, const std::vector<ChannelScenario>& models,
                 t.height, b0.sigma_los_db, b0.sigma_nlos_db);
     std::printf("%10s %10s %11s %12s %9s %14s %15s %13s\n", "d2D[m]", "d3D[m]", "PL_LOS[dB]",
                 "PL_NLOS[dB]", "P_LOS[-]", "R_LOS[Mbit/s]", "R_NLOS[Mbit/s]", "E[R][Mbit/s]");
-    for (const Row& r : t.rows)
-      std::printf("%10.3f %10.3f %11.4f %12.4f %9.6f %14.6f %15.6f %13.6f\n", r.b.d2d, r.b.d3d,
-                  r.b.pl_los_db, r.b.pl_nlos_db, r.b.p_los, r.rate_los / 1e6, r.rate_nlos / 1e6,
-                  r.expected / 1e6);
+    for (const study::ChannelRow& r : t.rows)
+      std::printf("%10.3f %10.3f %11.4f %12.4f %9.6f %14.6f %15.6f %13.6f\n", r.budget.d2d,
+                  r.budget.d3d, r.budget.pl_los_db, r.budget.pl_nlos_db, r.budget.p_los,
+                  r.rate_los / 1e6, r.rate_nlos / 1e6, r.expected / 1e6);
   }
 }
 
@@ -121,10 +70,10 @@ void print_csv(const std::vector<Table>& tables) {
       "expected_rate_bps\n");
   for (const Table& t : tables) {
     const std::string name(scenario_names()[static_cast<std::size_t>(t.scenario)]);
-    for (const Row& r : t.rows)
+    for (const study::ChannelRow& r : t.rows)
       std::printf("%s,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g\n", name.c_str(),
-                  t.height, r.b.d2d, r.b.d3d, r.b.pl_los_db, r.b.pl_nlos_db, r.b.p_los, r.rate_los,
-                  r.rate_nlos, r.expected);
+                  t.height, r.budget.d2d, r.budget.d3d, r.budget.pl_los_db, r.budget.pl_nlos_db,
+                  r.budget.p_los, r.rate_los, r.rate_nlos, r.expected);
   }
 }
 
@@ -134,45 +83,9 @@ int run_channel(const ChannelOptions& o) {
                                                         : parse_numbers("--height", o.heights);
   const std::vector<double> d2d = parse_numbers("--d2d", o.d2d);
 
-  const std::vector<ChannelScenario> models = parse_scenarios(o.scenarios, s.channel.scenario);
-
-  // Check every input before printing anything.
-  std::vector<Problem> problems;
-  std::vector<Table> tables;
-  for (ChannelScenario m : models) {
-    const ChannelValidity& v = channel_validity(m);
-    for (double d : d2d)
-      if (!(d >= 0.0 && d <= v.d2d_max))
-        problems.push_back({"--d2d",
-                            "horizontal distance " + num(d) + " m is outside the " + v.name +
-                                " model's range 0 <= d2D <= " + num(v.d2d_max) + " m",
-                            {}});
-    for (double h : heights) {
-      Scenario sh = s;
-      sh.channel.scenario = m;
-      sh.geometry.altitude = h;
-      try {
-        tables.push_back({m, h, ChannelParams::from(sh), {}});
-      } catch (const InputError& e) {
-        for (Problem p : e.problems()) {
-          if (p.key == "geometry.altitude") p.key = "--height";
-          problems.push_back(p);
-        }
-      }
-    }
-  }
-  if (!problems.empty()) throw InputError(std::move(problems));
-
-  for (Table& t : tables) {
-    for (double d : d2d) {
-      Row r;
-      r.b = link_budget(t.params, d);
-      r.rate_los = link_rate(t.params, r.b.pl_los_db, 1.0);
-      r.rate_nlos = link_rate(t.params, r.b.pl_nlos_db, 1.0);
-      r.expected = expected_rate(t.params, r.b);
-      t.rows.push_back(r);
-    }
-  }
+  const std::vector<ChannelScenario> models =
+      study::parse_channel_scenarios(o.scenarios, s.channel.scenario, "--scenario");
+  const std::vector<Table> tables = study::channel_tables(s, models, heights, d2d);
   if (o.csv)
     print_csv(tables);
   else

@@ -4,6 +4,7 @@
 
 #include "cli/common.hpp"
 #include "mfswarm/core/error.hpp"
+#include "mfswarm/core/memory.hpp"
 #include "mfswarm/study/pipeline.hpp"
 
 namespace mfswarm::cli {
@@ -22,10 +23,7 @@ int describe_failure(std::exception_ptr e, std::string& text) {
     text = std::string("error: ") + err.what() + '\n';
     return kDiverged;
   } catch (const std::bad_alloc&) {
-    text =
-        "error: out of memory: an allocation failed. The solver's fields grow with the cells "
-        "(geometry, mfg.dx) times the time levels (time.horizon / mfg.dt); a coarser mfg.dx, a "
-        "shorter time.horizon or a larger mfg.table_every needs less memory\n";
+    text = "error: " + out_of_memory_message() + "\n";
     return kFailure;
   } catch (const std::exception& err) {
     text = std::string("error: ") + err.what() + '\n';

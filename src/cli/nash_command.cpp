@@ -13,7 +13,6 @@
 #include "cli/failure.hpp"
 #include "cli/interrupt.hpp"
 #include "cli/memory_check.hpp"
-#include "cli/policy_fit.hpp"
 #include "cli/progress.hpp"
 #include "cli/ranks.hpp"
 #include "cli/terminal_steps.hpp"
@@ -23,7 +22,10 @@
 #include "mfswarm/io/policy_file.hpp"
 #include "mfswarm/io/policy_match.hpp"
 #include "mfswarm/study/nash.hpp"
+#include "mfswarm/study/nash_request.hpp"
+#include "mfswarm/study/nash_table.hpp"
 #include "mfswarm/study/pipeline.hpp"
+#include "mfswarm/study/policy_fit.hpp"
 #include "mfswarm/study/value_list.hpp"
 
 namespace mfswarm::cli {
@@ -39,115 +41,8 @@ struct NashCliOptions {
   int deviators = 0;               // --deviators; 0: min(N, 16)
 };
 
-constexpr int kMaxSize = 1000000;  // N above this is refused: its O(N) cost sums per step
-
 std::vector<int> parse_sizes(const std::vector<std::string>& items) {
-  const std::vector<double> values = study::parse_numbers("--sizes", items);
-  std::vector<int> sizes;
-  for (double v : values) {
-    if (!(v >= 2.0) || v > kMaxSize || v != std::floor(v)) {
-      char got[32];
-      std::snprintf(got, sizeof got, "%g", v);
-      throw InputError("--sizes", "every size must be a whole number of UAVs from 2 to " +
-                                      std::to_string(kMaxSize) + "; got " + got +
-                                      ", e.g. --sizes 10,100,1000");
-    }
-    sizes.push_back(static_cast<int>(v));
-  }
-  if (sizes.empty()) throw InputError("--sizes", "give at least one size, e.g. --sizes 10,100");
-  return sizes;
-}
-
-// What the estimator assumes of the scenario (docs/model.md section 9): the others fly `table`
-// control, which does not react to the deviator, and their wind is independent of its.
-void check_scenario(const Scenario& s, const std::string& config) {
-  const SourceLocation where{config.empty() ? "defaults and --set" : config, 0, 0};
-  std::vector<Problem> problems;
-  if (s.sim.control != ControlMode::table)
-    problems.push_back({"sim.control",
-                        "nash needs table control (the others fly the table and do not react to "
-                        "the deviator); set sim.control: table",
-                        where});
-  if (s.wind.common_share != 0.0)
-    problems.push_back({"wind.common_share",
-                        "nash needs independent wind (the best response is against the others' "
-                        "law, which a common gust correlates); set wind.common_share: 0",
-                        where});
-  if (!problems.empty()) throw InputError(std::move(problems));
-}
-
-io::NashTable table_of(const study::NashResult& r) {
-  io::NashTable t;
-  io::SizeCount reps{"replications", "replications flown", {}},
-      devs{"deviators", "deviating UAVs per replication", {}};
-  for (const study::NashSize& z : r.sizes) {
-    t.sizes.push_back(z.num_uavs);
-    reps.values.push_back(z.replications);
-    devs.values.push_back(z.deviators);
-  }
-  t.counts = {reps, devs};
-  struct Column {
-    const char* name;
-    const char* units;
-    const char* description;
-    double (*get)(const study::NashSize&);
-  };
-  static const Column columns[] = {
-      {"share", "1", "(N - 1)/N: the weight of the others in one UAV's cost",
-       [](const study::NashSize& z) { return z.share; }},
-      {"gap_mf", "cost*s",
-       "mean-field ε: J(table) - J(best response) of one UAV against the others' law",
-       [](const study::NashSize& z) { return z.gap_mf; }},
-      {"cost_table_mf", "cost*s", "mean-field J over [0, T] of one UAV flying the table",
-       [](const study::NashSize& z) { return z.cost_table_mf; }},
-      {"cost_best_mf", "cost*s", "mean-field J over [0, T] of one UAV flying its best response",
-       [](const study::NashSize& z) { return z.cost_best_mf; }},
-      {"value_best_mf", "cost*s", "the HJB's value of the best response, int m0 psi_BR(0)",
-       [](const study::NashSize& z) { return z.value_best_mf; }},
-      {"max_velocity_change", "m/s", "largest |v_BR - v_table| over the table's levels and cells",
-       [](const study::NashSize& z) { return z.max_deviation; }},
-      {"gain_mf", "cost*s",
-       "mean-field prediction of gain: J(table) - J(what the deviators fly), the best response "
-       "or --deviation",
-       [](const study::NashSize& z) { return z.gain_mf; }},
-      {"gain", "cost*s",
-       "Monte Carlo gain J(conforming) - J(deviating) of one UAV with common random numbers: a "
-       "lower bound of ε(N)",
-       [](const study::NashSize& z) { return z.gain.mean; }},
-      {"gain_ci95", "cost*s", "95% CI half-width of gain over replications",
-       [](const study::NashSize& z) { return z.gain.ci95; }},
-      {"cost_conform", "cost*s", "Monte Carlo J over [0, T] of one UAV flying the table",
-       [](const study::NashSize& z) { return z.cost_conform.mean; }},
-      {"cost_conform_ci95", "cost*s", "95% CI half-width of cost_conform",
-       [](const study::NashSize& z) { return z.cost_conform.ci95; }},
-      {"cost_deviate", "cost*s",
-       "Monte Carlo J over [0, T] of one UAV flying the deviation (its best response or "
-       "--deviation)",
-       [](const study::NashSize& z) { return z.cost_deviate.mean; }},
-      {"cost_deviate_ci95", "cost*s", "95% CI half-width of cost_deviate",
-       [](const study::NashSize& z) { return z.cost_deviate.ci95; }},
-  };
-  for (const Column& c : columns) {
-    io::CellColumn col{c.name, c.units, c.description, {}};
-    for (const study::NashSize& z : r.sizes) col.values.push_back(c.get(z));
-    t.columns.push_back(std::move(col));
-  }
-  t.quantities = {"cost_conform", "cost_deviate", "gain"};
-  size_t most = 0;
-  for (const study::NashSize& z : r.sizes) most = std::max(most, z.rows.size());
-  t.rows.assign(r.sizes.size() * most, NAN);
-  for (size_t i = 0; i < r.sizes.size(); ++i)
-    std::copy(r.sizes[i].rows.begin(), r.sizes[i].rows.end(),
-              t.rows.begin() + static_cast<std::ptrdiff_t>(i * most));
-  t.rows_units = "cost*s";
-  t.rows_description = "per replication: the mean over its deviators of each quantity";
-  t.attributes = {
-      {"gap_floor_mf", r.gap_floor_mf},           {"fit_mf_slope", r.fit_mf.slope},
-      {"fit_mf_slope_ci95", r.fit_mf.slope_ci95}, {"fit_mf_amplitude", r.fit_mf.amplitude},
-      {"fit_mf_points", r.fit_mf.points},         {"fit_mc_slope", r.fit_mc.slope},
-      {"fit_mc_slope_ci95", r.fit_mc.slope_ci95}, {"fit_mc_amplitude", r.fit_mc.amplitude},
-      {"fit_mc_points", r.fit_mc.points}};
-  return t;
+  return study::nash_sizes(study::parse_numbers("--sizes", items), "--sizes");
 }
 
 void print_summary(const study::NashResult& r, const std::string& path) {
@@ -180,15 +75,14 @@ int run_nash(const NashCliOptions& o) {
       [&] {
         s = load_scenario(o.common);
         sizes = parse_sizes(o.sizes);
-        if (o.replications > 0 && o.uav_runs > 0)
-          throw InputError("--uav-runs", "give --replications or --uav-runs, not both");
-        if (o.replications == 1)
-          throw InputError("--replications", "a CI needs at least 2 replications; got 1");
-        check_scenario(s, o.common.config);
+        study::NashOptions request;
+        request.replications = o.replications;
+        request.uav_runs = o.uav_runs;
+        study::check_nash_request(s, request, o.common.config);
         check_writable(o.common.output, "-o");
         if (!o.policy.empty()) {
           policy = io::load_policy_file(o.policy);
-          warning = check_policy_fits(*policy, s, o.policy, o.common.config);
+          warning = study::check_policy_fits(*policy, s, o.policy, o.common.config);
         }
         // The best response holds what a solve does (the control and density at every level),
         // beside the table; the agents, the largest N on every thread.
@@ -249,7 +143,8 @@ int run_nash(const NashCliOptions& o) {
     if (root) study::nash_statistics(result);
   }
   if (!root) return kOk;
-  io::save_nash_file(o.common.output, table_of(result), {dump_yaml(s), "mfswarm nash", warning});
+  io::save_nash_file(o.common.output, study::nash_table(result),
+                     {dump_yaml(s), "mfswarm nash", warning});
   if (!o.common.quiet) print_summary(result, o.common.output);
   return kOk;
 }

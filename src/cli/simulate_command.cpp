@@ -8,13 +8,12 @@
 #include "cli/common.hpp"
 #include "cli/failure.hpp"
 #include "cli/memory_check.hpp"
-#include "cli/policy_fit.hpp"
 #include "cli/ranks.hpp"
 #include "cli/terminal_steps.hpp"
 #include "mfswarm/config/load.hpp"
-#include "mfswarm/core/error.hpp"
 #include "mfswarm/io/policy_file.hpp"
 #include "mfswarm/io/run_file.hpp"
+#include "mfswarm/study/policy_fit.hpp"
 
 namespace mfswarm::cli {
 namespace {
@@ -34,17 +33,10 @@ int run_simulate(const SimulateOptions& o) {
       [&] {
         s = load_scenario(o.common);
         check_writable(o.common.output, "-o");
-        if (o.policy.empty()) {
-          if (s.sim.control != ControlMode::none && s.sim.control != ControlMode::cucker_smale)
-            throw InputError("--policy",
-                             "is required unless sim.control = none or cucker_smale; write one "
-                             "with `mfswarm solve`, or add --set sim.control=none");
-        } else {
-          // Only `local` control reads more of the table than v*, R-bar and the MF prediction.
-          policy = io::load_policy_file(o.policy, s.sim.control == ControlMode::local
-                                                      ? PolicyFields::all
-                                                      : PolicyFields::flight);
-          warning = check_policy_fits(*policy, s, o.policy, o.common.config);
+        study::require_policy(s, !o.policy.empty(), "--policy");
+        if (!o.policy.empty()) {
+          policy = io::load_policy_file(o.policy, study::flight_fields(s));
+          warning = study::check_policy_fits(*policy, s, o.policy, o.common.config);
         }
         check_memory(s,
                      {.solve = false,

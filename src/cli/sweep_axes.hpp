@@ -5,15 +5,12 @@
 #include <vector>
 
 #include "cli/common.hpp"
+#include "mfswarm/study/sweep_axes.hpp"
 #include "mfswarm/study/sweep_spec.hpp"
 
 namespace mfswarm::cli {
 
-struct SweepAxesOptions {
-  std::vector<std::string> keys;      // --key, once per axis
-  std::vector<std::string> values;    // --values, one list per --key
-  std::vector<std::string> variants;  // --variant
-};
+using SweepAxesOptions = study::SweepAxes;  // --key, --values, --variant
 
 // Adds --key, --values and --variant.
 void add_sweep_axes_options(CLI::App& cmd, SweepAxesOptions& opts);

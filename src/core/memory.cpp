@@ -47,4 +47,10 @@ std::string describe(const MemoryEstimate& e) {
   return format_bytes(e.total()) + (parts.empty() ? "" : " (" + parts + ")");
 }
 
+std::string out_of_memory_message() {
+  return "out of memory: an allocation failed. The solver's fields grow with the cells (geometry, "
+         "mfg.dx) times the time levels (time.horizon / mfg.dt); a coarser mfg.dx, a shorter "
+         "time.horizon or a larger mfg.table_every needs less memory";
+}
+
 }  // namespace mfswarm

@@ -26,4 +26,7 @@ std::string format_bytes(double bytes);
 // "976 MB (fields 700 MB, mixing 200 MB, ...)": the total and every non-zero term.
 std::string describe(const MemoryEstimate& e);
 
+// What a failed allocation (std::bad_alloc) tells the user: the keys that set the memory needed.
+std::string out_of_memory_message();
+
 }  // namespace mfswarm

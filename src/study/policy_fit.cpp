@@ -1,14 +1,12 @@
 // A policy file checked against the scenario it is flown in (policy_fit.hpp).
-#include "cli/policy_fit.hpp"
+#include "mfswarm/study/policy_fit.hpp"
 
 #include "mfswarm/config/load.hpp"
 #include "mfswarm/core/error.hpp"
 #include "mfswarm/io/policy_match.hpp"
 
-namespace mfswarm::cli {
+namespace mfswarm::study {
 
-// Refuses a policy solved for another scenario, naming every differing key with both values.
-// Returns the warning (empty when none) when only N or the per-UAV bandwidth differ.
 std::string check_policy_fits(const PolicyTable& policy, const Scenario& s,
                               const std::string& policy_path, const std::string& config_path) {
   const SourceLocation policy_file{policy_path, 0, 0};
@@ -37,4 +35,18 @@ std::string check_policy_fits(const PolicyTable& policy, const Scenario& s,
   throw InputError(std::move(problems));
 }
 
-}  // namespace mfswarm::cli
+void require_policy(const Scenario& s, bool has_policy, const std::string& key) {
+  if (has_policy || s.sim.control == ControlMode::none ||
+      s.sim.control == ControlMode::cucker_smale)
+    return;
+  throw InputError(key,
+                   "is required unless sim.control = none or cucker_smale; write one with "
+                   "`mfswarm solve`, or add --set sim.control=none");
+}
+
+PolicyFields flight_fields(const Scenario& s) {
+  // Only `local` control reads more of the table than v*, R-bar and the MF prediction.
+  return s.sim.control == ControlMode::local ? PolicyFields::all : PolicyFields::flight;
+}
+
+}  // namespace mfswarm::study
