@@ -24,6 +24,7 @@ PolicyTable solve_with_progress(const Scenario& s, const CommonOptions& o) {
       std::snprintf(buf, sizeof buf, "dx %g m: ", dx);
       grid = buf;
     };
+  options.stop = &interrupt_flag();  // set by Ctrl-C while a command's SigintGuard lives
   options.progress = [&](int iteration, double rm, double rv) {
     char buf[128];
     std::snprintf(buf, sizeof buf, "iteration %d  residual m %.2e  v %.2e  (tolerance %.1e)",

@@ -11,6 +11,7 @@
 namespace mfswarm::cli {
 
 // solve_checked with a progress line on a terminal; the non-convergence warning goes to stderr.
+// Ctrl-C under a command's SigintGuard stops it: the table comes back with report.interrupted.
 PolicyTable solve_with_progress(const Scenario& s, const CommonOptions& o);
 
 // Flies the swarm with a progress bar on a terminal; Ctrl-C stops it early. Returns false when

@@ -17,10 +17,6 @@
 #include "cli/terminal_steps.hpp"
 #include "mfswarm/config/load.hpp"
 #include "mfswarm/io/atomic.hpp"
-#include "mfswarm/io/floor_attributes.hpp"
-#include "mfswarm/io/policy_file.hpp"
-#include "mfswarm/io/provenance.hpp"
-#include "mfswarm/io/run_file.hpp"
 #include "mfswarm/study/pipeline.hpp"
 #include "mfswarm/study/tune.hpp"
 #include "mfswarm/study/value_list.hpp"
@@ -31,12 +27,10 @@ using study::describe_miss;
 using study::g6;
 using study::parse_metric;
 using study::parse_number;
-using study::simulated_metric;
 using study::tune;
 using study::TuneOutcome;
 using study::TuneRequest;
 using study::TuneStep;
-using study::write_tune;
 
 namespace {
 
@@ -47,9 +41,6 @@ struct TuneOptions {
   double tolerance = 1e-4;
   int max_evaluations = 40;
 };
-
-// Thrown from the progress callback when Ctrl-C arrives between two solves.
-struct Interrupted {};
 
 // --range lo:hi and --target metric=value into the request.
 TuneRequest parse_request(const TuneOptions& o) {
@@ -112,9 +103,10 @@ int run_tune(const TuneOptions& o) {
                       << g6(s.metric) << " (" << s.iterations << " iterations, " << g6(s.seconds)
                       << " s" << (s.status == SolveStatus::converged ? "" : ", NOT converged")
                       << ")\n";
-          if (interrupt_flag().load()) throw Interrupted{};
-        });
-  } catch (const Interrupted&) {
+          if (interrupt_flag().load()) throw study::Stopped();  // between two solves
+        },
+        &interrupt_flag());  // within a solve
+  } catch (const study::Stopped&) {
     stopped = true;
   }
   if (ranks::max_over_ranks(stopped ? kInterrupted : kOk) != kOk) {
@@ -137,26 +129,14 @@ int run_tune(const TuneOptions& o) {
     return kInterrupted;
   }
   if (!root) return kOk;  // rank 0 holds every replication and writes the file
-  const MeanCi sim = simulated_metric(run, r.metric);
-  const bool agrees = std::abs(sim.mean - t.metric) <= sim.ci95;
-
-  const std::string yaml = dump_yaml(t.scenario);
-  const io::StorageOptions store{t.scenario.output.compression, t.scenario.output.per_replication};
+  const study::TuneVerification v = study::verify_tune(r, t, run);
   io::write_file_atomically(o.common.output, [&](h5::File& f) {
-    io::write_provenance(f, "tune", {yaml, "mfswarm tune"});
-    write_tune(f, r, t);
-    f.set_double("sim_metric", sim.mean);
-    f.set_double("sim_metric_ci95", sim.ci95);
-    f.set_int("sim_metric_defined", sim.defined);
-    f.set_int("verified", agrees ? 1 : 0);
-    io::write_run_floor(f, run);
-    io::write_policy(f.create_group("policy"), t.policy, store.compression);
-    io::write_run(f.create_group("run"), run, store);
+    study::write_tune_file(f, r, t, run, v, "mfswarm tune");
   });
   if (verbose) {
-    std::cout << "verify: simulated " << metric << " " << g6(sim.mean) << " +- " << g6(sim.ci95)
-              << " (95% CI, " << sim.defined << " replications): "
-              << (agrees ? "the mean-field prediction lies within it"
+    std::cout << "verify: simulated " << metric << " " << g6(v.sim.mean) << " +- "
+              << g6(v.sim.ci95) << " (95% CI, " << v.sim.defined << " replications): "
+              << (v.agrees ? "the mean-field prediction lies within it"
                          : "the mean-field prediction lies OUTSIDE it")
               << " -> " << o.common.output << '\n';
   }

@@ -105,6 +105,7 @@ PolicyTable solve_mfg_on_grid(const Scenario& s, const Grid& g, const std::vecto
   const bool flock_limit = k.w_e == 0.0 && k.baseline == BaselineSelection::flock;
 
   MfgState st(s, g, rate, std::max(1, options.threads));
+  st.stop = options.stop;
   const int n = st.n, nt = st.nt, dims = st.dims;
   const size_t level = static_cast<size_t>(dims) * n;  // control values per level
   const size_t total = level * nt;
@@ -162,6 +163,7 @@ PolicyTable solve_mfg_on_grid(const Scenario& s, const Grid& g, const std::vecto
   for (int it = 1; it <= s.mfg.max_iterations; ++it) {
     double dm = 0.0, nm = 0.0, dv = 0.0, nv = 0.0;
     st.fpk_sweep(dm, nm);
+    if (st.stopped()) break;
     const double beta = mixer->mixing();
     // The plain step between the coarse levels: mfg.plain_mixing, scaled with Anderson's mixing
     // when that was halved or doubled back; 0 takes Anderson's mixing itself.
@@ -202,6 +204,7 @@ PolicyTable solve_mfg_on_grid(const Scenario& s, const Grid& g, const std::vecto
         st.v_commit(lv);
       });
     }
+    if (st.stopped()) break;
     const double res_v = dv == 0.0 ? 0.0 : std::sqrt(dv) / std::max(std::sqrt(nv), floor);
     const double res_m = it == 1 ? 1.0 : dm / nm;
     rep.iterations = it;
@@ -271,7 +274,8 @@ PolicyTable solve_mfg_on_grid(const Scenario& s, const Grid& g, const std::vecto
   t.dims = dims;
   t.time = UniformAxis::nodes(0.0, g.time.back(), ntab);
   t.space = g.space;
-  if (rep.status != SolveStatus::diverged) {
+  rep.interrupted = st.stopped();  // the table's fields stay empty
+  if (rep.status != SolveStatus::diverged && !rep.interrupted) {
     if (!full) {
       double dm = 0.0, nm = 0.0;
       st.fpk_sweep(dm, nm);
@@ -318,10 +322,11 @@ PolicyTable solve_mfg_on_grid(const Scenario& s, const Grid& g, const std::vecto
           if (st.checkpoint == 1) m_done.from(static_cast<size_t>(lv) * n);
         },
         every, s.mfg.control_tolerance, s.mfg.control_max_iterations, &worst);
+    rep.interrupted = st.stopped();
     rep.control_residual = worst.residual;
     rep.control_iterations = worst.iterations;
     const int threads = std::max(1, options.threads);
-    if (!all_finite(t.velocity, threads) || !all_finite(t.density, threads)) {
+    if (!rep.interrupted && (!all_finite(t.velocity, threads) || !all_finite(t.density, threads))) {
       rep.status = SolveStatus::diverged;
       rep.failure = "the final control solve gave a non-finite velocity or density";
     }

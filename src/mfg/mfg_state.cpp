@@ -145,6 +145,7 @@ template <class OnLevel>
 void MfgState::advance(int k0, int k1, OnLevel&& on_level) {
   drift(k0, b1);
   for (int k = k0; k < k1; ++k) {
+    if (stopped()) return;
     std::swap(b0, b1);
     drift(k + 1, b1);
     fpk.step(mnew.data(), b0.data(), b1.data(), dt);
@@ -283,6 +284,7 @@ void MfgState::hjb_sweep(const std::function<void(int, LevelSlot&)>& on_level, i
   // level k's control runs one step later (level 0's after an explicit gradient()). In the exact
   // pass the CG overwrites q2 of level k + 1 only after the step that used it.
   for (int k = nt - 1; k >= 0; --k) {
+    if (stopped()) return;
     // With checkpoints, level k's block is recomputed when the sweep enters it from above; level
     // k + 1 is then its successor's checkpoint, which stays stored.
     if (checkpoint > 1 && k % checkpoint != 0 && loaded != k / checkpoint)

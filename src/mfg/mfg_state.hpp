@@ -8,6 +8,7 @@
 // F(v)) are kept for all levels; the Hamiltonian's coefficients, psi, its gradient and the control
 // image live in two slots (levels k and k + 1) during the backward sweep and are handed to a
 // callback per level.
+#include <atomic>
 #include <functional>
 #include <memory>
 #include <vector>
@@ -74,6 +75,10 @@ struct MfgState {
   std::vector<double> work[2], out[2];  // per-thread convolution input and output (n)
   std::vector<double> S, C, phi;        // per-level convolution results (n)
   PhaseClock t_fpk, t_hjb, t_conv, t_control, t_mix, t_table;
+  // SolveOptions::stop: once it is true the sweeps return at the next level, leaving their fields
+  // incomplete (the solve is abandoned).
+  const std::atomic<bool>* stop = nullptr;
+  bool stopped() const { return stop != nullptr && stop->load(std::memory_order_relaxed); }
 
   // Resident size of everything but the space-time fields v and m for n cells (nx x ny) and
   // `threads` threads [bytes]: the model on the grid, the slots, the work arrays, the FPK and HJB
@@ -148,14 +153,15 @@ struct MfgState {
 
   // FPK forward from m0 with the drift A + v; m in place. Adds sum |m_new - m_old| and
   // sum |m_new| over the stored levels (every level, or the checkpoints) in level order to dm
-  // and nm.
+  // and nm. Returns early, with m incomplete, once stopped().
   void fpk_sweep(double& dm, double& nm);
   // Backward HJB sweep with the Hamiltonian of (m, v). For every level k (from nt - 1 to 0) the
   // slot of level k holds its coefficients, psi, p and the Jacobi image g = F(v)_k; then
   // on_level(k, slot) runs. On the levels k that are multiples of exact_every (none when 0) the
   // image is the deflated-CG solution of the control equation from that warm start instead, q2
   // then its 2 w_f Q, and `worst` collects the CG results: the final pass solves exactly only
-  // the levels its table keeps, since the others' images are not used.
+  // the levels its table keeps, since the others' images are not used. Returns early once
+  // stopped().
   void hjb_sweep(const std::function<void(int, LevelSlot&)>& on_level, int exact_every = 0,
                  double tol = 0.0, int max_it = 0, ControlResult* worst = nullptr);
 

@@ -62,6 +62,7 @@ PolicyTable solve_mfg(const Scenario& s, const SolveOptions& options) {
     SolveOptions co = options;
     co.anderson_stride = 0;  // each grid's own stride (its history within the same budget)
     coarse = velocity_only(solve_mfg(c, co));
+    if (coarse.report.interrupted) return coarse;
     if (coarse.report.status == SolveStatus::converged) here.initial_policy = &coarse;
   }
   const Grid g = make_grid(s);
@@ -113,6 +114,7 @@ PolicyTable solve_mfg(const Scenario& s, const SolveOptions& options) {
       std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
 
   PolicyTable t = solve_mfg_on_grid(s, g, rate, here);
+  if (t.report.interrupted) return t;
   const EnergyFloor floor = energy_floor(s);  // stored beside R-bar (docs/model.md section 13)
   t.rate_best = floor.rate_best;
   t.energy_floor = floor.energy_floor;

@@ -13,6 +13,10 @@ std::string describe_solve(const PolicyTable& t) {
   const double rm = r.residual_density.empty() ? 0.0 : r.residual_density.back();
   const double rv = r.residual_velocity.empty() ? 0.0 : r.residual_velocity.back();
   char buf[256];
+  if (r.interrupted) {
+    std::snprintf(buf, sizeof buf, "interrupted after %d iterations", r.iterations);
+    return buf;
+  }
   std::snprintf(buf, sizeof buf, "%s in %d iterations (residuals m %.2e, v %.2e; %.2f s)",
                 to_string(r.status), r.iterations, rm, rv, r.seconds);
   return buf;
@@ -32,6 +36,7 @@ PolicyTable solve_with_options(const Scenario& s, const SolveOptions& given,
   options.threads = std::max(options.threads, threads);
   PolicyTable table = solve_mfg(s, options);  // marks a non-finite table diverged
   table.config_yaml = dump_yaml(s);
+  if (table.report.interrupted) return table;  // incomplete: the caller saw its stop flag set
   switch (table.report.status) {
     case SolveStatus::converged:
       break;

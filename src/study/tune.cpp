@@ -8,7 +8,11 @@
 
 #include "mfswarm/config/load.hpp"
 #include "mfswarm/core/error.hpp"
+#include "mfswarm/io/floor_attributes.hpp"
 #include "mfswarm/io/layout.hpp"
+#include "mfswarm/io/policy_file.hpp"
+#include "mfswarm/io/provenance.hpp"
+#include "mfswarm/io/run_file.hpp"
 #include "mfswarm/study/pipeline.hpp"
 
 namespace mfswarm::study {
@@ -39,7 +43,8 @@ void check_tune_request(const Scenario& base, const TuneRequest& r) {
 
 TuneOutcome tune(const Scenario& base, const TuneRequest& r,
                  const std::function<void(const std::string&)>& warn,
-                 const std::function<void(const TuneStep&)>& progress) {
+                 const std::function<void(const TuneStep&)>& progress,
+                 const std::atomic<bool>* stop) {
   check_tune_request(base, r);
   TuneOutcome out;
   std::vector<double> solved;         // values solved so far
@@ -50,6 +55,7 @@ TuneOutcome tune(const Scenario& base, const TuneRequest& r,
     const Scenario s = apply_overrides(base, {tune_override(r.key, x)});
     // Warm start from the nearest solved value in log value (the latest one on a tie).
     SolveOptions options;
+    options.stop = stop;
     double nearest = std::numeric_limits<double>::infinity();
     for (size_t i = 0; i < solved.size(); ++i) {
       const double d = std::abs(std::log(solved[i] / x));
@@ -60,6 +66,7 @@ TuneOutcome tune(const Scenario& base, const TuneRequest& r,
     }
     PolicyTable t = solve_with_options(
         s, options, [&](const std::string& w) { warn(r.key + " = " + g6(x) + ": " + w); });
+    if (t.report.interrupted) throw Stopped();
     TuneStep step;
     step.value = x;
     step.metric = mf_metric(t, s, r.metric);
@@ -166,6 +173,27 @@ void write_tune(const h5::Group& g, const TuneRequest& r, const TuneOutcome& o) 
       .attach_scale(step, 0);
   h.write("refine", {n}, refine, {"1", "0: bracketing, 1: Brent refinement", 0})
       .attach_scale(step, 0);
+}
+
+TuneVerification verify_tune(const TuneRequest& r, const TuneOutcome& o, const RunResult& run) {
+  TuneVerification v;
+  v.sim = simulated_metric(run, r.metric);
+  v.agrees = std::abs(v.sim.mean - o.metric) <= v.sim.ci95;
+  return v;
+}
+
+void write_tune_file(const h5::Group& f, const TuneRequest& r, const TuneOutcome& o,
+                     const RunResult& run, const TuneVerification& v, const std::string& command) {
+  const io::StorageOptions store{o.scenario.output.compression, o.scenario.output.per_replication};
+  io::write_provenance(f, "tune", {dump_yaml(o.scenario), command});
+  write_tune(f, r, o);
+  f.set_double("sim_metric", v.sim.mean);
+  f.set_double("sim_metric_ci95", v.sim.ci95);
+  f.set_int("sim_metric_defined", v.sim.defined);
+  f.set_int("verified", v.agrees ? 1 : 0);
+  io::write_run_floor(f, run);
+  io::write_policy(f.create_group("policy"), o.policy, store.compression);
+  io::write_run(f.create_group("run"), run, store);
 }
 
 }  // namespace mfswarm::study

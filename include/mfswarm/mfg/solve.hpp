@@ -1,6 +1,7 @@
 #pragma once
 // The mean-field game solver: backward HJB and forward FPK to their fixed point, with the
 // Proposition 1 control at equilibrium. docs/model.md sections 6, 7 and 10.
+#include <atomic>
 #include <functional>
 #include <vector>
 
@@ -27,6 +28,9 @@ struct SolveOptions {
   // Called when the solve of one grid starts, with its cell size [m]: with mfg.coarse_grids > 0
   // the coarser grids are solved first, each from the one before (and `progress` restarts at 1).
   std::function<void(double dx)> on_grid;
+  // When set to true (e.g. by Ctrl-C) the solve stops within one time level of its sweeps and
+  // returns a table with report.interrupted set and its fields incomplete, never to be written.
+  const std::atomic<bool>* stop = nullptr;
 };
 
 // Solves the game for `s` (validated) and returns the policy table; the outcome (converged,

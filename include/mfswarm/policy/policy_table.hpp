@@ -30,6 +30,7 @@ struct SolveReport {
                                   // solve (M - 2 w_f K_m) v = -grad psi [-]
   int control_iterations = 0;     // most CG iterations any level of that final solve took [-]
   std::string failure;            // when diverged: what was not finite, for the user's message
+  bool interrupted = false;       // stopped by SolveOptions::stop: the fields are incomplete
 };
 
 // The fields a table holds: all of them, or what a flight needs unless it uses `local` control

@@ -18,8 +18,16 @@ class SolverDiverged : public std::runtime_error {
   using std::runtime_error::runtime_error;
 };
 
+// Thrown by a study function whose stop flag became true (Ctrl-C): what it computed is
+// incomplete and nothing of it may be written.
+class Stopped : public std::runtime_error {
+ public:
+  Stopped() : std::runtime_error("interrupted; nothing was written") {}
+};
+
 // Solves `s` and stores the effective config in the table. Divergence throws SolverDiverged;
-// non-convergence returns the table and calls `warn` with the final residuals. `progress`
+// non-convergence returns the table and calls `warn` with the final residuals; a solve stopped
+// by options.stop returns its incomplete table (report.interrupted) without either. `progress`
 // (may be empty) receives (iteration, residual of m, residual of v) after every iteration.
 PolicyTable solve_checked(const Scenario& s,
                           const std::function<void(int, double, double)>& progress,

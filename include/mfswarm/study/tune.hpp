@@ -4,6 +4,7 @@
 // the key on a log scale, each evaluation a whole mean-field solve warm-started from the solved
 // value nearest to it (in log value; the first is a cold start). Deterministic: the same base
 // scenario and request give the same evaluations, bit for bit.
+#include <atomic>
 #include <functional>
 #include <string>
 #include <vector>
@@ -12,6 +13,7 @@
 #include "mfswarm/core/root_find.hpp"
 #include "mfswarm/io/h5.hpp"
 #include "mfswarm/policy/policy_table.hpp"
+#include "mfswarm/sim/run_result.hpp"
 #include "mfswarm/study/reliability.hpp"
 
 namespace mfswarm::study {
@@ -58,10 +60,11 @@ void check_tune_request(const Scenario& base, const TuneRequest& r);
 
 // Runs the search. SolverDiverged (pipeline.hpp) propagates; a solve that does not converge is
 // reported through `warn` and kept in the history with its status. `progress` (may be empty)
-// hears of every evaluation.
+// hears of every evaluation. Once `stop` is true the running solve stops and Stopped is thrown.
 TuneOutcome tune(const Scenario& base, const TuneRequest& r,
                  const std::function<void(const std::string&)>& warn,
-                 const std::function<void(const TuneStep&)>& progress = {});
+                 const std::function<void(const TuneStep&)>& progress = {},
+                 const std::atomic<bool>* stop = nullptr);
 
 // "the target time_avg_collision_fraction = 0.01 is not reachable ..." with the closest value;
 // empty when the outcome is `found`.
@@ -71,5 +74,19 @@ std::string describe_miss(const TuneRequest& r, const TuneOutcome& o);
 // threshold, tolerance, range_lo, range_hi, status, value, value_text, mf_metric; datasets
 // history/{value, metric, iterations, seconds, converged, refine}.
 void write_tune(const h5::Group& g, const TuneRequest& r, const TuneOutcome& o);
+
+// The verifying run's metric (its mean, CI and replications that define it) and whether the
+// search's mean-field metric lies within its 95% CI.
+struct TuneVerification {
+  MeanCi sim;
+  bool agrees = false;
+};
+TuneVerification verify_tune(const TuneRequest& r, const TuneOutcome& o, const RunResult& run);
+
+// The whole tune file into the empty root `f`: provenance (kind "tune", the chosen scenario's
+// config, `command`), write_tune, the verification (sim_metric, sim_metric_ci95,
+// sim_metric_defined, verified), the run's floor, and groups `policy` and `run`.
+void write_tune_file(const h5::Group& f, const TuneRequest& r, const TuneOutcome& o,
+                     const RunResult& run, const TuneVerification& v, const std::string& command);
 
 }  // namespace mfswarm::study
