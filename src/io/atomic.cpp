@@ -69,6 +69,12 @@ void write_file_atomically(const std::string& path, const std::function<void(h5:
   });
 }
 
+std::string file_image(const std::string& name, const std::function<void(h5::File&)>& writer) {
+  h5::File file = h5::File::create_in_memory(name);
+  writer(file);
+  return file.image();
+}
+
 void copy_file_atomically(const std::string& source, const std::string& path,
                           const std::function<void(h5::File&)>& edit) {
   through_temporary(path, [&](const std::string& tmp) {

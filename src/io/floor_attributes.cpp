@@ -5,11 +5,15 @@
 
 namespace mfswarm::io {
 
+std::vector<Attribute> energy_floor_attributes(double rate_best, double energy_floor) {
+  return {{"rate_best", rate_best},
+          {"rate_best_units", std::string("bit/s")},
+          {"energy_floor", energy_floor},
+          {"energy_floor_units", std::string("J/bit")}};
+}
+
 void write_energy_floor(const h5::Node& n, double rate_best, double energy_floor) {
-  n.set_double("rate_best", rate_best);
-  n.set_string("rate_best_units", "bit/s");
-  n.set_double("energy_floor", energy_floor);
-  n.set_string("energy_floor_units", "J/bit");
+  write_attributes(n, energy_floor_attributes(rate_best, energy_floor));
 }
 
 void write_saving_ceiling(const h5::Node& n, const SavingCeiling& c) {

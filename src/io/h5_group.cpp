@@ -1,5 +1,7 @@
 // Files and groups of the HDF5 wrapper.
+#include <atomic>
 #include <filesystem>
+#include <string>
 
 #include "mfswarm/core/error.hpp"
 #include "mfswarm/io/h5.hpp"
@@ -9,6 +11,8 @@ namespace {
 
 // Switches HDF5's automatic error printing off; failures come back as exceptions instead.
 void quiet() { H5Eset_auto2(H5E_DEFAULT, nullptr, nullptr); }
+// The in-memory driver's growth step [bytes].
+constexpr std::size_t kImageIncrement = 1 << 20;
 
 herr_t collect_link(hid_t, const char* name, const H5L_info_t*, void* data) {
   static_cast<std::vector<std::string>*>(data)->emplace_back(name);
@@ -111,6 +115,29 @@ File File::create(const std::string& path) {
     throw WriteError("cannot write '" + path + "': " + describe_write_failure("cannot create it"));
   discarded_reason(f.get());  // forgets an earlier file of this name
   return File(std::move(f), path, "/", false);
+}
+
+File File::create_in_memory(const std::string& name) {
+  quiet();
+  // Each in-memory file needs a name of its own while it is open (HDF5 keeps a list of open files).
+  static std::atomic<unsigned long> counter{0};
+  const std::string unique = name + " (in memory " + std::to_string(++counter) + ")";
+  Id fapl(H5Pcreate(H5P_FILE_ACCESS), H5Pclose);
+  H5Pset_fapl_core(fapl.get(), kImageIncrement, 0);
+  Id f(H5Fcreate(unique.c_str(), H5F_ACC_TRUNC, H5P_DEFAULT, fapl.get()), H5Fclose);
+  if (!f.valid())
+    throw WriteError("cannot create '" + name + "' in memory: " + last_hdf5_message());
+  return File(std::move(f), name, "/", false);
+}
+
+std::string File::image() const {
+  flush();
+  const ssize_t size = H5Fget_file_image(id(), nullptr, 0);
+  if (size < 0) fail("cannot take the file's image");
+  std::string bytes(static_cast<std::size_t>(size), '\0');
+  if (H5Fget_file_image(id(), bytes.data(), bytes.size()) != size)
+    fail("cannot take the file's image");
+  return bytes;
 }
 
 namespace {

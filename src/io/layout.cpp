@@ -14,6 +14,17 @@ std::string shape_string(const std::vector<hsize_t>& shape) {
   return s + ")";
 }
 
+void write_attributes(const h5::Node& n, const std::vector<Attribute>& attributes) {
+  for (const Attribute& a : attributes) {
+    if (const auto* i = std::get_if<std::int64_t>(&a.value))
+      n.set_int(a.name, *i);
+    else if (const auto* d = std::get_if<double>(&a.value))
+      n.set_double(a.name, *d);
+    else
+      n.set_string(a.name, std::get<std::string>(a.value));
+  }
+}
+
 h5::Dataset write_axis(const h5::Group& g, const std::string& name, const UniformAxis& axis,
                        const std::string& units, const std::string& description) {
   std::vector<double> points(static_cast<std::size_t>(std::max(axis.size, 0)));

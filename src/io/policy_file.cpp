@@ -59,22 +59,30 @@ std::unique_ptr<T[]> every_kth_level(const std::vector<double>& v, int k, std::s
 
 namespace {
 
+// How write_policy stores the fields, for the group's description.
+constexpr const char* kStoredLevels =
+    "the fields are stored on every time_stride-th level of the solver's time step "
+    "solver_time_step [s] and are interpolated linearly in time between them";
+
 // The attributes shared by the full table and its overview; `stored` says how the fields are kept.
-void write_policy_attributes(const h5::Group& g, const PolicyTable& t, const std::string& stored) {
-  g.set_int("dims", t.dims);
-  g.set_string("status", to_string(t.report.status));
-  g.set_int("iterations", t.report.iterations);
-  g.set_string("config", t.config_yaml);
-  g.set_double("a_m", t.a_m);
-  g.set_double("w_e", t.w_e);
-  g.set_double("rate_unit", t.rate_unit);
-  g.set_double("solver_time_step", t.time.step);
-  if (t.rate_best > 0.0) write_energy_floor(g, t.rate_best, t.energy_floor);
-  g.set_string("description",
+std::vector<Attribute> policy_attributes(const PolicyTable& t, const std::string& stored) {
+  std::vector<Attribute> a{{"dims", std::int64_t{t.dims}},
+                           {"status", std::string(to_string(t.report.status))},
+                           {"iterations", std::int64_t{t.report.iterations}},
+                           {"config", t.config_yaml},
+                           {"a_m", t.a_m},
+                           {"w_e", t.w_e},
+                           {"rate_unit", t.rate_unit},
+                           {"solver_time_step", t.time.step}};
+  if (t.rate_best > 0.0)
+    for (Attribute& f : energy_floor_attributes(t.rate_best, t.energy_floor))
+      a.push_back(std::move(f));
+  a.push_back({"description",
                "mean-field policy table; Proposition 1 with a UAV's own rate R [bit/s]: "
                "v = (flock_q - grad_psi) / (a_m * w_e * rate_unit / R + flock_s); "
                "a_m [kg], w_e [-], rate_unit [bit/s]; " +
-                   stored);
+                   stored});
+  return a;
 }
 
 void write_solver(const h5::Group& g, const PolicyTable& t, int compression) {
@@ -119,6 +127,45 @@ void write_expected_rate(const h5::Group& g, const PolicyTable& t,
 
 }  // namespace
 
+PolicyLayout policy_layout(const PolicyTable& t, int time_stride) {
+  const int stride = std::max(1, time_stride);
+  PolicyLayout l;
+  l.attributes = policy_attributes(t, kStoredLevels);
+  l.attributes.push_back({"time_stride", std::int64_t{stride}});
+  const UniformAxis kept{t.time.origin, t.time.step * stride, (t.time.size - 1) / stride + 1};
+  l.axes.push_back({"time", kept, false, "s", "time levels of the table"});
+  l.axes.push_back({"x", t.space[0], false, "m", "cell centres along x"});
+  std::vector<std::string> space{"x"};
+  if (t.dims == 2) {
+    l.axes.push_back({"y", t.space[1], false, "m", "cell centres along y"});
+    l.axes.push_back(
+        {"component", UniformAxis{0.0, 1.0, 2}, true, "1", "vector component: 0 = x, 1 = y"});
+    space.push_back("y");
+  }
+  std::vector<std::string> scalar{"time"}, vector;
+  scalar.insert(scalar.end(), space.begin(), space.end());
+  vector = scalar;
+  if (t.dims == 2) vector.push_back("component");
+  const std::string comp = t.dims == 2 ? "; last dimension: components (x, y)" : "";
+  l.arrays = {
+      {"velocity", vector, &t.velocity, "m/s", "equilibrium control v*(t, z)" + comp},
+      {"grad_psi", vector, &t.grad_psi, "cost/m", "gradient of the value function" + comp},
+      {"flock_q", vector, &t.flock_q, "cost*s/m",
+       "2 w_f Q(t, z), Q = int m(y) v(y) / K(z - y) dy" + comp},
+      {"flock_s", scalar, &t.flock_s, "cost*s^2/m^2", "2 w_f S(t, z), S = int m(y) / K(z - y) dy"},
+      {"density", scalar, &t.density, t.dims == 2 ? "1/m^2" : "1/m",
+       "mean-field density m(t, z), integrates to 1"},
+      {"value", scalar, &t.value, "cost*s", "value function psi(t, z)"},
+      {"expected_rate", space, &t.expected_rate, "bit/s",
+       "expected rate over users, LOS state, shadowing and fading"},
+      {"collision_fraction",
+       {"time"},
+       &t.collision_fraction,
+       "1",
+       "mean-field collision fraction int int m m 1(|z - y| < d_s)"}};
+  return l;
+}
+
 void write_policy(const h5::Group& g, const PolicyTable& t, int compression) {
   write_policy(g, t, compression, storage_for(t));
 }
@@ -129,74 +176,53 @@ void write_policy(const h5::Group& g, const PolicyTable& t, int compression,
   if ((t.time.size - 1) % stride != 0)
     g.fail("time_stride " + std::to_string(stride) + " does not divide the " +
            std::to_string(t.time.size - 1) + " time steps of the table");
-  const UniformAxis kept{t.time.origin, t.time.step * stride, (t.time.size - 1) / stride + 1};
-  const std::string density_units = t.dims == 2 ? "1/m^2" : "1/m";
-  write_policy_attributes(g, t,
-                          "the fields are stored on every time_stride-th level of the solver's "
-                          "time step solver_time_step [s] and are interpolated linearly in time "
-                          "between them");
-  g.set_int("time_stride", stride);
-
-  const h5::Dataset time = write_axis(g, "time", kept, "s", "time levels of the table");
-  const std::vector<h5::Dataset> space_scales = write_space_axes(g, t);
-  const Shapes sh = shapes_of(t.dims, kept, t.space[0], t.space[1]);
-  const char* comp = t.dims == 2 ? "; last dimension: components (x, y)" : "";
-  std::vector<h5::Dataset> component;  // the vector fields' last axis, on the plane only
-  if (t.dims == 2) component.push_back(write_component_axis(g, 2));
-
-  // A field over (t, space...): the kept levels, in single precision where the storage asks for
-  // it and every value fits; time on dimension 0 and the space scales after it.
-  const std::size_t cells = static_cast<std::size_t>(t.cells());
-  auto field = [&](const char* name, const std::vector<hsize_t>& shape,
-                   const std::vector<double>& v, std::size_t per_cell, const std::string& units,
-                   const std::string& description) {
-    const std::size_t level = cells * per_cell;
-    if (v.size() != static_cast<std::size_t>(t.time.size) * level)
-      g.fail(name, "holds " + std::to_string(v.size()) + " values, the table's axes need " +
-                       std::to_string(static_cast<std::size_t>(t.time.size) * level));
-    const bool single = storage.single_precision && fits_float(v, h5::compression_threads());
-    const h5::DatasetOptions options{units, description, compression};
-    const std::size_t kept_levels = static_cast<std::size_t>(kept.size);
-    const h5::Dataset d =
-        single ? g.write(name, shape, every_kth_level<float>(v, stride, level, kept_levels).get(),
-                         options)
-        : stride == 1
-            ? g.write(name, shape, v, options)
-            : g.write(name, shape, every_kth_level<double>(v, stride, level, kept_levels).get(),
-                      options);
-    unsigned dim = 0;
-    d.attach_scale(time, dim++);
-    for (const h5::Dataset& s : space_scales) d.attach_scale(s, dim++);
-    if (per_cell > 1) d.attach_scale(component.at(0), dim);
+  const PolicyLayout layout = policy_layout(t, stride);
+  write_attributes(g, layout.attributes);
+  std::vector<std::pair<std::string, h5::Dataset>> scales;
+  for (const PolicyAxis& a : layout.axes)
+    scales.emplace_back(a.name, a.index ? write_index_axis(g, a.name, a.axis.size, 0, a.description)
+                                        : write_axis(g, a.name, a.axis, a.units, a.description));
+  auto axis_of = [&](const std::string& name) -> std::size_t {
+    for (std::size_t k = 0; k < scales.size(); ++k)
+      if (scales[k].first == name) return k;
+    g.fail("the layout names an axis '" + name + "' it does not have");
   };
-  const std::size_t d = static_cast<std::size_t>(t.dims);
-  field("velocity", sh.vector_field, t.velocity, d, "m/s",
-        std::string("equilibrium control v*(t, z)") + comp);
-  field("grad_psi", sh.vector_field, t.grad_psi, d, "cost/m",
-        std::string("gradient of the value function") + comp);
-  field("flock_q", sh.vector_field, t.flock_q, d, "cost*s/m",
-        std::string("2 w_f Q(t, z), Q = int m(y) v(y) / K(z - y) dy") + comp);
-  field("flock_s", sh.scalar_field, t.flock_s, 1, "cost*s^2/m^2",
-        "2 w_f S(t, z), S = int m(y) / K(z - y) dy");
-  field("density", sh.scalar_field, t.density, 1, density_units,
-        "mean-field density m(t, z), integrates to 1");
-  field("value", sh.scalar_field, t.value, 1, "cost*s", "value function psi(t, z)");
-  write_expected_rate(g, t, sh.space, space_scales, compression);
-  if (t.collision_fraction.size() != static_cast<std::size_t>(t.time.size))
-    g.fail("collision_fraction holds " + std::to_string(t.collision_fraction.size()) +
-           " values, the table has " + std::to_string(t.time.size) + " time levels");
-  std::vector<double> collision(static_cast<std::size_t>(kept.size));
-  for (std::size_t k = 0; k < collision.size(); ++k)
-    collision[k] = t.collision_fraction[k * static_cast<std::size_t>(stride)];
-  g.write("collision_fraction", sh.time, collision,
-          {"1", "mean-field collision fraction int int m m 1(|z - y| < d_s)", compression})
-      .attach_scale(time, 0);
+
+  // An array over its axes: a field over (t, space...) on the kept levels, in single precision
+  // where the storage asks for it and every value fits; the scales attached in order.
+  for (const PolicyArray& a : layout.arrays) {
+    std::vector<hsize_t> shape;
+    for (const std::string& d : a.dims)
+      shape.push_back(static_cast<hsize_t>(layout.axes[axis_of(d)].axis.size));
+    const bool timed = a.dims.front() == "time";
+    std::size_t level = 1;  // values per time level (all values when untimed)
+    for (std::size_t k = timed ? 1 : 0; k < shape.size(); ++k) level *= shape[k];
+    const std::size_t levels = timed ? static_cast<std::size_t>(t.time.size) : 1;
+    if (a.values->size() != levels * level)
+      g.fail(a.name, "holds " + std::to_string(a.values->size()) +
+                         " values, the table's axes need " + std::to_string(levels * level));
+    const bool single = timed && a.dims.size() > 1 && storage.single_precision &&
+                        fits_float(*a.values, h5::compression_threads());
+    const h5::DatasetOptions options{a.units, a.description, compression};
+    const std::size_t kept = timed ? static_cast<std::size_t>(shape[0]) : 1;
+    const h5::Dataset d =
+        single ? g.write(a.name, shape,
+                         every_kth_level<float>(*a.values, stride, level, kept).get(), options)
+        : (stride == 1 || !timed)
+            ? g.write(a.name, shape, *a.values, options)
+            : g.write(a.name, shape, every_kth_level<double>(*a.values, stride, level, kept).get(),
+                      options);
+    for (unsigned k = 0; k < a.dims.size(); ++k)
+      d.attach_scale(scales[axis_of(a.dims[k])].second, k);
+  }
   write_solver(g, t, compression);
 }
 
 void write_policy_overview(const h5::Group& g, const PolicyTable& t, int compression,
                            int max_time_levels) {
-  write_policy_attributes(g, t, "an overview: only the density, at every time_stride-th level");
+  write_attributes(g, policy_attributes(t,
+                                        "an overview: only the density, at every time_stride-th "
+                                        "level"));
   const int nt = t.time.size;
   const int stride = std::max(1, (nt - 1 + max_time_levels - 2) / std::max(1, max_time_levels - 1));
   const int levels = (nt - 1) / stride + 1;
@@ -291,14 +317,19 @@ void save_policy_file(const std::string& path, const PolicyTable& table,
   save_policy_file(path, table, provenance, compression, storage_for(table));
 }
 
+void write_policy_file(const h5::Group& root, const PolicyTable& table,
+                       const Provenance& provenance, int compression,
+                       const PolicyStorage& storage) {
+  Provenance p = provenance;
+  p.config_yaml.clear();  // the policy group writes the table's own `config`
+  write_provenance(root, "policy", p);
+  write_policy(root, table, compression, storage);
+}
+
 void save_policy_file(const std::string& path, const PolicyTable& table,
                       const Provenance& provenance, int compression, const PolicyStorage& storage) {
-  write_file_atomically(path, [&](h5::File& f) {
-    Provenance p = provenance;
-    p.config_yaml.clear();  // the policy group writes the table's own `config`
-    write_provenance(f, "policy", p);
-    write_policy(f, table, compression, storage);
-  });
+  write_file_atomically(
+      path, [&](h5::File& f) { write_policy_file(f, table, provenance, compression, storage); });
 }
 
 PolicyTable load_policy_file(const std::string& path, PolicyFields fields) {

@@ -180,13 +180,17 @@ RunResult read_run(const h5::Group& g) {
   return r;
 }
 
+void write_run_file(const h5::Group& root, const RunResult& result, const Provenance& provenance,
+                    const PolicyTable* policy, const StorageOptions& options) {
+  write_provenance(root, "run", provenance);
+  write_run(root, result, options);
+  if (policy != nullptr) write_policy(root.create_group("policy"), *policy, options.compression);
+}
+
 void save_run_file(const std::string& path, const RunResult& result, const Provenance& provenance,
                    const PolicyTable* policy, const StorageOptions& options) {
-  write_file_atomically(path, [&](h5::File& f) {
-    write_provenance(f, "run", provenance);
-    write_run(f, result, options);
-    if (policy != nullptr) write_policy(f.create_group("policy"), *policy, options.compression);
-  });
+  write_file_atomically(
+      path, [&](h5::File& f) { write_run_file(f, result, provenance, policy, options); });
 }
 
 RunResult load_run_file(const std::string& path) {

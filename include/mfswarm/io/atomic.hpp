@@ -17,6 +17,11 @@ std::string temporary_path(const std::string& path);
 // Creates a new file at `path` whose content `writer` produces (into the root group).
 void write_file_atomically(const std::string& path, const std::function<void(h5::File&)>& writer);
 
+// The bytes of the file whose content `writer` produces, built in memory without touching the
+// disk (h5::File::create_in_memory): what write_file_atomically would put at a path, for readers
+// that take bytes (the Python module's xarray views). `name` names it in messages.
+std::string file_image(const std::string& name, const std::function<void(h5::File&)>& writer);
+
 // Puts at `path` a copy of the file `source` changed by `edit` (opened for writing).
 void copy_file_atomically(const std::string& source, const std::string& path,
                           const std::function<void(h5::File&)>& edit);

@@ -31,8 +31,12 @@ struct CeilingTable {
   SweepGrid grid;  // point_index: positions in `cells`
 };
 
-// Writes `table` atomically at `path`: the sweep root (write_sweep_root, kind "ceiling") and
-// `num_cells`, then `cells/` and (when it has axes) `grid/`.
+// A ceiling file's content into its empty root `root`: the sweep root (write_sweep_root, kind
+// "ceiling") and `num_cells`, then `cells/` and (when it has axes) `grid/`.
+void write_ceiling(const h5::File& root, const SweepIdentity& id, const Provenance& prov,
+                   const CeilingTable& table);
+
+// Writes `table` atomically at `path` (write_ceiling).
 void write_ceiling_file(const std::string& path, const SweepIdentity& id, const Provenance& prov,
                         const CeilingTable& table);
 

@@ -4,11 +4,15 @@
 // baseline saving_ceiling and saving_ceiling_ci95 [1]. Shared by the policy, run, point and tune
 // layouts.
 #include "mfswarm/channel/energy_floor.hpp"
+#include <vector>
+
 #include "mfswarm/io/h5.hpp"
+#include "mfswarm/io/layout.hpp"
 #include "mfswarm/sim/run_result.hpp"
 
 namespace mfswarm::io {
 
+std::vector<Attribute> energy_floor_attributes(double rate_best, double energy_floor);
 void write_energy_floor(const h5::Node& n, double rate_best, double energy_floor);
 void write_saving_ceiling(const h5::Node& n, const SavingCeiling& c);
 

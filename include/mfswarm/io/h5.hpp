@@ -197,6 +197,13 @@ class File : public Group {
   // Opens an existing file for reading and writing (appending groups). Open failures throw
   // InputError; later failures WriteError.
   static File open_write(const std::string& path);
+  // Creates a file that lives in memory only (HDF5's core driver, no backing store), named `name`
+  // in messages; image() gives its bytes. Throws WriteError.
+  static File create_in_memory(const std::string& name);
+
+  // The bytes of the whole file as it stands (flushed first): what a reader of the same file
+  // written to disk would see. Throws WriteError.
+  std::string image() const;
 
   // Writes everything to disk; throws WriteError on failure (e.g. the disk is full).
   void flush() const;

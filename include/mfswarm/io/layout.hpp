@@ -1,7 +1,9 @@
 #pragma once
 // Pieces shared by the policy and run layouts: uniform axes stored as dimension scales, reads
 // checked against the expected shape, and the timing profile.
+#include <cstdint>
 #include <string>
+#include <variant>
 #include <vector>
 
 #include "mfswarm/core/axis.hpp"
@@ -9,6 +11,14 @@
 #include "mfswarm/io/h5.hpp"
 
 namespace mfswarm::io {
+
+// A scalar attribute of a layout: an integer, a number or a text. A layout given as a list of them
+// is written by write_attributes and shown as it is by readers that need no file (Python's views).
+struct Attribute {
+  std::string name;
+  std::variant<std::int64_t, double, std::string> value;
+};
+void write_attributes(const h5::Node& n, const std::vector<Attribute>& attributes);
 
 // Stores the points of `axis` as a 1-D dimension scale `name` with attributes origin and step
 // (so that the axis reads back exactly) and `units`.

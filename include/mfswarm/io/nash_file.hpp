@@ -27,7 +27,11 @@ struct NashTable {
   std::vector<std::pair<std::string, double>> attributes;  // root attributes
 };
 
-// Writes `t` atomically at `path`: provenance (kind "nash"), the root attributes, then the data.
+// A nash file's content into its empty root `root`: provenance (kind "nash"), the root
+// attributes, then the data.
+void write_nash_file(const h5::Group& root, const NashTable& t, const Provenance& prov);
+
+// Writes `t` atomically at `path` (write_nash_file).
 void save_nash_file(const std::string& path, const NashTable& t, const Provenance& prov);
 
 }  // namespace mfswarm::io

@@ -6,11 +6,35 @@
 #include <string>
 
 #include "mfswarm/io/h5.hpp"
+#include "mfswarm/io/layout.hpp"
 #include "mfswarm/io/provenance.hpp"
 #include "mfswarm/policy/policy_table.hpp"
 #include "mfswarm/policy/storage.hpp"
 
 namespace mfswarm::io {
+
+// The policy layout as data: what write_policy writes, and what the Python module's
+// Policy.to_xarray() shows over the table's own memory, names and attributes alike.
+struct PolicyAxis {
+  std::string name;        // time, x, y (uniform: origin and step attributes) or component
+  UniformAxis axis;        // the points; component: 0, 1, .. (index = true)
+  bool index = false;      // an int64 index axis without coordinates (write_index_axis)
+  std::string units, description;
+};
+struct PolicyArray {
+  std::string name;
+  std::vector<std::string> dims;                // dimension (axis) names, outermost first
+  const std::vector<double>* values = nullptr;  // the table's own, row-major over `dims` (every
+                                                // time level; the file keeps every k-th)
+  std::string units, description;
+};
+struct PolicyLayout {
+  std::vector<Attribute> attributes;  // of the policy group
+  std::vector<PolicyAxis> axes;       // time on the table's kept levels (time_stride)
+  std::vector<PolicyArray> arrays;    // per-level fields, then expected_rate, collision_fraction
+};
+// The layout of `table` stored on every `time_stride`-th level (1: every level).
+PolicyLayout policy_layout(const PolicyTable& table, int time_stride = 1);
 
 // Writes `table` into group `g` (which should be empty), stored as storage_for(table) says, or as
 // `storage` says. Throws h5::WriteError (also for a time_stride that does not divide nt - 1).
@@ -30,8 +54,15 @@ PolicyTable read_policy(const h5::Group& g, PolicyFields fields = PolicyFields::
 void write_policy_overview(const h5::Group& g, const PolicyTable& table, int compression,
                            int max_time_levels = 201);
 
-// Atomically writes a policy file: provenance (kind "policy"; config from table.config_yaml) and
-// the policy at the root. `provenance.config_yaml` is ignored: the table carries its own config.
+// A policy file's content into its empty root `root`: provenance (kind "policy"; config from
+// table.config_yaml) and the policy at the root. `provenance.config_yaml` is ignored: the table
+// carries its own config.
+void write_policy_file(const h5::Group& root, const PolicyTable& table,
+                       const Provenance& provenance, int compression,
+                       const PolicyStorage& storage);
+
+// Atomically writes a policy file (write_policy_file), stored as storage_for(table) says unless
+// `storage` is given.
 void save_policy_file(const std::string& path, const PolicyTable& table,
                       const Provenance& provenance, int compression = 0);
 void save_policy_file(const std::string& path, const PolicyTable& table,

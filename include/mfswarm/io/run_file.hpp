@@ -19,8 +19,12 @@ void write_run(const h5::Group& g, const RunResult& result, const StorageOptions
 // Throws InputError naming the file, the dataset and what is wrong.
 RunResult read_run(const h5::Group& g);
 
-// Atomically writes a run file: provenance (kind "run"), the run at the root, and `policy` (when
-// not null) in group `policy`.
+// A run file's content into its empty root `root`: provenance (kind "run"), the run at the root,
+// and `policy` (when not null) in group `policy`.
+void write_run_file(const h5::Group& root, const RunResult& result, const Provenance& provenance,
+                    const PolicyTable* policy, const StorageOptions& options);
+
+// Atomically writes a run file (write_run_file).
 void save_run_file(const std::string& path, const RunResult& result, const Provenance& provenance,
                    const PolicyTable* policy, const StorageOptions& options);
 
