@@ -186,13 +186,26 @@ TEST(SimRun, MfPredictionAndStop) {
     EXPECT_LE(pr.replications_done, pr.replications_total);
     EXPECT_LE(pr.steps_done, pr.steps_total);
   };
+  // Stopped before it starts: no replication starts (none reports), no statistics are made.
   const RunResult q = simulate(s, &t, o);
-  EXPECT_EQ(calls, s.sim.replications);
+  EXPECT_EQ(calls, 0);
   for (const Counter& c : q.counters) {
     if (c.name != "completed_steps") continue;
     for (auto k : c.per_replication) EXPECT_EQ(k, 0);
   }
-  EXPECT_EQ(q.find_summary("time_avg_collision_fraction")->defined, 0);
+  EXPECT_TRUE(q.summaries.empty());
+  // Stopped when the first replication ends: it is complete, and no other one starts.
+  stop = false;
+  o.threads = 1;
+  o.progress = [&](const SimProgress& pr) {
+    if (pr.replications_done >= 1) stop = true;
+  };
+  const RunResult h = simulate(s, &t, o);
+  for (const Counter& c : h.counters) {
+    if (c.name != "completed_steps") continue;
+    EXPECT_EQ(c.per_replication[0], h.time.size);
+    for (std::size_t r = 1; r < c.per_replication.size(); ++r) EXPECT_EQ(c.per_replication[r], 0);
+  }
 }
 
 }  // namespace

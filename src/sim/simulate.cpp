@@ -229,6 +229,7 @@ RunResult simulate(const Scenario& s, const PolicyTable* policy, const SimOption
     if (per_rep > 1) pool = std::make_unique<SlabPool>(per_rep);
     Clock::time_point last_check = Clock::now();
     for (int r = first + next++; r < last; r = first + next++) {
+      if (options.stop && options.stop->load(std::memory_order_relaxed)) break;  // none started
       const Rng rng(s.sim.seed, static_cast<std::uint32_t>(r));
       StepScratch sc;  // a fresh collision engine per replication: its tree is built on t_0
       sc.pool = pool.get();
@@ -299,7 +300,8 @@ RunResult simulate(const Scenario& s, const PolicyTable* policy, const SimOption
   }
 
   res.collision_fraction_mf = mf_collision_prediction(p.policy ? p.policy : policy, res.time);
-  if (whole) compute_statistics(res);
+  // A stopped run is incomplete and never used: no statistics of it.
+  if (whole && !(options.stop && options.stop->load())) compute_statistics(res);
   res.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall0).count();
   return res;
 }

@@ -29,7 +29,9 @@ struct SimOptions {
   // Called (from any worker thread, serialised) at least every kProgressInterval of wall time
   // while steps finish, and after every replication; the CLI draws a progress bar.
   std::function<void(const SimProgress&)> progress;
-  const std::atomic<bool>* stop = nullptr;  // when set to true, the run stops early (interrupted)
+  // When set to true the run stops early (interrupted): the running replications end at their
+  // next step, no further one starts, and no statistics are computed.
+  const std::atomic<bool>* stop = nullptr;
   // Only replications [first_replication, first_replication + replication_count) are flown (the
   // rows of the others stay NaN / 0), and the statistics are left to compute_statistics, once the
   // other blocks are merged in. replication_count < 0: every replication, statistics included.
