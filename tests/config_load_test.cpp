@@ -2,6 +2,7 @@
 // message and 1-based position, all problems of one input together.
 #include <gtest/gtest.h>
 
+#include <cerrno>
 #include <cmath>
 #include <string>
 #include <vector>
@@ -311,6 +312,18 @@ TEST(ConfigLoad, MissingFileIsReportedClearly) {
     EXPECT_EQ(e.problems()[0].str(),
               "/nonexistent/dir/x.yaml: cannot open config file '/nonexistent/dir/x.yaml': No such "
               "file or directory; give an existing YAML file to --config");
+  }
+}
+
+// A file that cannot be opened is a FileError, an InputError that carries errno.
+TEST(ConfigLoad, UnopenableFileIsAFileErrorWithItsErrno) {
+  test::TempDir dir;
+  try {
+    read_config_text((dir / "none.yaml").string());
+    ADD_FAILURE() << "read a missing file";
+  } catch (const FileError& e) {
+    EXPECT_EQ(e.error_number(), ENOENT);
+    EXPECT_EQ(e.problems().front().where.file, (dir / "none.yaml").string());
   }
 }
 

@@ -5,8 +5,10 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include <cerrno>
 #include <filesystem>
 #include <stdexcept>
+#include <utility>
 
 #include "io_fixtures.hpp"
 #include "mfswarm/core/error.hpp"
@@ -107,6 +109,31 @@ TEST(AtomicWrite, UnwritableFolderThrowsAndLeavesNothing) {
   EXPECT_THROW(io::write_file_atomically((dir / "missing" / "x.h5").string(),
                                          [](h5::File& f) { write_marker(f, 1.0); }),
                h5::WriteError);
+}
+
+// check_writable refuses, before any work, an output whose folder is missing, or that is a
+// folder, each a FileError with its errno; a writable path passes. Opening a missing file for
+// reading is a FileError too.
+TEST(CheckWritable, RefusesWhatCannotBeWrittenWithItsErrno) {
+  test::TempDir dir;
+  EXPECT_NO_THROW(io::check_writable((dir / "out.h5").string(), "-o"));
+  const std::pair<std::string, int> cases[] = {{(dir / "none" / "out.h5").string(), ENOENT},
+                                               {dir.path().string(), EISDIR}};
+  for (const auto& [path, err] : cases) {
+    try {
+      io::check_writable(path, "-o");
+      ADD_FAILURE() << path;
+    } catch (const FileError& e) {
+      EXPECT_EQ(e.error_number(), err) << path;
+      EXPECT_EQ(e.problems().front().key, "-o");
+    }
+  }
+  try {
+    (void)h5::File::open_read((dir / "missing.h5").string());
+    ADD_FAILURE() << "opened a missing file";
+  } catch (const FileError& e) {
+    EXPECT_EQ(e.error_number(), ENOENT);
+  }
 }
 
 }  // namespace

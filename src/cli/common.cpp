@@ -4,7 +4,6 @@
 
 #include <CLI/CLI.hpp>
 #include <algorithm>
-#include <filesystem>
 #include <thread>
 
 #include "cli/ranks.hpp"
@@ -48,19 +47,5 @@ int thread_count(const CommonOptions& opts) {
 }
 
 bool show_progress(const CommonOptions& opts) { return !opts.quiet && isatty(STDERR_FILENO) == 1; }
-
-void check_writable(const std::string& path, const std::string& flag) {
-  namespace fs = std::filesystem;
-  fs::path dir = fs::path(path).parent_path();
-  if (dir.empty()) dir = ".";
-  std::error_code ec;
-  if (!fs::is_directory(dir, ec))
-    throw InputError(flag, "folder '" + dir.string() + "' of '" + path +
-                               "' does not exist; create it or choose another path");
-  if (access(dir.c_str(), W_OK) != 0)
-    throw InputError(flag, "folder '" + dir.string() + "' is not writable; choose a writable path");
-  if (fs::is_directory(path, ec))
-    throw InputError(flag, "'" + path + "' is a folder; give a file name");
-}
 
 }  // namespace mfswarm::cli

@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "mfswarm/config/scenario.hpp"
+#include "mfswarm/io/atomic.hpp"
 
 // CLI11 is header-only and costs seconds per compile unit: only the files that build commands
 // include it.
@@ -51,8 +52,9 @@ int thread_count(const CommonOptions& opts);
 // True when progress lines should be drawn: stderr is a terminal and --quiet is off.
 bool show_progress(const CommonOptions& opts);
 
-// Fails with InputError before any computing when `path`'s folder is missing or not writable.
-void check_writable(const std::string& path, const std::string& flag);
+// Fails with InputError (a FileError) before any computing when `path`'s folder is missing or not
+// writable (io/atomic.hpp).
+using io::check_writable;
 
 // The subcommands; each lives in its own <name>_command.cpp and registers itself on `app`.
 // A subcommand's callback throws InputError for bad input; main() turns it into exit code 2.

@@ -265,10 +265,10 @@ std::string read_config_text(const std::string& path) {
   std::ifstream in(path, std::ios::binary);
   if (!in) {
     const int err = errno;
-    throw InputError("",
-                     "cannot open config file '" + path + "': " + std::strerror(err) +
-                         "; give an existing YAML file to --config",
-                     SourceLocation{path, 0, 0});
+    throw FileError("",
+                    "cannot open config file '" + path + "': " + std::strerror(err) +
+                        "; give an existing YAML file to --config",
+                    SourceLocation{path, 0, 0}, err);
   }
   std::ostringstream text;
   text << in.rdbuf();

@@ -9,6 +9,8 @@
 #include <cstring>
 #include <filesystem>
 
+#include "mfswarm/core/error.hpp"
+
 namespace mfswarm::io {
 namespace fs = std::filesystem;
 namespace {
@@ -56,6 +58,22 @@ void through_temporary(const std::string& path, const Body& body) {
 }
 
 }  // namespace
+
+void check_writable(const std::string& path, const std::string& key) {
+  fs::path dir = fs::path(path).parent_path();
+  if (dir.empty()) dir = ".";
+  std::error_code ec;
+  if (!fs::is_directory(dir, ec))
+    throw FileError(key,
+                    "folder '" + dir.string() + "' of '" + path +
+                        "' does not exist; create it or choose another path",
+                    {}, ENOENT);
+  if (access(dir.c_str(), W_OK) != 0)
+    throw FileError(key, "folder '" + dir.string() + "' is not writable; choose a writable path",
+                    {}, EACCES);
+  if (fs::is_directory(path, ec))
+    throw FileError(key, "'" + path + "' is a folder; give a file name", {}, EISDIR);
+}
 
 std::string temporary_path(const std::string& path) {
   return path + ".tmp." + std::to_string(getpid());

@@ -1,5 +1,6 @@
 // Files and groups of the HDF5 wrapper.
 #include <atomic>
+#include <cerrno>
 #include <filesystem>
 #include <string>
 
@@ -26,8 +27,8 @@ H5I_type_t object_type(hid_t loc, const std::string& name) {
   return obj.valid() ? H5Iget_type(obj.get()) : H5I_BADID;
 }
 
-InputError open_problem(const std::string& path, const std::string& what) {
-  return InputError("", "'" + path + "' " + what, SourceLocation{});
+FileError open_problem(const std::string& path, const std::string& what, int error_number) {
+  return FileError("", "'" + path + "' " + what, SourceLocation{}, error_number);
 }
 
 }  // namespace
@@ -145,22 +146,23 @@ Id open_existing(const std::string& path, unsigned flags) {
   quiet();
   std::error_code ec;
   if (!std::filesystem::exists(path, ec))
-    throw open_problem(path, "does not exist; check the path");
+    throw open_problem(path, "does not exist; check the path", ENOENT);
   if (std::filesystem::is_directory(path, ec))
-    throw open_problem(path, "is a folder; give an mfswarm HDF5 file");
+    throw open_problem(path, "is a folder; give an mfswarm HDF5 file", EISDIR);
   const htri_t is_hdf5 = H5Fis_hdf5(path.c_str());
   H5Eclear2(H5E_DEFAULT);
   if (is_hdf5 <= 0)
     throw open_problem(path,
                        "is not an HDF5 file; give a file written by mfswarm (solve, simulate, "
-                       "run or sweep)");
+                       "run or sweep)",
+                       0);
   Id fapl(H5Pcreate(H5P_FILE_ACCESS), H5Pclose);
   H5Pset_fapl_sec2(fapl.get());
   Id f(H5Fopen(path.c_str(), flags, fapl.get()), H5Fclose);
   if (!f.valid()) {
     const std::string hdf5 = last_hdf5_message();
     throw open_problem(path, "cannot be opened as HDF5; it is truncated or corrupt (HDF5: " + hdf5 +
-                                 "); write it again");
+                                 "); write it again", 0);
   }
   return f;
 }

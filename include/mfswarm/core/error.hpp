@@ -36,4 +36,19 @@ class InputError : public std::runtime_error {
   std::vector<Problem> problems_;
 };
 
+// An input file, or an output's folder, that cannot be opened: an InputError (the same message
+// and exit code) that also says which system error it was, for callers that tell a file's
+// trouble from a bad value (the Python module raises OSError for it).
+class FileError : public InputError {
+ public:
+  FileError(std::string key, std::string message, SourceLocation where, int error_number)
+      : InputError(std::move(key), std::move(message), std::move(where)),
+        error_number_(error_number) {}
+  // errno (ENOENT, EACCES, EISDIR, ...); 0 when no system error applies (not an HDF5 file).
+  int error_number() const { return error_number_; }
+
+ private:
+  int error_number_ = 0;
+};
+
 }  // namespace mfswarm

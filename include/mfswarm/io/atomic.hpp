@@ -11,6 +11,10 @@
 
 namespace mfswarm::io {
 
+// Fails with FileError on `key` (e.g. "-o") before any work when `path`'s folder is missing or
+// not writable, or `path` is a folder.
+void check_writable(const std::string& path, const std::string& key);
+
 // The temporary file name used for `path`: "<path>.tmp.<pid>".
 std::string temporary_path(const std::string& path);
 
