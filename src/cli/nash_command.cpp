@@ -84,18 +84,9 @@ int run_nash(const NashCliOptions& o) {
           policy = io::load_policy_file(o.policy);
           warning = study::check_policy_fits(*policy, s, o.policy, o.common.config);
         }
-        // The best response holds what a solve does (the control and density at every level),
-        // beside the table; the agents, the largest N on every thread.
-        Scenario largest = s;
-        largest.geometry.num_uavs = *std::max_element(sizes.begin(), sizes.end());
-        const int threads = thread_count(o.common);
-        check_memory(largest,
-                     {.solve = true,
-                      .simulate = true,
-                      .solve_threads = threads,
-                      .sim_threads = threads,
-                      .policy_bytes = policy ? resident_bytes(*policy) : 0.0},
-                     o.common.quiet || ranks::rank() != 0);
+        const study::NashMemory need = study::nash_memory(
+            s, sizes, thread_count(o.common), policy ? resident_bytes(*policy) : 0.0);
+        check_memory(need.largest, need.work, o.common.quiet || ranks::rank() != 0);
         if (!o.deviation.empty()) {
           deviation = io::load_policy_file(o.deviation);
           io::check_policy_dims(deviation->dims, s.geometry.dims, o.deviation,

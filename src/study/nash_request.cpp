@@ -1,6 +1,7 @@
 // The checks of an ε-Nash request (nash_request.hpp).
 #include "mfswarm/study/nash_request.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 
@@ -42,6 +43,17 @@ void check_nash_request(const Scenario& s, const NashOptions& o, const std::stri
                         "law, which a common gust correlates); set wind.common_share: 0",
                         where});
   if (!problems.empty()) throw InputError(std::move(problems));
+}
+
+NashMemory nash_memory(const Scenario& s, const std::vector<int>& sizes, int threads,
+                       double policy_bytes) {
+  NashMemory m{s, {.solve = true,
+                   .simulate = true,
+                   .solve_threads = threads,
+                   .sim_threads = threads,
+                   .policy_bytes = policy_bytes}};
+  m.largest.geometry.num_uavs = *std::max_element(sizes.begin(), sizes.end());
+  return m;
 }
 
 }  // namespace mfswarm::study

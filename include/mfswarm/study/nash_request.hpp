@@ -5,6 +5,7 @@
 #include <vector>
 
 #include "mfswarm/config/scenario.hpp"
+#include "mfswarm/study/memory_fit.hpp"
 #include "mfswarm/study/nash.hpp"
 
 namespace mfswarm::study {
@@ -21,5 +22,15 @@ std::vector<int> nash_sizes(const std::vector<double>& values, const std::string
 // control, which does not react to the deviator, and their wind must be independent of its.
 // `config` names where the scenario came from (empty: defaults and --set).
 void check_nash_request(const Scenario& s, const NashOptions& o, const std::string& config);
+
+// What nash holds at its peak, for the memory check (memory_fit.hpp): the best response (what a
+// solve holds) beside the table of `policy_bytes`, and the agents of the largest size on each of
+// `threads` threads; `largest` is the scenario at that size.
+struct NashMemory {
+  Scenario largest;
+  Work work;
+};
+NashMemory nash_memory(const Scenario& s, const std::vector<int>& sizes, int threads,
+                       double policy_bytes);
 
 }  // namespace mfswarm::study
