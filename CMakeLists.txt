@@ -70,9 +70,37 @@ if(NOT MFSWARM_MPI STREQUAL "OFF")
 endif()
 message(STATUS "mfswarm: MPI ${MFSWARM_WITH_MPI}")
 
+# The Python module (python/, docs/python.md) needs pybind11 (Debian: pybind11-dev, python3-dev).
+# AUTO builds it when pybind11 is found; never in the sanitizer and fuzzer builds, whose
+# instrumented libraries a Python process cannot load.
+set(MFSWARM_PYTHON AUTO CACHE STRING "Build the Python module: AUTO (when pybind11 is found), ON, OFF")
+set_property(CACHE MFSWARM_PYTHON PROPERTY STRINGS AUTO ON OFF)
+set(MFSWARM_WITH_PYTHON OFF)
+if(NOT MFSWARM_PYTHON STREQUAL "OFF" AND NOT MFSWARM_FUZZ AND NOT MFSWARM_SANITIZE)
+  # Debian's interpreter, which the tests and docs run (not whichever python3 PATH finds first).
+  if(NOT DEFINED PYTHON_EXECUTABLE AND EXISTS /usr/bin/python3)
+    set(PYTHON_EXECUTABLE /usr/bin/python3)
+  endif()
+  find_package(pybind11 CONFIG QUIET)
+  if(MFSWARM_PYTHON STREQUAL "ON")
+    mfswarm_require(pybind11_FOUND "pybind11 (with -DMFSWARM_PYTHON=ON)" pybind11-dev)
+  endif()
+  if(pybind11_FOUND)
+    set(MFSWARM_WITH_PYTHON ON)
+  endif()
+endif()
+message(STATUS "mfswarm: Python module ${MFSWARM_WITH_PYTHON}")
+
 # --- compile flags ---------------------------------------------------------------------------
 add_library(mfswarm_flags INTERFACE)
 target_compile_options(mfswarm_flags INTERFACE -Wall -Wextra -Wpedantic)
+if(MFSWARM_WITH_PYTHON)
+  # The layer libraries go into the Python module (a shared object) as well as the executable:
+  # position-independent code, with calls inside the library still bound (and inlined) at compile
+  # time as in the executable's own code.
+  set(CMAKE_POSITION_INDEPENDENT_CODE ON)
+  target_compile_options(mfswarm_flags INTERFACE -fno-semantic-interposition)
+endif()
 if(MFSWARM_WERROR)
   target_compile_options(mfswarm_flags INTERFACE -Werror)
 endif()
@@ -208,14 +236,26 @@ foreach(layer core config channel policy mfg sim io study cli)
 endforeach()
 
 
+# --- the Python module `mfswarm` over the same layer libraries, in <build>/python (python/),
+# with its tests (tests/python/, pytest) ------------------------------------------------------
+if(MFSWARM_WITH_PYTHON)
+  add_subdirectory(python)
+endif()
+
 # --- docs: README.md and docs/*.md (docs/guide.md, "How the docs are checked") --------------
 # Links and anchors resolve; every shell and Python example runs against the binary unless it is
 # marked `<!-- not run: REASON -->`; docs/cli.md equals the binary's help. Label cli: they run
 # the executable, so the sanitizer pass of scripts/test.sh leaves them out.
 set(docs_check ${PROJECT_SOURCE_DIR}/scripts/check_docs.py)
 add_test(NAME Docs.Links COMMAND /usr/bin/python3 ${docs_check} --links)
+# With the Python module built, docs/python.md's examples run with it on PYTHONPATH.
+set(docs_module)
+if(MFSWARM_WITH_PYTHON)
+  set(docs_module --module ${PROJECT_BINARY_DIR}/python)
+endif()
 add_test(NAME Docs.Examples
-         COMMAND /usr/bin/python3 ${docs_check} --examples --binary $<TARGET_FILE:mfswarm>)
+         COMMAND /usr/bin/python3 ${docs_check} --examples --binary $<TARGET_FILE:mfswarm>
+                 ${docs_module})
 add_test(NAME Docs.CliReferenceIsCurrent
          COMMAND /usr/bin/python3 ${PROJECT_SOURCE_DIR}/scripts/cli_reference.py
                  $<TARGET_FILE:mfswarm> --check ${PROJECT_SOURCE_DIR}/docs/cli.md)

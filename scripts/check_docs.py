@@ -2,7 +2,7 @@
 """Checks README.md and docs/*.md: their links resolve and their examples run.
 
     scripts/check_docs.py --links [FILE.md ...]
-    scripts/check_docs.py --examples --binary build/ci/mfswarm [FILE.md ...]
+    scripts/check_docs.py --examples --binary build/ci/mfswarm [--module build/ci/python] [FILE.md ...]
 
 The rules (docs/guide.md, "How the docs are checked"):
 - Every fenced code block names its language. `sh`, `bash`, `shell` and `python` blocks, and
@@ -13,6 +13,9 @@ The rules (docs/guide.md, "How the docs are checked"):
   tests/, and build/mfswarm is the binary under test, which is also `mfswarm` on PATH. Shell
   runs under `bash -euo pipefail`, Python under /usr/bin/python3. An example fails on a non-zero
   exit or after 180 s (a hang; a loaded machine may take several times its CPU time).
+- With --module DIR the examples run with DIR on PYTHONPATH, so that `import mfswarm` finds the
+  Python module (docs/python.md); without it, a Python example that imports mfswarm is not run
+  (the module is not built).
 - Every relative link and image ([text](path#anchor)) names an existing file, and an anchor names
   a heading of that page (GitHub's rule: lower case, punctuation dropped, spaces to hyphens,
   -1, -2 for repeats). External links are checked for syntax only: there is no network.
@@ -206,7 +209,10 @@ def check_target(page, target):
 
 # --- examples -----------------------------------------------------------------------------
 
-def prepare(folder, binary):
+IMPORTS_MODULE = re.compile(r"^\s*(import mfswarm|from mfswarm\b)", re.MULTILINE)
+
+
+def prepare(folder, binary, module=None):
     for name in ("configs", "docs", "scripts", "tests"):
         (folder / name).symlink_to(ROOT / name)
     (folder / "build").mkdir()
@@ -218,6 +224,8 @@ def prepare(folder, binary):
     env["PATH"] = f"{bindir}:{env.get('PATH', '/usr/bin:/bin')}"
     env["MPLBACKEND"] = "Agg"
     env["MPLCONFIGDIR"] = str(folder / ".matplotlib")  # a writable cache without HOME
+    if module:
+        env["PYTHONPATH"] = str(module)
     return env
 
 
@@ -227,7 +235,7 @@ def child_cpu():
     return r.ru_utime + r.ru_stime
 
 
-def run_examples(pages, binary, keep):
+def run_examples(pages, binary, keep, module=None):
     problems, ran, skipped = [], 0, 0
     started = time.monotonic()
     base = pathlib.Path(tempfile.mkdtemp(prefix="mfswarm-docs-"))
@@ -239,8 +247,11 @@ def run_examples(pages, binary, keep):
             continue
         folder = base / page.stem
         folder.mkdir()
-        env = prepare(folder, binary)
+        env = prepare(folder, binary, module)
         for b in examples:
+            if b.not_run is None and b.kind == "python" and not module and \
+                    IMPORTS_MODULE.search(b.text):
+                b.not_run = "the Python module is not built (give --module)"
             if b.not_run is not None:
                 print(f"not run  {b.where()}: {b.not_run}")
                 skipped += 1
@@ -284,6 +295,7 @@ def main():
     ap.add_argument("--examples", action="store_true", help="run the examples")
     ap.add_argument("--binary", help="the mfswarm executable the examples run")
     ap.add_argument("--keep", action="store_true", help="keep the examples' folders")
+    ap.add_argument("--module", help="the folder holding the Python module mfswarm (PYTHONPATH)")
     ap.add_argument("pages", nargs="*", help="Markdown files (default: README.md, docs/*.md)")
     args = ap.parse_args()
     if not args.links and not args.examples:
@@ -306,7 +318,10 @@ def main():
         binary = pathlib.Path(args.binary).resolve()
         if not os.access(binary, os.X_OK):
             ap.error(f"{binary} is not an executable")
-        problems += run_examples(pages, binary, args.keep)
+        module = pathlib.Path(args.module).resolve() if args.module else None
+        if module and not (module / "mfswarm" / "__init__.py").exists():
+            ap.error(f"{module} holds no Python module mfswarm")
+        problems += run_examples(pages, binary, args.keep, module)
     for p in dict.fromkeys(problems):
         print(p, file=sys.stderr)
     return 1 if problems else 0

@@ -1,5 +1,6 @@
 #!/usr/bin/env bash
-# Installs every Debian package mfswarm needs to build, test and draw figures.
+# Installs every Debian package mfswarm needs to build, test and draw figures, and its Python module
+# (pybind11; pytest for its tests, tqdm for its progress bars, SciPy for examples/tune_gamma.py).
 # Non-interactive and idempotent: it calls apt-get only when a package is missing.
 # Works as root without sudo; as another user it uses sudo when present.
 set -euo pipefail
@@ -11,6 +12,7 @@ packages=(
   libfftw3-dev librandom123-dev libsleef-dev libopenmpi-dev openmpi-bin
   clang libclang-rt-14-dev
   python3 python3-numpy python3-h5py python3-matplotlib python3-xarray python3-h5netcdf
+  python3-dev pybind11-dev python3-pybind11 python3-pytest python3-tqdm python3-scipy
 )
 
 missing=()
