@@ -33,7 +33,7 @@ class Policy(Immutable):
 
     @property
     def source(self):
-        """The file it was loaded from, or "the policy solved in Python"."""
+        """The file it was loaded from, or "<solved in Python>"."""
         return self._impl.source
 
     @property

@@ -22,13 +22,16 @@ struct ConfigHandle {
 };
 
 // A solved or loaded policy table, the scenario it was solved for (null when a file's stored
-// config no longer loads), and what messages call it (a file name, or "the policy solved in
-// Python").
+// config no longer loads), and what messages call it (a file name, or kSolvedInPython).
 struct PolicyHandle {
   std::shared_ptr<const PolicyTable> table;
   std::shared_ptr<const Scenario> scenario;
   std::string source;
 };
+inline constexpr const char* kSolvedInPython = "<solved in Python>";
+
+// What shows a policy's config in a message: its Policy.config (and for a file, mfswarm info).
+std::string shown_by(const PolicyHandle& p);
 
 // A finished Monte Carlo run, the scenario it flew and the warning of its policy's fit.
 struct RunHandle {

@@ -17,6 +17,11 @@ int thread_count(const py::object& threads) {
   return cores == 0 ? 1 : static_cast<int>(cores);
 }
 
+std::string shown_by(const PolicyHandle& p) {
+  return p.source == kSolvedInPython ? "its Policy.config"
+                                     : "its Policy.config, or mfswarm info " + p.source;
+}
+
 std::string python_command(const std::string& function) {
   return "mfswarm." + function + " (Python)";
 }

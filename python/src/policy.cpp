@@ -122,8 +122,7 @@ PolicyHandle solve(const ConfigHandle& c, const py::object& threads, const py::o
   }
   if (!warning.empty() && PyErr_WarnEx(PyExc_RuntimeWarning, warning.c_str(), 2) != 0)
     throw py::error_already_set();
-  return {std::make_shared<const PolicyTable>(std::move(table)), c.scenario,
-          "the policy solved in Python"};
+  return {std::make_shared<const PolicyTable>(std::move(table)), c.scenario, kSolvedInPython};
 }
 
 PolicyHandle load_policy(const std::string& path) {

@@ -60,7 +60,9 @@ RunHandle simulate(const ConfigHandle& c, const std::optional<PolicyHandle>& pol
   const Scenario& s = *c.scenario;
   study::require_policy(s, policy.has_value(), "policy");
   RunHandle r{nullptr, c.scenario, c.source, ""};
-  if (policy) r.warning = study::check_policy_fits(*policy->table, s, policy->source, c.source);
+  if (policy)
+    r.warning =
+        study::check_policy_fits(*policy->table, s, policy->source, c.source, shown_by(*policy));
   const int n = thread_count(threads);
   const double policy_bytes = policy ? resident_bytes(*policy->table) : 0.0;
   const study::Work work{

@@ -54,7 +54,8 @@ py::bytes nash(const ConfigHandle& c, const std::vector<double>& size_values,
   o.threads = thread_count(threads);
   study::check_nash_request(s, o, c.source);
   std::string fit;
-  if (policy) fit = study::check_policy_fits(*policy->table, s, policy->source, c.source);
+  if (policy)
+    fit = study::check_policy_fits(*policy->table, s, policy->source, c.source, shown_by(*policy));
   const study::NashMemory need =
       study::nash_memory(s, o.sizes, o.threads, policy ? resident_bytes(*policy->table) : 0.0);
   study::enforce_fit(need.largest, need.work, study::memory_need(need.largest, need.work));

@@ -8,7 +8,8 @@
 namespace mfswarm::study {
 
 std::string check_policy_fits(const PolicyTable& policy, const Scenario& s,
-                              const std::string& policy_path, const std::string& config_path) {
+                              const std::string& policy_path, const std::string& config_path,
+                              const std::string& shown_by) {
   const SourceLocation policy_file{policy_path, 0, 0};
   io::check_policy_dims(policy.dims, s.geometry.dims, policy_path,
                         config_path.empty() ? "defaults and --set" : config_path);
@@ -28,9 +29,9 @@ std::string check_policy_fits(const PolicyTable& policy, const Scenario& s,
     problems.push_back({d.key,
                         "the policy '" + policy_path + "' was solved with " + d.policy_value +
                             ", the scenario has " + d.current_value +
-                            "; solve again for this scenario, or use the policy's config "
-                            "(mfswarm info " +
-                            policy_path + " shows it)",
+                            "; solve again for this scenario, or use the policy's config (" +
+                            (shown_by.empty() ? "mfswarm info " + policy_path : shown_by) +
+                            " shows it)",
                         config});
   throw InputError(std::move(problems));
 }

@@ -86,3 +86,22 @@ def test_run_to_xarray_is_the_run_files_tree(tmp):
             assert a[name].dims == b[name].dims
             x, y = a[name].values, b[name].values
             assert np.array_equal(x, y, equal_nan=x.dtype.kind == "f"), (group, name)
+
+
+def test_a_policy_of_another_scenario_is_refused_naming_each_key(tmp):
+    """As `mfswarm simulate --policy`: every key the table depends on that differs is named,
+    with both values; sim.* may differ."""
+    policy = mfswarm.solve(mfswarm.load_config(QUICK, {"mfg.gamma": 10}))
+    other = mfswarm.load_config(QUICK, {"mfg.gamma": 1, "costs.w_f": 2})
+    with pytest.raises(mfswarm.ConfigError) as e:
+        mfswarm.simulate(other, policy)
+    assert [p.key for p in e.value.problems] == ["costs.w_f", "mfg.gamma"]
+    assert "its Policy.config shows it" in str(e.value)
+    run = mfswarm.simulate(mfswarm.load_config(QUICK, {"mfg.gamma": 10, "sim.dt": 0.1}), policy,
+                           replications=2)
+    assert run.replications == 2
+    with pytest.raises(mfswarm.ConfigError) as e:  # table control needs a policy
+        mfswarm.simulate(QUICK)
+    assert e.value.key == "policy"
+    assert mfswarm.simulate(mfswarm.load_config(QUICK, {"sim.control": "none"}),
+                            replications=2).replications == 2

@@ -10,9 +10,11 @@ namespace mfswarm::study {
 
 // Refuses (InputError on --policy or the differing keys) a policy solved for another scenario,
 // naming every differing key with both values; `config_path` is --config (empty: the defaults).
-// Returns the warning (empty when none) when only N or the per-UAV bandwidth differ.
+// Returns the warning (empty when none) when only N or the per-UAV bandwidth differ. The message
+// says what shows the policy's config: `shown_by`, or (empty) `mfswarm info <policy_path>`.
 std::string check_policy_fits(const PolicyTable& policy, const Scenario& s,
-                              const std::string& policy_path, const std::string& config_path);
+                              const std::string& policy_path, const std::string& config_path,
+                              const std::string& shown_by = "");
 
 // Refuses (InputError on `key`, e.g. "--policy") a flight without a policy unless s.sim.control
 // flies without one (none, cucker_smale).
