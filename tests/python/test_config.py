@@ -158,7 +158,7 @@ DICTS = [
     ({"mfg": {"dx": 0.5, "beta": 0.7}}, "mfg.beta", 3),
     ({"geometry": {"x_min": 300.0, "x_max": 0.0}}, "geometry.x_max", 3),
     ({"mgf": {"gamma": 1}}, "mgf", 1),
-    ({"users": {"hotspots": [{"center_x": 100, "extent": -5}]}}, None, 2),
+    ({"users": {"hotspots": [{"center_x": 100, "extent": -5}]}}, "users.hotspots[0].extent", 3),
 ]
 
 
