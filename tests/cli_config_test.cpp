@@ -2,6 +2,7 @@
 #include <gtest/gtest.h>
 
 #include <filesystem>
+#include <sstream>
 #include <string>
 #include <vector>
 
@@ -20,6 +21,16 @@ std::string config(const std::string& name) {
   return (test::source_dir() / "configs" / name).string();
 }
 
+// The scenario's YAML, then the airframe's figures as comment lines.
+void expect_yaml_then_airframe(const std::string& out, const Scenario& s) {
+  const std::string yaml = dump_yaml(s);
+  ASSERT_EQ(out.substr(0, yaml.size()), yaml);
+  const std::string rest = out.substr(yaml.size());
+  EXPECT_EQ(rest.rfind("# airframe:", 0), 0u) << rest;
+  std::istringstream lines(rest);
+  for (std::string line; std::getline(lines, line);) EXPECT_EQ(line.rfind("# ", 0), 0u) << line;
+}
+
 TEST(CliConfig, PrintsYamlThatLoadsBackToTheSameScenario) {
   const auto r = run_mfswarm({"config", "--config", config("quick.yaml"), "--set", "mfg.gamma=1",
                               "--set", "channel.shadowing=3gpp", "--seed", "42"});
@@ -32,7 +43,7 @@ TEST(CliConfig, PrintsYamlThatLoadsBackToTheSameScenario) {
   expected.sim.seed = 42;
   const Scenario back = load_scenario_string(r.out, "stdout");
   for (const std::string& key : differing_keys(back, expected)) ADD_FAILURE() << key;
-  EXPECT_EQ(r.out, dump_yaml(expected));
+  expect_yaml_then_airframe(r.out, expected);
 }
 
 TEST(CliConfig, PrintsTheEstimatedPeakMemoryAndTheLimit) {
@@ -49,7 +60,7 @@ TEST(CliConfig, PrintsTheEstimatedPeakMemoryAndTheLimit) {
 TEST(CliConfig, WithoutConfigPrintsThePaperDefaults) {
   const auto r = run_mfswarm({"config"});
   ASSERT_EQ(r.exit_code, 0) << r.err;
-  EXPECT_EQ(r.out, dump_yaml(paper_defaults()));
+  expect_yaml_then_airframe(r.out, paper_defaults());
 }
 
 TEST(CliConfig, BadConfigExitsWithTwoAndEveryMessage) {

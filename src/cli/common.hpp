@@ -8,6 +8,7 @@
 
 #include "mfswarm/config/scenario.hpp"
 #include "mfswarm/io/output_lock.hpp"
+#include "mfswarm/io/atomic.hpp"
 
 // CLI11 is header-only and costs seconds per compile unit: only the files that build commands
 // include it.
@@ -52,8 +53,9 @@ int thread_count(const CommonOptions& opts);
 // True when progress lines should be drawn: stderr is a terminal and --quiet is off.
 bool show_progress(const CommonOptions& opts);
 
-// Fails with InputError before any computing when `path`'s folder is missing or not writable.
-void check_writable(const std::string& path, const std::string& flag);
+// Fails with InputError (a FileError) before any computing when `path`'s folder is missing or not
+// writable (io/atomic.hpp).
+using io::check_writable;
 
 // Locks the output `path` for as long as the returned lock lives (io/output_lock.hpp): another
 // process writing it makes this an InputError on `flag` (exit 2) before any work. `command` (e.g.

@@ -11,13 +11,9 @@
 
 namespace mfswarm::cli {
 
-// Thrown by solve_with_progress when `stop` is set: after the running fixed-point iteration.
-struct SolveInterrupted {};
-
 // solve_checked with a progress line on a terminal; the non-convergence warning goes to stderr.
-// With `stop`, a solve whose flag is set ends after its current iteration in SolveInterrupted.
-PolicyTable solve_with_progress(const Scenario& s, const CommonOptions& o,
-                                const std::atomic<bool>* stop = nullptr);
+// Ctrl-C under a command's SigintGuard stops it: the table comes back with report.interrupted.
+PolicyTable solve_with_progress(const Scenario& s, const CommonOptions& o);
 
 // Flies the swarm with a progress bar on a terminal; Ctrl-C stops it early. Returns false when
 // interrupted on any rank (the result is then incomplete and must not be written). Under MPI the

@@ -5,10 +5,11 @@
 
 namespace mfswarm::io {
 
-void write_energy_floor(const h5::Node& n, const EnergyFloor& f) {
+std::vector<Attribute> energy_floor_attributes(const EnergyFloor& f) {
+  std::vector<Attribute> a;
   auto put = [&](const char* name, double v, const char* units) {
-    n.set_double(name, v);
-    n.set_string(std::string(name) + "_units", units);
+    a.push_back({name, v});
+    a.push_back({std::string(name) + "_units", std::string(units)});
   };
   put("rate_best", f.rate_best, "bit/s");
   put("energy_floor", f.energy_floor, "J/bit");
@@ -17,6 +18,11 @@ void write_energy_floor(const h5::Node& n, const EnergyFloor& f) {
     put("loiter_rate_best", f.loiter_rate_best, "bit/s");
     put("loiter_floor", f.loiter_floor, "J/bit");
   }
+  return a;
+}
+
+void write_energy_floor(const h5::Node& n, const EnergyFloor& f) {
+  write_attributes(n, energy_floor_attributes(f));
 }
 
 void write_saving_ceiling(const h5::Node& n, const SavingCeiling& c) {

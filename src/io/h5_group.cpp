@@ -1,5 +1,8 @@
 // Files and groups of the HDF5 wrapper.
+#include <atomic>
+#include <cerrno>
 #include <filesystem>
+#include <string>
 
 #include "mfswarm/core/error.hpp"
 #include "mfswarm/io/h5.hpp"
@@ -9,6 +12,8 @@ namespace {
 
 // Switches HDF5's automatic error printing off; failures come back as exceptions instead.
 void quiet() { H5Eset_auto2(H5E_DEFAULT, nullptr, nullptr); }
+// The in-memory driver's growth step [bytes].
+constexpr std::size_t kImageIncrement = 1 << 20;
 
 herr_t collect_link(hid_t, const char* name, const H5L_info_t*, void* data) {
   static_cast<std::vector<std::string>*>(data)->emplace_back(name);
@@ -25,8 +30,8 @@ H5I_type_t object_type(const Group& g, const std::string& name) {
   return obj.valid() ? H5Iget_type(obj.get()) : H5I_BADID;
 }
 
-InputError open_problem(const std::string& path, const std::string& what) {
-  return InputError("", "'" + path + "' " + what, SourceLocation{});
+FileError open_problem(const std::string& path, const std::string& what, int error_number) {
+  return FileError("", "'" + path + "' " + what, SourceLocation{}, error_number);
 }
 
 }  // namespace
@@ -125,27 +130,51 @@ File File::create(const std::string& path) {
   return File(std::move(f), path, "/", false);
 }
 
+File File::create_in_memory(const std::string& name) {
+  quiet();
+  // Each in-memory file needs a name of its own while it is open (HDF5 keeps a list of open files).
+  static std::atomic<unsigned long> counter{0};
+  const std::string unique = name + " (in memory " + std::to_string(++counter) + ")";
+  Id fapl(H5Pcreate(H5P_FILE_ACCESS), H5Pclose);
+  H5Pset_fapl_core(fapl.get(), kImageIncrement, 0);
+  Id f(H5Fcreate(unique.c_str(), H5F_ACC_TRUNC, H5P_DEFAULT, fapl.get()), H5Fclose);
+  if (!f.valid())
+    throw WriteError("cannot create '" + name + "' in memory: " + last_hdf5_message());
+  return File(std::move(f), name, "/", false);
+}
+
+std::string File::image() const {
+  flush();
+  const ssize_t size = H5Fget_file_image(id(), nullptr, 0);
+  if (size < 0) fail("cannot take the file's image");
+  std::string bytes(static_cast<std::size_t>(size), '\0');
+  if (H5Fget_file_image(id(), bytes.data(), bytes.size()) != size)
+    fail("cannot take the file's image");
+  return bytes;
+}
+
 namespace {
 Id open_existing(const std::string& path, unsigned flags) {
   quiet();
   std::error_code ec;
   if (!std::filesystem::exists(path, ec))
-    throw open_problem(path, "does not exist; check the path");
+    throw open_problem(path, "does not exist; check the path", ENOENT);
   if (std::filesystem::is_directory(path, ec))
-    throw open_problem(path, "is a folder; give an mfswarm HDF5 file");
+    throw open_problem(path, "is a folder; give an mfswarm HDF5 file", EISDIR);
   const htri_t is_hdf5 = H5Fis_hdf5(path.c_str());
   H5Eclear2(H5E_DEFAULT);
   if (is_hdf5 <= 0)
     throw open_problem(path,
                        "is not an HDF5 file; give a file written by mfswarm (solve, simulate, "
-                       "run or sweep)");
+                       "run or sweep)",
+                       0);
   Id fapl(H5Pcreate(H5P_FILE_ACCESS), H5Pclose);
   H5Pset_fapl_sec2(fapl.get());
   Id f(H5Fopen(path.c_str(), flags, fapl.get()), H5Fclose);
   if (!f.valid()) {
     const std::string hdf5 = last_hdf5_message();
     throw open_problem(path, "cannot be opened as HDF5; it is truncated or corrupt (HDF5: " + hdf5 +
-                                 "); write it again");
+                                 "); write it again", 0);
   }
   return f;
 }

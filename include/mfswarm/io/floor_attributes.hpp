@@ -5,12 +5,16 @@
 // [J/bit]; for a w_e = 0 baseline saving_ceiling and saving_ceiling_ci95 [1]. Shared by the
 // policy, run, point and tune layouts.
 #include "mfswarm/channel/energy_floor.hpp"
+#include <vector>
+
 #include "mfswarm/io/h5.hpp"
+#include "mfswarm/io/layout.hpp"
 #include "mfswarm/sim/run_result.hpp"
 
 namespace mfswarm::io {
 
-// Writes the floor's attributes; a kinetic airframe's (hover_floor = energy_floor) only the two.
+// The floor's attributes; a kinetic airframe's (hover_floor = energy_floor) only the first four.
+std::vector<Attribute> energy_floor_attributes(const EnergyFloor& f);
 void write_energy_floor(const h5::Node& n, const EnergyFloor& f);
 void write_saving_ceiling(const h5::Node& n, const SavingCeiling& c);
 

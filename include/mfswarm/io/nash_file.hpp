@@ -30,8 +30,12 @@ struct NashTable {
   std::vector<std::int64_t> requested;
 };
 
-// Writes `t` atomically at `path`: provenance (kind "nash"), the root attributes (with `complete`,
-// 1 when every requested size is there, and `sizes_requested`, "10,100,1000"), then the data.
+// A nash file's content into its empty root `root`: provenance (kind "nash"), the root attributes
+// (with `complete`, 1 when every requested size is there, and `sizes_requested`, "10,100,1000"),
+// then the data.
+void write_nash_file(const h5::Group& root, const NashTable& t, const Provenance& prov);
+
+// Writes `t` atomically at `path` (write_nash_file).
 void save_nash_file(const std::string& path, const NashTable& t, const Provenance& prov);
 
 }  // namespace mfswarm::io
