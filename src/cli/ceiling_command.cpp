@@ -35,18 +35,27 @@ int run_ceiling(const CeilingOptions& o) {
   io::write_ceiling_file(o.common.output, {dump_yaml(base), spec.yaml(), spec.sweep_key()},
                          {"", "mfswarm ceiling"}, study::ceiling_table(spec, cells));
   if (o.common.quiet) return kOk;
-  std::printf("%-44s %12s %12s %12s %9s\n", "cell", "R_best", "E_floor", "E_drift", "ceiling");
-  std::printf("%-44s %12s %12s %12s %9s\n", "", "[bit/s]", "[J/bit]", "[J/bit]", "[%]");
+  std::printf("%-44s %12s %12s %12s %9s %12s %9s\n", "cell", "R_best", "E_floor", "E_drift",
+              "ceiling", "E_move", "move");
+  std::printf("%-44s %12s %12s %12s %9s %12s %9s\n", "", "[bit/s]", "[J/bit]", "[J/bit]", "[%]",
+              "[J/bit]", "[%]");
   const study::CeilingCell* top = nullptr;
+  const study::CeilingCell* top_move = nullptr;
   for (const study::CeilingCell& c : cells) {
     if (!c.problem.empty()) {
       std::printf("%-44s %s\n", c.point.name.c_str(), c.problem.c_str());
       continue;
     }
     const study::DriftCeiling& d = c.ceiling;
-    std::printf("%-44s %12.5g %12.5g %12.5g %9.3f\n", c.point.name.c_str(), d.floor.rate_best,
+    std::printf("%-44s %12.5g %12.5g %12.5g %9.3f", c.point.name.c_str(), d.floor.rate_best,
                 d.floor.energy_floor, d.energy_drift, 100.0 * d.saving_ceiling);
+    if (c.has_move())
+      std::printf(" %12.5g %9.3f\n", c.move.energy_floor_move, 100.0 * c.move_ceiling);
+    else
+      std::printf(" %12s %9s\n", "-", "-");
     if (top == nullptr || d.saving_ceiling > top->ceiling.saving_ceiling) top = &c;
+    if (c.has_move() && (top_move == nullptr || c.move_ceiling > top_move->move_ceiling))
+      top_move = &c;
   }
   const long without = std::count_if(
       cells.begin(), cells.end(), [](const study::CeilingCell& c) { return !c.problem.empty(); });
@@ -55,6 +64,9 @@ int run_ceiling(const CeilingOptions& o) {
   if (top != nullptr)
     std::printf("; the largest ceiling is %.3f%% (%s)", 100.0 * top->ceiling.saving_ceiling,
                 top->point.name.c_str());
+  if (top_move != nullptr)
+    std::printf("; the largest movement-aware ceiling is %.3f%% (%s)",
+                100.0 * top_move->move_ceiling, top_move->point.name.c_str());
   std::cout << " -> " << o.common.output << "\n";
   return kOk;
 }
@@ -77,8 +89,12 @@ void register_ceiling(CLI::App& app, int& exit_code) {
       "      --set channel.bandwidth_mode=per_uav -o altitude.h5\n"
       "Each cell gets R_best and the floor E_floor = (P_u + a_e) / R_best, and the ceiling\n"
       "1 - E_floor / E_drift on any saving against the literal model's w_e = 0 baseline, which\n"
-      "flies no control and drifts with the wind (docs/model.md section 13). No solve, no run:\n"
-      "milliseconds per cell on the line. A cell outside its channel model's range is listed,\n"
+      "flies no control and drifts with the wind (docs/model.md section 13). On the line each\n"
+      "cell also gets the movement-aware floor E_move, the least whole-horizon energy per bit\n"
+      "when every UAV knows its user and pays for its moves (Dinkelbach over one UAV's offset\n"
+      "HJB, about a second per cell), and its ceiling 1 - E_move / E_drift,horizon against the\n"
+      "same baseline's total energy over its total bits; the plane gets neither (-). No mean-field\n"
+      "solve, no run. A cell outside its channel model's range is listed,\n"
       "not refused. --set applies to every cell; the config's sweep: block (or --key/--values and\n"
       "--variant, as for sweep) gives the cells.");
   cmd->callback([opts, &exit_code] { exit_code = run_ceiling(*opts); });

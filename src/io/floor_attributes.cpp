@@ -18,6 +18,7 @@ std::vector<Attribute> energy_floor_attributes(const EnergyFloor& f) {
     put("loiter_rate_best", f.loiter_rate_best, "bit/s");
     put("loiter_floor", f.loiter_floor, "J/bit");
   }
+  if (f.energy_floor_move > 0.0) put("energy_floor_move", f.energy_floor_move, "J/bit");
   return a;
 }
 
@@ -56,6 +57,7 @@ EnergyFloor read_energy_floor(const h5::Node& n) {
   f.hover_floor = get("hover_floor", f.energy_floor);
   f.loiter_rate_best = get("loiter_rate_best", 0.0);
   f.loiter_floor = get("loiter_floor", 0.0);
+  f.energy_floor_move = get("energy_floor_move", 0.0);
   return f;
 }
 

@@ -1,9 +1,11 @@
 // The drift ceiling over a sweep's points (ceiling_map.hpp).
 #include "mfswarm/study/ceiling_map.hpp"
 
+#include <cmath>
 #include <cstdio>
 
 #include "mfswarm/config/load.hpp"
+#include "mfswarm/core/error.hpp"
 
 namespace mfswarm::study {
 
@@ -38,6 +40,18 @@ std::vector<CeilingCell> ceiling_map(const SweepSpec& spec, const Scenario& base
         std::snprintf(share, sizeof share, "%.3g", c.ceiling.mass_outside);
         c.problem = std::string("the drift baseline's density leaves the domain (a share of ") +
                     share + "), where UAVs reflect: widen the domain or shorten time.horizon";
+      }
+    }
+    c.move_ceiling = NAN;
+    if (!c.problem.empty()) {
+      c.move_problem = c.problem;
+    } else {
+      try {
+        c.move = move_floor(p.scenario);
+        c.ceiling.floor.energy_floor_move = c.move.energy_floor_move;
+        c.move_ceiling = 1.0 - c.move.energy_floor_move / c.ceiling.energy_drift_horizon;
+      } catch (const InputError& e) {
+        c.move_problem = e.what();
       }
     }
     c.point = std::move(p);

@@ -14,16 +14,6 @@
 namespace mfswarm::study {
 namespace {
 
-// Variance added by the wind's noise over [0, t] to one axis of a UAV's position [m^2]:
-// brownian eta^2 t; ou, from the stationary gust the simulator starts in (sim/swarm_state.hpp),
-// Var int_0^t (u - A) = sigma_u^2 / theta^2 (t - (1 - e^{-theta t}) / theta).
-double wind_variance(const Wind& w, double t) {
-  if (w.model == WindModel::brownian) return w.eta * w.eta * t;
-  const double a = w.theta * t;
-  const double tail = a < 1e-4 ? a * a / 2.0 - a * a * a / 6.0 : a + std::expm1(-a);
-  return w.sigma_u * w.sigma_u / (w.theta * w.theta * w.theta) * tail;
-}
-
 // Share of N(mean, std^2) outside [lo, hi] [-].
 double outside(double mean, double std, double lo, double hi) {
   const double r = 1.0 / (std * std::sqrt(2.0));
@@ -67,6 +57,13 @@ class PlaneRate {
 };
 
 }  // namespace
+
+double wind_variance(const Wind& w, double t) {
+  if (w.model == WindModel::brownian) return w.eta * w.eta * t;
+  const double a = w.theta * t;
+  const double tail = a < 1e-4 ? a * a / 2.0 - a * a * a / 6.0 : a + std::expm1(-a);
+  return w.sigma_u * w.sigma_u / (w.theta * w.theta * w.theta) * tail;
+}
 
 DriftCeiling drift_ceiling(const Scenario& s, int nodes, int time_nodes) {
   DriftCeiling d;
@@ -129,6 +126,7 @@ DriftCeiling drift_ceiling(const Scenario& s, int nodes, int time_nodes) {
   d.rate_start = g.front();
   d.rate_drift = rate / (samples + 1);
   d.energy_drift = energy / (samples + 1);
+  d.energy_drift_horizon = power / d.rate_drift;
   d.saving_ceiling = 1.0 - d.floor.energy_floor / d.energy_drift;
   return d;
 }

@@ -21,6 +21,9 @@ struct EnergyFloor {
   // best centre reaches over whole orbits; between the other two [bit/s], [J/bit].
   double loiter_rate_best = 0.0;
   double loiter_floor = 0.0;
+  // The movement-aware floor on the whole-horizon ratio (study/move_floor.hpp), where a caller
+  // computed it; 0 otherwise [J/bit].
+  double energy_floor_move = 0.0;
 };
 
 // R_best by a scan of E[R] over d2D in [0, max_d2d(s)] (nodes at most (h - h_user) / 32 apart,

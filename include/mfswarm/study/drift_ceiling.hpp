@@ -19,6 +19,9 @@ struct DriftCeiling {
   double rate_start = 0.0;      // <R-bar>_0 over the initial density [bit/s]
   double rate_drift = 0.0;      // <R-bar>_t averaged over the samples t_k = k sim.dt [bit/s]
   double energy_drift = 0.0;    // E_drift: P / <R-bar>_t averaged over the samples [J/bit]
+  // The whole-horizon ratio of the same swarm, P / rate_drift: its total energy over its total
+  // bits, the baseline of the movement-aware ceiling (move_floor.hpp) [J/bit].
+  double energy_drift_horizon = 0.0;
   double saving_ceiling = 0.0;  // 1 - E_floor / E_drift [-]
   double mass_outside = 0.0;    // the drift density's largest share outside the domain [-]
 };
@@ -28,6 +31,11 @@ struct DriftCeiling {
 // spaced times, linear in t between them (docs/model.md section 13 bounds both errors).
 // Throws InputError as ChannelParams::from does.
 DriftCeiling drift_ceiling(const Scenario& s, int nodes = 24, int time_nodes = 200);
+
+// Variance added by the wind's noise over [0, t] to one axis of a UAV's position [m^2]:
+// brownian eta^2 t; ou, from the stationary gust the simulator starts in (sim/swarm_state.hpp),
+// Var int_0^t (u - A) = sigma_u^2 / theta^2 (t - (1 - e^{-theta t}) / theta).
+double wind_variance(const Wind& w, double t);
 
 // The share above which the drift density leaves the domain too much for the closed form (the
 // simulator reflects UAVs at its edges): a cell beyond it is reported, not computed.
