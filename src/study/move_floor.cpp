@@ -112,7 +112,7 @@ OffsetControl::OffsetControl(OffsetProblem p) : p_(std::move(p)) {
   now_.assign(n, 0.0);
   for (auto* v : {&psi_, &bits_, &acc_, &acc_bits_}) v->assign(n * m, 0.0);
   for (auto* v : {&lower_, &diag_, &upper_}) v->assign(m, 0.0);
-  work_.assign(n, -1.0);  // each node's last V*, the seam's starting guess
+  work_.assign(n * m, -1.0);  // each node's last V*, the seam's starting guess
 }
 
 double OffsetControl::rate_at(double y) const {
@@ -175,7 +175,7 @@ OffsetValue OffsetControl::evaluate(double lambda) {
         const double left = i > 0 ? psi[i - 1] : psi[i], right = i + 1 < n ? psi[i + 1] : psi[i];
         const double pm = (psi[i] - left) * inv, pp = (right - psi[i]) * inv;
         const double c = p.power - lambda * now_[static_cast<std::size_t>(i)];
-        double& guess = work_[static_cast<std::size_t>(i)];
+        double& guess = work_[row + i];
         double speed = 0.0;
         auto hc = [&](double pv, double& v) {
           const SpeedMin s = ham.speed(p.k, p.q, std::abs(pv), guess);

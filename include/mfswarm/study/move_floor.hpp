@@ -65,7 +65,7 @@ class OffsetControl {
   OffsetProblem p_;
   std::vector<double> psi_, bits_, acc_, acc_bits_;  // per node of (gust, offset) [J], [bit]
   std::vector<double> lower_, diag_, upper_;        // the gust step's factors (per gust node)
-  std::vector<double> work_;                        // per offset node: the seam's last V* [m/s]
+  std::vector<double> work_;                        // per node: the seam's last V* [m/s]
   std::vector<double> now_;                         // per offset node: R at the step's time
 };
 
