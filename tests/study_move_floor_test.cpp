@@ -132,7 +132,7 @@ TEST(MoveFloor, FreeMovingReachesTheInstantaneousFloor) {
   // Kinetic, no wind, no noise, 100 s, UMa-AV at 25 m (E[R] falls by 4% over the swarm's 20 m
   // from its users): as a_m falls the UAVs reach their best offset sooner and for less, so the
   // gap to (P_u + a_e) / R_best closes like sqrt(a_m) (transit energy a_m V d / 2 against
-  // transit time d / V, optimal at V ~ a_m^-1/2). Measured: 2.5e-2, 8.0e-3, 2.5e-3, 8.1e-4.
+  // transit time d / V, optimal at V ~ a_m^-1/2). Measured: 2.4e-2, 7.9e-3, 2.5e-3, 8.0e-4.
   std::vector<double> gaps;
   for (const double a_m : {0.1, 0.01, 0.001, 0.0001}) {
     const Scenario s = load_scenario_file(

@@ -303,15 +303,20 @@ OffsetProblem offset_problem(const Scenario& s, const Hamiltonian& ham,
   const double top = std::max(max_d2d(s), 0.0);
   const double dh = std::max(c.altitude - c.user_height, 1e-3);
   const std::vector<Segment> users = user_segments(s);
-  double u_lo = std::numeric_limits<double>::infinity(), u_hi = -u_lo, mean = 0.0, second = 0.0;
+  double u_lo = std::numeric_limits<double>::infinity(), u_hi = -u_lo;
   for (const Segment& g : users) {
     u_lo = std::min(u_lo, g.a);
     u_hi = std::max(u_hi, g.b);
-    mean += g.share * 0.5 * (g.a + g.b);
-    second += g.share * (g.a * g.a + g.a * g.b + g.b * g.b) / 3.0;
   }
   const double mu = s.initial.mean_x, sd = std::max(s.initial.std, 1e-9);
-  const double law_sd = std::sqrt(sd * sd + std::max(second - mean * mean, 0.0));
+  // The narrowest bump of the initial offset law: the UAVs' Gaussian widened by one hotspot (or
+  // one map cell) of users, whose scale the grid must resolve [m].
+  double narrow = std::numeric_limits<double>::infinity();
+  if (!s.users.map.weight.empty())
+    narrow = (s.geometry.x_max - s.geometry.x_min) / s.users.map.rows / std::sqrt(12.0);
+  for (const Hotspot& h : user_hotspots(s.users))
+    narrow = std::min(narrow, h.shape == HotspotShape::uniform ? h.size / std::sqrt(12.0) : h.size);
+  const double law_sd = std::sqrt(sd * sd + narrow * narrow);
   const double noise = std::sqrt(wind_variance(s.wind, s.horizon));
   const double A = s.wind.mean_x;
   // The grid (z = y - A t): the initial law, the user's track z = -A t and the noise's reach.
@@ -319,7 +324,7 @@ OffsetProblem offset_problem(const Scenario& s, const Hamiltonian& ham,
                     kNoiseReach * noise;
   const double hi = std::max({mu + kLawReach * sd - u_lo, 0.0, -A * s.horizon}) + dh +
                     kNoiseReach * noise;
-  double dy = o.dy > 0.0 ? o.dy : std::min(dh / 32.0, law_sd / 8.0);
+  double dy = o.dy > 0.0 ? o.dy : std::min(dh / 64.0, law_sd / 8.0);
   dy = std::max(dy, (hi - lo) / (o.max_nodes - 1));
   const int n = static_cast<int>(std::ceil((hi - lo) / dy)) + 1;
   OffsetProblem p;

@@ -89,7 +89,9 @@ DinkelbachResult dinkelbach(OffsetControl& control, double lo,
                             const DinkelbachOptions& options = {});
 
 struct MoveFloorOptions {
-  double dy = 0.0;        // offset step [m]; 0: min((h - h_user) / 32, law std / 8)
+  // Offset step [m]; 0: min((h - h_user) / 64, s / 8), s the std of the UAVs' Gaussian widened
+  // by the narrowest hotspot (or map cell) of users.
+  double dy = 0.0;
   int max_nodes = 4001;   // offset nodes at most [-]
   int gust_nodes = 21;    // ou: gust nodes over +-5 stationary std [-]
   DinkelbachOptions dinkelbach;
