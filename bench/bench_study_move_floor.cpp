@@ -31,8 +31,8 @@ const bool registered = [] {
       {"paper_rotary", {"airframe.model=rotary_wing"}},
       {"paper_rotary_200s", {"airframe.model=rotary_wing", "time.horizon=200"}},
       {"paper_kinetic_ou", {"wind.model=ou", "wind.theta=10", "wind.sigma_u=1"}},
-      {"paper_rotary_ou", {"airframe.model=rotary_wing", "wind.model=ou", "wind.theta=10",
-                           "wind.sigma_u=1"}},
+      {"paper_rotary_ou",
+       {"airframe.model=rotary_wing", "wind.model=ou", "wind.theta=10", "wind.sigma_u=1"}},
   };
   for (const auto& [name, sets] : cells)
     benchmark::RegisterBenchmark(("BM_MoveFloor/" + name).c_str(), BM_MoveFloor, cell(sets))

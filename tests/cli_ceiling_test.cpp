@@ -61,6 +61,36 @@ TEST(CliCeiling, DriftEnergyEqualsTheSimulatedBaseline) {
               f.get_double("saving_ceiling_ci95") + 1e-4 * (1.0 - ceiling));
 }
 
+TEST(CliCeiling, LineCellsGetTheMovementAwareCeilingAndPlaneMapsDoNot) {
+  // kScenario's line at a_m = 1 and 0.01 kg: E_floor <= E_move <= the drift's whole-horizon
+  // ratio, so 0 <= move_ceiling <= saving_ceiling, and a lighter airframe moves for less.
+  TempDir dir;
+  const std::string map = (dir / "map.h5").string(), plane = (dir / "plane.h5").string();
+  auto r = run_mfswarm(
+      with({"ceiling", "-o", map, "--key", "costs.a_m", "--values", "1,0.01"}, kScenario));
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_NE(r.out.find("the largest movement-aware ceiling is"), std::string::npos) << r.out;
+  const h5::File m = h5::File::open_read(map);
+  const auto move = m.open_dataset("cells/move_ceiling").read_double();
+  const auto drift = m.open_dataset("cells/saving_ceiling").read_double();
+  const auto floor = m.open_dataset("cells/energy_floor").read_double();
+  const auto e_move = m.open_dataset("cells/energy_floor_move").read_double();
+  EXPECT_EQ(m.open_dataset("cells/energy_floor_move").get_string("units"), "J/bit");
+  ASSERT_EQ(move.size(), 2u);
+  for (std::size_t i = 0; i < 2; ++i) {
+    EXPECT_GE(move[i], -5e-6) << i;
+    EXPECT_LE(move[i], drift[i]) << i;
+    EXPECT_GE(e_move[i], floor[i]) << i;
+  }
+  EXPECT_GT(move[1], move[0]);
+  const auto info = run_mfswarm({"info", map});
+  EXPECT_NE(info.out.find("the largest movement-aware ceiling is"), std::string::npos) << info.out;
+  r = run_mfswarm({"ceiling", "--config", test::quick(), "--set", "geometry.dims=2", "--set",
+                   "mfg.dx=2", "-o", plane, "--quiet"});
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_FALSE(h5::File::open_read(plane).has_dataset("cells/move_ceiling"));
+}
+
 TEST(CliCeiling, TheMapHasItsCellsAndGridAndOpensInXarray) {
   TempDir dir;
   const auto cfg = dir / "map.yaml";

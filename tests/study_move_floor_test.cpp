@@ -71,8 +71,8 @@ TEST(MoveFloor, FlatRateGivesTheCheapestConstantSpeed) {
   // Kinetic: holding still is free, so lambda* = P / R exactly.
   const FlightModel kin(paper_defaults().airframe, 1.0);
   const auto closed = make_hamiltonian(kin);
-  OffsetProblem p = synthetic(*closed, 1.0, 1.0, radio, -200.0, 1.0, 401, 30.0,
-                              [&](double) { return rate; });
+  OffsetProblem p =
+      synthetic(*closed, 1.0, 1.0, radio, -200.0, 1.0, 401, 30.0, [&](double) { return rate; });
   p.wind = -3.0;
   p.eta = 0.1;
   p.horizon = 20.0;
@@ -97,9 +97,9 @@ TEST(MoveFloor, StepRateIsATransitThenAHold) {
   }
   for (const double dy : {0.5, 0.25}) {
     // Nodes at odd multiples of dy / 2 from w: the step lies between two nodes.
-    OffsetProblem p = synthetic(*ham, 1.0, a_m, P, -80.0 + 0.5 * dy, dy,
-                                static_cast<int>(160.0 / dy), ys + 0.5 * dy,
-                                [&](double y) { return std::abs(y) < w ? R1 : R0; });
+    OffsetProblem p =
+        synthetic(*ham, 1.0, a_m, P, -80.0 + 0.5 * dy, dy, static_cast<int>(160.0 / dy),
+                  ys + 0.5 * dy, [&](double y) { return std::abs(y) < w ? R1 : R0; });
     p.horizon = T;
     OffsetControl control(p);
     const DinkelbachResult r = dinkelbach(control, P / R1);
@@ -136,10 +136,9 @@ TEST(MoveFloor, FreeMovingReachesTheInstantaneousFloor) {
   std::vector<double> gaps;
   for (const double a_m : {0.1, 0.01, 0.001, 0.0001}) {
     const Scenario s = load_scenario_file(
-        test::quick(),
-        {"costs.a_m=" + std::to_string(a_m), "wind.mean_x=0", "wind.eta=0", "time.horizon=100",
-         "channel.scenario=uma_av", "geometry.altitude=25", "channel.bandwidth_mode=per_uav",
-         "channel.bandwidth_per_uav_hz=2e7"});
+        test::quick(), {"costs.a_m=" + std::to_string(a_m), "wind.mean_x=0", "wind.eta=0",
+                        "time.horizon=100", "channel.scenario=uma_av", "geometry.altitude=25",
+                        "channel.bandwidth_mode=per_uav", "channel.bandwidth_per_uav_hz=2e7"});
     const double floor = energy_floor(s).energy_floor;
     const MoveFloor f = move_floor(s);
     gaps.push_back(f.energy_floor_move / floor - 1.0);
@@ -162,8 +161,9 @@ TEST(MoveFloor, TheMovementCeilingLiesBetweenZeroAndTheDriftCeiling) {
       {test::quick(), {"airframe.model=rotary_wing", "airframe.loiter_radius=0"}},
       {test::quick(), {"airframe.model=rotary_wing", "wind.model=ou", "wind.theta=2"}},
       {paper, {}},
-      {paper, {"costs.a_m=0.01", "channel.scenario=uma_av", "geometry.altitude=25",
-               "channel.bandwidth_mode=per_uav", "channel.bandwidth_per_uav_hz=2e7"}},
+      {paper,
+       {"costs.a_m=0.01", "channel.scenario=uma_av", "geometry.altitude=25",
+        "channel.bandwidth_mode=per_uav", "channel.bandwidth_per_uav_hz=2e7"}},
   };
   for (const auto& [file, sets] : cases) {
     const Scenario s = load_scenario_file(file, sets);
@@ -182,9 +182,8 @@ TEST(MoveFloor, TheMovementCeilingLiesBetweenZeroAndTheDriftCeiling) {
 }
 
 TEST(MoveFloor, ThePlaneAndASortedPairingAreRefused) {
-  for (const auto& [set, key] :
-       std::vector<std::pair<std::string, std::string>>{{"geometry.dims=2", "geometry.dims"},
-                                                        {"users.pairing=sorted", "users.pairing"}}) {
+  for (const auto& [set, key] : std::vector<std::pair<std::string, std::string>>{
+           {"geometry.dims=2", "geometry.dims"}, {"users.pairing=sorted", "users.pairing"}}) {
     const Scenario s = load_scenario_file(test::quick(), {set});
     try {
       move_floor(s);

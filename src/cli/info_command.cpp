@@ -320,21 +320,31 @@ void print_tune(const h5::File& f, std::ostream& out) {
   print_run(f.open_group("run"), out);
 }
 
-// A ceiling map: its cells, how many have a ceiling, and the largest.
+// A ceiling map: its cells, how many have a ceiling, and the largest (the drift ceiling's, and
+// the movement-aware one's where the map has it).
 void print_ceiling(const h5::File& f, std::ostream& out) {
   const h5::Group g = f.open_group("cells");
   const std::vector<std::string> names = g.open_dataset("cell").read_strings();
-  const std::vector<double> c = g.open_dataset("saving_ceiling").read_double();
-  std::size_t with = 0, top = 0;
-  for (std::size_t i = 0; i < c.size(); ++i) {
-    if (!std::isfinite(c[i])) continue;
-    if (with == 0 || c[i] > c[top]) top = i;
-    ++with;
-  }
+  auto largest = [&](const char* column, std::size_t& with) {
+    const std::vector<double> c = g.open_dataset(column).read_double();
+    std::size_t top = 0;
+    with = 0;
+    for (std::size_t i = 0; i < c.size(); ++i) {
+      if (!std::isfinite(c[i])) continue;
+      if (with == 0 || c[i] > c[top]) top = i;
+      ++with;
+    }
+    return with > 0 ? fmt("%.3f", 100.0 * c[top]) + "% (" + names[top] + ")" : std::string();
+  };
+  std::size_t with = 0;
+  const std::string top = largest("saving_ceiling", with);
   out << "ceiling:   " << names.size() << " cells of " << f.get_string("sweep_key") << ", " << with
       << " with a ceiling";
-  if (with > 0)
-    out << "; the largest is " << fmt("%.3f", 100.0 * c[top]) << "% (" << names[top] << ")";
+  if (with > 0) out << "; the largest is " << top;
+  if (g.has_dataset("move_ceiling")) {
+    const std::string move = largest("move_ceiling", with);
+    if (with > 0) out << "; the largest movement-aware ceiling is " << move;
+  }
   out << '\n';
 }
 

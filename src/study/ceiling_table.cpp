@@ -81,7 +81,8 @@ io::CeilingTable ceiling_table(const SweepSpec& spec, const std::vector<CeilingC
   if (std::any_of(cells.begin(), cells.end(), [](const CeilingCell& c) { return c.has_move(); }))
     for (const Column& col : moves) {
       io::CellColumn c{col.name, col.units, col.description, {}};
-      for (const CeilingCell& cell : cells) c.values.push_back(cell.has_move() ? col.get(cell) : NAN);
+      for (const CeilingCell& cell : cells)
+        c.values.push_back(cell.has_move() ? col.get(cell) : NAN);
       t.columns.push_back(std::move(c));
     }
   for (const CeilingCell& cell : cells) {

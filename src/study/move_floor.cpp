@@ -21,6 +21,7 @@ constexpr double kLawReach = 6.0;       // the initial offset law's support: +-6
 constexpr double kNoiseReach = 6.0;     // the noise's reach over the horizon [std]
 constexpr double kGustReach = 5.0;      // the gust grid: +-5 stationary std [-]
 constexpr double kMinSteps = 400.0;     // time steps of the HJB at least [-]
+constexpr double kMinStep = 1e-8;       // the shortest step, as a share of the horizon [-]
 
 double normal_cdf(double z) { return 0.5 * std::erfc(-z / std::sqrt(2.0)); }
 
@@ -124,7 +125,8 @@ double OffsetControl::rate_at(double y) const {
   return (1.0 - f) * p_.rate[k] + f * p_.rate[k + 1];
 }
 
-// In the grid's frame z = y - A t and backward time tau = T - t: psi_tau = H(psi_y) + nu psi_yy (+ L_g psi under ou), with
+// In the grid's frame z = y - A t and backward time tau = T - t:
+//   psi_tau = H(psi_y) + nu psi_yy (+ L_g psi under ou),
 // H(p) = c + g_j p + h(|p|), c = power - lambda R(z + A t), h the seam's minimum of
 // k dPi + 1/2 q V^2 - |p| V and g_j the gust (0 under brownian): the UAV's airspeed v costs e(v)
 // while the grid carries the mean wind.
@@ -203,8 +205,8 @@ OffsetValue OffsetControl::evaluate(double lambda) {
         acc[row + i] = nu * lap - hg;
         const double bl = i > 0 ? bits[i - 1] : bits[i], br = i + 1 < n ? bits[i + 1] : bits[i];
         const double transport = b > 0.0 ? b * (br - bits[i]) * inv : b * (bits[i] - bl) * inv;
-        acc_bits[row + i] =
-            transport + nu * (br - 2.0 * bits[i] + bl) * inv * inv + now_[static_cast<std::size_t>(i)];
+        acc_bits[row + i] = transport + nu * (br - 2.0 * bits[i] + bl) * inv * inv +
+                            now_[static_cast<std::size_t>(i)];
         slope = std::max(slope, std::max(std::abs(pm), std::abs(pp)));
         if (i > 0) growth = std::max(growth, std::abs(acc[row + i] - acc[row + i - 1]) * inv);
       }
@@ -212,10 +214,15 @@ OffsetValue OffsetControl::evaluate(double lambda) {
     // The step must stay stable for the gradients it makes: |psi_y| grows by at most
     // dt max|d acc / dy| (acc's slope), so the speed bound is taken there; halved until it holds.
     double dt = std::min(p.horizon / kMinSteps, p.horizon - tau);
-    for (int k = 0; k < 200; ++k) {
+    for (;;) {
       const double reach = wind_reach + ham.speed_bound(p.k, p.q, slope + dt * growth);
       if (dt * (reach * inv + 2.0 * nu * inv * inv) <= p.cfl) break;
       dt *= 0.5;
+      if (dt < p.horizon * kMinStep)
+        throw InputError("costs.a_m",
+                         "the movement-aware floor's explicit HJB would need more than 1e8 time "
+                         "steps here (moving is almost free, so its UAVs fly too fast for the "
+                         "offset grid); raise costs.a_m");
     }
     if (tau + dt >= p.horizon * (1.0 - 1e-12)) dt = p.horizon - tau;
     for (std::size_t k = 0; k < psi_.size(); ++k) {
@@ -235,7 +242,8 @@ OffsetValue OffsetControl::evaluate(double lambda) {
   double value = 0.0, bits = 0.0;
   for (int j = 0; j < m; ++j)
     for (int i = 0; i < n; ++i) {
-      const double w = p.gust_mass[static_cast<std::size_t>(j)] * p.mass[static_cast<std::size_t>(i)];
+      const double w =
+          p.gust_mass[static_cast<std::size_t>(j)] * p.mass[static_cast<std::size_t>(i)];
       const double r = rate_at(p.y0 + i * p.dy);
       value += w * (psi_[static_cast<std::size_t>(j) * n + i] + half * (least - lambda * r));
       bits += w * (bits_[static_cast<std::size_t>(j) * n + i] + half * r);
@@ -286,8 +294,7 @@ DinkelbachResult dinkelbach(OffsetControl& control, double lo, const DinkelbachO
   return r;
 }
 
-OffsetProblem offset_problem(const Scenario& s, const Hamiltonian& ham,
-                             const MoveFloorOptions& o) {
+OffsetProblem offset_problem(const Scenario& s, const Hamiltonian& ham, const MoveFloorOptions& o) {
   if (s.geometry.dims != 1)
     throw InputError("geometry.dims",
                      "value " + std::to_string(s.geometry.dims) +
@@ -320,10 +327,10 @@ OffsetProblem offset_problem(const Scenario& s, const Hamiltonian& ham,
   const double noise = std::sqrt(wind_variance(s.wind, s.horizon));
   const double A = s.wind.mean_x;
   // The grid (z = y - A t): the initial law, the user's track z = -A t and the noise's reach.
-  const double lo = std::min({mu - kLawReach * sd - u_hi, 0.0, -A * s.horizon}) - dh -
-                    kNoiseReach * noise;
-  const double hi = std::max({mu + kLawReach * sd - u_lo, 0.0, -A * s.horizon}) + dh +
-                    kNoiseReach * noise;
+  const double lo =
+      std::min({mu - kLawReach * sd - u_hi, 0.0, -A * s.horizon}) - dh - kNoiseReach * noise;
+  const double hi =
+      std::max({mu + kLawReach * sd - u_lo, 0.0, -A * s.horizon}) + dh + kNoiseReach * noise;
   double dy = o.dy > 0.0 ? o.dy : std::min(dh / 64.0, law_sd / 8.0);
   dy = std::max(dy, (hi - lo) / (o.max_nodes - 1));
   const int n = static_cast<int>(std::ceil((hi - lo) / dy)) + 1;
@@ -375,8 +382,8 @@ OffsetProblem offset_problem(const Scenario& s, const Hamiltonian& ham,
     double sum = 0.0;
     for (int j = 0; j < m; ++j) {
       const double g = -kGustReach * sg + j * p.gust_step;
-      const double w = normal_cdf((g + 0.5 * p.gust_step) / sg) -
-                       normal_cdf((g - 0.5 * p.gust_step) / sg);
+      const double w =
+          normal_cdf((g + 0.5 * p.gust_step) / sg) - normal_cdf((g - 0.5 * p.gust_step) / sg);
       p.gust_mass[static_cast<std::size_t>(j)] = w;
       sum += w;
     }

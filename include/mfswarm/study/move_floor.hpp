@@ -5,10 +5,11 @@
 // only on the offset y = x - x_user, so the swarm's problem separates into one-UAV controls of y:
 //   dy = (v + A) dt + eta dW       (wind.model brownian)
 //   dy = (v + A + g) dt, dg = -theta g dt + sigma_u dW   (ou: the gust g is a state the UAV sees)
-// Dinkelbach: lambda* is the root of F(lambda) = min over controls of E int_0^T (e(v) - lambda R(y)) dt,
-// F decreasing and concave; each F is one backward HJB on an offset grid (and a gust grid under
-// ou), Godunov's flux in y through the airframe's Hamiltonian seam (airframe/hamiltonian.hpp),
-// an implicit step in g. Collisions, flocking and the domain's walls are left out.
+// Dinkelbach: lambda* is the root of F(lambda) = min over controls of E int_0^T (e(v) - lambda
+// R(y)) dt, F decreasing and concave; each F is one backward HJB on an offset grid (and a gust grid
+// under ou), Godunov's flux in y through the airframe's Hamiltonian seam
+// (airframe/hamiltonian.hpp), an implicit step in g. Collisions, flocking and the domain's walls
+// are left out.
 #include <memory>
 #include <vector>
 
@@ -26,11 +27,11 @@ struct OffsetProblem {
   // R(|y|) on |y| = k rate_step, linear between, held beyond the last [bit/s], [m].
   std::vector<double> rate;
   double rate_step = 1.0;
-  std::vector<double> mass;   // the initial offset law's mass per node, summing to 1 [-]
+  std::vector<double> mass;          // the initial offset law's mass per node, summing to 1 [-]
   const Hamiltonian* ham = nullptr;  // min over V of k dPi(V) + 1/2 q V^2 - omega V
   double k = 1.0, q = 0.0;           // its weights: rotary k = 1, q = 0; kinetic q = a_m [kg]
   double power = 0.0;                // P_u + a_e + Pi(0): the power of holding still [W]
-  double wind = 0.0;                 // A [m/s]: moves the grid, not the UAVs on it
+  double wind = 0.0;                 // A [m/s]: the grid drifts with it
   double eta = 0.0;                  // brownian intensity [m/s^0.5]; 0 under ou
   // ou: the gust grid g_j = -G + j dg (j < gust_mass.size(), 1 node: no gust) with its
   // stationary law's mass per node, mean reversion theta [1/s] and intensity sigma_u [m/s^1.5].
@@ -41,7 +42,7 @@ struct OffsetProblem {
   // (K sample_dt = T), which are the integrals plus half a sample at either end (Euler–Maclaurin,
   // to O(sample_dt^2)); the end samples pay the least power e_min. 0: the integrals [s].
   double sample_dt = 0.0;
-  double cfl = 0.45;     // the explicit step's share of its stability limit [-]
+  double cfl = 0.45;  // the explicit step's share of its stability limit [-]
 };
 
 // F(lambda) and what the optimal feedback for lambda spends and delivers in expectation.
@@ -64,9 +65,9 @@ class OffsetControl {
  private:
   OffsetProblem p_;
   std::vector<double> psi_, bits_, acc_, acc_bits_;  // per node of (gust, offset) [J], [bit]
-  std::vector<double> lower_, diag_, upper_;        // the gust step's factors (per gust node)
-  std::vector<double> work_;                        // per node: the seam's last V* [m/s]
-  std::vector<double> now_;                         // per offset node: R at the step's time
+  std::vector<double> lower_, diag_, upper_;         // the gust step's factors (per gust node)
+  std::vector<double> work_;                         // per node: the seam's last V* [m/s]
+  std::vector<double> now_;                          // per offset node: R at the step's time
 };
 
 // The bracket and stop rule of Dinkelbach's iteration lambda <- energy / bits, safeguarded by
@@ -77,8 +78,8 @@ struct DinkelbachOptions {
 };
 
 struct DinkelbachResult {
-  double lambda = 0.0;      // lambda* [J/bit]
-  OffsetValue at;           // F and the feedback's energy and bits at lambda*
+  double lambda = 0.0;        // lambda* [J/bit]
+  OffsetValue at;             // F and the feedback's energy and bits at lambda*
   double lo = 0.0, hi = 0.0;  // the last bracket [J/bit]
   int evaluations = 0;
   bool converged = false;
@@ -92,23 +93,24 @@ struct MoveFloorOptions {
   // Offset step [m]; 0: min((h - h_user) / 64, s / 8), s the std of the UAVs' Gaussian widened
   // by the narrowest hotspot (or map cell) of users.
   double dy = 0.0;
-  int max_nodes = 4001;   // offset nodes at most [-]
-  int gust_nodes = 21;    // ou: gust nodes over +-5 stationary std [-]
+  int max_nodes = 4001;  // offset nodes at most [-]
+  int gust_nodes = 21;   // ou: gust nodes over +-5 stationary std [-]
   DinkelbachOptions dinkelbach;
 };
 
 struct MoveFloor {
-  double energy_floor_move = 0.0;  // lambda* [J/bit]
+  double energy_floor_move = 0.0;   // lambda* [J/bit]
   double energy = 0.0, bits = 0.0;  // E int e dt [J] and E int R dt [bit] of one UAV at lambda*
   double residual = 0.0;            // F(lambda*) / (power T) [-]
   int evaluations = 0;              // HJB solves [-]
   int nodes = 0, gust_nodes = 0, steps = 0;
   double y_min = 0.0, y_max = 0.0, dy = 0.0;  // the offset grid [m]
-  double mass_outside = 0.0;  // the initial offset law's share outside the grid [-]
+  double mass_outside = 0.0;                  // the initial offset law's share outside the grid [-]
 };
 
-// The floor of `s` (validated, geometry.dims 1, users.pairing random). Throws InputError naming
-// geometry.dims for the plane and users.pairing for a sorted pairing, and as ChannelParams::from.
+// The floor of `s` (validated: geometry.dims 1, users.pairing random). Throws InputError naming
+// geometry.dims for the plane, users.pairing for a sorted pairing, costs.a_m when a_m is so small
+// that the explicit scheme would take more than 1e8 steps, and as ChannelParams::from.
 MoveFloor move_floor(const Scenario& s, const MoveFloorOptions& options = {});
 
 // The offset problem move_floor() solves, for tests and benchmarks; `ham` must outlive it.
