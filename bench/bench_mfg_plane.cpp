@@ -27,8 +27,12 @@ Scenario paper_plane() {
   return s;
 }
 
-void plane_solve(benchmark::State& state, int stride) {
+// airframe: 0 kinetic (the paper's), 1 rotary_wing with its 30 m loiter (configs/plane_rotary.yaml),
+// 2 rotary_wing hovering (the relaxed control).
+void plane_solve(benchmark::State& state, int stride, int airframe = 0) {
   Scenario s = paper_plane();
+  if (airframe > 0) s.airframe.model = AirframeModel::rotary_wing;
+  if (airframe == 2) s.airframe.loiter_radius = 0.0;
   s.mfg.dx = state.range(0) * 1e-3;
   s.horizon = static_cast<double>(state.range(1));
   s.costs.congestion = static_cast<Congestion>(state.range(3));
@@ -83,7 +87,7 @@ void plane_solve(benchmark::State& state, int stride) {
     epb += w * e / r;
   }
   state.counters["cf_avg"] = cf / (nt - 1);
-  state.counters["epb_avg"] = epb / (nt - 1);
+  if (airframe == 0) state.counters["epb_avg"] = epb / (nt - 1);  // the kinetic energy above
 }
 void BM_PaperPlane(benchmark::State& state) { plane_solve(state, 0); }
 
@@ -113,6 +117,24 @@ BENCHMARK(BM_PaperPlane)
     ->Args({2000, 10, 2, 0})  // the resolution study at T = 10 s, down to dx = 0.5 m
     ->Args({1000, 10, 2, 0})
     ->Args({500, 10, 2, 0})
+    ->Unit(benchmark::kMillisecond)
+    ->Iterations(1);
+
+// The paper plane under an airframe, both threads, no coarse grid: the target is a
+// rotary_wing solve within 1.5x of the kinetic one at dx = 1 m. Arguments: plane_solve's four
+// (dx in mm, horizon in s, threads, coupling) and the airframe (0 kinetic, 1 rotary_wing, 2 its
+// hovering).
+void BM_PlaneAirframe(benchmark::State& state) {
+  plane_solve(state, 0, static_cast<int>(state.range(4)));
+}
+BENCHMARK(BM_PlaneAirframe)
+    ->Args({2000, 40, 2, 0, 0})
+    ->Args({2000, 40, 2, 0, 1})
+    ->Args({1000, 40, 2, 0, 0})
+    ->Args({1000, 40, 2, 0, 1})
+    ->Args({4000, 40, 2, 0, 0})
+    ->Args({4000, 40, 2, 0, 1})
+    ->Args({4000, 40, 2, 0, 2})
     ->Unit(benchmark::kMillisecond)
     ->Iterations(1);
 

@@ -75,14 +75,15 @@ struct Rig {
   Rng rng;
   std::unique_ptr<SlabPool> pool;
   double bytes_per_uav = 0.0;
-  Rig(const Scenario& scene, CollisionEngine e, std::uint32_t rep, int threads = 1)
-      : s(scene), p(StepParams::make(s, nullptr, ChannelParams{})), rng(1, rep) {
+  Rig(const Scenario& scene, CollisionEngine e, std::uint32_t rep, int threads = 1,
+      const PolicyTable* table = nullptr)
+      : s(scene), p(StepParams::make(s, table, ChannelParams{})), rng(1, rep) {
     s.sim.collision_engine = e;
     p.scenario = &s;
     if (threads > 1) pool = std::make_unique<SlabPool>(threads);
     sc.pool = pool.get();
     const std::size_t before = mallinfo2().uordblks + mallinfo2().hblkhd;
-    st.resize(p.n, p.dims, p.consistency);
+    resize();
     init_swarm(s, rng, st);
     init_users(s, rng, st, users);
     sc.allocate(p);
@@ -92,11 +93,13 @@ struct Rig {
   }
   // A new flight from t = 0 (the flock drifts with the wind into the edge after T).
   void restart() {
-    st.resize(p.n, p.dims, p.consistency);
+    resize();
     init_swarm(s, rng, st);
     sc.allocate(p);
     channel_phase(p, rng, users, st, sc.pool);
   }
+  // The state, with the previous velocities a rotary airframe's acceleration limit needs.
+  void resize() { st.resize(p.n, p.dims, p.consistency, false, p.accel_budget > 0.0); }
 };
 
 enum Phase { kDynamics, kWind, kChannel, kCollisions, kStep };
@@ -231,6 +234,41 @@ void BM_PaperLineTable(benchmark::State& s) { paper_line(s, ControlMode::table);
 void BM_PaperLineLocal(benchmark::State& s) { paper_line(s, ControlMode::local); }
 BENCHMARK(BM_PaperLineTable)->Unit(benchmark::kMicrosecond);
 BENCHMARK(BM_PaperLineLocal)->Unit(benchmark::kMicrosecond);
+
+// The agents' throughput under an airframe: the paper's dense flock on the line (configs/
+// paper.yaml's initial density, N raised, bandwidth per UAV, sort engine), whole step on one
+// thread. range(0) = N; range(1) = 0 kinetic, 1 rotary_wing with its 30 m loiter, 2 rotary_wing
+// hovering; range(2) = 0 control `none`, 1 `table` (centre_table: the same velocities under
+// both airframes, so the difference is the airframe's: its acceleration limit, the loiter's
+// offset in the channel, the power curve in the statistics).
+void BM_FlockLineAirframe(benchmark::State& state) {
+  static const PolicyTable table = centre_table();
+  const int n = static_cast<int>(state.range(0));
+  Scenario s = flock(n, false);
+  if (state.range(1) > 0) s.airframe.model = AirframeModel::rotary_wing;
+  if (state.range(1) == 2) s.airframe.loiter_radius = 0.0;
+  if (state.range(2) == 1) s.sim.control = ControlMode::table;
+  Rig rig(s, CollisionEngine::sort, 0, 1, state.range(2) == 1 ? &table : nullptr);
+  std::int64_t limited = 0;  // UAV-steps the acceleration limit held back, over the flights
+  for (auto _ : state) {
+    if (rig.st.step >= rig.p.steps) {
+      state.PauseTiming();
+      limited += rig.st.accel_limited;
+      rig.restart();
+      state.ResumeTiming();
+    }
+    benchmark::DoNotOptimize(step(rig.p, rig.rng, rig.users, rig.st, rig.sc));
+  }
+  state.SetItemsProcessed(state.iterations() * n);
+  state.counters["accel_limited_per_step"] =
+      static_cast<double>(limited + rig.st.accel_limited) / static_cast<double>(state.iterations());
+  for (const PhaseTime& ph : rig.sc.profile.phases())
+    state.counters[ph.name + "_ms"] = 1e3 * ph.seconds / static_cast<double>(ph.calls);
+}
+BENCHMARK(BM_FlockLineAirframe)
+    ->ArgsProduct({{100000}, {0, 1, 2}, {0, 1}})
+    ->ArgNames({"n", "airframe", "table"})
+    ->Unit(benchmark::kMillisecond);
 
 // Every benchmark has two arguments: N and the threads of its one replication.
 #define MFSWARM_SIZES                                  \
