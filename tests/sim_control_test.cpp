@@ -129,7 +129,7 @@ TEST(SimControl, LocalWithExpectedRateUsesTheOwnLinksMeanRate) {
   const StepParams p = StepParams::make(s, &t, c);
   SwarmState st;
   st.resize(40, 1);
-  UserLinks users{std::vector<double>(40, 150.0), std::vector<double>(40, 0.0)};
+  UserLinks users{std::vector<double>(40, 150.0), std::vector<double>(40, 0.0), {}};
   for (int i = 0; i < 40; ++i) st.x[i] = 10.0 + 7.0 * i;
   control_phase(p, users, st);
   const PolicySampler sampler(t);
@@ -148,7 +148,7 @@ TEST(SimControl, NoneNeedsNoTableAndUavsOutsideTheTableAreCounted) {
   StepParams p = StepParams::make(s, nullptr, ChannelParams{});
   SwarmState st;
   st.resize(10, 1);
-  UserLinks users{std::vector<double>(10, 0.0), std::vector<double>(10, 0.0)};
+  UserLinks users{std::vector<double>(10, 0.0), std::vector<double>(10, 0.0), {}};
   for (double& v : st.vx) v = 5.0;
   control_phase(p, users, st);
   for (double v : st.vx) EXPECT_EQ(v, 0.0);

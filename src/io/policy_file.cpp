@@ -131,6 +131,118 @@ void write_expected_rate(const h5::Group& g, const PolicyTable& t,
   for (unsigned k = 0; k < space_scales.size(); ++k) rate.attach_scale(space_scales[k], k);
 }
 
+// Several user types (PolicyTable::types): a `type` axis with each type's name, users and mass,
+// and each type's fields over (type, time, space...[, component]) on the kept levels, written one
+// field at a time (each gathered into one buffer of K slices).
+void write_types(const h5::Group& g, const PolicyTable& t, int stride, int compression) {
+  const std::size_t K = t.types.size();
+  if (K == 0) return;
+  std::vector<std::int64_t> index(K);
+  std::vector<std::string> names, users;
+  std::vector<double> mass;
+  for (std::size_t k = 0; k < K; ++k) {
+    index[k] = static_cast<std::int64_t>(k);
+    names.push_back(t.types[k].name);
+    users.push_back(t.types[k].users);
+    mass.push_back(t.types[k].mass);
+  }
+  const h5::Dataset type = g.write("type", {K}, index, {"1", "user type (users.types)", 0});
+  type.make_scale("type");
+  g.write_strings("type_name", names, {"none", "each type's name", 0}).attach_scale(type, 0);
+  g.write_strings("type_users", users, {"none", "which users each type holds", 0})
+      .attach_scale(type, 0);
+  g.write("type_mass", {K}, mass, {"1", "each type's share pi_k of the UAVs", 0})
+      .attach_scale(type, 0);
+  const int kept = (t.time.size - 1) / stride + 1;
+  std::vector<hsize_t> space{static_cast<hsize_t>(t.space[0].size)};
+  if (t.dims == 2) space.push_back(static_cast<hsize_t>(t.space[1].size));
+  const std::size_t cells = t.dims == 2 ? space[0] * space[1] : space[0];
+  const std::string comp = t.dims == 2 ? "; last dimension: components (x, y)" : "";
+  struct Field {
+    const char* name;
+    std::vector<double> PolicyType::*values;
+    int per_cell;  // values per cell and level
+    bool timed;
+    const char* units;
+    std::string description;
+  };
+  const Field fields[] = {
+      {"type_velocity", &PolicyType::velocity, t.dims, true, "m/s",
+       "each type's equilibrium control v*_k(t, z)" + comp},
+      {"type_grad_psi", &PolicyType::grad_psi, t.dims, true, "cost/m",
+       "gradient of each type's value function" + comp},
+      {"type_density", &PolicyType::density, 1, true, t.dims == 2 ? "1/m^2" : "1/m",
+       "each type's density m_k(t, z), integrating to its mass pi_k"},
+      {"type_value", &PolicyType::value, 1, true, "cost*s", "each type's value function psi_k"},
+      {"type_expected_rate", &PolicyType::expected_rate, 1, false, "bit/s",
+       "each type's expected rate R-bar_k, averaged over its own users"}};
+  std::vector<double> buf;
+  for (const Field& f : fields) {
+    const std::size_t level = cells * static_cast<std::size_t>(f.per_cell);
+    const std::size_t levels = f.timed ? static_cast<std::size_t>(kept) : 1;
+    buf.resize(K * levels * level);
+    for (std::size_t k = 0; k < K; ++k) {
+      const std::vector<double>& v = t.types[k].*f.values;
+      const std::size_t have = f.timed ? static_cast<std::size_t>(t.time.size) * level : level;
+      if (v.size() != have)
+        g.fail(f.name, "type " + std::to_string(k) + " holds " + std::to_string(v.size()) +
+                           " values, the table's axes need " + std::to_string(have));
+      for (std::size_t j = 0; j < levels; ++j)
+        std::copy_n(v.data() + j * static_cast<std::size_t>(stride) * level, level,
+                    buf.data() + (k * levels + j) * level);
+    }
+    std::vector<hsize_t> shape{K};
+    if (f.timed) shape.push_back(static_cast<hsize_t>(kept));
+    shape.insert(shape.end(), space.begin(), space.end());
+    if (f.per_cell == 2) shape.push_back(2);
+    const h5::Dataset d = g.write(f.name, shape, buf, {f.units, f.description, compression});
+    unsigned axis = 0;
+    d.attach_scale(type, axis++);
+    if (f.timed) d.attach_scale(g.open_dataset("time"), axis++);
+    d.attach_scale(g.open_dataset("x"), axis++);
+    if (t.dims == 2) d.attach_scale(g.open_dataset("y"), axis++);
+    if (f.per_cell == 2) d.attach_scale(g.open_dataset("component"), axis++);
+  }
+}
+
+// The types written by write_types (none when the file has no `type` axis); `all` reads every
+// field, else only the velocity and the expected rate (what a flight needs).
+void read_types(const h5::Group& g, PolicyTable& t, bool all) {
+  if (!g.has_dataset("type")) return;
+  const std::vector<std::string> names = g.open_dataset("type_name").read_strings();
+  const std::vector<std::string> users = g.open_dataset("type_users").read_strings();
+  const std::size_t K = names.size();
+  const std::vector<double> mass = read_doubles(g, "type_mass", {K});
+  std::vector<hsize_t> space{static_cast<hsize_t>(t.space[0].size)};
+  if (t.dims == 2) space.push_back(static_cast<hsize_t>(t.space[1].size));
+  const std::size_t cells = t.dims == 2 ? space[0] * space[1] : space[0];
+  const std::size_t nt = static_cast<std::size_t>(t.time.size);
+  t.types.assign(K, {});
+  auto split = [&](const char* name, std::vector<double> PolicyType::*member, int per_cell,
+                   bool timed) {
+    std::vector<hsize_t> shape{K};
+    if (timed) shape.push_back(nt);
+    shape.insert(shape.end(), space.begin(), space.end());
+    if (per_cell == 2) shape.push_back(2);
+    const std::vector<double> v = read_doubles(g, name, shape);
+    const std::size_t slice = (timed ? nt : 1) * cells * static_cast<std::size_t>(per_cell);
+    for (std::size_t k = 0; k < K; ++k)
+      t.types[k].*member = std::vector<double>(v.begin() + static_cast<std::ptrdiff_t>(k * slice),
+                                                v.begin() + static_cast<std::ptrdiff_t>((k + 1) * slice));
+  };
+  for (std::size_t k = 0; k < K; ++k) {
+    t.types[k].name = names[k];
+    t.types[k].users = users[k];
+    t.types[k].mass = mass[k];
+  }
+  split("type_velocity", &PolicyType::velocity, t.dims, true);
+  split("type_expected_rate", &PolicyType::expected_rate, 1, false);
+  if (!all) return;
+  split("type_grad_psi", &PolicyType::grad_psi, t.dims, true);
+  split("type_density", &PolicyType::density, 1, true);
+  split("type_value", &PolicyType::value, 1, true);
+}
+
 }  // namespace
 
 PolicyLayout policy_layout(const PolicyTable& t, int time_stride) {
@@ -221,6 +333,7 @@ void write_policy(const h5::Group& g, const PolicyTable& t, int compression,
     for (unsigned k = 0; k < a.dims.size(); ++k)
       d.attach_scale(scales[axis_of(a.dims[k])].second, k);
   }
+  write_types(g, t, stride, compression);
   write_solver(g, t, compression);
 }
 
@@ -303,6 +416,7 @@ PolicyTable read_policy(const h5::Group& g, PolicyFields fields) {
   }
   t.expected_rate = read_doubles(g, "expected_rate", sh.space);
   t.collision_fraction = read_doubles(g, "collision_fraction", sh.time);
+  read_types(g, t, fields == PolicyFields::all);
 
   const h5::Group solver = g.open_group("solver");
   t.report.initial_guess = solver.get_string("initial_guess");

@@ -85,11 +85,26 @@ void drop_unused_airframe_keys(Flat& a, Flat& b) {
              f->end());
 }
 
+// users.type_count counts only under users.types: bins: dropped from both texts otherwise.
+void drop_unused_type_count(Flat& a, Flat& b) {
+  auto types = [](const Flat& f) {
+    for (const auto& kv : f)
+      if (kv.first == "users.types") return kv.second;
+    return std::string("one");
+  };
+  if (types(a) == "bins" || types(b) == "bins") return;
+  for (Flat* f : {&a, &b})
+    f->erase(std::remove_if(f->begin(), f->end(),
+                            [](const auto& kv) { return kv.first == "users.type_count"; }),
+             f->end());
+}
+
 std::vector<KeyDifference> policy_key_differences(const std::string& policy_yaml,
                                                   const std::string& current_yaml) {
   Flat a = parse(policy_yaml, "policy's");
   Flat b = parse(current_yaml, "current");
   drop_unused_airframe_keys(a, b);
+  drop_unused_type_count(a, b);
   auto find = [](const Flat& f, const std::string& key) -> const std::string* {
     for (const auto& kv : f)
       if (kv.first == key) return &kv.second;

@@ -41,7 +41,7 @@ struct Deviator {
 
   Deviator(const Scenario& base, const PolicyTable& others, double share, int threads)
       : s(scaled(base, share)), g(make_grid(s)), st(s, g, rate_of(others, g), threads) {
-    st.m0 = initial_density(s, g);
+    st.set_initial(initial_density(s, g));
     st.allocate_fields(1, false);
     st.sample_velocity(others, g);
     double dm = 0.0, nm = 0.0;
@@ -65,10 +65,10 @@ struct Deviator {
   // own density is mu (the table's is m_others).
   double price(const std::vector<double>& mu, const std::vector<double>& alpha) {
     const int n = st.n, dims = st.dims;
-    LevelSlot sl = st.slot[0];
+    const LevelSlot& sl = st.pop[0].slot[0];
     double total = 0.0;
     for (int k = 0; k < st.nt; ++k) {
-      st.coefficients(k, sl);
+      st.coefficients(k, 0);
       const double* mk = mu.data() + static_cast<size_t>(k) * n;
       const double* ak = alpha.data() + static_cast<size_t>(k) * dims * n;
       double level = 0.0;
@@ -82,7 +82,7 @@ struct Deviator {
           else
             l -= sl.q2[static_cast<size_t>(d) * n + i] * a, a2 += a * a;
         }
-        if (!closed) l += st.ham->running(st.kw[i], sl.M[i], std::sqrt(a2));  // k dPi + M a^2 / 2
+        if (!closed) l += st.ham->running(st.pop[0].kw[i], sl.M[i], std::sqrt(a2));  // k dPi + M a^2 / 2
         level += mk[i] * l;
       }
       total += (k == 0 || k == st.nt - 1 ? 0.5 : 1.0) * level;
@@ -115,11 +115,11 @@ BestResponse best_response(const Scenario& s, const PolicyTable& others, double 
   t.rate_unit = others.rate_unit;
   t.config_yaml = others.config_yaml;
   std::vector<double> best(static_cast<size_t>(nt) * level);
-  st.hjb_sweep([&](int k, LevelSlot& sl) {
+  st.hjb_sweep([&](int k, int, LevelSlot& sl) {
     double* vk = best.data() + static_cast<size_t>(k) * level;
     for (int i = 0; i < n; ++i) {  // the seam's minimiser against the others' G
       double uy = 0.0;
-      st.ham->velocity(st.kw[i], sl.M[i], sl.q2[i] - sl.p[i],
+      st.ham->velocity(st.pop[0].kw[i], sl.M[i], sl.q2[i] - sl.p[i],
                        dims == 2 ? sl.q2[n + i] - sl.p[n + i] : 0.0, vk[i], uy);
       if (dims == 2) vk[n + i] = uy;
     }
@@ -135,7 +135,7 @@ BestResponse best_response(const Scenario& s, const PolicyTable& others, double 
     }
     if (k == 0) {
       double v0 = 0.0;
-      for (int i = 0; i < n; ++i) v0 += st.m0[i] * sl.psi[i];
+      for (int i = 0; i < n; ++i) v0 += st.pop[0].m0[i] * sl.psi[i];
       out.value_best = v0 * dev.g.cell_volume();
     }
   });

@@ -100,19 +100,25 @@ std::vector<double> initial_density(const Scenario& s, const Grid& g) {
 
 PolicyTable solve_mfg_on_grid(const Scenario& s, const Grid& g, const std::vector<double>& rate,
                               const SolveOptions& options) {
+  return solve_mfg_on_grid(s, g, std::vector<TypeRate>{TypeRate{rate, 1.0}}, options);
+}
+
+PolicyTable solve_mfg_on_grid(const Scenario& s, const Grid& g,
+                              const std::vector<TypeRate>& type_rates,
+                              const SolveOptions& options) {
   const auto t_start = Clock::now();
   const Costs& k = s.costs;
   const bool flock_limit = k.w_e == 0.0 && k.baseline == BaselineSelection::flock;
 
-  MfgState st(s, g, rate, std::max(1, options.threads));
+  MfgState st(s, g, type_rates, std::max(1, options.threads));
   st.stop = options.stop;
-  const int n = st.n, nt = st.nt, dims = st.dims;
-  const size_t level = static_cast<size_t>(dims) * n;  // control values per level
-  const size_t total = level * nt;
+  const int n = st.n, nt = st.nt, dims = st.dims, types = st.types;
+  const size_t level = static_cast<size_t>(dims) * n;  // control values per level and type
+  const size_t total = level * nt * types;
   const bool anderson = s.mfg.iteration == Iteration::anderson;
   const int stride = anderson ? anderson_stride(s, g, options.anderson_stride) : 1;
   const bool full = stride == 1;  // Anderson (or Picard) on the whole field, F(v) stored
-  st.m0 = initial_density(s, g);
+  st.set_initial(initial_density(s, g));
   st.allocate_fields(MfgState::checkpoint_stride(nt, s.mfg.checkpoint_every),
                      MfgState::single_velocity(s, nt, full));
 
@@ -140,7 +146,7 @@ PolicyTable solve_mfg_on_grid(const Scenario& s, const Grid& g, const std::vecto
         "; w_e = 0 with baseline flock is solved as the limit w_e -> 0+ at w_e = " +
         std::to_string(kFlockLimitWe);
   const std::vector<int> coarse = full ? std::vector<int>{} : coarse_levels(nt, stride);
-  const size_t reduced = level * coarse.size();
+  const size_t reduced = level * coarse.size() * types;  // the coarse levels of every type
   auto mixer = std::make_unique<Anderson>(
       static_cast<int>(full ? total : reduced), anderson ? s.mfg.anderson_window : 0,
       anderson ? s.mfg.anderson_mixing : s.mfg.damping, &st.workers);
@@ -173,8 +179,9 @@ PolicyTable solve_mfg_on_grid(const Scenario& s, const Grid& g, const std::vecto
             : std::min(1.0, s.mfg.plain_mixing * beta /
                                 (anderson ? s.mfg.anderson_mixing : s.mfg.damping));
     if (full) {
-      st.hjb_sweep([&](int lv, LevelSlot& sl) {
-        std::copy(sl.g.begin(), sl.g.end(), fv.begin() + static_cast<std::ptrdiff_t>(lv * level));
+      st.hjb_sweep([&](int lv, int j, LevelSlot& sl) {
+        std::copy(sl.g.begin(), sl.g.end(),
+                  fv.begin() + static_cast<std::ptrdiff_t>(st.v_offset(lv, j)));
       });
       for (size_t i = 0; i < total; ++i) {
         dv += (fv[i] - st.v[i]) * (fv[i] - st.v[i]);
@@ -183,12 +190,13 @@ PolicyTable solve_mfg_on_grid(const Scenario& s, const Grid& g, const std::vecto
     } else {
       // The plain step v_k += plain (F(v)_k - v_k) as each level's image arrives (v_k is no longer
       // needed by this sweep), recording R v and R F(v) on the coarse levels.
-      st.hjb_sweep([&](int lv, LevelSlot& sl) {
-        double* vk = st.v_edit(lv);
+      st.hjb_sweep([&](int lv, int j, LevelSlot& sl) {
+        double* vk = st.v_edit(lv, j);
         const int c = coarse_of[lv];
         if (c >= 0) {
-          std::copy(vk, vk + level, xr.begin() + static_cast<std::ptrdiff_t>(c * level));
-          std::copy(sl.g.begin(), sl.g.end(), gr.begin() + static_cast<std::ptrdiff_t>(c * level));
+          const auto at = static_cast<std::ptrdiff_t>((j * coarse.size() + c) * level);
+          std::copy(vk, vk + level, xr.begin() + at);
+          std::copy(sl.g.begin(), sl.g.end(), gr.begin() + at);
         }
         double sum[2] = {0.0, 0.0};
         st.sums.run(st.cell_team(), level, sum, [&](size_t i0, size_t i1, double* part) {
@@ -201,7 +209,7 @@ PolicyTable solve_mfg_on_grid(const Scenario& s, const Grid& g, const std::vecto
         });
         dv += sum[0];
         nv += sum[1];
-        st.v_commit(lv);
+        st.v_commit(lv, j);
       });
     }
     if (st.stopped()) break;
@@ -246,18 +254,19 @@ PolicyTable solve_mfg_on_grid(const Scenario& s, const Grid& g, const std::vecto
       mixer->update(xr, gr);
       const double* x0 = mixer->last_x();
       const double* f0 = mixer->last_f();
-      for (size_t c = 0; c < coarse.size(); ++c)
+      for (size_t c = 0; c < coarse.size() * types; ++c)
         run_range(st.cell_team(), static_cast<int>(level), [&](int i0, int i1, int) {
           for (size_t i = c * level + i0; i < c * level + i1; ++i)
             gr[i] = x0[i] + plain * f0[i] - xr[i];
         });
-      for (size_t c = 0; c + 1 < coarse.size(); ++c) {
-        const int k0 = coarse[c], k1 = coarse[c + 1];
-        const double* a = gr.data() + c * level;
-        const double* b = a + level;
-        for (int lv = k0; lv < k1 || (lv == k1 && c + 2 == coarse.size()); ++lv)
-          st.v_subtract_blend(lv, a, b, static_cast<double>(lv - k0) / (k1 - k0));
-      }
+      for (int j = 0; j < types; ++j)
+        for (size_t c = 0; c + 1 < coarse.size(); ++c) {
+          const int k0 = coarse[c], k1 = coarse[c + 1];
+          const double* a = gr.data() + (j * coarse.size() + c) * level;
+          const double* b = a + level;
+          for (int lv = k0; lv < k1 || (lv == k1 && c + 2 == coarse.size()); ++lv)
+            st.v_subtract_blend(lv, j, a, b, static_cast<double>(lv - k0) / (k1 - k0));
+        }
     }
     st.t_mix.end();
   }
@@ -285,41 +294,87 @@ PolicyTable solve_mfg_on_grid(const Scenario& s, const Grid& g, const std::vecto
       detail::assign_zero_untouched(*f, tl * level);
     for (auto* f : {&t.flock_s, &t.density, &t.value}) detail::assign_zero_untouched(*f, tl * n);
     t.collision_fraction.assign(tl, 0.0);
+    // Several types: each its own slice of velocity, grad psi, density and value; the table's own
+    // fields then hold the totals (density), the mean velocity (momentum over density) and the
+    // types' mass-weighted mean of grad psi and psi.
+    if (types > 1) {
+      t.types.resize(types);
+      for (int j = 0; j < types; ++j) {
+        PolicyType& pt = t.types[j];
+        pt.mass = st.pop[j].mass;
+        for (auto* f : {&pt.velocity, &pt.grad_psi}) f->assign(tl * level, 0.0);
+        for (auto* f : {&pt.density, &pt.value}) f->assign(tl * n, 0.0);
+      }
+    }
     ControlResult worst;
     worst.converged = true;
     const double ds = s.geometry.safety_distance;
     // Once level lv's table data is taken the sweep is done with the levels >= lv of v, and of m
-    // when every level is stored: their pages go back as the table fills.
+    // when every level is stored: their pages go back as the table fills (one population: the
+    // types' fields are stored type after type).
     detail::TailRelease<double> v_done(st.v), m_done(st.m);
     detail::TailRelease<float> v32_done(st.v32);
     st.hjb_sweep(
-        [&](int lv, LevelSlot& sl) {
+        [&](int lv, int j, LevelSlot& sl) {
           if (lv % every == 0) {
             st.t_table.begin();
             const size_t kt = static_cast<size_t>(lv / every);
-            const double* mk = st.m_at(lv);
-            run_range(st.cell_team(), n, [&](int i0, int i1, int) {
-              for (int i = i0; i < i1; ++i) {
+            const double* mk = st.m_at(lv, j);
+            if (types == 1) {
+              run_range(st.cell_team(), n, [&](int i0, int i1, int) {
+                for (int i = i0; i < i1; ++i) {
+                  const size_t c = kt * n + i;
+                  t.density[c] = mk[i];
+                  t.value[c] = sl.psi[i];
+                  t.flock_s[c] = sl.s2[i];
+                  for (int d = 0; d < dims; ++d) {
+                    const size_t src = static_cast<size_t>(d) * n + i, dst = c * dims + d;
+                    t.velocity[dst] = sl.g[src];
+                    t.grad_psi[dst] = sl.p[src];
+                    t.flock_q[dst] = sl.q2[src];
+                  }
+                }
+              });
+            } else {
+              PolicyType& pt = t.types[j];
+              const double w = pt.mass;
+              for (int i = 0; i < n; ++i) {
                 const size_t c = kt * n + i;
-                t.density[c] = mk[i];
-                t.value[c] = sl.psi[i];
+                pt.density[c] = mk[i];
+                pt.value[c] = sl.psi[i];
+                t.density[c] += mk[i];
+                t.value[c] += w * sl.psi[i];
                 t.flock_s[c] = sl.s2[i];
                 for (int d = 0; d < dims; ++d) {
                   const size_t src = static_cast<size_t>(d) * n + i, dst = c * dims + d;
-                  t.velocity[dst] = sl.g[src];
-                  t.grad_psi[dst] = sl.p[src];
+                  pt.velocity[dst] = sl.g[src];
+                  pt.grad_psi[dst] = sl.p[src];
+                  t.velocity[dst] += mk[i] * sl.g[src];  // momentum, divided by m below
+                  t.grad_psi[dst] += w * sl.p[src];
                   t.flock_q[dst] = sl.q2[src];
                 }
               }
-            });
-            t.collision_fraction[kt] =
-                dims == 1 ? collision_fraction(mk, n, g.dx(), ds)
-                          : collision_fraction(mk, st.nx, st.ny, g.dx(), g.space[1].step, ds);
+              if (j == types - 1)
+                for (int i = 0; i < n; ++i) {
+                  const size_t c = kt * n + i;
+                  for (int d = 0; d < dims; ++d)
+                    t.velocity[c * dims + d] =
+                        t.density[c] > 0.0 ? t.velocity[c * dims + d] / t.density[c] : 0.0;
+                }
+            }
+            if (j == types - 1) {
+              const double* mt = types == 1 ? mk : t.density.data() + kt * n;
+              t.collision_fraction[kt] =
+                  dims == 1 ? collision_fraction(mt, n, g.dx(), ds)
+                            : collision_fraction(mt, st.nx, st.ny, g.dx(), g.space[1].step, ds);
+            }
             st.t_table.end();
           }
-          v_done.from(static_cast<size_t>(lv) * level);
-          v32_done.from(static_cast<size_t>(lv) * level);
-          if (st.checkpoint == 1) m_done.from(static_cast<size_t>(lv) * n);
+          if (types == 1) {
+            v_done.from(static_cast<size_t>(lv) * level);
+            v32_done.from(static_cast<size_t>(lv) * level);
+            if (st.checkpoint == 1) m_done.from(static_cast<size_t>(lv) * n);
+          }
         },
         every, s.mfg.control_tolerance, s.mfg.control_max_iterations, &worst);
     rep.interrupted = st.stopped();
@@ -332,7 +387,15 @@ PolicyTable solve_mfg_on_grid(const Scenario& s, const Grid& g, const std::vecto
     }
   }
 
-  t.expected_rate = rate;
+  if (types == 1) {
+    t.expected_rate = type_rates[0].rate;
+  } else {  // the layout's R-bar is the types' mass-weighted sum of theirs
+    t.expected_rate.assign(n, 0.0);
+    for (int j = 0; j < types; ++j) {
+      t.types[j].expected_rate = type_rates[j].rate;
+      for (int i = 0; i < n; ++i) t.expected_rate[i] += st.pop[j].mass * type_rates[j].rate[i];
+    }
+  }
   t.a_m = k.a_m;
   t.w_e = st.w_e;
   t.rate_unit = k.rate_unit;

@@ -8,6 +8,7 @@
 
 #include "mfswarm/channel/channel.hpp"
 #include "mfswarm/channel/energy_floor.hpp"
+#include "mfswarm/channel/type_rate.hpp"
 #include "mfswarm/core/error.hpp"
 #include "mfswarm/mfg/fixed_point.hpp"
 #include "mfswarm/mfg/grid.hpp"
@@ -20,6 +21,48 @@ namespace {
 // own fixed point (the gap between the grids' solutions, measured at dx = 2 -> 1 m in the paper
 // plane), so converging the coarse one further than 1e-4 buys nothing.
 constexpr double kCoarseTolerance = 1e-4;
+
+// Each user type's R-bar_k at the cell centres and its mass (users.types other than `one`), the
+// cells split over `threads` threads.
+std::vector<TypeRate> type_rates_on_grid(const Scenario& s, const Grid& g, int threads) {
+  const TypeRates tr(s);
+  std::vector<TypeRate> out(tr.count());
+  const int ny = g.dims == 2 ? g.space[1].size : 1;
+  Workers team(std::max(1, threads));
+  for (int k = 0; k < tr.count(); ++k) {
+    out[k].mass = tr.mass(k);
+    out[k].rate.assign(g.cells(), 0.0);
+    team.range(g.cells(), [&](int b, int e, int) {
+      for (int i = b; i < e; ++i)
+        out[k].rate[i] = g.dims == 1 ? tr.at(k, g.space[0].at(i))
+                                     : tr.at(k, g.space[0].at(i / ny), g.space[1].at(i % ny));
+    });
+  }
+  return out;
+}
+
+// Names and users of the table's types, from the config's partition.
+void describe_types(const Scenario& s, PolicyTable& t) {
+  const TypePartition part = type_partition(s);
+  char buf[160];
+  for (int k = 0; k < static_cast<int>(t.types.size()); ++k) {
+    PolicyType& pt = t.types[k];
+    if (s.users.types == UserTypes::hotspot) {
+      const Hotspot& h = s.users.hotspots[k];
+      std::snprintf(buf, sizeof buf, "hotspot %d", k);
+      pt.name = buf;
+      std::snprintf(buf, sizeof buf, "the users of hotspot %d (centre x %g m, y %g m; share %g)", k,
+                    h.center_x, h.center_y, h.share);
+    } else {
+      std::snprintf(buf, sizeof buf, "bin %d", k);
+      pt.name = buf;
+      std::snprintf(buf, sizeof buf, "the users with x in [%g, %g) m (share %g)",
+                    std::max(part.edges[k], s.geometry.x_min),
+                    std::min(part.edges[k + 1], s.geometry.x_max), part.mass[k]);
+    }
+    pt.users = buf;
+  }
+}
 
 }  // namespace
 
@@ -70,8 +113,12 @@ PolicyTable solve_mfg(const Scenario& s, const SolveOptions& options) {
   // Rbar on the grid: the expected rate averaged over users, LOS, shadowing and fading.
   const auto t0 = std::chrono::steady_clock::now();
   const UserAveragedRate rbar(s);
+  const bool typed = s.users.types != UserTypes::one;
   std::vector<double> rate(g.cells());
-  if (g.dims == 1) {
+  std::vector<TypeRate> type_rates;  // users.types: each type's R-bar_k and mass
+  if (typed) {
+    type_rates = type_rates_on_grid(s, g, options.threads);
+  } else if (g.dims == 1) {
     for (int i = 0; i < g.cells(); ++i) {
       const double z[2] = {g.space[0].at(i), 0.0};
       rate[i] = rbar(z);
@@ -113,8 +160,10 @@ PolicyTable solve_mfg(const Scenario& s, const SolveOptions& options) {
   const double rate_seconds =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
 
-  PolicyTable t = solve_mfg_on_grid(s, g, rate, here);
+  PolicyTable t = typed ? solve_mfg_on_grid(s, g, type_rates, here)
+                        : solve_mfg_on_grid(s, g, rate, here);
   if (t.report.interrupted) return t;
+  if (typed) describe_types(s, t);
   const EnergyFloor floor = energy_floor(s);  // stored beside R-bar (docs/model.md section 13)
   t.rate_best = floor.rate_best;
   t.energy_floor = floor.energy_floor;

@@ -88,11 +88,11 @@ void vec(const std::vector<double>& f, const Stencil& st, int dims, std::array<d
 PolicySample PolicySampler::sample(double t, const double* z) const {
   PolicySample s;
   const Stencil st = stencil(table_, t, z, s.clamped);
-  vec(table_.velocity, st, table_.dims, s.velocity);
-  vec(table_.grad_psi, st, table_.dims, s.grad_psi);
+  vec(velocity_, st, table_.dims, s.velocity);
+  vec(grad_psi_, st, table_.dims, s.grad_psi);
   vec(table_.flock_q, st, table_.dims, s.flock_q);
   s.flock_s = scalar(table_.flock_s, st);
-  for (int j = 0; j < st.ns; ++j) s.expected_rate += st.ws[j] * table_.expected_rate[st.space[j]];
+  for (int j = 0; j < st.ns; ++j) s.expected_rate += st.ws[j] * rate_[st.space[j]];
   return s;
 }
 
@@ -100,7 +100,7 @@ bool PolicySampler::velocity(double t, const double* z, double* v) const {
   bool clamped = false;
   const Stencil st = stencil(table_, t, z, clamped);
   std::array<double, 2> out;
-  vec(table_.velocity, st, table_.dims, out);
+  vec(velocity_, st, table_.dims, out);
   for (int d = 0; d < table_.dims; ++d) v[d] = out[d];
   return clamped;
 }
@@ -113,7 +113,7 @@ void PolicySampler::velocities(double t, const double* x, const double* y, int n
   const long nc = table_.cells();
   const double wt0 = 1.0 - bt.w, wt1 = bt.w;
   if (table_.dims == 1) {
-    const double* f0 = table_.velocity.data() + bt.i * nc;  // the two time levels
+    const double* f0 = velocity_.data() + bt.i * nc;  // the two time levels
     const double* f1 = f0 + nc;
     for (int i = 0; i < n; ++i) {
       const Bracket bx = bracket(ax, x[i], clamped);
@@ -129,7 +129,7 @@ void PolicySampler::velocities(double t, const double* x, const double* y, int n
     return;
   }
   const UniformAxis& ay = table_.space[1];
-  const double* f0 = table_.velocity.data() + bt.i * nc * 2;
+  const double* f0 = velocity_.data() + bt.i * nc * 2;
   const double* f1 = f0 + nc * 2;
   for (int i = 0; i < n; ++i) {
     const Bracket bx = bracket(ax, x[i], clamped);

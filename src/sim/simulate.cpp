@@ -152,6 +152,14 @@ RunResult simulate(const Scenario& s, const PolicyTable* policy, const SimOption
   if (policy && s.sim.control == ControlMode::local && policy->fields != PolicyFields::all)
     throw std::invalid_argument(
         "simulate: `local` control needs the whole table (PolicyFields::all)");
+  if (policy && (s.sim.control == ControlMode::table || s.sim.control == ControlMode::local)) {
+    // A typed table flies only the types it was solved for (the CLI refuses it by its config).
+    const int k = s.users.types == UserTypes::one ? 1 : type_partition(s).count();
+    const int want = k > 1 ? k : 0;  // one type is the one-population table
+    if (static_cast<int>(policy->types.size()) != want)
+      throw std::invalid_argument("simulate: the table has " + std::to_string(policy->types.size()) +
+                                  " user types, users.types asks for " + std::to_string(want));
+  }
   const ChannelParams channel = ChannelParams::from(s);  // the scenario was validated on input
   const StepParams p = StepParams::make(s, policy, channel);
   const int reps = std::max(0, s.sim.replications);

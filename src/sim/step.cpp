@@ -215,7 +215,16 @@ std::int64_t control_slab(const StepParams& p, const UserLinks& users, SwarmStat
   const bool late = t > p.table_t_end;
   const Sim& sim = p.scenario->sim;
   std::int64_t outside = 0;
-  if (sim.control == ControlMode::table) {  // the whole slab at once (PolicySampler::velocities)
+  const bool typed = !users.type.empty();
+  if (typed && sim.control == ControlMode::table) {  // each UAV its own type's table
+    for (int i = i0; i < i1; ++i) {
+      const double z[2] = {st.x[i], plane ? st.y[i] : 0.0};
+      double v[2] = {0.0, 0.0};
+      PolicySampler(table, users.type[i]).velocity(t, z, v);
+      st.vx[i] = v[0];
+      st.vy[i] = plane ? v[1] : 0.0;
+    }
+  } else if (sim.control == ControlMode::table) {  // the whole slab at once (velocities())
     sampler.velocities(t, st.x.data() + i0, plane ? st.y.data() + i0 : nullptr, i1 - i0,
                        st.vx.data() + i0, plane ? st.vy.data() + i0 : nullptr);
     if (!plane) std::fill(st.vy.begin() + i0, st.vy.begin() + i1, 0.0);
@@ -224,7 +233,8 @@ std::int64_t control_slab(const StepParams& p, const UserLinks& users, SwarmStat
     const double z[2] = {st.x[i], plane ? st.y[i] : 0.0};
     if (sim.control != ControlMode::table) {  // `local`: Proposition 1 with the UAV's own rate
       double v[2] = {0.0, 0.0};
-      const PolicySample smp = sampler.sample(t, z);
+      const PolicySample smp =
+          typed ? PolicySampler(table, users.type[i]).sample(t, z) : sampler.sample(t, z);
       const double r = sim.local_rate == LocalRate::instantaneous ? st.rate[i]
                        : sim.local_rate == LocalRate::large_scale
                            ? st.rate_ls[i]

@@ -109,7 +109,7 @@ int pick(const std::vector<double>& cum, double u) {
 
 // Users before pairing (N): each drawn from the layout, its hotspot or map cell by its share.
 void draw_users(const Scenario& s, const Rng& rng, int n, std::vector<double>& px,
-                std::vector<double>& py) {
+                std::vector<double>& py, std::vector<int>& hotspot) {
   const bool plane = s.geometry.dims == 2;
   const Users& u = s.users;
   const std::vector<Hotspot> spots = user_hotspots(u);
@@ -123,6 +123,7 @@ void draw_users(const Scenario& s, const Rng& rng, int n, std::vector<double>& p
   for (int i = 0; i < n; ++i) {
     const auto a = static_cast<std::uint32_t>(i);
     const int part = cum.size() == 1 ? 0 : pick(cum, rng.uniform2(a, 0, Purpose::user_hotspot)[0]);
+    hotspot[i] = spots.empty() ? -1 : part;
     if (!spots.empty()) {
       draw_in_hotspot(spots[part], plane, rng, a, px[i], py[i]);
       continue;
@@ -139,7 +140,8 @@ void init_users(const Scenario& s, const Rng& rng, const SwarmState& st, UserLin
   const int n = st.n;
   const Users& u = s.users;
   std::vector<double> px(n), py(n);  // user positions before pairing [m] (N)
-  draw_users(s, rng, n, px, py);
+  std::vector<int> hotspot(n);       // each user's hotspot, -1 for a map cell (N)
+  draw_users(s, rng, n, px, py, hotspot);
   std::vector<int> user_of(n);  // user index served by UAV i (N)
   std::iota(user_of.begin(), user_of.end(), 0);
   if (u.pairing == Pairing::random) {
@@ -165,6 +167,11 @@ void init_users(const Scenario& s, const Rng& rng, const SwarmState& st, UserLin
     users.x[i] = px[user_of[i]];
     users.y[i] = py[user_of[i]];
   }
+  users.type.clear();
+  if (u.types == UserTypes::one) return;
+  const TypePartition part = type_partition(s);  // a UAV's type is its user's
+  users.type.resize(n);
+  for (int i = 0; i < n; ++i) users.type[i] = part.type_of(hotspot[user_of[i]], px[user_of[i]]);
 }
 
 }  // namespace mfswarm

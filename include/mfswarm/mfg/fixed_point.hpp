@@ -25,6 +25,12 @@
 
 namespace mfswarm {
 
+// A population as the solver is given it: its rate on the cells [bit/s] and its mass [-].
+struct TypeRate {
+  std::vector<double> rate;
+  double mass = 1.0;
+};
+
 // w_e used when costs.w_e = 0 and costs.baseline = flock: the w_e -> 0+ limit. The flock's common
 // velocity and its spread converge as O(w_e), so 1e-6 is the limit to about 1e-6 relative.
 inline constexpr double kFlockLimitWe = 1e-6;
@@ -45,6 +51,12 @@ int table_stride(const Scenario& s, int steps);
 
 // `rate` (g.cells()) is Rbar at the cell centres [bit/s]; the line or the plane.
 PolicyTable solve_mfg_on_grid(const Scenario& s, const Grid& g, const std::vector<double>& rate,
+                              const SolveOptions& options = {});
+
+// K user types (docs/model.md section 6, "Types"): each its rate R-bar_k on the cells and its mass
+// pi_k (summing to 1); the table then has K type slices (PolicyTable::types). One type is the call
+// above.
+PolicyTable solve_mfg_on_grid(const Scenario& s, const Grid& g, const std::vector<TypeRate>& types,
                               const SolveOptions& options = {});
 
 }  // namespace mfswarm

@@ -39,6 +39,20 @@ struct SolveReport {
 // `table` control reads a sixth of the file's fields so.
 enum class PolicyFields { all, flight };
 
+// One user type's own fields (users.types; docs/model.md section 6, "Types"), in the table's
+// shapes; a table of one population has none. The table's own fields then hold the totals:
+// density the sum of the types', velocity the mean (momentum over density), grad_psi and value
+// the types' mass-weighted means, expected_rate the layout's R-bar (sum_k pi_k R-bar_k);
+// flock_q, flock_s and the collision fraction are the interaction's, shared by every type.
+struct PolicyType {
+  std::string name;   // "hotspot 0", "bin 1"
+  std::string users;  // which users it holds, for `info` and the file
+  double mass = 1.0;  // pi_k [-]
+  std::vector<double> velocity, grad_psi;  // [m/s], [cost/m] (nt x cells x dims)
+  std::vector<double> density, value;      // [1/m^dims], [cost*s] (nt x cells)
+  std::vector<double> expected_rate;       // R-bar_k [bit/s] (cells)
+};
+
 struct PolicyTable {
   int dims = 1;  // 1 (line) or 2 (plane)
   PolicyFields fields = PolicyFields::all;
@@ -70,6 +84,9 @@ struct PolicyTable {
   double hover_floor = 0.0;   // [J/bit]
   double loiter_rate_best = 0.0;  // [bit/s]
   double loiter_floor = 0.0;      // [J/bit]
+
+  // Several user types: each one's slice (empty for one population).
+  std::vector<PolicyType> types;
 
   SolveReport report;
   std::string config_yaml;  // effective config that produced the table (provenance)

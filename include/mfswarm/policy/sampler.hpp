@@ -19,7 +19,14 @@ struct PolicySample {
 
 class PolicySampler {
  public:
-  explicit PolicySampler(const PolicyTable& table) : table_(table) {}
+  // Samples user type `type`'s fields of a table with several types (PolicyTable::types: its
+  // velocity, grad_psi and expected_rate; flock_q and flock_s are shared); of one population the
+  // table's own (type 0).
+  explicit PolicySampler(const PolicyTable& table, int type = 0)
+      : table_(table),
+        velocity_(table.types.empty() ? table.velocity : table.types[type].velocity),
+        grad_psi_(table.types.empty() ? table.grad_psi : table.types[type].grad_psi),
+        rate_(table.types.empty() ? table.expected_rate : table.types[type].expected_rate) {}
 
   // All stored terms at (t, z); z has table.dims components.
   PolicySample sample(double t, const double* z) const;
@@ -35,6 +42,9 @@ class PolicySampler {
 
  private:
   const PolicyTable& table_;
+  const std::vector<double>& velocity_;  // the type's fields
+  const std::vector<double>& grad_psi_;
+  const std::vector<double>& rate_;
 };
 
 }  // namespace mfswarm

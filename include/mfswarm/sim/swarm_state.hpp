@@ -18,6 +18,7 @@ class CsNear;  // the close pairs' lists and sub-step state (sim/cucker_smale_ne
 struct UserLinks {
   std::vector<double> x;  // paired user's x [m] (N)
   std::vector<double> y;  // paired user's y [m] (N); 0 on the line
+  std::vector<int> type;  // paired user's type (users.types; N); empty for one population
 };
 
 struct SwarmState {
