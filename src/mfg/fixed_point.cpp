@@ -295,8 +295,8 @@ PolicyTable solve_mfg_on_grid(const Scenario& s, const Grid& g,
     for (auto* f : {&t.flock_s, &t.density, &t.value}) detail::assign_zero_untouched(*f, tl * n);
     t.collision_fraction.assign(tl, 0.0);
     // Several types: each its own slice of velocity, grad psi, density and value; the table's own
-    // fields then hold the totals (density), the mean velocity (momentum over density) and the
-    // types' mass-weighted mean of grad psi and psi.
+    // fields then hold the totals (density), the mean velocity (momentum over density; where no
+    // UAV is, the types' mass-weighted mean) and the types' mass-weighted mean of grad psi and psi.
     if (types > 1) {
       t.types.resize(types);
       for (int j = 0; j < types; ++j) {
@@ -357,9 +357,15 @@ PolicyTable solve_mfg_on_grid(const Scenario& s, const Grid& g,
               if (j == types - 1)
                 for (int i = 0; i < n; ++i) {
                   const size_t c = kt * n + i;
-                  for (int d = 0; d < dims; ++d)
-                    t.velocity[c * dims + d] =
-                        t.density[c] > 0.0 ? t.velocity[c * dims + d] / t.density[c] : 0.0;
+                  for (int d = 0; d < dims; ++d) {
+                    double& v = t.velocity[c * dims + d];
+                    if (t.density[c] > 0.0) {
+                      v /= t.density[c];
+                      continue;
+                    }
+                    v = 0.0;  // no UAV here: the types' mass-weighted mean control
+                    for (const PolicyType& q : t.types) v += q.mass * q.velocity[c * dims + d];
+                  }
                 }
             }
             if (j == types - 1) {

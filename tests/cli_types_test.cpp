@@ -1,0 +1,56 @@
+// A typed game against the untyped one (users.types, docs/types.md): where types matter (a light
+// airframe, no mean wind, two hotspots far apart) the typed table flies at less energy per bit,
+// paired over the same random streams.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <string>
+#include <vector>
+
+#include "mfswarm/config/load.hpp"
+#include "mfswarm/mfg/solve.hpp"
+#include "mfswarm/sim/simulate.hpp"
+#include "support/test_support.hpp"
+
+namespace mfswarm {
+namespace {
+
+Scenario light_two_hotspots(std::vector<std::string> more = {}) {
+  const Scenario base =
+      load_scenario_file((test::source_dir() / "configs" / "two_hotspots_types.yaml").string());
+  std::vector<std::string> set = {"costs.a_m=0.01", "costs.w_f=0.001", "wind.mean_x=0",
+                                  "initial.mean_x=150", "mfg.dx=2", "mfg.dt=0.2",
+                                  "sim.dt=0.2", "sim.replications=10"};
+  set.insert(set.end(), more.begin(), more.end());
+  return apply_overrides(base, set);
+}
+
+// Paired over replications (the same seed: the same users, pairing and noise), the typed table
+// saves energy per bit against the untyped one; measured 0.82% (7.323e-10 against 7.383e-10
+// J/bit). The test asks the paired difference to exceed 0 by more than its 95% CI.
+TEST(CliTypes, TypedTableBeatsTheUntypedOneWhereTypesMatter) {
+  const Scenario typed = light_two_hotspots();
+  const Scenario untyped = apply_overrides(typed, {"users.types=one"});
+  const PolicyTable pt = solve_mfg(typed), pu = solve_mfg(untyped);
+  ASSERT_EQ(pt.report.status, SolveStatus::converged);
+  ASSERT_EQ(pu.report.status, SolveStatus::converged);
+  ASSERT_EQ(pt.types.size(), 2u);
+  const RunResult rt = simulate(typed, &pt, {}), ru = simulate(untyped, &pu, {});
+  const Summary* et = rt.find_summary("time_avg_energy_per_bit");
+  const Summary* eu = ru.find_summary("time_avg_energy_per_bit");
+  ASSERT_TRUE(et && eu);
+  const int r = typed.sim.replications;
+  double mean = 0.0, sq = 0.0;
+  for (int k = 0; k < r; ++k) {
+    const double d = eu->per_replication[k] - et->per_replication[k];
+    mean += d / r;
+    sq += d * d;
+  }
+  const double sd = std::sqrt(std::max(0.0, (sq - r * mean * mean) / (r - 1)));
+  const double ci = 2.262 * sd / std::sqrt(static_cast<double>(r));  // t_{0.975, 9}
+  EXPECT_GT(mean - ci, 0.0) << "saving " << mean << " +- " << ci << " J/bit of " << eu->mean;
+  EXPECT_GT(mean / eu->mean, 0.004);  // at least half the measured 0.82%
+}
+
+}  // namespace
+}  // namespace mfswarm
