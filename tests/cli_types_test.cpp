@@ -11,19 +11,12 @@
 #include "mfswarm/mfg/solve.hpp"
 #include "mfswarm/sim/simulate.hpp"
 #include "support/test_support.hpp"
+#include "types_fixture.hpp"
 
 namespace mfswarm {
 namespace {
 
-Scenario light_two_hotspots(std::vector<std::string> more = {}) {
-  const Scenario base =
-      load_scenario_file((test::source_dir() / "configs" / "two_hotspots_types.yaml").string());
-  std::vector<std::string> set = {"costs.a_m=0.01", "costs.w_f=0.001", "wind.mean_x=0",
-                                  "initial.mean_x=150", "mfg.dx=2", "mfg.dt=0.2",
-                                  "sim.dt=0.2", "sim.replications=10"};
-  set.insert(set.end(), more.begin(), more.end());
-  return apply_overrides(base, set);
-}
+using test::light_two_hotspots;
 
 // Paired over replications (the same seed: the same users, pairing and noise), the typed table
 // saves energy per bit against the untyped one; measured 0.82% (7.323e-10 against 7.383e-10

@@ -10,22 +10,15 @@
 #include "mfswarm/core/rng.hpp"
 #include "mfswarm/sim/swarm_state.hpp"
 #include "support/test_support.hpp"
+#include "types_fixture.hpp"
 
 namespace mfswarm {
 namespace {
 
-Scenario two_hotspot_types(std::vector<std::string> more = {}) {
-  const Scenario base =
-      load_scenario_file((test::source_dir() / "configs" / "two_hotspots_types.yaml").string());
-  std::vector<std::string> set = {"costs.a_m=0.01", "costs.w_f=0.001", "wind.mean_x=0",
-                                  "initial.mean_x=150", "mfg.dx=2", "mfg.dt=0.2",
-                                  "sim.dt=0.2", "sim.replications=10"};
-  set.insert(set.end(), more.begin(), more.end());
-  return apply_overrides(base, set);
-}
+using test::light_two_hotspots;
 
 TEST(SimTypes, EachUavHasItsUsersTypeInItsShare) {
-  Scenario s = two_hotspot_types({"users.hotspots=[{center_x: 75, extent: 30, share: 0.3}, "
+  Scenario s = light_two_hotspots({"users.hotspots=[{center_x: 75, extent: 30, share: 0.3}, "
                                   "{center_x: 225, extent: 30, share: 0.7}]"});
   const int n = 20000;
   s.geometry.num_uavs = n;
