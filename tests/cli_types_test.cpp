@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <filesystem>
 #include <string>
 #include <vector>
 
@@ -43,6 +44,40 @@ TEST(CliTypes, TypedTableBeatsTheUntypedOneWhereTypesMatter) {
   const double ci = 2.262 * sd / std::sqrt(static_cast<double>(r));  // t_{0.975, 9}
   EXPECT_GT(mean - ci, 0.0) << "saving " << mean << " +- " << ci << " J/bit of " << eu->mean;
   EXPECT_GT(mean / eu->mean, 0.004);  // at least half the measured 0.82%
+}
+
+
+// A typed table flown under another users.types is refused, naming the key; nash refuses typed
+// games; a type config without hotspots names its file and line. Each exits 2 and writes nothing.
+TEST(CliTypes, MismatchedTypesAndUnsupportedCommandsExitTwo) {
+  test::TempDir dir;
+  const std::string cfg = (test::source_dir() / "configs" / "two_hotspots_types.yaml").string();
+  const std::string pol = (dir / "p.h5").string(), out = (dir / "r.h5").string();
+  const std::vector<std::string> coarse = {"--set", "mfg.dx=4", "--set", "mfg.dt=0.4",
+                                           "--set", "time.horizon=4", "--quiet"};
+  std::vector<std::string> solve = {"solve", "--config", cfg, "-o", pol};
+  solve.insert(solve.end(), coarse.begin(), coarse.end());
+  ASSERT_EQ(run_mfswarm(solve).exit_code, 0);
+  std::vector<std::string> fly = {"simulate", "--config", cfg, "--policy", pol, "-o", out,
+                                  "--set", "users.types=one"};
+  fly.insert(fly.end(), coarse.begin(), coarse.end());
+  auto r = run_mfswarm(fly);
+  EXPECT_EQ(r.exit_code, 2) << r.err;
+  EXPECT_TRUE(test::contains(r.err, "users.types")) << r.err;
+  EXPECT_FALSE(std::filesystem::exists(out));
+  std::vector<std::string> nash = {"nash", "--config", cfg, "--sizes", "2", "-o", out};
+  nash.insert(nash.end(), coarse.begin(), coarse.end());
+  r = run_mfswarm(nash);
+  EXPECT_EQ(r.exit_code, 2) << r.err;
+  EXPECT_TRUE(test::contains(r.err, "users.types")) << r.err;
+  EXPECT_FALSE(std::filesystem::exists(out));
+  const std::string bad = (dir / "bad.yaml").string();
+  test::write_file(bad, "geometry:\n  altitude: 50\nusers:\n  types: hotspot\n");
+  r = run_mfswarm({"solve", "--config", bad, "-o", out});
+  EXPECT_EQ(r.exit_code, 2) << r.err;
+  EXPECT_TRUE(test::contains(r.err, "bad.yaml:4:")) << r.err;
+  EXPECT_TRUE(test::contains(r.err, "users.types")) << r.err;
+  EXPECT_FALSE(std::filesystem::exists(out));
 }
 
 }  // namespace

@@ -147,6 +147,14 @@ void print_policy(const h5::Group& g, std::ostream& out) {
         << " (" << fmt("%.3g", k * dt) << " s; the table's step is " << fmt("%.3g", dt) << " s)";
   }
   out << '\n';
+  if (!g.has_dataset("type")) return;  // several user types (policy_file.cpp, write_types)
+  const std::vector<std::string> names = g.open_dataset("type_name").read_strings();
+  const std::vector<std::string> users = g.open_dataset("type_users").read_strings();
+  const std::vector<double> mass = g.open_dataset("type_mass").read_double();
+  out << "types:     " << names.size() << " (users.types), each with its own table:\n";
+  for (size_t k = 0; k < names.size(); ++k)
+    out << "           " << names[k] << ", mass " << fmt("%.4g", mass[k]) << ": " << users[k]
+        << '\n';
 }
 
 // The energy-per-bit floor, and the saving ceiling of a baseline (io/floor_attributes.hpp).

@@ -25,20 +25,29 @@ TableShape table_shape(const Scenario& s) {
           static_cast<double>(g.cells()), static_cast<double>(g.dims)};
 }
 
+// The game's populations: K for users.types, 1 for the paper's one population.
+int type_count(const Scenario& s) {
+  return s.users.types == UserTypes::one ? 1 : std::max(1, type_partition(s).count());
+}
+
 }  // namespace
 
 double estimate_table_bytes(const Scenario& s, bool velocity_only) {
   const TableShape t = table_shape(s);
   if (velocity_only) return kDouble * t.levels * t.dims * t.cells;
   // velocity, grad_psi, flock_q (dims each), flock_s, density, value; expected_rate and the
-  // collision fraction besides.
-  return kDouble * (t.levels * (3.0 * t.dims + 3.0) * t.cells + t.cells + t.levels);
+  // collision fraction besides; K > 1 types each their velocity, grad_psi, density, value and
+  // expected rate.
+  const double K = type_count(s);
+  const double per_type = K > 1 ? K * (t.levels * (2.0 * t.dims + 2.0) * t.cells + t.cells) : 0.0;
+  return kDouble * (t.levels * (3.0 * t.dims + 3.0) * t.cells + t.cells + t.levels + per_type);
 }
 
 MemoryEstimate estimate_solve_memory(const Scenario& s, int threads) {
   const Grid g = make_grid(s);
   const double n = g.cells(), nt = g.time.size, dims = g.dims;
-  const double total = nt * dims * n;  // values of v
+  const int K = type_count(s);
+  const double total = K * nt * dims * n;  // values of v, every type's
   const bool anderson = s.mfg.iteration == Iteration::anderson;
   const int a_stride = anderson ? anderson_stride(s, g, 0) : 1;
   // What the mixer holds (fixed_point.cpp, anderson.cpp): the last x and f of the mixed
@@ -57,11 +66,12 @@ MemoryEstimate estimate_solve_memory(const Scenario& s, int threads) {
       (detail::MfgState::single_velocity(s, g.time.size, a_stride == 1) ? 4.0 : kDouble) * total;
   // The density as held: every level, or the checkpoints and one block between them.
   const int checkpoint = detail::MfgState::checkpoint_stride(g.time.size, s.mfg.checkpoint_every);
-  const double density = kDouble * n * detail::MfgState::density_levels(g.time.size, checkpoint);
+  const double density =
+      K * kDouble * n * detail::MfgState::density_levels(g.time.size, checkpoint);
   // The final pass hands back the levels of v (and of m when every level is stored) it has
   // consumed as the table fills from its last level down (fixed_point.cpp), so it needs the table
   // only beyond what it releases.
-  const double released = control + (checkpoint == 1 ? density : 0.0);
+  const double released = K > 1 ? 0.0 : control + (checkpoint == 1 ? density : 0.0);
   const double table_beyond = std::max(0.0, table - released);
 
   MemoryEstimate e;
@@ -73,8 +83,9 @@ MemoryEstimate estimate_solve_memory(const Scenario& s, int threads) {
   const bool collision = s.costs.congestion == Congestion::collision && s.costs.w_c != 0.0;
   e.add("levels", detail::MfgState::work_bytes(g.space[0].size, g.dims == 2 ? g.space[1].size : 1,
                                                g.dims, std::max(1, threads), collision,
-                                               s.airframe.model != AirframeModel::kinetic) +
-                      2.0 * kDouble * n);  // and the rate and energy weight on the grid
+                                               s.airframe.model != AirframeModel::kinetic || K > 1,
+                                               K) +
+                      2.0 * K * kDouble * n);  // and the rates and energy weights on the grid
   if (s.mfg.coarse_grids > 0) e.add("coarse", estimate_table_bytes(coarser_grid(s), true));
   // What the process holds beyond the counted arrays at the peak (freed transients the allocator
   // keeps, partial pages, library buffers): 1-4% in the measurements of docs/robustness.md.

@@ -42,6 +42,12 @@ void check_nash_request(const Scenario& s, const NashOptions& o, const std::stri
                         "nash needs independent wind (the best response is against the others' "
                         "law, which a common gust correlates); set wind.common_share: 0",
                         where});
+  if (s.users.types != UserTypes::one)
+    problems.push_back({"users.types",
+                        "nash prices the best response of one UAV of a one-population table; the "
+                        "best response within a user type is not built yet (docs/types.md); set "
+                        "users.types: one",
+                        where});
   if (!problems.empty()) throw InputError(std::move(problems));
 }
 
