@@ -158,5 +158,21 @@ TEST(MfgTypes, TypeRatesSumToTheLayoutsRate) {
   }
 }
 
+
+// The typed solve gives the same bits on one thread and on two.
+TEST(MfgTypes, TypedSolveIsTheSameOnOneAndTwoThreads) {
+  const Scenario s = mirror_types();
+  SolveOptions one, two;
+  one.threads = 1;
+  two.threads = 2;
+  const PolicyTable a = solve_mfg(s, one), b = solve_mfg(s, two);
+  ASSERT_EQ(a.types.size(), 2u);
+  for (int k = 0; k < 2; ++k) {
+    EXPECT_EQ(a.types[k].velocity, b.types[k].velocity) << k;
+    EXPECT_EQ(a.types[k].density, b.types[k].density) << k;
+  }
+  EXPECT_EQ(a.velocity, b.velocity);
+}
+
 }  // namespace
 }  // namespace mfswarm
