@@ -5,7 +5,8 @@
 # rotary wing. Each K flies the literal model (against the w_e = 0 baseline at the same setting)
 # and the `collision` coupling against the w_e = 0 baseline whose w_c is tuned to the same
 # mean-field time-averaged collision fraction (`match:`). The baselines do not price energy, so
-# they are the same for every K (users.types: one). Keys not given keep configs/paper.yaml's.
+# they are the same for every K (users.types: one). The grid is twice the paper's (1 m, 0.1 s) to
+# keep the 12 matched searches affordable on two cores. Keys not given keep configs/paper.yaml's.
 geometry:
   altitude: 25.0          # [m] configs/wide_types.yaml's cell
 users:
@@ -16,6 +17,9 @@ channel:
   shadowing: 3gpp
   bandwidth_mode: per_uav
   bandwidth_per_uav_hz: 2.0e+07
+mfg:
+  dx: 1.0                 # [m] 300 cells
+  dt: 0.1                 # [s] 401 levels
 sim:
   replications: 30
   seed: 1

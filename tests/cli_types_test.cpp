@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "mfswarm/config/load.hpp"
+#include "mfswarm/io/policy_file.hpp"
 #include "mfswarm/mfg/solve.hpp"
 #include "mfswarm/sim/simulate.hpp"
 #include "support/test_support.hpp"
@@ -78,6 +79,35 @@ TEST(CliTypes, MismatchedTypesAndUnsupportedCommandsExitTwo) {
   EXPECT_TRUE(test::contains(r.err, "bad.yaml:4:")) << r.err;
   EXPECT_TRUE(test::contains(r.err, "users.types")) << r.err;
   EXPECT_FALSE(std::filesystem::exists(out));
+}
+
+
+// A typed table written and read back holds the same types, on the line and in the plane (where
+// a type's vector field has five dimensions: type, time, x, y, component).
+TEST(CliTypes, TypedPolicyRoundTripsOnTheLineAndInThePlane) {
+  test::TempDir dir;
+  for (const char* name : {"two_hotspots_types.yaml", "two_hotspots_plane_types.yaml"}) {
+    const Scenario s = apply_overrides(
+        load_scenario_file((test::source_dir() / "configs" / name).string()),
+        {"mfg.dx=20", "mfg.dt=0.5", "time.horizon=2", "mfg.coarse_grids=0"});
+    PolicyTable t = solve_mfg(s);
+    ASSERT_EQ(t.types.size(), 2u) << name;
+    t.config_yaml = dump_yaml(s);
+    const std::string path = (dir / "p.h5").string();
+    io::save_policy_file(path, t, {});
+    const PolicyTable back = io::load_policy_file(path);
+    ASSERT_EQ(back.types.size(), 2u) << name;
+    for (int k = 0; k < 2; ++k) {
+      EXPECT_EQ(back.types[k].name, t.types[k].name);
+      EXPECT_EQ(back.types[k].users, t.types[k].users);
+      EXPECT_EQ(back.types[k].mass, t.types[k].mass);
+      EXPECT_EQ(back.types[k].velocity, t.types[k].velocity) << name;
+      EXPECT_EQ(back.types[k].density, t.types[k].density) << name;
+      EXPECT_EQ(back.types[k].value, t.types[k].value) << name;
+      EXPECT_EQ(back.types[k].grad_psi, t.types[k].grad_psi) << name;
+      EXPECT_EQ(back.types[k].expected_rate, t.types[k].expected_rate) << name;
+    }
+  }
 }
 
 }  // namespace

@@ -1,4 +1,4 @@
-// The HDF5 wrapper: attributes, datasets of 1 to 4 dimensions, strings, dimension scales,
+// The HDF5 wrapper: attributes, datasets of 1 to 5 dimensions, strings, dimension scales,
 // compression (HDF5's filters and the parallel chunk writer, byte for byte), and errors that name
 // the file and the object.
 #include <gtest/gtest.h>

@@ -191,7 +191,7 @@ Dataset Group::write_typed(const std::string& name, const std::vector<hsize_t>& 
                            hid_t file_type, const void* data, const DatasetOptions& options,
                            hid_t mem_type) const {
   const std::string where = child_path(name);
-  if (shape.empty() || shape.size() > 4) fail(where, "datasets have 1 to 4 dimensions");
+  if (shape.empty() || shape.size() > 5) fail(where, "datasets have 1 to 5 dimensions");
   hsize_t size = 1;
   for (hsize_t n : shape) size *= n;
   Id space(H5Screate_simple(static_cast<int>(shape.size()), shape.data(), nullptr), H5Sclose);
