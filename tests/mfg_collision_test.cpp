@@ -379,8 +379,11 @@ TEST(MfgCollisionCoupling, NodeValuesAndPairFunctionalToFourthOrder) {
 TEST(MfgCollisionCoupling, SharpenedKernelMatchesItsTwin) {
   // The FFT with K' against the direct sum of the cell integrals K over the grid padded by one
   // cell, with (I - delta_x^2 / 12)(I - delta_y^2 / 12) m there (delta^2 K * m = K * delta^2 m).
-  for (const auto& [nx, ny, dx, dy] :
+  for (const auto& grid :
        {std::tuple{31, 1, 0.5, 0.5}, std::tuple{9, 12, 1.0, 0.8}, std::tuple{14, 7, 2.0, 2.0}}) {
+    // Plain variables, not structured bindings: clang 14 cannot capture those in a lambda.
+    const int nx = std::get<0>(grid), ny = std::get<1>(grid);
+    const double dx = std::get<2>(grid), dy = std::get<3>(grid);
     const int n = nx * ny;
     std::vector<double> m(n);
     for (int i = 0; i < n; ++i) m[i] = 1.0 + 0.6 * std::sin(0.41 * i) + 0.3 * std::cos(1.3 * i);

@@ -53,4 +53,33 @@ TEST(PolicySampler, BatchVelocitiesEqualThePerUavOnesBitForBit) {
   }
 }
 
+// A typed table: the batch sampler with each UAV's type equals that type's per-UAV sampler.
+TEST(PolicySampler, TypedBatchVelocitiesEqualEachTypesSamplerBitForBit) {
+  std::mt19937_64 gen(11);
+  for (int dims : {1, 2}) {
+    PolicyTable table = random_table(dims, gen);
+    for (int k = 0; k < 3; ++k)
+      table.types.push_back({"", "", 1.0 / 3.0, random_table(dims, gen).velocity, {}, {}, {}, {}});
+    const PolicySampler sampler(table);
+    std::uniform_real_distribution<double> pos(-5.0, 55.0);
+    const int n = 500;
+    std::vector<double> x(n), y(n), vx(n), vy(n);
+    std::vector<int> type(n);
+    for (int i = 0; i < n; ++i)
+      x[i] = pos(gen), y[i] = pos(gen), type[i] = static_cast<int>(gen() % 3);
+    for (double t : {0.0, 0.7, 2.0}) {
+      sampler.velocities(t, x.data(), y.data(), n, vx.data(), vy.data(), type.data());
+      for (int i = 0; i < n; ++i) {
+        const double z[2] = {x[i], y[i]};
+        double v[2] = {0.0, 0.0};
+        PolicySampler(table, type[i]).velocity(t, z, v);
+        ASSERT_EQ(vx[i], v[0]) << "dims " << dims << " i " << i;
+        if (dims == 2) {
+          ASSERT_EQ(vy[i], v[1]) << "dims " << dims << " i " << i;
+        }
+      }
+    }
+  }
+}
+
 }  // namespace mfswarm

@@ -106,16 +106,21 @@ bool PolicySampler::velocity(double t, const double* z, double* v) const {
 }
 
 void PolicySampler::velocities(double t, const double* x, const double* y, int n, double* vx,
-                               double* vy) const {
+                               double* vy, const int* type) const {
   bool clamped = false;
   const Bracket bt = bracket(table_.time, t, clamped);
   const UniformAxis& ax = table_.space[0];
   const long nc = table_.cells();
   const double wt0 = 1.0 - bt.w, wt1 = bt.w;
+  // The UAV's own type's velocity field (a typed table and `type`), else the sampler's.
+  auto field = [&](int i) {
+    return type != nullptr && !table_.types.empty() ? table_.types[type[i]].velocity.data()
+                                                    : velocity_.data();
+  };
   if (table_.dims == 1) {
-    const double* f0 = velocity_.data() + bt.i * nc;  // the two time levels
-    const double* f1 = f0 + nc;
     for (int i = 0; i < n; ++i) {
+      const double* f0 = field(i) + bt.i * nc;  // the two time levels
+      const double* f1 = f0 + nc;
       const Bracket bx = bracket(ax, x[i], clamped);
       const double w0 = 1.0 - bx.w, w1 = bx.w;
       // stencil() order: (t0, x0), (t0, x1), (t1, x0), (t1, x1), each weight wt * wx.
@@ -129,9 +134,9 @@ void PolicySampler::velocities(double t, const double* x, const double* y, int n
     return;
   }
   const UniformAxis& ay = table_.space[1];
-  const double* f0 = velocity_.data() + bt.i * nc * 2;
-  const double* f1 = f0 + nc * 2;
   for (int i = 0; i < n; ++i) {
+    const double* f0 = field(i) + bt.i * nc * 2;
+    const double* f1 = f0 + nc * 2;
     const Bracket bx = bracket(ax, x[i], clamped);
     const Bracket by = bracket(ay, y[i], clamped);
     const long y0 = by.i, y1 = by.i + 1;

@@ -216,17 +216,10 @@ std::int64_t control_slab(const StepParams& p, const UserLinks& users, SwarmStat
   const Sim& sim = p.scenario->sim;
   std::int64_t outside = 0;
   const bool typed = !users.type.empty();
-  if (typed && sim.control == ControlMode::table) {  // each UAV its own type's table
-    for (int i = i0; i < i1; ++i) {
-      const double z[2] = {st.x[i], plane ? st.y[i] : 0.0};
-      double v[2] = {0.0, 0.0};
-      PolicySampler(table, users.type[i]).velocity(t, z, v);
-      st.vx[i] = v[0];
-      st.vy[i] = plane ? v[1] : 0.0;
-    }
-  } else if (sim.control == ControlMode::table) {  // the whole slab at once (velocities())
+  if (sim.control == ControlMode::table) {  // the whole slab at once, each UAV its type's table
     sampler.velocities(t, st.x.data() + i0, plane ? st.y.data() + i0 : nullptr, i1 - i0,
-                       st.vx.data() + i0, plane ? st.vy.data() + i0 : nullptr);
+                       st.vx.data() + i0, plane ? st.vy.data() + i0 : nullptr,
+                       typed ? users.type.data() + i0 : nullptr);
     if (!plane) std::fill(st.vy.begin() + i0, st.vy.begin() + i1, 0.0);
   }
   for (int i = i0; i < i1; ++i) {

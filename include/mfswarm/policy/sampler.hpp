@@ -35,8 +35,10 @@ class PolicySampler {
   // v*(t, z_i) of n UAVs at one time (the hot path of `table` control): x[i] (and y[i] in the
   // plane) in, vx[i] (and vy[i]) out; y and vy are not touched on the line. Bit for bit what
   // velocity() gives for each UAV (the same weights, summed in the same order), with the time
-  // bracket found once and no per-UAV stencil.
-  void velocities(double t, const double* x, const double* y, int n, double* vx, double* vy) const;
+  // bracket found once and no per-UAV stencil. With `type` (n values) and a typed table, UAV i
+  // reads its own type's field (type[i]).
+  void velocities(double t, const double* x, const double* y, int n, double* vx, double* vy,
+                  const int* type = nullptr) const;
 
   const PolicyTable& table() const { return table_; }
 
