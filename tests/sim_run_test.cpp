@@ -45,6 +45,7 @@ TEST(SimRun, BitIdenticalForAnyThreadCountAndSeedMatters) {
     one.threads = 1;
     two.threads = 2;
     const RunResult a = simulate(s, &t, one), b = simulate(s, &t, two);
+    ASSERT_NE(a.find_summary("horizon_energy_per_bit"), nullptr);  // hashed with the others
     EXPECT_EQ(test::hash_run(a), test::hash_run(b));
     Scenario other = s;
     other.sim.seed = s.sim.seed + 1;

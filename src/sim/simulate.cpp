@@ -96,11 +96,16 @@ struct RowSummary {
   double time_avg_collision = kNaN;   // mean over counted samples [-]
   double time_collision_free = kNaN;  // first counted t after which every counted c(t) = 0 [s]
   double time_avg_epb = kNaN;         // mean over samples of the swarm energy per bit [J/bit]
+  double horizon_epb = kNaN;          // the horizon's energy over its bits [J/bit]
 };
 
-RowSummary summarise(const UniformAxis& time, const double* coll, const double* epb) {
+// epb[k] = Q_k = sum_i e_i / sum_i R_i and rate[k] = mean_i R_i at sample k, so Q_k rate[k] is
+// the mean power: the horizon's ratio sum_k sum_i e_i / sum_k sum_i R_i is the rate-weighted mean
+// of Q over the samples that define Q, the unweighted mean being time_avg_epb.
+RowSummary summarise(const UniformAxis& time, const double* coll, const double* epb,
+                     const double* rate) {
   RowSummary r;
-  double sum = 0.0, sum_e = 0.0;
+  double sum = 0.0, sum_e = 0.0, energy = 0.0, bits = 0.0;
   int counted = 0, ne = 0;
   double free_since = kNaN;  // start of the current collision-free stretch
   for (int k = 0; k < time.size; ++k) {
@@ -115,12 +120,15 @@ RowSummary summarise(const UniformAxis& time, const double* coll, const double* 
     }
     if (!std::isnan(epb[k])) {
       sum_e += epb[k];
+      energy += epb[k] * rate[k];
+      bits += rate[k];
       ++ne;
     }
   }
   if (counted > 0) r.time_avg_collision = sum / counted;
   r.time_collision_free = free_since;
   if (ne > 0) r.time_avg_epb = sum_e / ne;
+  if (ne > 0) r.horizon_epb = energy / bits;
   return r;
 }
 
@@ -334,7 +342,8 @@ void compute_statistics(RunResult& res) {
     if (res.counters[kCompletedSteps].per_replication[r] != nt) continue;
     const std::size_t row = static_cast<std::size_t>(r) * nt;
     row_summary[r] = summarise(res.time, res.series[kCollision].per_replication.data() + row,
-                               res.series[kEpbSwarm].per_replication.data() + row);
+                               res.series[kEpbSwarm].per_replication.data() + row,
+                               res.series[kMeanRate].per_replication.data() + row);
   }
   // Mean and 95% CI (Student t) over replications at every sample time.
   res.summaries.clear();
@@ -362,6 +371,9 @@ void compute_statistics(RunResult& res) {
        &RowSummary::time_collision_free},
       {"time_avg_energy_per_bit", "J/bit", "swarm energy per bit averaged over the samples",
        &RowSummary::time_avg_epb},
+      {"horizon_energy_per_bit", "J/bit",
+       "the horizon's energy over its bits, sum_t sum_i e_i / sum_t sum_i R_i over the samples",
+       &RowSummary::horizon_epb},
   };
   for (const SummaryInfo& info : summaries) {
     Summary sm;
