@@ -290,6 +290,23 @@ def paired_saving(p, b, name="time_avg_energy_per_bit"):
     return 1.0 - r, float(t * se)
 
 
+HORIZON = "horizon_energy_per_bit"
+
+
+def horizon(p):
+    """A point's whole-horizon energy per bit, sum_t sum_i e_i / sum_t sum_i R_i (docs/model.md
+    section 13): (mean, 95% CI half-width, per replication); NaN, NaN, [] in a file from before
+    mfswarm stored it."""
+    return p.summaries.get(HORIZON, (float("nan"), float("nan"), []))
+
+
+def horizon_saving(p, b):
+    """paired_saving of the whole-horizon energy per bit; NaN, NaN where either point lacks it."""
+    if HORIZON not in p.summaries or HORIZON not in b.summaries:
+        return float("nan"), float("nan")
+    return paired_saving(p, b, HORIZON)
+
+
 def ceiling(floor, b, b_ci):
     """The ceiling 1 - E_floor / E_b on any saving against a baseline of energy per bit b, and its
     95% CI half-width by the delta method, E_floor b_ci / b^2 (docs/model.md section 13); NaN, NaN
@@ -408,6 +425,7 @@ def summary(points, key, outdir, threshold):
             twin = next((t for t in table if local and same_but_energy_weight(p.config, t.config, CONTROL_KEYS)), None)
             c_mean, c_ci, _ = p.summaries["time_avg_collision_fraction"]
             e_mean, e_ci, e_reps = p.summaries["time_avg_energy_per_bit"]
+            h_mean, h_ci, _ = horizon(p)
             at = p.value
             if p.control == FLOCK:  # the flock varies its own key: the sweep key's value from its config
                 try:
@@ -418,6 +436,7 @@ def summary(points, key, outdir, threshold):
                    "collision_time_avg": c_mean, "collision_time_avg_ci95": c_ci,
                    f"time_below_{threshold:g}_s": time_below(p, threshold),
                    "energy_per_bit_time_avg_J_per_bit": e_mean, "energy_per_bit_ci95": e_ci,
+                   "energy_per_bit_horizon_J_per_bit": h_mean, "energy_per_bit_horizon_ci95": h_ci,
                    "energy_floor_J_per_bit": p.energy_floor,
                    "saving_same_setting": float("nan"), "saving_same_setting_ci95": float("nan"),
                    "ceiling_same_setting": float("nan"), "ceiling_same_setting_ci95": float("nan"),
@@ -425,6 +444,10 @@ def summary(points, key, outdir, threshold):
                    "ceiling_equal_collision": float("nan"), "ceiling_equal_collision_ci95": float("nan"),
                    "saving_matched": float("nan"), "saving_matched_ci95": float("nan"),
                    "ceiling_matched": float("nan"), "ceiling_matched_ci95": float("nan"),
+                   "saving_same_setting_horizon": nan, "saving_same_setting_horizon_ci95": nan,
+                   "ceiling_same_setting_horizon": nan, "ceiling_same_setting_horizon_ci95": nan,
+                   "saving_matched_horizon": nan, "saving_matched_horizon_ci95": nan,
+                   "ceiling_matched_horizon": nan, "ceiling_matched_horizon_ci95": nan,
                    "matched_key": "", "matched_value": float("nan"), "matched_collision_time_avg": float("nan"),
                    "matched_collision_ci95": float("nan"), "control": p.control,
                    "varied_key": short(p.key), "varied_value": p.value,
@@ -454,6 +477,10 @@ def summary(points, key, outdir, threshold):
                     row["saving_same_setting"], row["saving_same_setting_ci95"] = paired_saving(p, same[0])
                     row["ceiling_same_setting"], row["ceiling_same_setting_ci95"] = \
                         ceiling(p.energy_floor, *same[0].summaries["time_avg_energy_per_bit"][:2])
+                    row["saving_same_setting_horizon"], row["saving_same_setting_horizon_ci95"] = \
+                        horizon_saving(p, same[0])
+                    row["ceiling_same_setting_horizon"], row["ceiling_same_setting_horizon_ci95"] = \
+                        ceiling(p.energy_floor, *horizon(same[0])[:2])
                 # equal time-averaged collision fraction: interpolate the baseline's energy at
                 # this point's collision level, along the baseline settings (must bracket it)
                 e_at, e_at_ci = interpolated_baseline_energy(base, c_mean, c_ci)
@@ -468,6 +495,9 @@ def summary(points, key, outdir, threshold):
                     row["saving_matched"], row["saving_matched_ci95"] = paired_saving(p, b)
                     row["ceiling_matched"], row["ceiling_matched_ci95"] = \
                         ceiling(p.energy_floor, *b.summaries["time_avg_energy_per_bit"][:2])
+                    row["saving_matched_horizon"], row["saving_matched_horizon_ci95"] = horizon_saving(p, b)
+                    row["ceiling_matched_horizon"], row["ceiling_matched_horizon_ci95"] = \
+                        ceiling(p.energy_floor, *horizon(b)[:2])
                     row["matched_key"], row["matched_value"] = short(b.tuned[0]), b.tuned[1]
                     row["matched_collision_time_avg"], row["matched_collision_ci95"], _ = \
                         b.summaries["time_avg_collision_fraction"]
@@ -491,7 +521,12 @@ def summary(points, key, outdir, threshold):
                 "`matched_collision_time_avg` is that baseline's simulated value. CIs are 95%, by the "
                 "delta method; `saving_same_setting` and `saving_matched` pair the replications (both "
                 "points fly the same random streams, replication by replication), the interpolated "
-                "saving treats its points as independent. Each `ceiling_*` is 1 - E_floor / E_baseline "
+                "saving treats its points as independent. The `*_horizon` columns are the same savings and "
+                "ceilings of the whole-horizon energy per bit sum_t sum_i e_i / sum_t sum_i R_i "
+                "(`energy_per_bit_horizon_J_per_bit`, the summary `horizon_energy_per_bit`; NaN in a file "
+                "from before it was stored): the horizon's energy over its bits, where the time average "
+                "weighs every sample's ratio alike (docs/model.md section 13). "
+                "Each `ceiling_*` is 1 - E_floor / E_baseline "
                 "for that saving's baseline: no policy can save more, because no policy's energy per bit "
                 "lies below the floor E_floor = (P_u + a_e) / R_best (`energy_floor_J_per_bit`; "
                 "docs/model.md section 13); its CI maps the baseline's CI by the delta method. "
@@ -506,7 +541,7 @@ def summary(points, key, outdir, threshold):
     return rows
 
 
-SAVINGS = ("same_setting", "equal_collision", "matched")
+SAVINGS = ("same_setting", "equal_collision", "matched", "same_setting_horizon", "matched_horizon")
 
 
 def check_ceilings(rows):
@@ -571,12 +606,19 @@ def claim4(top, mf_rows, key):
     interp = with_ceiling(top, "equal_collision")
     head = f"4. 55% energy saving against the w_e = 0 baseline at {short(key)}={top[key]:g}: "
     if not np.isfinite(top["saving_matched"]):
-        return [head + f"at the same setting {same}; at an equal time-averaged collision fraction "
-                f"{interp} (interpolated between the grid baselines; summary.md; n/a: no baseline or "
-                "the baselines do not bracket it)"]
+        lines = [head + f"at the same setting {same}; at an equal time-averaged collision fraction "
+                 f"{interp} (interpolated between the grid baselines; summary.md; n/a: no baseline or "
+                 "the baselines do not bracket it)"]
+        if np.isfinite(top["saving_same_setting_horizon"]):
+            lines.append("     of the whole-horizon energy per bit: at the same setting "
+                         f"{with_ceiling(top, 'same_setting_horizon')}")
+        return lines
     lines = [head + f"at an equal time-averaged collision fraction "
              f"{with_ceiling(top, 'matched')} (matched baseline, "
              f"tuned to the MF prediction); at the same setting {same} (summary.md)"]
+    if np.isfinite(top["saving_matched_horizon"]):
+        lines.append(f"     of the whole-horizon energy per bit: matched {with_ceiling(top, 'matched_horizon')}, "
+                     f"at the same setting {with_ceiling(top, 'same_setting_horizon')}")
     for row in mf_rows:
         if not np.isfinite(row["saving_matched"]):
             continue
@@ -631,6 +673,10 @@ def claims(points, key, rows, threshold):
         out.append(f"3. energy per bit is higher for a higher {short(key)}: {verdict(ok3)} (fig4_energy); "
                    "time-averaged sum e / sum R: " +
                    ", ".join(f"{short(key)}={v:g}: {x:.5g} +- {ci:.2g} J/bit" for v, x, ci in e))
+        h = [(p.value,) + horizon(p)[:2] for p in mf]
+        if all(np.isfinite(x) for _, x, _ in h):
+            out.append("     whole-horizon sum_t sum e / sum_t sum R: " +
+                       ", ".join(f"{short(key)}={v:g}: {x:.5g} +- {ci:.2g} J/bit" for v, x, ci in h))
         r = [row for row in rows if row["model"] == m and not row["baseline"] and row["control"] == "table"]
         top = max(r, key=lambda row: row[key]) if r else None
         if top is not None:

@@ -147,6 +147,9 @@ def cell_rows(c, folder):
                   "saving_same_setting_ci95", "ceiling_same_setting", "saving_matched",
                   "saving_matched_ci95", "ceiling_matched", "matched_collision_time_avg"):
             row[k] = float(t[k])
+        # the whole-horizon energy per bit's savings (NaN from a summary.csv written before them)
+        for k in ("saving_matched_horizon", "saving_matched_horizon_ci95", "ceiling_matched_horizon"):
+            row[k] = float(t.get(k, "nan"))
         for k in ("saving_same_setting", "saving_same_setting_ci95", "saving_matched",
                   "saving_matched_ci95", "collision_time_avg"):
             row["local_" + k] = float(lo[k]) if lo else float("nan")
@@ -168,12 +171,15 @@ def tables(rows, outdir):
     write_atomically(os.path.join(outdir, "regimes.csv"), "\n".join(lines) + "\n")
     pc = figures.percent
     md = ["| cell | model | drift ceiling | collision fraction | same-setting saving (ceiling) | "
-          "matched saving (ceiling) | local: matched saving |", "|---|---|---|---|---|---|---|"]
+          "matched saving (ceiling) | matched saving, whole horizon (ceiling) | local: matched saving |",
+          "|---|---|---|---|---|---|---|---|"]
     for r in rows:
         md.append(f"| {r['cell']} | {r['model']} | {pc(r['ceiling_drift'])} | "
                   f"{r['collision_time_avg']:.4f} ± {r['collision_time_avg_ci95']:.4f} | "
                   f"{pc(r['saving_same_setting'], r['saving_same_setting_ci95'])} ({pc(r['ceiling_same_setting'])}) | "
                   f"{pc(r['saving_matched'], r['saving_matched_ci95'])} ({pc(r['ceiling_matched'])}) | "
+                  f"{pc(r['saving_matched_horizon'], r['saving_matched_horizon_ci95'])} "
+                  f"({pc(r['ceiling_matched_horizon'])}) | "
                   f"{pc(r['local_saving_matched'], r['local_saving_matched_ci95'])} |")
     best = max((r for r in rows if np.isfinite(r["saving_matched"])), key=lambda r: r["saving_matched"], default=None)
     md.append("")
@@ -182,11 +188,19 @@ def tables(rows, outdir):
                   f"({best['model']} in {best['cell']}, ceiling {pc(best['ceiling_matched'])}).")
         md.append("A cell reaches 50% at equal reliability: "
                   + ("yes." if best["saving_matched"] >= 0.5 else "no."))
+    horizon = max((r for r in rows if np.isfinite(r["saving_matched_horizon"])),
+                  key=lambda r: r["saving_matched_horizon"], default=None)
+    if horizon is not None:
+        md.append("Largest matched saving of the whole-horizon energy per bit: "
+                  f"{pc(horizon['saving_matched_horizon'], horizon['saving_matched_horizon_ci95'])} "
+                  f"({horizon['model']} in {horizon['cell']}, ceiling {pc(horizon['ceiling_matched_horizon'])}).")
     md.append("Savings are 1 - E / E_baseline of the time-averaged swarm energy per bit, 95% CIs paired "
               "over replications; `same-setting` against the w_e = 0 baseline of the same coupling and "
               "gamma, `matched` against the w_e = 0 baseline tuned to the same mean-field time-averaged "
               "collision fraction; each ceiling is 1 - E_floor / E_baseline for that baseline; the drift "
-              "ceiling is the channel-only one of the map (docs/model.md section 13).")
+              "ceiling is the channel-only one of the map (docs/model.md section 13). The whole-horizon "
+              "column is the matched saving of sum_t sum_i e_i / sum_t sum_i R_i, the energy over the bits "
+              "delivered, against the same baseline (docs/model.md, the energy per bit over a horizon).")
     write_atomically(os.path.join(outdir, "regimes.md"), "\n".join(md) + "\n")
     return best
 

@@ -272,10 +272,13 @@ TEST(IntegrationFigures, ScriptDrawsThePngsAndTheSummary) {
   }
   const std::string md = test::read_file(dir / "fig" / "summary.md");
   EXPECT_NE(md.find("saving_equal_collision"), std::string::npos);
+  EXPECT_NE(md.find("energy_per_bit_horizon_J_per_bit"), std::string::npos);
+  EXPECT_NE(md.find("saving_same_setting_horizon"), std::string::npos);
   const std::string csv = test::read_file(dir / "fig" / "summary.csv");
   EXPECT_EQ(std::count(csv.begin(), csv.end(), '\n'), 5);  // header + 4 points
-  EXPECT_NE(test::read_file(dir / "fig" / "claims.txt").find("1. UAVs first drift together"),
-            std::string::npos);
+  const std::string claims = test::read_file(dir / "fig" / "claims.txt");
+  EXPECT_NE(claims.find("1. UAVs first drift together"), std::string::npos);
+  EXPECT_NE(claims.find("whole-horizon sum_t sum e / sum_t sum R"), std::string::npos) << claims;
 }
 
 TEST(IntegrationSweep, ExtendKeepsTheUnchangedPointsUnderTheirNewNames) {
