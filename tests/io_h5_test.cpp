@@ -224,8 +224,9 @@ TEST(H5Wrapper, WriteErrorsNameTheFileAndTheObject) {
   }
   // A vector whose size does not match the shape is refused before HDF5 reads past it.
   EXPECT_THROW(f.write("w", {3}, std::vector<double>{1, 2}, {"1", "", 0}), h5::WriteError);
-  EXPECT_THROW(f.write("x", {1, 1, 1, 1, 1}, std::vector<double>{1}, {"1", "", 0}),
-               h5::WriteError);  // at most 4 dimensions
+  EXPECT_THROW(f.write("x", {1, 1, 1, 1, 1, 1}, std::vector<double>{1}, {"1", "", 0}),
+               h5::WriteError);  // at most 5 dimensions
+  EXPECT_NO_THROW(f.write("y", {1, 2, 1, 1, 2}, std::vector<double>{1, 2, 3, 4}, {"1", "", 0}));
   EXPECT_THROW(h5::File::create((dir / "no/such/folder/x.h5").string()), h5::WriteError);
 }
 
