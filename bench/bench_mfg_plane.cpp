@@ -27,8 +27,8 @@ Scenario paper_plane() {
   return s;
 }
 
-// airframe: 0 kinetic (the paper's), 1 rotary_wing with its 30 m loiter (configs/plane_rotary.yaml),
-// 2 rotary_wing hovering (the relaxed control).
+// airframe: 0 kinetic (the paper's), 1 rotary_wing with its 30 m loiter
+// (configs/plane_rotary.yaml), 2 rotary_wing hovering (the relaxed control).
 void plane_solve(benchmark::State& state, int stride, int airframe = 0) {
   Scenario s = paper_plane();
   if (airframe > 0) s.airframe.model = AirframeModel::rotary_wing;

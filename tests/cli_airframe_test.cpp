@@ -59,17 +59,20 @@ TEST(CliAirframe, APolicyOfOneAirframeIsRefusedUnderAnother) {
        {std::vector<std::string>{},  // kinetic
         {"--set", "airframe.model=rotary_wing", "--set", "airframe.loiter_radius=40"}}) {
     std::vector<std::string> args{"simulate", "--config", test::quick(), "--policy", policy,
-                                  "-o", out};
+                                  "-o",       out};
     args.insert(args.end(), set.begin(), set.end());
     const test::CommandResult r = test::run_mfswarm(args);
     EXPECT_EQ(r.exit_code, 2) << r.err;
-    EXPECT_TRUE(contains(r.err, set.empty() ? "airframe.model" : "airframe.loiter_radius")) << r.err;
+    EXPECT_TRUE(contains(r.err, set.empty() ? "airframe.model" : "airframe.loiter_radius"))
+        << r.err;
     EXPECT_FALSE(std::filesystem::exists(out));
   }
   // Under kinetic the rotary keys do not enter the policy: a kinetic policy flies with them
   // changed.
   const std::string kinetic = (dir / "kinetic.h5").string();
-  ASSERT_EQ(test::run_mfswarm({"solve", "--config", test::quick(), "-o", kinetic, "--quiet"}).exit_code, 0);
+  ASSERT_EQ(
+      test::run_mfswarm({"solve", "--config", test::quick(), "-o", kinetic, "--quiet"}).exit_code,
+      0);
   EXPECT_EQ(test::run_mfswarm({"simulate", "--config", test::quick(), "--policy", kinetic, "--set",
                                "airframe.loiter_radius=40", "-o", out, "--quiet"})
                 .exit_code,

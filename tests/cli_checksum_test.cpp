@@ -28,8 +28,8 @@ using test::run_mfswarm;
 using test::TempDir;
 
 std::vector<std::string> fly_policy(const std::string& policy, const std::string& out) {
-  return {"simulate", "--config", quick(), "--policy", policy, "--set", "sim.replications=2",
-          "--quiet",  "-o",       out};
+  return {"simulate", "--config",           quick(),   "--policy", policy,
+          "--set",    "sim.replications=2", "--quiet", "-o",       out};
 }
 
 TEST(CliChecksum, ADamagedVelocityIsRefusedAtEveryCompressionLevel) {
@@ -41,11 +41,11 @@ TEST(CliChecksum, ADamagedVelocityIsRefusedAtEveryCompressionLevel) {
   for (const char* level : {"0", "1", "9"})
     for (const char* threads : {"1", "2"}) {
       const std::string solved = (dir / cat({"p", level, threads, ".h5"})).string();
-      ASSERT_EQ(run_mfswarm({"solve", "--config", quick(), "--set",
-                             cat({"output.compression=", level}), "--threads", threads, "--quiet",
-                             "-o", solved})
-                    .exit_code,
-                0);
+      ASSERT_EQ(
+          run_mfswarm({"solve", "--config", quick(), "--set", cat({"output.compression=", level}),
+                       "--threads", threads, "--quiet", "-o", solved})
+              .exit_code,
+          0);
       ASSERT_EQ(run_mfswarm(fly_policy(solved, run)).exit_code, 0);  // whole, it flies
       fs::remove(run);
       for (hsize_t chunk : {0, 1}) {
@@ -86,10 +86,10 @@ TEST(CliChecksum, ADamagedAttributeFailsItsMetadataChecksum) {
 TEST(CliChecksum, ThePolicyInsideARunFileIsCheckedToo) {
   TempDir dir;
   const std::string run = (dir / "run.h5").string(), out = (dir / "again.h5").string();
-  ASSERT_EQ(run_mfswarm({"run", "--config", quick(), "--set", "sim.replications=2", "--quiet", "-o",
-                         run})
-                .exit_code,
-            0);
+  ASSERT_EQ(
+      run_mfswarm({"run", "--config", quick(), "--set", "sim.replications=2", "--quiet", "-o", run})
+          .exit_code,
+      0);
   ASSERT_TRUE(test::damage_dataset(run, "policy/velocity"));
   const auto r = run_mfswarm(fly_policy(run, out));
   EXPECT_EQ(r.exit_code, 2);
@@ -143,9 +143,8 @@ TEST(CliChecksum, APolicyWrittenWithoutChecksumsFliesAsBefore) {
   TempDir dir;
   const std::string now = (dir / "now.h5").string(), old = (dir / "old.h5").string();
   ASSERT_EQ(run_mfswarm({"solve", "--config", quick(), "--quiet", "-o", now}).exit_code, 0);
-  ASSERT_EQ(test::run_program("/usr/bin/h5repack", {"-f", "NONE", "-l", "CONTI", now, old})
-                .exit_code,
-            0);
+  ASSERT_EQ(
+      test::run_program("/usr/bin/h5repack", {"-f", "NONE", "-l", "CONTI", now, old}).exit_code, 0);
   const std::string a = (dir / "a.h5").string(), b = (dir / "b.h5").string();
   ASSERT_EQ(run_mfswarm(fly_policy(now, a)).exit_code, 0);
   ASSERT_EQ(run_mfswarm(fly_policy(old, b)).exit_code, 0);

@@ -360,8 +360,8 @@ TEST(IntegrationMpi, CtrlCDuringNashKeepsTheSizesEveryRankFinished) {
   SKIP_WITHOUT_MPI();
   TempDir dir;
   const auto out = (dir / "cut.h5").string(), serial = (dir / "serial.h5").string();
-  const std::vector<std::string> args = {"nash", "--config", test::quick(), "--replications", "4",
-                                         "--threads", "1", "--quiet"};
+  const std::vector<std::string> args = {"nash", "--config",  test::quick(), "--replications",
+                                         "4",    "--threads", "1",           "--quiet"};
   std::vector<std::string> cut = args, two = args;
   cut.insert(cut.end(), {"--sizes", "3,7,1000000", "-o", out});
   two.insert(two.end(), {"--sizes", "3,7", "-o", serial});

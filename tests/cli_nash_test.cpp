@@ -126,8 +126,8 @@ TEST(CliNash, CtrlCStopsWithinSecondsAndKeepsTheSizesDone) {
   // size draws its own streams).
   TempDir dir;
   const std::string out = (dir / "nash.h5").string(), whole = (dir / "whole.h5").string();
-  const std::vector<std::string> common = {"nash", "--config", test::quick(), "--replications",
-                                           "2", "--threads", "1", "--quiet"};
+  const std::vector<std::string> common = {"nash", "--config",  test::quick(), "--replications",
+                                           "2",    "--threads", "1",           "--quiet"};
   std::vector<std::string> cut = common, two = common;
   cut.insert(cut.end(), {"--sizes", "4,16,1000000", "-o", out});
   two.insert(two.end(), {"--sizes", "4,16", "-o", whole});
@@ -146,12 +146,12 @@ TEST(CliNash, CtrlCStopsWithinSecondsAndKeepsTheSizesDone) {
   for (const char* d : {"rows", "gap_mf", "gain", "cost_conform"})
     EXPECT_EQ(f.open_dataset(d).read_double(), g.open_dataset(d).read_double()) << d;
   // Any HDF5 client reads it.
-  const auto py = test::run_program(
-      "/usr/bin/python3",
-      {"-c", "import h5py, sys; f = h5py.File(sys.argv[1], 'r'); "
-             "assert list(f['size'][()]) == [4, 16], f['size'][()]; "
-             "assert f.attrs['complete'] == 0; print(f['gap_mf'][()])",
-       out});
+  const auto py = test::run_program("/usr/bin/python3",
+                                    {"-c",
+                                     "import h5py, sys; f = h5py.File(sys.argv[1], 'r'); "
+                                     "assert list(f['size'][()]) == [4, 16], f['size'][()]; "
+                                     "assert f.attrs['complete'] == 0; print(f['gap_mf'][()])",
+                                     out});
   EXPECT_EQ(py.exit_code, 0) << py.out << py.err;
   const auto info = run_mfswarm({"info", out});
   EXPECT_EQ(info.exit_code, 0) << info.err;

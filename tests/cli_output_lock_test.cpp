@@ -27,8 +27,12 @@ using test::TempDir;
 
 // Two points of quick.yaml with enough replications that the sweep runs for seconds.
 std::vector<std::string> slow_sweep(const std::string& out) {
-  return {"sweep", "--config", quick(), "--key", "mfg.gamma", "--values", "1,10", "--set",
-          "sim.replications=600", "--threads", "1", "--jobs", "1", "--quiet", "-o", out};
+  return {"sweep",     "--config",  quick(),
+          "--key",     "mfg.gamma", "--values",
+          "1,10",      "--set",     "sim.replications=600",
+          "--threads", "1",         "--jobs",
+          "1",         "--quiet",   "-o",
+          out};
 }
 
 TEST(OutputLock, ASecondSweepIntoTheSameOutputIsRefusedAtOnceAndNothingIsLost) {
@@ -106,8 +110,8 @@ TEST(OutputLock, OneOutputGivenTwiceToOneCommandIsRefused) {
   const auto r = run_mfswarm({"run", "--config", quick(), "--set", "sim.replications=2", "--quiet",
                               "-o", out, "--keep-policy", out});
   EXPECT_EQ(r.exit_code, 2);
-  EXPECT_TRUE(
-      contains(r.err, test::cat({"--keep-policy: '", out, "' is already an output of this command"})))
+  EXPECT_TRUE(contains(
+      r.err, test::cat({"--keep-policy: '", out, "' is already an output of this command"})))
       << r.err;
   EXPECT_FALSE(fs::exists(out));
   EXPECT_FALSE(fs::exists(io::lock_path(out)));

@@ -47,20 +47,19 @@ TEST(CliTypes, TypedTableBeatsTheUntypedOneWhereTypesMatter) {
   EXPECT_GT(mean / eu->mean, 0.004);  // at least half the measured 0.82%
 }
 
-
 // A typed table flown under another users.types is refused, naming the key; nash refuses typed
 // games; a type config without hotspots names its file and line. Each exits 2 and writes nothing.
 TEST(CliTypes, MismatchedTypesAndUnsupportedCommandsExitTwo) {
   test::TempDir dir;
   const std::string cfg = (test::source_dir() / "configs" / "two_hotspots_types.yaml").string();
   const std::string pol = (dir / "p.h5").string(), out = (dir / "r.h5").string();
-  const std::vector<std::string> coarse = {"--set", "mfg.dx=4", "--set", "mfg.dt=0.4",
+  const std::vector<std::string> coarse = {"--set", "mfg.dx=4",       "--set",  "mfg.dt=0.4",
                                            "--set", "time.horizon=4", "--quiet"};
   std::vector<std::string> solve = {"solve", "--config", cfg, "-o", pol};
   solve.insert(solve.end(), coarse.begin(), coarse.end());
   ASSERT_EQ(run_mfswarm(solve).exit_code, 0);
-  std::vector<std::string> fly = {"simulate", "--config", cfg, "--policy", pol, "-o", out,
-                                  "--set", "users.types=one"};
+  std::vector<std::string> fly = {"simulate", "--config", cfg,     "--policy",       pol,
+                                  "-o",       out,        "--set", "users.types=one"};
   fly.insert(fly.end(), coarse.begin(), coarse.end());
   auto r = run_mfswarm(fly);
   EXPECT_EQ(r.exit_code, 2) << r.err;
@@ -81,15 +80,14 @@ TEST(CliTypes, MismatchedTypesAndUnsupportedCommandsExitTwo) {
   EXPECT_FALSE(std::filesystem::exists(out));
 }
 
-
 // A typed table written and read back holds the same types, on the line and in the plane (where
 // a type's vector field has five dimensions: type, time, x, y, component).
 TEST(CliTypes, TypedPolicyRoundTripsOnTheLineAndInThePlane) {
   test::TempDir dir;
   for (const char* name : {"two_hotspots_types.yaml", "two_hotspots_plane_types.yaml"}) {
-    const Scenario s = apply_overrides(
-        load_scenario_file((test::source_dir() / "configs" / name).string()),
-        {"mfg.dx=20", "mfg.dt=0.5", "time.horizon=2", "mfg.coarse_grids=0"});
+    const Scenario s =
+        apply_overrides(load_scenario_file((test::source_dir() / "configs" / name).string()),
+                        {"mfg.dx=20", "mfg.dt=0.5", "time.horizon=2", "mfg.coarse_grids=0"});
     PolicyTable t = solve_mfg(s);
     ASSERT_EQ(t.types.size(), 2u) << name;
     t.config_yaml = dump_yaml(s);

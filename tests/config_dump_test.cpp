@@ -17,7 +17,8 @@ namespace {
 using test::cat;
 
 // A valid scenario in which every field differs from the default, except users.types (its other
-// values need a random pairing) and channel.scenario (it has a single enumerator so far). Values with long expansions (1/3, 0.1 + 0.2) test exactness.
+// values need a random pairing) and channel.scenario (it has a single enumerator so far). Values
+// with long expansions (1/3, 0.1 + 0.2) test exactness.
 Scenario every_field_changed() {
   Scenario s = paper_defaults();
   s.geometry = {2, 120.5, -10.25, 89.75, 5.5, 55.5, 37, 1.75};
@@ -39,8 +40,8 @@ Scenario every_field_changed() {
                ChannelConsistency::spatial};
   s.costs = {
       0.75, 2.5, 0.125, 1.7, 1e3, Congestion::collision, 3.25, 0.8, BaselineSelection::flock};
-  s.airframe = {AirframeModel::rotary_wing, 80.5, 90.25, 125.0, 4.5, 0.55, 1.2, 0.06, 0.5, 28.5,
-                45.0, 6.5};
+  s.airframe = {
+      AirframeModel::rotary_wing, 80.5, 90.25, 125.0, 4.5, 0.55, 1.2, 0.06, 0.5, 28.5, 45.0, 6.5};
   s.horizon = 12.5;
   s.mfg = {0.1,
            0.25,

@@ -57,9 +57,9 @@ TEST(ConfigFields, KeysAreUniqueAndSectionsComeInCanonicalOrder) {
     EXPECT_FALSE(f.unit.empty()) << f.key;
     EXPECT_FALSE(f.description.empty()) << f.key;
   }
-  const std::vector<std::string_view> expected{"geometry", "users", "initial", "wind", "channel",
-                                               "costs",    "airframe", "time", "mfg",  "sim",
-                                               "output"};
+  const std::vector<std::string_view> expected{"geometry", "users", "initial",  "wind",
+                                               "channel",  "costs", "airframe", "time",
+                                               "mfg",      "sim",   "output"};
   EXPECT_EQ(scenario_sections(), expected);  // each section once: its rows are contiguous
   EXPECT_EQ(find_field("mfg.gama"), nullptr);
 }

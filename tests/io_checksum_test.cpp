@@ -65,8 +65,8 @@ TEST(Checksum, Fletcher32IsHdf5sOwnOnEvenAndOddLengths) {
       const hid_t space = H5Screate_simple(1, &n, nullptr), dcpl = H5Pcreate(H5P_DATASET_CREATE);
       H5Pset_chunk(dcpl, 1, &n);
       H5Pset_fletcher32(dcpl);
-      const hid_t d = H5Dcreate2(f, test::cat({"b", std::to_string(n)}).c_str(), H5T_NATIVE_UCHAR, space,
-                                 H5P_DEFAULT, dcpl, H5P_DEFAULT);
+      const hid_t d = H5Dcreate2(f, test::cat({"b", std::to_string(n)}).c_str(), H5T_NATIVE_UCHAR,
+                                 space, H5P_DEFAULT, dcpl, H5P_DEFAULT);
       H5Dwrite(d, H5T_NATIVE_UCHAR, H5S_ALL, H5S_ALL, H5P_DEFAULT, v.data());
       H5Dclose(d);
       H5Pclose(dcpl);
@@ -117,9 +117,9 @@ TEST(Checksum, EveryDatasetIsChunkedWithAChecksumAtEveryLevelAndReadsBackBitForB
   const Fields in;
   for (int level : {0, 1, 4, 9})
     for (int threads : {1, 3}) {
-      const std::string path =
-          in.write(dir / test::cat({"l", std::to_string(level), "t", std::to_string(threads), ".h5"}),
-                   level, threads);
+      const std::string path = in.write(
+          dir / test::cat({"l", std::to_string(level), "t", std::to_string(threads), ".h5"}), level,
+          threads);
       const h5::File f = h5::File::open_read(path);
       for (const char* name : {"one", "d2", "d4", "f3", "i1"}) {
         EXPECT_EQ(f.open_dataset(name).checksum(), h5::Checksum::chunks) << name << " " << path;
@@ -147,10 +147,10 @@ TEST(Checksum, DamagedBytesAreAnInputErrorNamingTheFileAndTheDataset) {
   for (int level : {0, 4})
     for (int threads : {1, 3})
       for (hsize_t chunk : {0, 3}) {  // the first and the last (an edge chunk) of d2's four
-        const std::string path = in.write(dir / test::cat({"l", std::to_string(level), "t",
-                                                           std::to_string(threads), "c",
-                                                           std::to_string(chunk), ".h5"}),
-                                          level, threads);
+        const std::string path =
+            in.write(dir / test::cat({"l", std::to_string(level), "t", std::to_string(threads), "c",
+                                      std::to_string(chunk), ".h5"}),
+                     level, threads);
         ASSERT_TRUE(test::damage_dataset(path, "d2", chunk)) << path;
         const h5::File f = h5::File::open_read(path);
         EXPECT_EQ(f.open_dataset("d4").read_double(), in.d4);  // the others are intact

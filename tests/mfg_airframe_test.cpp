@@ -26,7 +26,8 @@ using test::zeng;
 // D+- one-sided differences with mirror ghosts (0 at the walls). Line: cp = b+, cm = b- (Godunov);
 // plane: cp = (b + alpha)/2, cm = (b - alpha)/2 (Lax–Friedrichs).
 std::vector<double> transport(const std::vector<double>& w, int nx, int ny, double h, double nu,
-                              double dt, const std::vector<double>& cp, const std::vector<double>& cm) {
+                              double dt, const std::vector<double>& cp,
+                              const std::vector<double>& cm) {
   const int n = nx * ny;
   std::vector<double> out(n);
   for (int i = 0; i < nx; ++i)
@@ -55,7 +56,8 @@ void expect_duality(int nx, int ny) {
   for (int i = 0; i < nx; ++i)
     for (int j = 0; j < ny; ++j) {
       const int cell = i * ny + j;
-      psi[cell] = 3.0 * std::sin(0.13 * i) + 0.01 * i * i + (dims == 2 ? 2.0 * std::cos(0.17 * j) : 0.0);
+      psi[cell] =
+          3.0 * std::sin(0.13 * i) + 0.01 * i * i + (dims == 2 ? 2.0 * std::cos(0.17 * j) : 0.0);
       q[cell] = 0.3 + 0.1 * std::sin(0.3 * i + j);
       k[cell] = 0.2 + 0.05 * std::cos(0.2 * i);
       G[cell] = 0.5 * std::sin(0.21 * i);
@@ -161,7 +163,8 @@ TEST(MfgAirframe, RotaryPlaneSolveIsBitIdenticalOnOneAndTwoThreads) {
 // One UAV, no flocking (q = 0, G = 0), no noise, a flat running cost c0 + k dPi(|u|) and the
 // terminal cost qT (x - x0)^2 / 2 with wind A. Pontryagin: the costate is constant, so the
 // optimal control is a constant u, and from (t, x) with tau = T - t
-//   V(t, x) = min over |u| <= V_cap of tau (c0 + k conv dPi(|u|)) + qT (x + (u + A) tau - x0)^2 / 2,
+//   V(t, x) = min over |u| <= V_cap of tau (c0 + k conv dPi(|u|)) + qT (x + (u + A) tau - x0)^2 /
+//   2,
 // conv dPi the convex envelope (the relaxed control where dPi dips: a hovering rotor).
 struct OneUav {
   double c0 = 1.0, k = 0.05, qT = 0.004, x0 = 300.0, A = -1.0, T = 20.0;
@@ -169,9 +172,8 @@ struct OneUav {
 
 double envelope(const PowerCurve& c, double v) {
   // dPi concave then convex (power_curve.hpp): its even envelope is flat below its least point.
-  const double floor_v = c.least_speed() < c.cap() && c.delta(c.least_speed()).p < 0.0
-                             ? c.least_speed()
-                             : 0.0;
+  const double floor_v =
+      c.least_speed() < c.cap() && c.delta(c.least_speed()).p < 0.0 ? c.least_speed() : 0.0;
   return c.delta(std::max(std::abs(v), floor_v)).p;
 }
 
@@ -219,7 +221,8 @@ Errors hjb_error(const OneUav& o, const FlightModel& f, double h) {
     e.value = std::max(e.value, std::abs(psi[i] - best.value));
     double u, uy;
     ham->velocity(o.k, 0.0, -p[i], 0.0, u, uy);
-    if (std::abs(best.control) > dither) e.control = std::max(e.control, std::abs(u - best.control));
+    if (std::abs(best.control) > dither)
+      e.control = std::max(e.control, std::abs(u - best.control));
   }
   return e;
 }
@@ -242,7 +245,8 @@ TEST(MfgAirframe, HjbConvergesToPontryaginsOneUavValue) {
     EXPECT_LT(e2, e4 / std::pow(2.0, order)) << radius;
     EXPECT_LT(e1, e2 / std::pow(2.0, order)) << radius;
     EXPECT_LT(e1, 2e-3) << radius << ": " << e4 << " " << e2 << " " << e1;
-    std::printf("one UAV, loiter %g m: errors %.3g %.3g %.3g at h = 4, 2, 1 m\n", radius, e4, e2, e1);
+    std::printf("one UAV, loiter %g m: errors %.3g %.3g %.3g at h = 4, 2, 1 m\n", radius, e4, e2,
+                e1);
   }
 }
 

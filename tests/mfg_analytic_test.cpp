@@ -67,7 +67,7 @@ DriftDiffusion drift_diffusion(FpkScheme scheme) {
 
 TEST(MfgAnalytic, DriftDiffusionDefaultSchemeKeepsTheSpread) {
   const DriftDiffusion d = drift_diffusion(paper_defaults().mfg.scheme);
-  EXPECT_LT(d.std_error, 1e-3);        // the bound: std within 0.1% at T = 40 s
+  EXPECT_LT(d.std_error, 1e-3);  // the bound: std within 0.1% at T = 40 s
   // The collision functional within 0.01% (the bound was 0.5%; before the functional was
   // sharpened its cell averaging alone gave -0.067%).
   EXPECT_LT(d.collision_error, 1e-4);

@@ -1,7 +1,8 @@
 // The collision functional and the `collision` coupling's kernel to O(dx^4): each against its
-// brute-force twin, against the closed forms of a Gaussian at the shipped cells (configs/paper.yaml,
-// configs/paper_plane.yaml), the error's order over dx, dx / 2, dx / 4 on the line and in the
-// plane, and the sharpened kernel's positive semidefiniteness (the coupling's monotonicity).
+// brute-force twin, against the closed forms of a Gaussian at the shipped cells
+// (configs/paper.yaml, configs/paper_plane.yaml), the error's order over dx, dx / 2, dx / 4 on the
+// line and in the plane, and the sharpened kernel's positive semidefiniteness (the coupling's
+// monotonicity).
 #include <gtest/gtest.h>
 
 #include <Eigen/Dense>
@@ -24,9 +25,9 @@
 namespace mfswarm {
 namespace {
 
-constexpr double kPairDs = 2.5;                  // d_s [m]
-constexpr double kPhiWidth = 1.25;              // costs.collision_width [m]
-const double kStd0 = std::sqrt(30.0);          // the paper's initial std [m]
+constexpr double kPairDs = 2.5;        // d_s [m]
+constexpr double kPhiWidth = 1.25;     // costs.collision_width [m]
+const double kStd0 = std::sqrt(30.0);  // the paper's initial std [m]
 
 // Cell averages of N(mu, sd^2) on n cells of width dx from x0.
 std::vector<double> line_gaussian(int n, double dx, double x0, double mu, double sd) {
@@ -221,7 +222,8 @@ TEST(MfgPlaneCollision, FastSumMatchesItsTwin) {
       // The sharpened stencil sum against all cell pairs with polar-quadrature weights and the
       // sharpening applied to m (padded grid); the polar rule's own error is about 1e-9 for the
       // cubic (C^2) and 1e-5 for the tent (C^0).
-      const double fast = pair_sum(m.data(), nx, ny, sharpened_pair_weights(dx, dy, kPairDs, spline));
+      const double fast =
+          pair_sum(m.data(), nx, ny, sharpened_pair_weights(dx, dy, kPairDs, spline));
       const double direct = collision_fraction_direct(m.data(), nx, ny, dx, dy, kPairDs, spline);
       EXPECT_NEAR(fast, direct, (spline == PairSpline::cubic ? 1e-8 : 1e-5) * fast)
           << dx << " " << dy;
@@ -249,13 +251,14 @@ TEST(MfgPlaneCollision, PlaneMatchesTheClosedFormToSixthOrder) {
   }
   const double e2 = plane_fraction_error(2.0, Functional::cubic),
                raw2 = plane_fraction_error(2.0, Functional::cells);
-  std::printf("plane c_MF error at 2, 1, 0.5, 0.25 m: %.3e %.3e %.3e %.3e (orders %.2f %.2f %.2f); "
-              "piecewise-constant: %.3e %.3e %.3e %.3e (orders %.2f %.2f %.2f); sharpened tent: "
-              "%.3e %.3e %.3e (orders %.2f %.2f)\n",
-              e2, e[0], e[1], e[2], observed_order(e2, e[0]), observed_order(e[0], e[1]),
-              observed_order(e[1], e[2]), raw2, raw[0], raw[1], raw[2], observed_order(raw2, raw[0]),
-              observed_order(raw[0], raw[1]), observed_order(raw[1], raw[2]), tent[0], tent[1],
-              tent[2], observed_order(tent[0], tent[1]), observed_order(tent[1], tent[2]));
+  std::printf(
+      "plane c_MF error at 2, 1, 0.5, 0.25 m: %.3e %.3e %.3e %.3e (orders %.2f %.2f %.2f); "
+      "piecewise-constant: %.3e %.3e %.3e %.3e (orders %.2f %.2f %.2f); sharpened tent: "
+      "%.3e %.3e %.3e (orders %.2f %.2f)\n",
+      e2, e[0], e[1], e[2], observed_order(e2, e[0]), observed_order(e[0], e[1]),
+      observed_order(e[1], e[2]), raw2, raw[0], raw[1], raw[2], observed_order(raw2, raw[0]),
+      observed_order(raw[0], raw[1]), observed_order(raw[1], raw[2]), tent[0], tent[1], tent[2],
+      observed_order(tent[0], tent[1]), observed_order(tent[1], tent[2]));
   EXPECT_LT(std::abs(e[0]), 1e-5);
   EXPECT_LT(std::abs(e2), 2e-4);
   for (int r = 0; r < 2; ++r) {
@@ -302,7 +305,8 @@ double node_gauss(double x, double mu) {
   return kPhiWidth / std::sqrt(v) * std::exp(-(x - mu) * (x - mu) / (2.0 * v));
 }
 double pair_gauss(int dims) {
-  return std::pow(kPhiWidth * kPhiWidth / (kPhiWidth * kPhiWidth + 2.0 * kStd0 * kStd0), 0.5 * dims);
+  return std::pow(kPhiWidth * kPhiWidth / (kPhiWidth * kPhiWidth + 2.0 * kStd0 * kStd0),
+                  0.5 * dims);
 }
 
 struct CouplingError {
@@ -359,13 +363,15 @@ TEST(MfgCollisionCoupling, NodeValuesAndPairFunctionalToFourthOrder) {
       e[r] = coupling_error(dims, dx / (1 << r), true);
       raw[r] = coupling_error(dims, dx / (1 << r), false);
     }
-    std::printf("coupling, %dD at %g, %g, %g m: node %.3e %.3e %.3e (orders %.2f %.2f), pair "
-                "%.3e %.3e %.3e (orders %.2f %.2f); cell integrals only: node %.3e %.3e (order "
-                "%.2f)\n",
-                dims, dx, dx / 2, dx / 4, e[0].node, e[1].node, e[2].node,
-                observed_order(e[0].node, e[1].node), observed_order(e[1].node, e[2].node), e[0].pair, e[1].pair,
-                e[2].pair, observed_order(e[0].pair, e[1].pair), observed_order(e[1].pair, e[2].pair), raw[0].node,
-                raw[1].node, observed_order(raw[0].node, raw[1].node));
+    std::printf(
+        "coupling, %dD at %g, %g, %g m: node %.3e %.3e %.3e (orders %.2f %.2f), pair "
+        "%.3e %.3e %.3e (orders %.2f %.2f); cell integrals only: node %.3e %.3e (order "
+        "%.2f)\n",
+        dims, dx, dx / 2, dx / 4, e[0].node, e[1].node, e[2].node,
+        observed_order(e[0].node, e[1].node), observed_order(e[1].node, e[2].node), e[0].pair,
+        e[1].pair, e[2].pair, observed_order(e[0].pair, e[1].pair),
+        observed_order(e[1].pair, e[2].pair), raw[0].node, raw[1].node,
+        observed_order(raw[0].node, raw[1].node));
     for (int r = 0; r < 2; ++r) {
       EXPECT_NEAR(observed_order(e[r].node, e[r + 1].node), 4.0, 0.3) << dims << " " << r;
       EXPECT_NEAR(observed_order(e[r].pair, e[r + 1].pair), 4.0, 0.3) << dims << " " << r;
@@ -395,8 +401,8 @@ TEST(MfgCollisionCoupling, SharpenedKernelMatchesItsTwin) {
     conv.apply(id, m.data(), fast.data());
     // K on offsets up to (nx, ny): the padded cells are one beyond the grid.
     const int px = nx + 1, py = ny == 1 ? 1 : ny + 1;
-    const auto k = ny == 1 ? gaussian_weights(px, dx, kPhiWidth)
-                           : gaussian_weights(px, py, dx, dy, kPhiWidth);
+    const auto k =
+        ny == 1 ? gaussian_weights(px, dx, kPhiWidth) : gaussian_weights(px, py, dx, dy, kPhiWidth);
     const int ky = 2 * py - 1;
     auto mat = [&](int i, int j) {
       return i >= 0 && i < nx && j >= 0 && j < ny ? m[static_cast<size_t>(i) * ny + j] : 0.0;

@@ -1,7 +1,7 @@
 // The solver in the plane: 2-D FFT convolutions against the direct sum, cell-integrated kernels,
-// the collision functional of a drift-diffused Gaussian against its closed form, pure drift-diffusion
-// (Gaussian with variance sigma0^2 + 2 nu t per axis, mass to round-off, m >= 0), the per-level
-// control solve's residual, mirror symmetry of the paper plane, and 1 vs 2 threads.
+// the collision functional of a drift-diffused Gaussian against its closed form, pure
+// drift-diffusion (Gaussian with variance sigma0^2 + 2 nu t per axis, mass to round-off, m >= 0),
+// the per-level control solve's residual, mirror symmetry of the paper plane, and 1 vs 2 threads.
 #include <gtest/gtest.h>
 
 #include <algorithm>

@@ -158,7 +158,6 @@ TEST(MfgTypes, TypeRatesSumToTheLayoutsRate) {
   }
 }
 
-
 // The typed solve gives the same bits on one thread and on two.
 TEST(MfgTypes, TypedSolveIsTheSameOnOneAndTwoThreads) {
   const Scenario s = mirror_types();

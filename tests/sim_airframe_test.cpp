@@ -27,12 +27,14 @@ TEST(SimAirframe, AgentsNeverExceedTheAccelerationLimit) {
     Scenario s = rotary_line(200, 4.0, radius);
     s.sim.control = ControlMode::table;
     s.initial.std = 40.0;
-    const test::TableFields f{[](int, double t, double x, double) {
-                                return 6.0 * std::sin(0.5 * x) * std::cos(3.0 * t);
-                              },
-                              {}, {}, {}, {}};
-    const PolicyTable table = test::make_table(1, UniformAxis::nodes(0, 4, 81),
-                                               UniformAxis::cells(0, 300, 600), {}, f);
+    const test::TableFields f{
+        [](int, double t, double x, double) { return 6.0 * std::sin(0.5 * x) * std::cos(3.0 * t); },
+        {},
+        {},
+        {},
+        {}};
+    const PolicyTable table =
+        test::make_table(1, UniformAxis::nodes(0, 4, 81), UniformAxis::cells(0, 300, 600), {}, f);
     const ChannelParams c = ChannelParams::from(s);
     const StepParams p = StepParams::make(s, &table, c);
     ASSERT_GT(p.accel_budget, 0.0);

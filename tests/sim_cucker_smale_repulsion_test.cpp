@@ -30,7 +30,8 @@ using test::scatter_flock;
 double head_on_minimum(double r0, double w0, double k_a, double gamma, double k_r, double theta) {
   auto slope = [&](double r, double big_w) {
     const double psi = 1.0 / std::sqrt(1.0 / gamma + r * r);
-    return k_a * psi * std::sqrt(2.0 * std::max(big_w, 0.0)) + 2.0 * k_r * std::pow(r, 1.0 - 2.0 * theta);
+    return k_a * psi * std::sqrt(2.0 * std::max(big_w, 0.0)) +
+           2.0 * k_r * std::pow(r, 1.0 - 2.0 * theta);
   };
   // Steps uniform in log r from r_0 down to a floor far below the answer.
   const double floor = 1e-9;
@@ -41,7 +42,8 @@ double head_on_minimum(double r0, double w0, double k_a, double gamma, double k_
     const double r1 = r * q, h = r1 - r;  // h < 0
     auto rk4 = [&](double hh) {
       const double k1 = slope(r, big_w), k2 = slope(r + 0.5 * hh, big_w + 0.5 * hh * k1);
-      const double k3 = slope(r + 0.5 * hh, big_w + 0.5 * hh * k2), k4 = slope(r + hh, big_w + hh * k3);
+      const double k3 = slope(r + 0.5 * hh, big_w + 0.5 * hh * k2),
+                   k4 = slope(r + hh, big_w + hh * k3);
       return big_w + hh / 6.0 * (k1 + 2.0 * k2 + 2.0 * k3 + k4);
     };
     if (rk4(h) > 0.0) {
@@ -91,15 +93,17 @@ TEST(SimCuckerSmaleRepulsion, HeadOnPairStopsAtTheAnalyticMinimum) {
       const double r0 = 0.5, w0 = 2.0;
       const double exact = head_on_minimum(r0, w0, k_a, 10.0, 1e-3, theta);
       if (k_a == 0.0) {
-        const double closed = std::pow(std::pow(r0, 2.0 - 2.0 * theta) +
-                                           (theta - 1.0) * w0 * w0 / 2e-3, 1.0 / (2.0 - 2.0 * theta));
+        const double closed =
+            std::pow(std::pow(r0, 2.0 - 2.0 * theta) + (theta - 1.0) * w0 * w0 / 2e-3,
+                     1.0 / (2.0 - 2.0 * theta));
         ASSERT_NEAR(exact / closed, 1.0, 1e-9) << theta;
       }
       double speed = 0.0;
       const double closest = fly_head_on(s, r0, w0, 200, &speed);  // 1 s: in and out again
       EXPECT_NEAR(closest / exact, 1.0, 5e-3) << "theta " << theta << ", K_a " << k_a;
       if (k_a == 0.0) {  // they part with the energy they met with, less the potential left at 1 s
-        const double e0 = 0.25 * w0 * w0 + 1e-3 * std::pow(r0, 2.0 - 2.0 * theta) / (2.0 * theta - 2.0);
+        const double e0 =
+            0.25 * w0 * w0 + 1e-3 * std::pow(r0, 2.0 - 2.0 * theta) / (2.0 * theta - 2.0);
         EXPECT_NEAR(0.25 * speed * speed / e0, 1.0, 2e-3) << theta;
       }
     }

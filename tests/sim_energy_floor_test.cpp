@@ -12,7 +12,6 @@
 namespace mfswarm {
 namespace {
 
-
 double time_avg_epb(const RunResult& r, double& ci95) {
   const Summary* e = r.find_summary("time_avg_energy_per_bit");
   ci95 = e->ci95;

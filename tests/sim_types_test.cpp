@@ -18,8 +18,9 @@ namespace {
 using test::light_two_hotspots;
 
 TEST(SimTypes, EachUavHasItsUsersTypeInItsShare) {
-  Scenario s = light_two_hotspots({"users.hotspots=[{center_x: 75, extent: 30, share: 0.3}, "
-                                  "{center_x: 225, extent: 30, share: 0.7}]"});
+  Scenario s =
+      light_two_hotspots({"users.hotspots=[{center_x: 75, extent: 30, share: 0.3}, "
+                          "{center_x: 225, extent: 30, share: 0.7}]"});
   const int n = 20000;
   s.geometry.num_uavs = n;
   SwarmState st;

@@ -13,9 +13,9 @@ namespace mfswarm::test {
 inline Scenario light_two_hotspots(std::vector<std::string> more = {}) {
   const Scenario base =
       load_scenario_file((source_dir() / "configs" / "two_hotspots_types.yaml").string());
-  std::vector<std::string> set = {"costs.a_m=0.01", "costs.w_f=0.001", "wind.mean_x=0",
-                                  "initial.mean_x=150", "mfg.dx=2", "mfg.dt=0.2",
-                                  "sim.dt=0.2", "sim.replications=10"};
+  std::vector<std::string> set = {"costs.a_m=0.01",     "costs.w_f=0.001",    "wind.mean_x=0",
+                                  "initial.mean_x=150", "mfg.dx=2",           "mfg.dt=0.2",
+                                  "sim.dt=0.2",         "sim.replications=10"};
   set.insert(set.end(), more.begin(), more.end());
   return apply_overrides(base, set);
 }

@@ -32,14 +32,18 @@ class ClosedForm final : public Hamiltonian {
   bool closed_form() const override { return true; }
   double speed_cap() const override { return std::numeric_limits<double>::infinity(); }
   double hold_power() const override { return 0.0; }
-  EnergyWeights solver_weights(double w_e, double r) const override { return {0.0, a_m_ * w_e / r}; }
+  EnergyWeights solver_weights(double w_e, double r) const override {
+    return {0.0, a_m_ * w_e / r};
+  }
   EnergyWeights local_weights(double w_e, double rate_unit, double rate) const override {
     return {0.0, a_m_ * w_e * rate_unit / rate};
   }
   SpeedMin speed(double, double q, double omega, double) const override {
     return {omega / q, -0.5 * omega * omega / q};
   }
-  HoldPoint hold(double, double q, double v) const override { return {true, q * v, -0.5 * q * v * v}; }
+  HoldPoint hold(double, double q, double v) const override {
+    return {true, q * v, -0.5 * q * v * v};
+  }
   HoldSpeed hold_speed(double v) const override { return {v, 0.0, 0.0, true, true}; }
   double speed_bound(double, double q, double omega) const override { return omega / q; }
   Curvature curvature(double, double q, double) const override { return {q, q}; }
@@ -153,7 +157,7 @@ class Curve final : public Hamiltonian {
     double lo = a, hi = cap;
     bool cap_checked = false;
     const double curv0 = k * std::max(c_.curvature_at_rest(), 0.0) + q;
-    double x = guess >= 0.0 ? std::clamp(guess, lo, hi)
+    double x = guess >= 0.0  ? std::clamp(guess, lo, hi)
                : curv0 > 0.0 ? std::clamp(omega / curv0, lo, hi)
                              : 0.5 * (lo + hi);
     for (int it = 0; it < 200; ++it) {
@@ -170,7 +174,8 @@ class Curve final : public Hamiltonian {
       const bool newton = next > lo && next < hi;
       if (!newton) next = 0.5 * (lo + hi);
       const double step = next - x;
-      if (newton && std::abs(step) <= 1e-6 * next) return {next, value + step * (f + 0.5 * fp * step)};
+      if (newton && std::abs(step) <= 1e-6 * next)
+        return {next, value + step * (f + 0.5 * fp * step)};
       x = next;
       if (hi - lo <= 1e-15 * hi) break;
     }

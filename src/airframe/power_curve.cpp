@@ -63,8 +63,8 @@ PowerCurve::PowerCurve(const std::function<PowerValue(double)>& exact, double ca
   int best = 0;
   for (int j = 1; j <= intervals; ++j)
     if (node[j].p < node[best].p) best = j;
-  least_v_ = minimise_scan([&](double v) { return exact(v).p; },
-                           std::max(0.0, (best - 1) * h_), std::min(cap_, (best + 1) * h_), 65);
+  least_v_ = minimise_scan([&](double v) { return exact(v).p; }, std::max(0.0, (best - 1) * h_),
+                           std::min(cap_, (best + 1) * h_), 65);
   least_ = exact(least_v_).p;
 }
 
@@ -72,11 +72,13 @@ double PowerCurve::curvature_inverse(double target) const {
   if (d2_.size() < 2) return 0.0;
   // The last node whose curvature is still below the target.
   const auto it = std::lower_bound(d2_.begin(), d2_.end(), target);
-  const int j = std::clamp(static_cast<int>(it - d2_.begin()) - 1, 0, static_cast<int>(d2_.size()) - 2);
+  const int j =
+      std::clamp(static_cast<int>(it - d2_.begin()) - 1, 0, static_cast<int>(d2_.size()) - 2);
   const double* c = c_.data() + static_cast<size_t>(j) * 6;
   double lo = 0.0, hi = 1.0, t = 0.5;  // in the interval's own t
   for (int k = 0; k < 60; ++k) {
-    const double f = (2.0 * c[2] + t * (6.0 * c[3] + t * (12.0 * c[4] + t * 20.0 * c[5]))) / (h_ * h_) - target;
+    const double f =
+        (2.0 * c[2] + t * (6.0 * c[3] + t * (12.0 * c[4] + t * 20.0 * c[5]))) / (h_ * h_) - target;
     const double fp = (6.0 * c[3] + t * (24.0 * c[4] + t * 60.0 * c[5])) / (h_ * h_);
     (f < 0.0 ? lo : hi) = t;
     double next = fp > 0.0 ? t - f / fp : 0.5 * (lo + hi);
@@ -96,7 +98,8 @@ PowerValue PowerCurve::delta(double v) const {
   const double* c = c_.data() + static_cast<size_t>(j) * 6;
   PowerValue out;
   out.p = c[0] + t * (c[1] + t * (c[2] + t * (c[3] + t * (c[4] + t * c[5]))));
-  out.d1 = (c[1] + t * (2.0 * c[2] + t * (3.0 * c[3] + t * (4.0 * c[4] + t * 5.0 * c[5])))) * inv_h_;
+  out.d1 =
+      (c[1] + t * (2.0 * c[2] + t * (3.0 * c[3] + t * (4.0 * c[4] + t * 5.0 * c[5])))) * inv_h_;
   out.d2 = (2.0 * c[2] + t * (6.0 * c[3] + t * (12.0 * c[4] + t * 20.0 * c[5]))) * inv_h2_;
   return out;
 }

@@ -54,8 +54,8 @@ TypeRates::TypeRates(const Scenario& s)
         const double norm = gauss ? std::erf(kGaussianCut / std::sqrt(2.0)) : 1.0;
         for (const auto& [x, w] : panels(q, lo, hi, dh)) {
           const double u = (x - h.center_x) / sd;
-          const double f = gauss ? std::exp(-0.5 * u * u) / (std::sqrt(2.0 * kPi) * sd * norm)
-                                 : 1.0 / (2.0 * r);
+          const double f =
+              gauss ? std::exp(-0.5 * u * u) / (std::sqrt(2.0 * kPi) * sd * norm) : 1.0 / (2.0 * r);
           out.push_back({x, 0.0, h.share * f * w});
         }
         continue;
@@ -75,7 +75,8 @@ TypeRates::TypeRates(const Scenario& s)
         const double dx = x - h.center_x, half = std::sqrt(std::max(r * r - dx * dx, 0.0));
         for (const auto& [y, wy] : panels(q, h.center_y - half, h.center_y + half, dh)) {
           const double dy = y - h.center_y;
-          const double f = std::exp(-0.5 * (dx * dx + dy * dy) / (sd * sd)) / (2.0 * kPi * sd * sd * norm);
+          const double f =
+              std::exp(-0.5 * (dx * dx + dy * dy) / (sd * sd)) / (2.0 * kPi * sd * sd * norm);
           out.push_back({x, y, h.share * f * wx * wy});
         }
       }
@@ -89,7 +90,8 @@ TypeRates::TypeRates(const Scenario& s)
           const double w = m.weight[static_cast<size_t>(j) * nx + i];
           const double x0 = std::max(a, g.x_min + i * cx), x1 = std::min(b, g.x_min + (i + 1) * cx);
           if (w == 0.0 || !(x1 > x0)) continue;
-          out.push_back({0.5 * (x0 + x1), plane ? g.y_min + (j + 0.5) * cy : 0.0, w * (x1 - x0) / cx});
+          out.push_back(
+              {0.5 * (x0 + x1), plane ? g.y_min + (j + 0.5) * cy : 0.0, w * (x1 - x0) / cx});
         }
     }
     double sum = 0.0;
@@ -100,7 +102,8 @@ TypeRates::TypeRates(const Scenario& s)
   const double top = std::max(max_d2d(s), 1.0) * 1.01;
   step_ = top / kTableIntervals;
   table_.resize(kTableIntervals + 2);
-  const bool loiter = s.airframe.model == AirframeModel::rotary_wing && s.airframe.loiter_radius > 0.0;
+  const bool loiter =
+      s.airframe.model == AirframeModel::rotary_wing && s.airframe.loiter_radius > 0.0;
   std::unique_ptr<OrbitRate> orbit;
   if (loiter) orbit = std::make_unique<OrbitRate>(c, s.airframe.loiter_radius, top);
   for (int j = 0; j < kTableIntervals + 2; ++j)

@@ -163,7 +163,8 @@ double UserAveragedRate::hotspot_at_distance(int k, double q) const {
 double UserAveragedRate::hotspot_on_line(int k, double x) const {
   double sum = 0.0;
   const Part& part = parts_[k];
-  for (int i = part.begin; i < part.end; ++i) sum += w_[i] * link(std::abs(x - pos_[i]), part.tabulated);
+  for (int i = part.begin; i < part.end; ++i)
+    sum += w_[i] * link(std::abs(x - pos_[i]), part.tabulated);
   return sum / part.spot.share;  // the line's weights carry the share
 }
 
@@ -184,8 +185,7 @@ double UserAveragedRate::at(double x, double y) const {
         sum += w_[i] * link(d, part.tabulated);
       }
     const int cells = static_cast<int>(map_w_.size());
-    for (int c = 0; c < cells; ++c)
-      sum += map_w_[c] * link(std::abs(x - map_x_[c]), false);
+    for (int c = 0; c < cells; ++c) sum += map_w_[c] * link(std::abs(x - map_x_[c]), false);
     return sum;
   }
   for (int k = 0; k < hotspots(); ++k) {

@@ -93,7 +93,8 @@ void register_ceiling(CLI::App& app, int& exit_code) {
       "cell also gets the movement-aware floor E_move, the least whole-horizon energy per bit\n"
       "when every UAV knows its user and pays for its moves (Dinkelbach over one UAV's offset\n"
       "HJB, about a second per cell), and its ceiling 1 - E_move / E_drift,horizon against the\n"
-      "same baseline's total energy over its total bits; the plane gets neither (-). No mean-field\n"
+      "same baseline's total energy over its total bits; the plane gets neither (-). No "
+      "mean-field\n"
       "solve, no run. A cell outside its channel model's range is listed,\n"
       "not refused. --set applies to every cell; the config's sweep: block (or --key/--values and\n"
       "--variant, as for sweep) gives the cells.");

@@ -7,8 +7,8 @@
 #include <vector>
 
 #include "mfswarm/config/scenario.hpp"
-#include "mfswarm/io/output_lock.hpp"
 #include "mfswarm/io/atomic.hpp"
+#include "mfswarm/io/output_lock.hpp"
 
 // CLI11 is header-only and costs seconds per compile unit: only the files that build commands
 // include it.

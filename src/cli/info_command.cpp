@@ -162,16 +162,15 @@ void print_floor(const h5::Node& g, std::ostream& out) {
   if (!g.has_attribute("energy_floor")) return;
   const bool rotary = g.has_attribute("hover_floor");
   out << "floor:     energy per bit >= " << fmt("%.5g", g.get_double("energy_floor"))
-      << " J/bit for any policy ("
-      << (rotary ? "P_u + a_e + the least flight power" : "P_u + a_e") << " over R_best = "
-      << fmt("%.5g", g.get_double("rate_best")) << " bit/s)\n";
+      << " J/bit for any policy (" << (rotary ? "P_u + a_e + the least flight power" : "P_u + a_e")
+      << " over R_best = " << fmt("%.5g", g.get_double("rate_best")) << " bit/s)\n";
   if (rotary)
     out << "           hovering above its user: " << fmt("%.5g", g.get_double("hover_floor"))
         << " J/bit\n";
   if (g.has_attribute("loiter_floor"))
-    out << "           loitering over the best centre: " << fmt("%.5g", g.get_double("loiter_floor"))
-        << " J/bit (orbit-averaged R_best " << fmt("%.5g", g.get_double("loiter_rate_best"))
-        << " bit/s)\n";
+    out << "           loitering over the best centre: "
+        << fmt("%.5g", g.get_double("loiter_floor")) << " J/bit (orbit-averaged R_best "
+        << fmt("%.5g", g.get_double("loiter_rate_best")) << " bit/s)\n";
   if (g.has_attribute("saving_ceiling"))
     out << "ceiling:   no policy saves more than "
         << fmt("%.3g", 100.0 * g.get_double("saving_ceiling")) << "% +- "

@@ -86,8 +86,8 @@ int run_nash(const NashCliOptions& o) {
           policy = io::load_policy_file(o.policy);
           warning = study::check_policy_fits(*policy, s, o.policy, o.common.config);
         }
-        const study::NashMemory need = study::nash_memory(
-            s, sizes, thread_count(o.common), policy ? resident_bytes(*policy) : 0.0);
+        const study::NashMemory need = study::nash_memory(s, sizes, thread_count(o.common),
+                                                          policy ? resident_bytes(*policy) : 0.0);
         check_memory(need.largest, need.work, o.common.quiet || ranks::rank() != 0);
         if (!o.deviation.empty()) {
           deviation = io::load_policy_file(o.deviation);
@@ -133,7 +133,8 @@ int run_nash(const NashCliOptions& o) {
     const int done = -ranks::max_over_ranks(-static_cast<int>(result.sizes.size()));
     result.sizes.resize(static_cast<size_t>(done));
     if (done == 0) {
-      if (root) std::cerr << "nash: interrupted before the first size was done; nothing was written\n";
+      if (root)
+        std::cerr << "nash: interrupted before the first size was done; nothing was written\n";
       return kInterrupted;
     }
   }

@@ -136,10 +136,10 @@ int run_tune(const TuneOptions& o) {
     study::write_tune_file(f, r, t, run, v, "mfswarm tune");
   });
   if (verbose) {
-    std::cout << "verify: simulated " << metric << " " << g6(v.sim.mean) << " +- "
-              << g6(v.sim.ci95) << " (95% CI, " << v.sim.defined << " replications): "
+    std::cout << "verify: simulated " << metric << " " << g6(v.sim.mean) << " +- " << g6(v.sim.ci95)
+              << " (95% CI, " << v.sim.defined << " replications): "
               << (v.agrees ? "the mean-field prediction lies within it"
-                         : "the mean-field prediction lies OUTSIDE it")
+                           : "the mean-field prediction lies OUTSIDE it")
               << " -> " << o.common.output << '\n';
   }
   return kOk;

@@ -82,10 +82,10 @@ Scenario paper_defaults() {
   a.air_density = 1.225;             // rho
   a.rotor_solidity = 0.05;           // s
   a.rotor_area = 0.503;              // A
-  a.max_airspeed = 30.0;       // not in Zeng et al.: a small multirotor's top speed
-  a.loiter_radius = 30.0;      // not in Zeng et al.: the smallest round radius whose loiter
-                               // keeps the game's power curve convex (25 m is; docs/airframes.md)
-  a.max_acceleration = 5.0;    // not in Zeng et al.: about 27 degrees of tilt
+  a.max_airspeed = 30.0;             // not in Zeng et al.: a small multirotor's top speed
+  a.loiter_radius = 30.0;            // not in Zeng et al.: the smallest round radius whose loiter
+                           // keeps the game's power curve convex (25 m is; docs/airframes.md)
+  a.max_acceleration = 5.0;  // not in Zeng et al.: about 27 degrees of tilt
 
   s.horizon = 40.0;  // not in the paper: the figures' time axes reach about 40 s
 

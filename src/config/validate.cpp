@@ -287,10 +287,11 @@ void check_types(const Scenario& s, Checker& c) {
   if (u.types == UserTypes::one) return;
   const char* name = u.types == UserTypes::hotspot ? "hotspot" : "bins";
   if (u.pairing == Pairing::sorted)
-    c.fail({"users.pairing", "users.types"},
-           std::string("value sorted pairs UAVs and users by x-rank, which ties a UAV's type to its "
-                       "initial position; with users.types: ") +
-               name + " use random (each type then starts from pi_k times the initial density)");
+    c.fail(
+        {"users.pairing", "users.types"},
+        std::string("value sorted pairs UAVs and users by x-rank, which ties a UAV's type to its "
+                    "initial position; with users.types: ") +
+            name + " use random (each type then starts from pi_k times the initial density)");
   if (u.types == UserTypes::hotspot && u.hotspots.empty()) {
     c.fail({"users.types"},
            "value hotspot makes a type of each entry of users.hotspots, and this layout lists none "
@@ -315,8 +316,9 @@ void check_types(const Scenario& s, Checker& c) {
   }
   if (narrowest < s.mfg.dx)
     c.fail({"users.type_count", "mfg.dx"},
-           "value " + std::to_string(u.type_count) + " makes the narrowest bin of equal user mass " +
-               approx(narrowest) + " m wide, less than a solver cell (mfg.dx = " + num(s.mfg.dx) +
+           "value " + std::to_string(u.type_count) +
+               " makes the narrowest bin of equal user mass " + approx(narrowest) +
+               " m wide, less than a solver cell (mfg.dx = " + num(s.mfg.dx) +
                " m), so the grid cannot resolve the types; use fewer bins or a finer mfg.dx");
 }
 

@@ -173,8 +173,10 @@ Id open_existing(const std::string& path, unsigned flags) {
   Id f(H5Fopen(path.c_str(), flags, fapl.get()), H5Fclose);
   if (!f.valid()) {
     const std::string hdf5 = last_hdf5_message();
-    throw open_problem(path, "cannot be opened as HDF5; it is truncated or corrupt (HDF5: " + hdf5 +
-                                 "); write it again", 0);
+    throw open_problem(
+        path,
+        "cannot be opened as HDF5; it is truncated or corrupt (HDF5: " + hdf5 + "); write it again",
+        0);
   }
   return f;
 }

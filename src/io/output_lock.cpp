@@ -25,7 +25,8 @@ std::string holder_text(const std::string& command) {
   char since[32] = "?";
   const std::time_t now = std::time(nullptr);
   std::tm utc{};
-  if (gmtime_r(&now, &utc) != nullptr) std::strftime(since, sizeof since, "%Y-%m-%dT%H:%M:%SZ", &utc);
+  if (gmtime_r(&now, &utc) != nullptr)
+    std::strftime(since, sizeof since, "%Y-%m-%dT%H:%M:%SZ", &utc);
   return "pid=" + std::to_string(getpid()) + "\nhost=" + host_name() + "\ncommand=" + command +
          "\nsince=" + since + "\n";
 }
@@ -53,22 +54,26 @@ std::string read_text(int fd) {
 InputError refusal(const std::string& path, const std::string& flag, const std::string& text) {
   const std::string pid = field(text, "pid"), host = field(text, "host");
   if (pid == std::to_string(getpid()) && host == host_name())
-    return InputError(flag, "'" + path +
-                                "' is already an output of this command; give each output its "
-                                "own file",
+    return InputError(flag,
+                      "'" + path +
+                          "' is already an output of this command; give each output its "
+                          "own file",
                       SourceLocation{});
   std::string who = pid.empty() ? "another mfswarm process" : "mfswarm process " + pid;
   if (!host.empty()) who += " on " + host;
   const std::string command = field(text, "command"), since = field(text, "since");
-  if (!command.empty()) who += " (`" + command + "`" + (since.empty() ? "" : ", since " + since) + ")";
-  return InputError(flag, "'" + path + "' is being written by " + who +
-                              "; wait until it ends, or give another output file (lock file '" +
-                              lock_path(path) + "')",
+  if (!command.empty())
+    who += " (`" + command + "`" + (since.empty() ? "" : ", since " + since) + ")";
+  return InputError(flag,
+                    "'" + path + "' is being written by " + who +
+                        "; wait until it ends, or give another output file (lock file '" +
+                        lock_path(path) + "')",
                     SourceLocation{});
 }
 
 bool same_file(int fd, const std::string& path) {
-  struct stat a {}, b {};
+  struct stat a {
+  }, b{};
   return fstat(fd, &a) == 0 && stat(path.c_str(), &b) == 0 && a.st_dev == b.st_dev &&
          a.st_ino == b.st_ino;
 }
@@ -77,8 +82,7 @@ bool same_file(int fd, const std::string& path) {
 
 std::string lock_path(const std::string& path) { return path + ".lock"; }
 
-OutputLock::OutputLock(const std::string& path, const std::string& flag,
-                       const std::string& command)
+OutputLock::OutputLock(const std::string& path, const std::string& flag, const std::string& command)
     : lock_path_(lock_path(path)) {
   const std::string unguarded =
       "; two commands writing '" + path + "' at the same time are not kept apart";
@@ -89,8 +93,8 @@ OutputLock::OutputLock(const std::string& path, const std::string& flag,
       const int err = errno;
       // A full disk is reported by the write that follows; other reasons are worth a word.
       if (err != ENOSPC && err != EDQUOT)
-        warning_ = "cannot create the lock file '" + lock_path_ + "': " + std::strerror(err) +
-                   unguarded;
+        warning_ =
+            "cannot create the lock file '" + lock_path_ + "': " + std::strerror(err) + unguarded;
       return;
     }
     if (flock(fd, LOCK_EX | LOCK_NB) != 0) {
@@ -105,8 +109,8 @@ OutputLock::OutputLock(const std::string& path, const std::string& flag,
       fd_ = fd;
       const std::string text = holder_text(command);
       // Best effort: the text only improves a refusal's message.
-      const bool written = ftruncate(fd_, 0) == 0 &&
-                           pwrite(fd_, text.data(), text.size(), 0) == static_cast<ssize_t>(text.size());
+      const bool written = ftruncate(fd_, 0) == 0 && pwrite(fd_, text.data(), text.size(), 0) ==
+                                                         static_cast<ssize_t>(text.size());
       (void)written;
       return;
     }
@@ -118,9 +122,7 @@ OutputLock::OutputLock(const std::string& path, const std::string& flag,
 OutputLock::~OutputLock() { release(); }
 
 OutputLock::OutputLock(OutputLock&& other) noexcept
-    : fd_(other.fd_),
-      lock_path_(std::move(other.lock_path_)),
-      warning_(std::move(other.warning_)) {
+    : fd_(other.fd_), lock_path_(std::move(other.lock_path_)), warning_(std::move(other.warning_)) {
   other.fd_ = -1;
 }
 

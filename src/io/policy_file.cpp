@@ -227,8 +227,9 @@ void read_types(const h5::Group& g, PolicyTable& t, bool all) {
     const std::vector<double> v = read_doubles(g, name, shape);
     const std::size_t slice = (timed ? nt : 1) * cells * static_cast<std::size_t>(per_cell);
     for (std::size_t k = 0; k < K; ++k)
-      t.types[k].*member = std::vector<double>(v.begin() + static_cast<std::ptrdiff_t>(k * slice),
-                                                v.begin() + static_cast<std::ptrdiff_t>((k + 1) * slice));
+      t.types[k].*member =
+          std::vector<double>(v.begin() + static_cast<std::ptrdiff_t>(k * slice),
+                              v.begin() + static_cast<std::ptrdiff_t>((k + 1) * slice));
   };
   for (std::size_t k = 0; k < K; ++k) {
     t.types[k].name = names[k];

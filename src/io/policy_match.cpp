@@ -80,7 +80,8 @@ void drop_unused_airframe_keys(Flat& a, Flat& b) {
   for (Flat* f : {&a, &b})
     f->erase(std::remove_if(f->begin(), f->end(),
                             [](const auto& kv) {
-                              return starts_with(kv.first, "airframe.") && kv.first != "airframe.model";
+                              return starts_with(kv.first, "airframe.") &&
+                                     kv.first != "airframe.model";
                             }),
              f->end());
 }

@@ -82,7 +82,8 @@ struct Deviator {
           else
             l -= sl.q2[static_cast<size_t>(d) * n + i] * a, a2 += a * a;
         }
-        if (!closed) l += st.ham->running(st.pop[0].kw[i], sl.M[i], std::sqrt(a2));  // k dPi + M a^2 / 2
+        if (!closed)
+          l += st.ham->running(st.pop[0].kw[i], sl.M[i], std::sqrt(a2));  // k dPi + M a^2 / 2
         level += mk[i] * l;
       }
       total += (k == 0 || k == st.nt - 1 ? 0.5 : 1.0) * level;

@@ -72,8 +72,8 @@ std::vector<double> mirrored(const std::vector<double>& w) {
 }  // namespace
 
 std::vector<double> collision_pair_weights(double dx, double ds, PairSpline s) {
-  // W_k = int dx M(t / dx) 1(|k dx + t| < d_s) dt = dx^2 (P(d_s / dx - k) - P(-d_s / dx - k)) [m^2];
-  // for the tent that is int_cell_i int_cell_j 1(|x - y| < d_s) dx dy.
+  // W_k = int dx M(t / dx) 1(|k dx + t| < d_s) dt = dx^2 (P(d_s / dx - k) - P(-d_s / dx - k))
+  // [m^2]; for the tent that is int_cell_i int_cell_j 1(|x - y| < d_s) dx dy.
   std::vector<double> w;
   for (int k = 0; k <= reach(dx, ds, s); ++k)
     w.push_back(dx * dx * (spline_primitive(ds / dx - k, s) - spline_primitive(-ds / dx - k, s)));

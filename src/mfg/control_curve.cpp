@@ -48,7 +48,12 @@ inline void curvature_block(int dims, const Curvature& c, double ux, double uy, 
 
 CurveControl::CurveControl(FftConvolution& conv, int kernel, double w_f, const Hamiltonian& h,
                            int dims, int types)
-    : conv_(conv), kernel_(kernel), w_f_(w_f), ham_(h), dims_(dims), n_(conv.size()),
+    : conv_(conv),
+      kernel_(kernel),
+      w_f_(w_f),
+      ham_(h),
+      dims_(dims),
+      n_(conv.size()),
       types_(types) {
   const size_t nd = static_cast<size_t>(types) * dims * n_;
   for (auto* v : {&u_, &r_, &z_, &d_, &ad_, &x_, &trial_}) v->assign(nd, 0.0);
@@ -233,7 +238,8 @@ ControlResult CurveControl::solve(const std::vector<CurveLevel>& L, double* cons
       for (int d = 0; d < dims; ++d) {
         double s = 0.0;
         for (int j = 0; j < T; ++j)
-          for (int i = 0; i < n; ++i) s += mass(j, i) * r_[j * per + static_cast<size_t>(d) * n + i];
+          for (int i = 0; i < n; ++i)
+            s += mass(j, i) * r_[j * per + static_cast<size_t>(d) * n + i];
         for (int j = 0; j < T; ++j)
           for (int i = 0; i < n; ++i) r_[j * per + static_cast<size_t>(d) * n + i] -= s / sm;
       }
@@ -244,7 +250,8 @@ ControlResult CurveControl::solve(const std::vector<CurveLevel>& L, double* cons
       double s[2] = {0.0, 0.0}, c[2] = {0.0, 0.0};
       for (int j = 0; j < T; ++j)
         for (int d = 0; d < dims; ++d)
-          for (int i = 0; i < n; ++i) s[d] += mass(j, i) * r_[j * per + static_cast<size_t>(d) * n + i];
+          for (int i = 0; i < n; ++i)
+            s[d] += mass(j, i) * r_[j * per + static_cast<size_t>(d) * n + i];
       block_solve(dims, e, s, c);
       for (int j = 0; j < T; ++j)
         for (int i = 0; i < n; ++i) {

@@ -43,6 +43,66 @@ std::vector<double> axis_density(const UniformAxis& x, double mu, double sd) {
   return m;
 }
 
+// Level kt of the one-population table from its slot: density mk, value, S, and per component
+// the control image, grad psi and Q; on the cell team.
+void store_level(detail::MfgState& st, size_t kt, const double* mk, const LevelSlot& sl,
+                 PolicyTable& t) {
+  const int n = st.n, dims = st.dims;
+  run_range(st.cell_team(), n, [&](int i0, int i1, int) {
+    for (int i = i0; i < i1; ++i) {
+      const size_t c = kt * n + i;
+      t.density[c] = mk[i];
+      t.value[c] = sl.psi[i];
+      t.flock_s[c] = sl.s2[i];
+      for (int d = 0; d < dims; ++d) {
+        const size_t src = static_cast<size_t>(d) * n + i, dst = c * dims + d;
+        t.velocity[dst] = sl.g[src];
+        t.grad_psi[dst] = sl.p[src];
+        t.flock_q[dst] = sl.q2[src];
+      }
+    }
+  });
+}
+
+// Level kt of type j's slice, added to the table's totals (density, mass-weighted value and grad
+// psi, momentum); after the last type the momentum becomes the mean velocity (where no UAV is,
+// the types' mass-weighted mean control).
+void store_type_level(const detail::MfgState& st, int j, size_t kt, const double* mk,
+                      const LevelSlot& sl, PolicyTable& t) {
+  const int n = st.n, dims = st.dims;
+  PolicyType& pt = t.types[j];
+  const double w = pt.mass;
+  for (int i = 0; i < n; ++i) {
+    const size_t c = kt * n + i;
+    pt.density[c] = mk[i];
+    pt.value[c] = sl.psi[i];
+    t.density[c] += mk[i];
+    t.value[c] += w * sl.psi[i];
+    t.flock_s[c] = sl.s2[i];
+    for (int d = 0; d < dims; ++d) {
+      const size_t src = static_cast<size_t>(d) * n + i, dst = c * dims + d;
+      pt.velocity[dst] = sl.g[src];
+      pt.grad_psi[dst] = sl.p[src];
+      t.velocity[dst] += mk[i] * sl.g[src];  // momentum, divided by m below
+      t.grad_psi[dst] += w * sl.p[src];
+      t.flock_q[dst] = sl.q2[src];
+    }
+  }
+  if (j != st.types - 1) return;
+  for (int i = 0; i < n; ++i) {
+    const size_t c = kt * n + i;
+    for (int d = 0; d < dims; ++d) {
+      double& v = t.velocity[c * dims + d];
+      if (t.density[c] > 0.0) {
+        v /= t.density[c];
+        continue;
+      }
+      v = 0.0;
+      for (const PolicyType& q : t.types) v += q.mass * q.velocity[c * dims + d];
+    }
+  }
+}
+
 }  // namespace
 
 // What Anderson mixes. On the line: the whole control field v (nt x n), with the window of
@@ -320,54 +380,10 @@ PolicyTable solve_mfg_on_grid(const Scenario& s, const Grid& g,
             st.t_table.begin();
             const size_t kt = static_cast<size_t>(lv / every);
             const double* mk = st.m_at(lv, j);
-            if (types == 1) {
-              run_range(st.cell_team(), n, [&](int i0, int i1, int) {
-                for (int i = i0; i < i1; ++i) {
-                  const size_t c = kt * n + i;
-                  t.density[c] = mk[i];
-                  t.value[c] = sl.psi[i];
-                  t.flock_s[c] = sl.s2[i];
-                  for (int d = 0; d < dims; ++d) {
-                    const size_t src = static_cast<size_t>(d) * n + i, dst = c * dims + d;
-                    t.velocity[dst] = sl.g[src];
-                    t.grad_psi[dst] = sl.p[src];
-                    t.flock_q[dst] = sl.q2[src];
-                  }
-                }
-              });
-            } else {
-              PolicyType& pt = t.types[j];
-              const double w = pt.mass;
-              for (int i = 0; i < n; ++i) {
-                const size_t c = kt * n + i;
-                pt.density[c] = mk[i];
-                pt.value[c] = sl.psi[i];
-                t.density[c] += mk[i];
-                t.value[c] += w * sl.psi[i];
-                t.flock_s[c] = sl.s2[i];
-                for (int d = 0; d < dims; ++d) {
-                  const size_t src = static_cast<size_t>(d) * n + i, dst = c * dims + d;
-                  pt.velocity[dst] = sl.g[src];
-                  pt.grad_psi[dst] = sl.p[src];
-                  t.velocity[dst] += mk[i] * sl.g[src];  // momentum, divided by m below
-                  t.grad_psi[dst] += w * sl.p[src];
-                  t.flock_q[dst] = sl.q2[src];
-                }
-              }
-              if (j == types - 1)
-                for (int i = 0; i < n; ++i) {
-                  const size_t c = kt * n + i;
-                  for (int d = 0; d < dims; ++d) {
-                    double& v = t.velocity[c * dims + d];
-                    if (t.density[c] > 0.0) {
-                      v /= t.density[c];
-                      continue;
-                    }
-                    v = 0.0;  // no UAV here: the types' mass-weighted mean control
-                    for (const PolicyType& q : t.types) v += q.mass * q.velocity[c * dims + d];
-                  }
-                }
-            }
+            if (types == 1)
+              store_level(st, kt, mk, sl, t);
+            else
+              store_type_level(st, j, kt, mk, sl, t);
             if (j == types - 1) {
               const double* mt = types == 1 ? mk : t.density.data() + kt * n;
               t.collision_fraction[kt] =

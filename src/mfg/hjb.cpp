@@ -316,7 +316,8 @@ MFSWARM_CLONES void HjbStepper::drift_bounds(const double* psi, const Hamiltonia
         for (const HamiltonianLevel* h : {&late, &early}) {
           double omega = 0.0;
           for (double ax : fx)
-            for (double ay : fy) omega = std::max(omega, std::hypot(h->G[k] - ax, h->G[n + k] - ay));
+            for (double ay : fy)
+              omega = std::max(omega, std::hypot(h->G[k] - ax, h->G[n + k] - ay));
           vhat = std::max(vhat, ham_->speed_bound(h->k[k], h->M[k], omega));
         }
       }

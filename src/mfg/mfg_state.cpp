@@ -62,7 +62,7 @@ void MfgState::init(const Scenario& s, const Grid& g, const std::vector<TypeRate
   w_c = k.congestion == Congestion::collision ? k.w_c : 0.0;
   gust = gust_coupling(s);
   const double power = dbm_to_watt(s.channel.tx_power_dbm) + k.a_e;  // [W]
-  const double hold = ham->hold_power();                              // Pi(0) [W]
+  const double hold = ham->hold_power();                             // Pi(0) [W]
   pop.resize(types);
   for (int j = 0; j < types; ++j) {
     Population& p = pop[j];
@@ -399,8 +399,8 @@ void MfgState::control_level(int k, int parity, bool exact, double tol, int max_
   t_control.end();
 }
 
-void MfgState::hjb_sweep(const std::function<void(int, int, LevelSlot&)>& on_level,
-                         int exact_every, double tol, int max_it, ControlResult* worst) {
+void MfgState::hjb_sweep(const std::function<void(int, int, LevelSlot&)>& on_level, int exact_every,
+                         double tol, int max_it, ControlResult* worst) {
   auto exact = [exact_every](int k) { return exact_every > 0 && k % exact_every == 0; };
   auto level = [&](int k, int parity) {  // the level's types, after its control
     for (int j = 0; j < types; ++j) on_level(k, j, pop[j].slot[parity]);

@@ -58,10 +58,8 @@ struct Population {
   std::vector<double> kw;      // an airframe's energy weight w_e / Rbar_k' [cost/W]; else 0 (n)
   std::vector<double> m0;      // initial cell averages, pi_k m_0 [1/m^dims] (n)
   LevelSlot slot[2];
-  std::vector<double> block;   // its levels of the loaded checkpoint block ((checkpoint - 1) n)
+  std::vector<double> block;  // its levels of the loaded checkpoint block ((checkpoint - 1) n)
 };
-
-
 
 struct MfgState {
   // One population of rate `rate` (g.cells()) [bit/s] and mass 1.
@@ -94,8 +92,8 @@ struct MfgState {
   Workers workers;
   BlockSums sums;  // the per-level sums over cells (residuals), the same bits for any thread count
   Workers* cell_team() { return mfswarm::cell_team(&workers, dims); }
-  std::vector<std::unique_ptr<FftConvolution>> conv;  // one per thread
-  std::vector<std::unique_ptr<ControlSolver>> control;     // the closed form's, one population
+  std::vector<std::unique_ptr<FftConvolution>> conv;         // one per thread
+  std::vector<std::unique_ptr<ControlSolver>> control;       // the closed form's, one population
   std::vector<std::unique_ptr<CurveControl>> curve_control;  // an airframe's, or several types
   int kernel = 0, phi_kernel = -1;  // FFT kernel ids: 1/K, and phi for `collision`
   FpkStepper fpk;
@@ -138,9 +136,7 @@ struct MfgState {
 
   // Values of v per level and type, and offsets of type j's level k in v.
   size_t level_values() const { return static_cast<size_t>(dims) * n; }
-  size_t v_offset(int k, int j) const {
-    return (static_cast<size_t>(j) * nt + k) * level_values();
-  }
+  size_t v_offset(int k, int j) const { return (static_cast<size_t>(j) * nt + k) * level_values(); }
   // Level k of type j's v (dims n): in place when stored in double, else converted into `scratch`.
   const double* v_read(int k, int j, std::vector<double>& scratch) {
     if (!single) return v_at(k, j);

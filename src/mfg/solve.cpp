@@ -160,8 +160,8 @@ PolicyTable solve_mfg(const Scenario& s, const SolveOptions& options) {
   const double rate_seconds =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
 
-  PolicyTable t = typed ? solve_mfg_on_grid(s, g, type_rates, here)
-                        : solve_mfg_on_grid(s, g, rate, here);
+  PolicyTable t =
+      typed ? solve_mfg_on_grid(s, g, type_rates, here) : solve_mfg_on_grid(s, g, rate, here);
   if (t.report.interrupted) return t;
   if (typed) describe_types(s, t);
   const EnergyFloor floor = energy_floor(s);  // stored beside R-bar (docs/model.md section 13)

@@ -91,19 +91,19 @@ class CsNear {
   std::vector<std::vector<Pair>> task_pairs_;  // per task of rows: listed pairs
   std::vector<Pair> pairs_;                    // all of them, sorted up to sorted_
   std::size_t sorted_ = 0;
-  std::vector<Pair> flown_;    // the pairs flown in the last step
-  std::vector<double> budget_;  // e_i [m] (N)
-  std::vector<double> span_;    // D_i = dt |w_i - mean w| [m] (N)
+  std::vector<Pair> flown_;         // the pairs flown in the last step
+  std::vector<double> budget_;      // e_i [m] (N)
+  std::vector<double> span_;        // D_i = dt |w_i - mean w| [m] (N)
   std::vector<std::uint8_t> done_;  // UAV flown with its present group (N)
   // Each UAV's result: displacement over the step and velocity at its end [m, m/s] (N each).
   std::vector<double> res_dx_, res_dy_, res_vx_, res_vy_;
-  std::vector<std::uint8_t> res_unresolved_;  // (N)
-  std::vector<int> slot_;                     // UAV -> index in active_, or -1 (N)
-  std::vector<int> active_;                   // the UAVs of listed pairs, ascending
-  std::vector<int> parent_, group_of_;        // union-find and group per active UAV
+  std::vector<std::uint8_t> res_unresolved_;   // (N)
+  std::vector<int> slot_;                      // UAV -> index in active_, or -1 (N)
+  std::vector<int> active_;                    // the UAVs of listed pairs, ascending
+  std::vector<int> parent_, group_of_;         // union-find and group per active UAV
   std::vector<int> group_start_, pair_start_;  // per group: first UAV and pair (+ the end)
-  std::vector<int> uav_;                      // group-ordered local index -> UAV
-  std::vector<int> local_;                    // active index -> group-ordered local index
+  std::vector<int> uav_;                       // group-ordered local index -> UAV
+  std::vector<int> local_;                     // active index -> group-ordered local index
   // Per group-ordered UAV: displacement p, velocity q, acceleration a [m, m/s, m/s^2] and the
   // straight velocity w.
   std::vector<double> px_, py_, qx_, qy_, ax_, ay_, wx_, wy_;

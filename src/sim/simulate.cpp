@@ -51,7 +51,8 @@ constexpr SeriesInfo kSeries[kNumSeries] = {
     {"energy_per_bit_swarm", "J/bit", "swarm energy per bit sum_i e_i / sum_i R_i"},
     {"energy_per_bit_median", "J/bit", "median over UAVs of e_i / R_i"},
     {"mean_rate", "bit/s", "mean drawn rate R_i over UAVs"},
-    {"mean_speed", "m/s", "mean control speed |v_i| over UAVs (the airspeed, with a loiter's part)"},
+    {"mean_speed", "m/s",
+     "mean control speed |v_i| over UAVs (the airspeed, with a loiter's part)"},
     {"mean_x", "m", "swarm centre, x"},
     {"var_x", "m^2", "variance of x over UAVs"},
 };
@@ -165,7 +166,8 @@ RunResult simulate(const Scenario& s, const PolicyTable* policy, const SimOption
     const int k = s.users.types == UserTypes::one ? 1 : type_partition(s).count();
     const int want = k > 1 ? k : 0;  // one type is the one-population table
     if (static_cast<int>(policy->types.size()) != want)
-      throw std::invalid_argument("simulate: the table has " + std::to_string(policy->types.size()) +
+      throw std::invalid_argument("simulate: the table has " +
+                                  std::to_string(policy->types.size()) +
                                   " user types, users.types asks for " + std::to_string(want));
   }
   const ChannelParams channel = ChannelParams::from(s);  // the scenario was validated on input
@@ -312,7 +314,8 @@ RunResult simulate(const Scenario& s, const PolicyTable* policy, const SimOption
       res.counters[kReflections].per_replication[r] = st.reflections;
       res.counters[kNonfinite].per_replication[r] = st.nonfinite;
       res.counters[kCompletedSteps].per_replication[r] = k;
-      if (p.cucker_smale) res.counters[slot_of[kCsUnresolved]].per_replication[r] = st.cs_unresolved;
+      if (p.cucker_smale)
+        res.counters[slot_of[kCsUnresolved]].per_replication[r] = st.cs_unresolved;
       if (p.cucker_smale && p.cs_repulsion > 0.0)
         res.counters[slot_of[kCsSubsteps]].per_replication[r] = st.cs_substeps;
       if (p.accel_budget > 0.0)

@@ -8,8 +8,8 @@
 
 #include "mfswarm/airframe/flight_model.hpp"
 #include "mfswarm/channel/channel.hpp"
-#include "mfswarm/core/units.hpp"
 #include "mfswarm/channel/special.hpp"
+#include "mfswarm/core/units.hpp"
 
 namespace mfswarm::study {
 namespace {

@@ -53,11 +53,12 @@ void check_nash_request(const Scenario& s, const NashOptions& o, const std::stri
 
 NashMemory nash_memory(const Scenario& s, const std::vector<int>& sizes, int threads,
                        double policy_bytes) {
-  NashMemory m{s, {.solve = true,
-                   .simulate = true,
-                   .solve_threads = threads,
-                   .sim_threads = threads,
-                   .policy_bytes = policy_bytes}};
+  NashMemory m{s,
+               {.solve = true,
+                .simulate = true,
+                .solve_threads = threads,
+                .sim_threads = threads,
+                .policy_bytes = policy_bytes}};
   m.largest.geometry.num_uavs = *std::max_element(sizes.begin(), sizes.end());
   return m;
 }

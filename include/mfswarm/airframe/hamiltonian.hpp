@@ -5,7 +5,8 @@
 // k = w_e / (R-bar / rate_unit) the energy weight per watt [cost/W], q the quadratic weight
 // [cost s^2/m^2] (2 w_f S, plus a_m k for the kinetic model, whose dPi is then folded into q)
 // and G = 2 w_f Q [cost s/m]. With p = grad psi and w = G - p,
-//   H(p) = c + A.p + h(|w|),    h(omega) = min over 0 <= V <= V_cap of k dPi(V) + 1/2 q V^2 - omega V,
+//   H(p) = c + A.p + h(|w|),    h(omega) = min over 0 <= V <= V_cap of k dPi(V) + 1/2 q V^2 - omega
+//   V,
 // the minimiser is u*(p) = V*(|w|) w / |w| and dH/dp = A + u*: Proposition 1 when Pi is
 // quadratic (V* = omega / q), a one-dimensional global minimisation otherwise. h is a minimum of
 // affine functions of omega, so H is concave in p whatever the shape of Pi: the HJB sees Pi's
@@ -59,9 +60,9 @@ struct EnergyWeights {
 class Hamiltonian {
  public:
   virtual ~Hamiltonian() = default;
-  virtual bool closed_form() const = 0;     // Pi quadratic: Proposition 1
-  virtual double speed_cap() const = 0;     // V_cap [m/s], infinite for the closed form
-  virtual double hold_power() const = 0;    // Pi(0) [W]
+  virtual bool closed_form() const = 0;   // Pi quadratic: Proposition 1
+  virtual double speed_cap() const = 0;   // V_cap [m/s], infinite for the closed form
+  virtual double hold_power() const = 0;  // Pi(0) [W]
   // The weights for w_e and a rate r = R-bar / rate_unit, as the solver forms them (w_e / r),
   // and as `local` control forms them from a UAV's own rate R [bit/s] (w_e rate_unit / R). The
   // two roundings predate the seam and are kept for bit-identical results.

@@ -138,8 +138,8 @@ class UserAveragedRate {
   // User map: cell centres [m] and weights [-] (cells with users only).
   std::vector<double> map_x_, map_y_, map_w_;
   // E[R] on d2d = k * table_step_, for the plane map and for hotspots split into panels.
-  std::vector<double> table_;  // [bit/s]
-  double table_step_ = 0.0;    // [m]
+  std::vector<double> table_;         // [bit/s]
+  double table_step_ = 0.0;           // [m]
   std::unique_ptr<OrbitRate> orbit_;  // a loiter's orbit-averaged rate, else null
 };
 

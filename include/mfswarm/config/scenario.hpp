@@ -82,8 +82,8 @@ double hotspot_radius(const Hotspot& h);
 // quantiles k / K; the outer two are -inf and +inf), under `hotspot` no edges (a user's type is
 // its hotspot), under `one` one type of mass 1.
 struct TypePartition {
-  std::vector<double> edges;  // [m]
-  std::vector<double> mass;   // pi_k [-]
+  std::vector<double> edges;                  // [m]
+  std::vector<double> mass;                   // pi_k [-]
   double support_lo = 0.0, support_hi = 0.0;  // bins: where the users are along x [m]
   int count() const { return static_cast<int>(mass.size()); }
   // The type of a user drawn from hotspot `hotspot` (its index, or -1 for a map cell) at x [m].
@@ -224,7 +224,7 @@ struct Scenario {
   Channel channel;
   Costs costs;
   AirframeSpec airframe;  // YAML `airframe.*` (airframe/spec.hpp)
-  double horizon{};  // YAML `time.horizon`: simulated time T [s]
+  double horizon{};       // YAML `time.horizon`: simulated time T [s]
   Mfg mfg;
   Sim sim;
   Output output;

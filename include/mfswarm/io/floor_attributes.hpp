@@ -2,11 +2,12 @@
 // The energy-per-bit floor and the saving ceiling as attributes (docs/model.md section 13), each
 // beside a `<name>_units` attribute: rate_best [bit/s], energy_floor [J/bit]; for a rotary
 // airframe hover_floor [J/bit], and under a loiter loiter_rate_best [bit/s] and loiter_floor
-// [J/bit]; where it was computed (mfswarm ceiling) energy_floor_move [J/bit]; for a w_e = 0 baseline saving_ceiling and saving_ceiling_ci95 [1]. Shared by the
-// policy, run, point and tune layouts.
-#include "mfswarm/channel/energy_floor.hpp"
+// [J/bit]; where it was computed (mfswarm ceiling) energy_floor_move [J/bit]; for a w_e = 0
+// baseline saving_ceiling and saving_ceiling_ci95 [1]. Shared by the policy, run, point and tune
+// layouts.
 #include <vector>
 
+#include "mfswarm/channel/energy_floor.hpp"
 #include "mfswarm/io/h5.hpp"
 #include "mfswarm/io/layout.hpp"
 #include "mfswarm/sim/run_result.hpp"

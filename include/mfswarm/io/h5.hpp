@@ -141,9 +141,9 @@ struct DatasetOptions {
 
 // How a dataset's data are checked when read.
 enum class Checksum {
-  none,        // written without one (by mfswarm before checksums), or empty
-  chunks,      // HDF5's fletcher32 filter on every chunk
-  strings,     // the `fletcher32` attribute of a string dataset's text
+  none,     // written without one (by mfswarm before checksums), or empty
+  chunks,   // HDF5's fletcher32 filter on every chunk
+  strings,  // the `fletcher32` attribute of a string dataset's text
 };
 
 class Dataset : public Node {

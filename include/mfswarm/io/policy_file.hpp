@@ -16,9 +16,9 @@ namespace mfswarm::io {
 // The policy layout as data: what write_policy writes, and what the Python module's
 // Policy.to_xarray() shows over the table's own memory, names and attributes alike.
 struct PolicyAxis {
-  std::string name;        // time, x, y (uniform: origin and step attributes) or component
-  UniformAxis axis;        // the points; component: 0, 1, .. (index = true)
-  bool index = false;      // an int64 index axis without coordinates (write_index_axis)
+  std::string name;    // time, x, y (uniform: origin and step attributes) or component
+  UniformAxis axis;    // the points; component: 0, 1, .. (index = true)
+  bool index = false;  // an int64 index axis without coordinates (write_index_axis)
   std::string units, description;
 };
 struct PolicyArray {
@@ -58,8 +58,7 @@ void write_policy_overview(const h5::Group& g, const PolicyTable& table, int com
 // table.config_yaml) and the policy at the root. `provenance.config_yaml` is ignored: the table
 // carries its own config.
 void write_policy_file(const h5::Group& root, const PolicyTable& table,
-                       const Provenance& provenance, int compression,
-                       const PolicyStorage& storage);
+                       const Provenance& provenance, int compression, const PolicyStorage& storage);
 
 // Atomically writes a policy file (write_policy_file), stored as storage_for(table) says unless
 // `storage` is given.

@@ -20,9 +20,9 @@ struct DatasetCheck {
     empty,      // no data to check
     damaged     // a checksum did not match, or the data could not be read
   };
-  std::string path;     // in the file, e.g. "/velocity"
+  std::string path;  // in the file, e.g. "/velocity"
   State state = State::whole;
-  std::string problem;  // for damaged: why (HDF5's message)
+  std::string problem;      // for damaged: why (HDF5's message)
   std::uint64_t bytes = 0;  // bytes of data read (as in memory, uncompressed)
 };
 

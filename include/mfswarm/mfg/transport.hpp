@@ -134,8 +134,8 @@ class HjbStepper {
     std::vector<double> psi, c, M, G, k, acc, p;  // gathered inputs and outputs (kColumnBatch L)
     std::vector<double> pad, diff;                // psi with 3 ghosts (L + 6), differences (L + 5)
     std::vector<double> pm, pp;                   // one-sided derivatives p-, p+ (L + 1)
-    std::vector<double> pm2, pp2, lap2;  // the plane's airframe flux: x-pass values per cell (L)
-    double drift_x = 0.0, drift_y = 0.0;          // this thread's largest |b| per axis [m/s]
+    std::vector<double> pm2, pp2, lap2;   // the plane's airframe flux: x-pass values per cell (L)
+    double drift_x = 0.0, drift_y = 0.0;  // this thread's largest |b| per axis [m/s]
   };
   // The one-sided derivatives of a line of n cells of width h into s.pm, s.pp (aligned: cell i's
   // p- at pm[i], its p+ at pp[i + shift()]) and the differences s.diff.

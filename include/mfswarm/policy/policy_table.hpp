@@ -45,9 +45,9 @@ enum class PolicyFields { all, flight };
 // the types' mass-weighted means, expected_rate the layout's R-bar (sum_k pi_k R-bar_k);
 // flock_q, flock_s and the collision fraction are the interaction's, shared by every type.
 struct PolicyType {
-  std::string name;   // "hotspot 0", "bin 1"
-  std::string users;  // which users it holds, for `info` and the file
-  double mass = 1.0;  // pi_k [-]
+  std::string name;                        // "hotspot 0", "bin 1"
+  std::string users;                       // which users it holds, for `info` and the file
+  double mass = 1.0;                       // pi_k [-]
   std::vector<double> velocity, grad_psi;  // [m/s], [cost/m] (nt x cells x dims)
   std::vector<double> density, value;      // [1/m^dims], [cost*s] (nt x cells)
   std::vector<double> expected_rate;       // R-bar_k [bit/s] (cells)
@@ -79,9 +79,9 @@ struct PolicyTable {
   // section 13); 0 when unknown (a file from before they were stored). A rotary airframe's hover
   // floor and, under a loiter, its best orbit-averaged rate and floor (channel/energy_floor.hpp;
   // hover_floor = energy_floor and the loiter's 0 otherwise).
-  double rate_best = 0.0;     // [bit/s]
-  double energy_floor = 0.0;  // [J/bit]
-  double hover_floor = 0.0;   // [J/bit]
+  double rate_best = 0.0;         // [bit/s]
+  double energy_floor = 0.0;      // [J/bit]
+  double hover_floor = 0.0;       // [J/bit]
   double loiter_rate_best = 0.0;  // [bit/s]
   double loiter_floor = 0.0;      // [J/bit]
 

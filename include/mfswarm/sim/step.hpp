@@ -62,8 +62,8 @@ struct StepParams {
   std::shared_ptr<const FlightModel> flight;
   std::shared_ptr<const Hamiltonian> hamiltonian;
   bool rotary = false;
-  RotorPowerAt rotor_power;  // [W]
-  Loiter loiter;             // inactive without a loiter
+  RotorPowerAt rotor_power;   // [W]
+  Loiter loiter;              // inactive without a loiter
   double accel_budget = 0.0;  // [m/s]; 0 = no limit (kinetic)
 
   // Policy table extent: cell centres +- half a cell, and its last time [m], [s].
@@ -186,8 +186,7 @@ StepSample stats_phase(const StepParams& p, const SwarmState& st, StepScratch& s
                        bool counted);
 // t_k -> t_{k+1}; under `cucker_smale` with repulsion the control's drift is the displacement
 // the control phase flew (SwarmState::cs_dx), so control_phase comes first in every step.
-void wind_sde_phase(const StepParams& p, const Rng& rng, SwarmState& st,
-                    SlabPool* pool = nullptr);
+void wind_sde_phase(const StepParams& p, const Rng& rng, SwarmState& st, SlabPool* pool = nullptr);
 void channel_phase(const StepParams& p, const Rng& rng, const UserLinks& users, SwarmState& st,
                    SlabPool* pool = nullptr);
 

@@ -12,7 +12,7 @@ namespace mfswarm {
 namespace detail {
 class CsMesh;  // the Cucker–Smale mesh's buffers (sim/cucker_smale_mesh.cpp)
 class CsNear;  // the close pairs' lists and sub-step state (sim/cucker_smale_near.cpp)
-}
+}  // namespace detail
 
 // Each UAV's ground user, fixed for the run: read every step, never written (N entries each).
 struct UserLinks {

@@ -39,9 +39,9 @@ class DeviatorCost {
   double own(const DeviatorPoint& p) const;
   double inverse_kernel(double r2) const;
 
-  double energy_ = 0.0;   // w_e (P_u + a_e) rate_unit [cost*bit/s]
-  double kinetic_ = 0.0;  // w_e a_m rate_unit [cost*bit*s^2/m^2]
-  double move_ = 0.0;     // rotary_wing: w_e rate_unit [cost*bit/(W s)]
+  double energy_ = 0.0;                        // w_e (P_u + a_e) rate_unit [cost*bit/s]
+  double kinetic_ = 0.0;                       // w_e a_m rate_unit [cost*bit*s^2/m^2]
+  double move_ = 0.0;                          // rotary_wing: w_e rate_unit [cost*bit/(W s)]
   std::shared_ptr<const FlightModel> flight_;  // rotary_wing only
   double w_f_ = 0.0, gust_ = 0.0, w_c_ = 0.0;
   double inv_gamma_ = 0.0, beta_ = 0.0, inv_two_width2_ = 0.0;

@@ -15,10 +15,10 @@
 namespace mfswarm::study {
 
 struct DriftCeiling {
-  EnergyFloor floor;            // E_floor and R_best (channel/energy_floor.hpp)
-  double rate_start = 0.0;      // <R-bar>_0 over the initial density [bit/s]
-  double rate_drift = 0.0;      // <R-bar>_t averaged over the samples t_k = k sim.dt [bit/s]
-  double energy_drift = 0.0;    // E_drift: P / <R-bar>_t averaged over the samples [J/bit]
+  EnergyFloor floor;          // E_floor and R_best (channel/energy_floor.hpp)
+  double rate_start = 0.0;    // <R-bar>_0 over the initial density [bit/s]
+  double rate_drift = 0.0;    // <R-bar>_t averaged over the samples t_k = k sim.dt [bit/s]
+  double energy_drift = 0.0;  // E_drift: P / <R-bar>_t averaged over the samples [J/bit]
   // The whole-horizon ratio of the same swarm, P / rate_drift: its total energy over its total
   // bits, the baseline of the movement-aware ceiling (move_floor.hpp) [J/bit].
   double energy_drift_horizon = 0.0;
